@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(fabplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FABPLAN_WERROR "Treat warnings as errors" OFF)
+option(FABPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FABPLAN_TESTS "Build the tests" ON)
+option(FABPLAN_BENCH "Build the benchmarks" ON)
+
+add_library(fabplan_warnings INTERFACE)
+target_compile_options(fabplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                                  $<$<BOOL:${FABPLAN_WERROR}>:-Werror>)
+if(FABPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+include(cmake/embed_text.cmake)
+
+add_subdirectory(src)
+add_subdirectory(apps/fabplan)
+if(FABPLAN_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FABPLAN_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

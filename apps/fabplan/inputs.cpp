@@ -1,0 +1,110 @@
+#include "inputs.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+#include "core/input_error.hpp"
+#include "duplo/scatter.hpp"
+
+namespace fabplan::embedded {
+std::string_view example_house_ldr();
+std::string_view example_house_scene_ldr();
+std::string_view example_diamond_ldr();
+std::string_view example_diamond_scene_ldr();
+}  // namespace fabplan::embedded
+
+namespace fabplan::app {
+namespace {
+
+struct BuiltIn {
+  const char* name;
+  std::string_view (*text)();
+  const char* scene;
+};
+
+constexpr BuiltIn kBuiltIns[] = {
+    {"@house.ldr", embedded::example_house_ldr, "@house-scene.ldr"},
+    {"@house-scene.ldr", embedded::example_house_scene_ldr, nullptr},
+    {"@diamond.ldr", embedded::example_diamond_ldr, "@diamond-scene.ldr"},
+    {"@diamond-scene.ldr", embedded::example_diamond_scene_ldr, nullptr},
+};
+
+const BuiltIn* find_built_in(const std::string& name) {
+  for (const BuiltIn& b : kBuiltIns) {
+    if (name == b.name) return &b;
+  }
+  return nullptr;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+duplo::LdrawModel read_model(const std::string& path) {
+  if (const BuiltIn* b = find_built_in(path)) return duplo::parse_ldraw(b->text(), path);
+  if (!path.empty() && path[0] == '@') {
+    throw InputError(path, 0, "no such built-in example (there are @house.ldr, @house-scene.ldr, @diamond.ldr, "
+                              "@diamond-scene.ldr)");
+  }
+  return duplo::read_ldraw_file(path);
+}
+
+Inputs load_inputs(const InputOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Inputs in;
+  in.catalogue = duplo::PartCatalogue::builtin();
+  if (options.parts_file) {
+    in.catalogue.merge(duplo::PartCatalogue::from_tsv(read_text(*options.parts_file), *options.parts_file));
+  }
+  in.goal_file = options.goal;
+  const duplo::LdrawModel goal_model = read_model(options.goal);
+
+  if (options.scatter_seed) {
+    // The generated scene's plate: the goal's own plate part, else the 24x24 plate.
+    std::string plate_part = "4268.dat";
+    for (const duplo::LdrawPart& p : goal_model.parts) {
+      const duplo::PartShape* s = in.catalogue.find(p.part);
+      if (s && s->kind == duplo::PartKind::kBaseplate) plate_part = s->file;
+    }
+    duplo::LdrawPart plate;
+    plate.part = plate_part;
+    plate.colour = 71;
+    plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const duplo::Layout plate_only =
+        duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, in.catalogue);
+    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at);
+    const auto parts = duplo::scatter_scene(in.goal, *options.scatter_seed, options.scatter_anywhere);
+    const std::string name = "scatter-" + std::to_string(*options.scatter_seed) + ".ldr";
+    in.scene_ldraw = duplo::write_ldraw(parts, "fabplan scatter scene, seed " +
+                                                   std::to_string(*options.scatter_seed) + ", for " + options.goal);
+    in.scene = duplo::make_scene_layout(duplo::parse_ldraw(*in.scene_ldraw, name), in.catalogue);
+  } else {
+    duplo::LdrawModel scene_model;
+    if (options.scene_text) {
+      scene_model = duplo::parse_ldraw(*options.scene_text, "scene_ldraw");
+    } else {
+      std::string scene = options.scene.value_or("");
+      if (scene.empty()) {
+        const BuiltIn* b = find_built_in(options.goal);
+        if (!b || !b->scene) throw InputError(options.goal, 0, "no scene given: use --scene FILE or --scatter SEED");
+        scene = b->scene;
+      }
+      in.scene_file = scene;
+      scene_model = read_model(scene);
+    }
+    in.scene = duplo::make_scene_layout(scene_model, in.catalogue);
+    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, in.scene.plate, options.at);
+  }
+  in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return in;
+}
+
+}  // namespace fabplan::app

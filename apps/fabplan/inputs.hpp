@@ -1,0 +1,41 @@
+#pragma once
+// Reading the goal and the scene the way every command needs them: LDraw files
+// (or the built-in examples, named @house.ldr, @house-scene.ldr, @diamond.ldr,
+// @diamond-scene.ldr), the catalogue with optional extra rows, and the goal
+// mapped onto the scene's plate. Bad input throws InputError.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "duplo/catalogue.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/ldraw.hpp"
+
+namespace fabplan::app {
+
+struct InputOptions {
+  std::string goal = "@house.ldr";
+  std::optional<std::string> scene;          // default: the goal's bundled scene for built-ins
+  std::optional<std::string> scene_text;     // scene given as LDraw text (a plan's scene_ldraw)
+  std::optional<std::uint64_t> scatter_seed;
+  bool scatter_anywhere = false;
+  std::optional<std::array<int, 2>> at;
+  std::optional<std::string> parts_file;     // extra catalogue rows
+};
+
+struct Inputs {
+  duplo::PartCatalogue catalogue;
+  duplo::Layout goal;
+  duplo::Layout scene;
+  std::string goal_file;
+  std::optional<std::string> scene_file;   // null for generated scenes
+  std::optional<std::string> scene_ldraw;  // generated scene text
+  double parse_ms = 0;
+};
+
+[[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
+[[nodiscard]] Inputs load_inputs(const InputOptions& options);
+
+}  // namespace fabplan::app

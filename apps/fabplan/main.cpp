@@ -1,0 +1,54 @@
+// fabplan: from a construction plan to a checked robot assembly process.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <new>
+
+#include "commands.hpp"
+#include "core/input_error.hpp"
+#include "exit_codes.hpp"
+
+int main(int argc, char** argv) {
+  using namespace fabplan::app;
+  CLI::App app{"fabplan: turns a construction plan (LDraw model) into a checked robot assembly plan"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "fabplan 0.1.0");
+  std::vector<std::pair<CLI::App*, Command>> commands;
+  auto add = [&](Command (*make)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    Command run = make(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(add_plan_command);
+  add(add_validate_command);
+  add(add_modules_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "fabplan: " << e.what() << "\n(run 'fabplan --help' for usage)\n";
+    return kExitBadInput;
+  }
+  try {
+    for (auto& [sub, run] : commands) {
+      if (sub->parsed()) return run();
+    }
+    return kExitBadInput;
+  } catch (const fabplan::InputError& e) {
+    std::cerr << "fabplan: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "fabplan: internal error: out of memory (lower --max-memory)\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "fabplan: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

@@ -1,0 +1,35 @@
+// fabplan modules: what is registered, with options, and the search configurations.
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "core/registry.hpp"
+#include "duplo/register_duplo.hpp"
+#include "exit_codes.hpp"
+#include "search/search_config.hpp"
+
+namespace fabplan::app {
+
+Command add_modules_command(CLI::App& app) {
+  app.add_subcommand("modules", "list the registered domains, their modules and the search configurations");
+  return [] {
+    Registry registry;
+    duplo::register_duplo(registry);
+    for (const DomainInfo& d : registry.domains()) {
+      std::cout << "domain " << d.name << ": " << d.description << "\n";
+      for (const ModuleInfo& m : d.modules) {
+        std::cout << "  " << to_string(m.role) << " " << m.name << ": " << m.description << "\n";
+        for (const ModuleOption& o : m.options) {
+          std::cout << "      " << o.name << (o.values.empty() ? "" : " " + o.values) << ": " << o.meaning << "\n";
+        }
+      }
+    }
+    std::cout << "search configurations:\n";
+    for (const search::SearchConfig& c : search::standard_configs()) {
+      std::cout << "  " << c.name << ": " << c.description << "\n";
+    }
+    return kExitSolved;
+  };
+}
+
+}  // namespace fabplan::app

@@ -1,0 +1,121 @@
+// fabplan plan: set up, search, print and write the plan.
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cell/robot_gripper_module.hpp"
+#include "commands.hpp"
+#include "core/input_error.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "search/search_config.hpp"
+#include "sim/plan_file.hpp"
+
+namespace fabplan::app {
+namespace {
+
+struct PlanArgs {
+  InputOptions input;
+  std::string config = "fast";
+  std::string json_path;
+  std::string write_scene;
+  std::uint64_t max_states = 0;
+  double time_limit_s = 0;
+  double max_memory_mb = 4096;
+  int robots = 1;
+  bool no_deadlock_prediction = false;
+  bool no_bottom_up = false;
+  bool quiet = false;
+  std::vector<int> at;
+  std::int64_t scatter = -1;
+};
+
+void write_text_file(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path, 0, "cannot write the file");
+  out << text;
+}
+
+int run_plan(PlanArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const search::SearchConfig* base = search::find_config(a.config);
+  if (!base) throw InputError("--config", 0, "unknown configuration '" + a.config + "' (known: fast, paper)");
+  search::SearchConfig config = *base;
+  if (a.no_deadlock_prediction) config.deadlock_prediction = false;
+  if (a.no_bottom_up) config.bottom_up = false;
+  search::SearchLimits limits;
+  if (a.max_states > 0) limits.max_states = a.max_states;
+  if (a.time_limit_s > 0) limits.time_limit_s = a.time_limit_s;
+  limits.max_memory_bytes = static_cast<std::size_t>(a.max_memory_mb * 1024.0 * 1024.0);
+  if (a.at.size() == 2) a.input.at = std::array<int, 2>{a.at[0], a.at[1]};
+  if (a.scatter >= 0) a.input.scatter_seed = static_cast<std::uint64_t>(a.scatter);
+
+  const Inputs in = load_inputs(a.input);
+  if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
+
+  duplo::DuploOptions options;
+  options.cell = cell::default_cell(a.robots);
+  duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
+  const duplo::DuploPlan& plan = run.plan;
+
+  sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms};
+  std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
+  text << "fabplan: " << in.goal_file << " on " << in.scene_file.value_or("a scattered scene") << ", "
+       << in.goal.bricks.size() << " goal brick(s), config " << config.name << "\n";
+  if (!a.quiet) text << sim::plan_to_text(*run.problem, plan);
+  if (plan.status != duplo::PlanStatus::kSolved) text << "No plan: " << plan.reason << "\n";
+  text << sim::stats_to_text(plan, in.parse_ms);
+  if (!a.json_path.empty()) {
+    write_text_file(a.json_path, sim::plan_to_json(*run.problem, plan, info).dump(1) + "\n");
+    if (a.json_path != "-") text << "Plan file: " << a.json_path << "\n";
+  }
+  const double process_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  text << "Command time: " << process_ms << " ms.\n";
+  switch (plan.status) {
+    case duplo::PlanStatus::kSolved: return kExitSolved;
+    case duplo::PlanStatus::kNoPlan: return kExitNoPlan;
+    case duplo::PlanStatus::kLimitReached: return kExitLimit;
+  }
+  return kExitInternal;
+}
+
+}  // namespace
+
+Command add_plan_command(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = app.add_subcommand("plan", "plan the assembly of a goal model from a scene (default: the built-in house)");
+  sub->add_option("goal", args->input.goal, "goal model (.ldr/.mpd), or @house.ldr / @diamond.ldr")->capture_default_str();
+  auto* scene = sub->add_option("--scene", args->input.scene, "initial scene (.ldr/.mpd)");
+  auto* scatter = sub->add_option("--scatter", args->scatter, "replace the scene with the paper's random set-up of this seed")
+                      ->check(CLI::NonNegativeNumber);
+  scene->excludes(scatter);
+  sub->add_flag("--scatter-anywhere", args->input.scatter_anywhere,
+                "with --scatter: bricks may also lie on the goal's footprint (the plan clears the site)");
+  sub->add_option("--write-scene", args->write_scene, "with --scatter: also write the generated scene to this file");
+  sub->add_option("--at", args->at, "stud cell I J of the minimum corner of a goal without a base plate")
+      ->expected(2)->delimiter(',');
+  sub->add_option("--config", args->config, "search configuration: fast or paper")->capture_default_str();
+  sub->add_option("--json", args->json_path, "write the plan file (fabplan.plan/1) here; '-' = standard output");
+  sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)");
+  sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)");
+  sub->add_option("--max-memory", args->max_memory_mb, "stop when the search holds this many MiB (exit 11)")
+      ->capture_default_str();
+  sub->add_option("--robots", args->robots, "robots in the default cell, each with a WSG 50 gripper")
+      ->check(CLI::Range(1, 8))->capture_default_str();
+  sub->add_flag("--no-deadlock-prediction", args->no_deadlock_prediction, "switch early deadlock prediction off");
+  sub->add_flag("--no-bottom-up", args->no_bottom_up, "switch the bottom-up preference of the cost estimate off");
+  sub->add_option("--parts", args->input.parts_file, "extra part catalogue rows (TSV as data/duplo/duplo_parts.tsv)");
+  sub->add_flag("-q,--quiet", args->quiet, "print only the statistics, not the steps");
+  return [args] { return run_plan(*args); };
+}
+
+}  // namespace fabplan::app

@@ -1,0 +1,61 @@
+// Planning the case-study models in-process, the way EXPERIMENTS.md times a
+// run: analysis + search + plan extraction, after the files are read.
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+
+#include "duplo/catalogue.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/ldraw.hpp"
+#include "search/search_config.hpp"
+
+namespace {
+
+using namespace fabplan;
+
+struct Case {
+  duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  duplo::Layout scene;
+  duplo::Layout goal;
+};
+
+const Case& load(const std::string& name) {
+  static std::map<std::string, Case> cases;
+  auto [it, inserted] = cases.try_emplace(name);
+  if (inserted) {
+    const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+    Case& c = it->second;
+    c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), c.catalogue);
+    c.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + name + ".ldr"), c.catalogue, c.scene.plate);
+  }
+  return it->second;
+}
+
+void plan_case(benchmark::State& state, const std::string& name, const std::string& config_name) {
+  const Case& c = load(name);
+  const search::SearchConfig& config = *search::find_config(config_name);
+  std::uint64_t expanded = 0;
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    duplo::PlanRun run = duplo::plan_duplo(c.goal, c.scene, config, search::SearchLimits{});
+    expanded = run.plan.stats.expanded;
+    steps = run.plan.steps.size();
+    if (run.plan.status != duplo::PlanStatus::kSolved) state.SkipWithError("no plan");
+    benchmark::DoNotOptimize(run);
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["steps"] = static_cast<double>(steps);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(plan_case, house_fast, std::string("house"), std::string("fast"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_case, house_paper, std::string("house"), std::string("paper"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_case, diamond_fast, std::string("diamond"), std::string("fast"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_case, diamond_paper, std::string("diamond"), std::string("paper"))
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

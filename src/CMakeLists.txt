@@ -1,0 +1,24 @@
+# One library per folder; dependencies point one way:
+# core <- search <- cell <- duplo <- sim <- apps.
+function(fabplan_library name dir)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE fabplan_warnings)
+endfunction()
+
+fabplan_library(fabplan_core core)
+
+fabplan_library(fabplan_search search)
+target_link_libraries(fabplan_search PUBLIC fabplan_core)
+
+fabplan_library(fabplan_cell cell)
+target_link_libraries(fabplan_cell PUBLIC fabplan_search fabplan_core)
+
+fabplan_library(fabplan_duplo duplo)
+target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)
+embed_text(fabplan_duplo duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
+embed_text(fabplan_duplo ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
+
+fabplan_library(fabplan_sim sim)
+target_link_libraries(fabplan_sim PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)

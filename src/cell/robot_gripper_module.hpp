@@ -1,0 +1,40 @@
+#pragma once
+// Manipulator module for cells of robots that each carry one gripper: an
+// action that grasps gets every robot whose gripper is free; an action that
+// releases gets the robot whose gripper holds the parts. (Reachability comes
+// later behind the same interface.)
+
+#include <cstdint>
+#include <vector>
+
+#include "core/attribute.hpp"
+#include "core/modules.hpp"
+
+namespace fabplan::cell {
+
+class RobotGripperModule final : public ManipulatorModule {
+ public:
+  RobotGripperModule(std::vector<Manipulator> manipulators, const AttributeTable& table);
+  [[nodiscard]] std::string_view name() const override { return "cell.robot-gripper"; }
+  void assign(const ProcessAction& action, const Situation& situation,
+              std::vector<ManipulatorSet>& out) const override;
+
+  [[nodiscard]] const std::vector<Manipulator>& manipulators() const { return manipulators_; }
+
+ private:
+  [[nodiscard]] ManipulatorSet team_of(ManipulatorId gripper) const;
+  // Grippers kept busy by the situation's attributes (cached for the last situation asked about).
+  [[nodiscard]] const std::vector<char>& busy(const Situation& situation) const;
+
+  std::vector<Manipulator> manipulators_;
+  std::vector<ManipulatorId> grippers_;
+  const AttributeTable* table_;
+  mutable std::uint64_t busy_hash_ = 0;
+  mutable bool busy_valid_ = false;
+  mutable std::vector<char> busy_;
+};
+
+// The paper's cell with n robots: robot1..n, each with gripper1..n mounted.
+[[nodiscard]] std::vector<Manipulator> default_cell(int robots);
+
+}  // namespace fabplan::cell

@@ -1,0 +1,42 @@
+#pragma once
+// A situation: the set of established attributes. Stored as a sorted vector of
+// attribute ids with a 64-bit Zobrist hash kept up to date on every change.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/attribute.hpp"
+
+namespace fabplan {
+
+class Situation {
+ public:
+  Situation() = default;
+  // From any list of ids (duplicates are merged).
+  Situation(std::vector<AttributeId> ids, const AttributeTable& table);
+
+  [[nodiscard]] bool contains(AttributeId id) const;
+  [[nodiscard]] std::span<const AttributeId> ids() const { return ids_; }
+  [[nodiscard]] std::size_t size() const { return ids_.size(); }
+  [[nodiscard]] std::uint64_t hash() const { return hash_; }
+
+  // The situation after removing and then adding attributes. Removing an absent
+  // attribute or adding a present one is a no-op for that attribute.
+  [[nodiscard]] Situation changed(std::span<const AttributeId> removed, std::span<const AttributeId> added,
+                                  const AttributeTable& table) const;
+
+  friend bool operator==(const Situation& a, const Situation& b) {
+    return a.hash_ == b.hash_ && a.ids_ == b.ids_;
+  }
+
+ private:
+  std::vector<AttributeId> ids_;
+  std::uint64_t hash_ = 0;
+};
+
+struct SituationHash {
+  std::size_t operator()(const Situation& s) const noexcept { return static_cast<std::size_t>(s.hash()); }
+};
+
+}  // namespace fabplan

@@ -1,0 +1,179 @@
+#include "duplo/assembly_order_check.hpp"
+
+#include <algorithm>
+
+#include "duplo/grip_rules.hpp"
+
+namespace fabplan::duplo {
+
+namespace {
+
+// The goal's footprint with room for the finger strips around it: the only
+// cells the check looks at.
+OccupancyGrid goal_window(const DuploParts& parts, int strip) {
+  int i0 = 0, j0 = 0, i1 = 1, j1 = 1;
+  bool first = true;
+  for (std::size_t p = 1; p < parts.parts.size(); ++p) {
+    if (!parts.parts[p].goal_pose) continue;
+    const Box b = parts.goal_box(static_cast<PartIndex>(p));
+    if (first) {
+      i0 = b.i, j0 = b.j, i1 = b.i + b.ex, j1 = b.j + b.ez;
+      first = false;
+    }
+    i0 = std::min(i0, b.i), j0 = std::min(j0, b.j);
+    i1 = std::max(i1, b.i + b.ex), j1 = std::max(j1, b.j + b.ez);
+  }
+  return OccupancyGrid(i0 - strip, j0 - strip, i1 - i0 + 2 * strip, j1 - j0 + 2 * strip);
+}
+
+// Whether `blocker` lies over any cell of `box` (goal boxes never intersect).
+bool covers(const Box& blocker, const Box& box) {
+  return blocker.overlaps_footprint(box) && blocker.top() > box.top();
+}
+
+// Whether `blocker` sits in a finger strip of `box` for `axis`, at the box's
+// levels or above.
+bool in_strip(const Box& blocker, const Box& box, int axis, int strip) {
+  if (blocker.top() <= box.level) return false;
+  Box a = box, b = box;
+  if (axis == 0) {
+    a.i = box.i - strip, a.ex = strip;
+    b.i = box.i + box.ex, b.ex = strip;
+  } else {
+    a.j = box.j - strip, a.ez = strip;
+    b.j = box.j + box.ez, b.ez = strip;
+  }
+  return blocker.overlaps_footprint(a) || blocker.overlaps_footprint(b);
+}
+
+}  // namespace
+
+AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeometry& fingers)
+    : parts_(&parts), fingers_(fingers), full_goal_(goal_window(parts, fingers.strip_cells)) {
+  const std::size_t n = parts.parts.size();
+  below_.assign(n, {});
+  above_.assign(n, {});
+  held_from_below_.assign(n, 0);
+  for (PartIndex p = 1; p < static_cast<PartIndex>(n); ++p) {
+    if (parts.parts[p].goal_pose) goal_parts_.push_back(p);
+  }
+  std::stable_sort(goal_parts_.begin(), goal_parts_.end(), [&](PartIndex a, PartIndex b) {
+    return parts.parts[a].goal_pose->level < parts.parts[b].goal_pose->level;
+  });
+  for (PartIndex p : goal_parts_) {
+    const Box b = parts.goal_box(p);
+    full_goal_.add(b);
+    bool on_plate = false;
+    if (b.level == 0) {
+      for (int j = b.j; j < b.j + b.ez && !on_plate; ++j) {
+        for (int i = b.i; i < b.i + b.ex && !on_plate; ++i) on_plate = parts.plate.has_stud(i, j);
+      }
+    }
+    if (on_plate) {
+      below_[p].push_back(kPlatePart);
+      held_from_below_[p] = 1;
+    }
+    for (PartIndex q : goal_parts_) {
+      const Box c = parts.goal_box(q);
+      if (c.top() == b.level && c.overlaps_footprint(b)) {
+        below_[p].push_back(q);
+        above_[q].push_back(p);
+        if (held_from_below_[q]) held_from_below_[p] = 1;  // q is lower, so already decided
+      }
+    }
+  }
+}
+
+bool AssemblyOrderCheck::connected_without(PartIndex r, const std::vector<char>& present) const {
+  std::vector<char> seen(parts_->parts.size(), 0);
+  std::vector<PartIndex> queue;
+  for (PartIndex p : goal_parts_) {
+    if (present[p] && p != r && !below_[p].empty() && below_[p][0] == kPlatePart) {
+      seen[p] = 1;
+      queue.push_back(p);
+    }
+  }
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    auto visit = [&](PartIndex o) {
+      if (o != kPlatePart && o != r && present[o] && !seen[o]) {
+        seen[o] = 1;
+        queue.push_back(o);
+      }
+    };
+    for (PartIndex o : below_[queue[q]]) visit(o);
+    for (PartIndex o : above_[queue[q]]) visit(o);
+  }
+  for (PartIndex p : goal_parts_) {
+    if (present[p] && p != r && !seen[p]) return false;
+  }
+  return true;
+}
+
+std::uint8_t AssemblyOrderCheck::removable_axes(PartIndex r, const OccupancyGrid& grid,
+                                                const std::vector<char>& present) const {
+  const Box b = parts_->goal_box(r);
+  if (grid.any_at_or_above(b, b.top())) return 0;
+  const auto axes = static_cast<std::uint8_t>((fingers_fit(grid, fingers_, b, 0) ? 1 : 0) |
+                                              (fingers_fit(grid, fingers_, b, 1) ? 2 : 0));
+  if (!axes) return 0;
+  // Nothing stands on r, so only its supports can lose their way to the plate,
+  // and those held up from below cannot (removing parts from the top never
+  // changes that).
+  for (PartIndex s : below_[r]) {
+    if (s != kPlatePart && !held_from_below_[s]) return connected_without(r, present) ? axes : 0;
+  }
+  return axes;
+}
+
+bool AssemblyOrderCheck::still_completes_with_first(const InsertionOrder& order, PartIndex p) const {
+  const Box pb = parts_->goal_box(p);
+  for (std::size_t k = 0; k < order.parts.size(); ++k) {
+    const PartIndex r = order.parts[k];
+    if (r == p) return true;  // the parts after p saw it in place already
+    const Box rb = parts_->goal_box(r);
+    if (covers(pb, rb)) return false;
+    std::uint8_t axes = order.free_axes[k];
+    for (int axis = 0; axis < 2; ++axis) {
+      if ((axes >> axis & 1) && in_strip(pb, rb, axis, fingers_.strip_cells)) axes &= static_cast<std::uint8_t>(~(1 << axis));
+    }
+    if (!axes) return false;
+  }
+  return false;  // p was not missing: nothing known
+}
+
+std::vector<PartIndex> AssemblyOrderCheck::stuck_parts(const std::vector<char>& built,
+                                                       InsertionOrder* order) const {
+  std::vector<char> present(parts_->parts.size(), 0);
+  std::vector<PartIndex> missing;
+  for (PartIndex p : goal_parts_) {
+    present[p] = 1;
+    if (!built[p]) missing.push_back(p);
+  }
+  OccupancyGrid grid = full_goal_;
+  std::vector<PartIndex> removed;
+  std::vector<std::uint8_t> axes_of_removed;
+  // Taking a part out only frees space, so repeated sweeps find every part that
+  // can come out; top parts come out first, so sweep from the top.
+  bool progress = true;
+  while (progress && !missing.empty()) {
+    progress = false;
+    for (std::size_t k = missing.size(); k-- > 0;) {
+      const PartIndex r = missing[k];
+      const std::uint8_t axes = removable_axes(r, grid, present);
+      if (!axes) continue;
+      grid.remove(parts_->goal_box(r));
+      present[r] = 0;
+      removed.push_back(r);
+      axes_of_removed.push_back(axes);
+      missing.erase(missing.begin() + static_cast<std::ptrdiff_t>(k));
+      progress = true;
+    }
+  }
+  if (order) {
+    order->parts.assign(removed.rbegin(), removed.rend());
+    order->free_axes.assign(axes_of_removed.rbegin(), axes_of_removed.rend());
+  }
+  return missing;
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,47 @@
+#include "duplo/brick_analyzer.hpp"
+
+#include <stdexcept>
+
+namespace fabplan::duplo {
+
+void BrickAnalyzer::analyze(const ConstructionPlan& plan, AttributeTable& table, std::vector<AttributeId>& out) const {
+  const auto* duplo = dynamic_cast<const DuploConstructionPlan*>(&plan);  // once, at set-up
+  if (!duplo) throw std::invalid_argument("duplo.brick-analyzer: not a DUPLO construction plan");
+  const DuploParts& parts = duplo->parts();
+  const bool goal = duplo->poses() == DuploConstructionPlan::Poses::kGoal;
+
+  AttributeTraits fixed;
+  fixed.fixpoint = true;
+  out.push_back(table.intern(context_->types.fixpoint_key(kPlatePart), fixed));
+
+  struct Placed {
+    PartIndex part;
+    GridPose pose;
+    Box box;
+  };
+  std::vector<Placed> placed;
+  for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
+    const DuploPart& part = parts.parts[p];
+    if (goal && !part.goal_pose) continue;
+    const GridPose pose = goal ? *part.goal_pose : part.scene_pose;
+    placed.push_back(Placed{p, pose, box_of(*part.shape, pose)});
+  }
+  for (const Placed& upper : placed) {
+    bool on_stud = false;
+    if (upper.box.level == 0) {
+      for (int j = upper.box.j; j < upper.box.j + upper.box.ez && !on_stud; ++j) {
+        for (int i = upper.box.i; i < upper.box.i + upper.box.ex && !on_stud; ++i) {
+          on_stud = parts.plate.has_stud(i, j);
+        }
+      }
+    }
+    if (on_stud) out.push_back(context_->placement(upper.part, upper.pose, kPlatePart, GridPose{}));
+    for (const Placed& lower : placed) {
+      if (lower.box.top() == upper.box.level && lower.box.overlaps_footprint(upper.box)) {
+        out.push_back(context_->placement(upper.part, upper.pose, lower.part, lower.pose));
+      }
+    }
+  }
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,58 @@
+#pragma once
+// The DUPLO part catalogue: which LDraw part files fabplan knows and their grid
+// geometry. Loaded from a TSV table (data/duplo/duplo_parts.tsv, compiled in),
+// extensible at run time with more rows.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fabplan::duplo {
+
+enum class PartKind { kBrick, kPlate, kBaseplate };
+
+// Geometry of one part in stud cells (pitch 40 LDU) and levels (24 LDU).
+struct PartShape {
+  std::string file;       // normalised name, e.g. "3437.dat"
+  std::string title;      // "Duplo Brick  2 x  2"
+  std::string canonical;  // file of the part it is an alias of ("31460.dat" -> "3437.dat"), else == file
+  PartKind kind = PartKind::kBrick;
+  int studs_x = 0;        // footprint along the part's local X
+  int studs_z = 0;        // footprint along the part's local Z
+  int height_levels = 0;  // body height in levels: brick 2 (or 4 for x2), plate 1, base plate 0
+  bool studless_corners = false;  // base plate without studs on its four corner cells (4268)
+
+  // Quarter turns about the vertical that map the footprint onto itself:
+  // 1 for a square footprint (any turn), 2 for a rectangle (half turn), used to
+  // canonicalise rotations.
+  [[nodiscard]] int symmetry_period() const { return studs_x == studs_z ? 1 : 2; }
+};
+
+// Lower-case, strips directories (either slash), keeps the extension; "parts\\3437.DAT" -> "3437.dat".
+[[nodiscard]] std::string normalise_part_name(std::string_view name);
+
+class PartCatalogue {
+ public:
+  // The table compiled into the program.
+  [[nodiscard]] static PartCatalogue builtin();
+  // Parses TSV text in the format of duplo_parts.tsv (header row first). Rows whose
+  // studs are not on the DUPLO pitch (LEGO System parts) are skipped. Throws
+  // InputError(source_name, line, reason) on a malformed row.
+  [[nodiscard]] static PartCatalogue from_tsv(std::string_view text, const std::string& source_name);
+
+  // Adds or replaces rows from another table (same format).
+  void merge(const PartCatalogue& other);
+
+  // nullptr when unknown. Accepts any spelling normalise_part_name accepts.
+  [[nodiscard]] const PartShape* find(std::string_view name) const;
+  [[nodiscard]] const std::vector<PartShape>& shapes() const { return shapes_; }
+
+ private:
+  std::vector<PartShape> shapes_;
+};
+
+// A short human description: "2x4 brick", "2x2x2 brick", "2x4 plate", "24x24 base plate".
+[[nodiscard]] std::string describe_shape(const PartShape& shape);
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,39 @@
+#pragma once
+// Early deadlock prediction (paper, section 6): drop a situation as soon as
+// placing a part makes some missing goal part impossible to insert without
+// taking built goal parts out again (the diamond's "C": the top brick on one
+// side bars the other side's brick forever). Only a step that builds a goal
+// part can cause this; a situation that was already stuck (for example a scene
+// that starts with goal parts in the way) is not pruned further, so the search
+// can still dig its way out.
+
+#include "core/modules.hpp"
+#include "duplo/assembly_order_check.hpp"
+#include "duplo/duplo_context.hpp"
+
+namespace fabplan::duplo {
+
+class DeadlockPredictor final : public SituationFilter {
+ public:
+  DeadlockPredictor(const DuploContext& context, const AssemblyOrderCheck& check)
+      : context_(&context), check_(&check) {}
+  [[nodiscard]] std::string_view name() const override { return "duplo.deadlock-prediction"; }
+  [[nodiscard]] bool rejects(const Situation& parent, const ProcessAction& action,
+                             const Situation& child) const override;
+  // Whether putting p down at `target` in the loaded situation would be rejected.
+  [[nodiscard]] bool dooms(PartIndex p, const GridPose& target) const;
+
+ private:
+  // The loaded situation's insertion order, or nullptr when it is already stuck
+  // (computed once per loaded situation).
+  [[nodiscard]] const InsertionOrder* parent_order() const;
+
+  const DuploContext* context_;
+  const AssemblyOrderCheck* check_;
+  mutable std::uint64_t cached_generation_ = 0;
+  mutable bool cached_stuck_ = false;
+  mutable InsertionOrder cached_order_;
+  mutable std::vector<char> built_;
+};
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,38 @@
+#pragma once
+// The parts of one planning problem, indexed densely: index 0 is the base
+// plate, then the scene's parts in file order. Each knows its shape, colour,
+// scene identity and, when the goal uses it, its goal slot and pose.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/attribute.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/occupancy.hpp"
+
+namespace fabplan::duplo {
+
+inline constexpr PartIndex kPlatePart = 0;
+
+struct DuploPart {
+  const PartShape* shape = nullptr;
+  int colour = 16;
+  std::string id;  // scene id ("12")
+  int line = 0;    // scene line
+  GridPose scene_pose;
+  int goal_slot = -1;                // index in DuploParts::goal_bricks, or -1 when the goal does not use it
+  std::optional<GridPose> goal_pose;
+};
+
+struct DuploParts {
+  Plate plate;
+  std::vector<DuploPart> parts;     // [0] is the plate
+  std::vector<Brick> goal_bricks;   // the goal layout's bricks, in goal file order
+  std::vector<PartIndex> slot_part; // goal slot -> part filling it
+
+  [[nodiscard]] bool is_goal_part(PartIndex p) const { return p == kPlatePart || parts[p].goal_slot >= 0; }
+  [[nodiscard]] Box goal_box(PartIndex p) const { return box_of(*parts[p].shape, *parts[p].goal_pose); }
+};
+
+}  // namespace fabplan::duplo

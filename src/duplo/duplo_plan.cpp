@@ -1,0 +1,76 @@
+#include "duplo/duplo_plan.hpp"
+
+#include <chrono>
+
+namespace fabplan::duplo {
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kNoPlan: return "no_plan";
+    case PlanStatus::kLimitReached: return "limit_reached";
+  }
+  return "?";
+}
+
+DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const search::SearchLimits& limits) {
+  DuploPlan plan;
+  plan.config = config.name;
+  if (problem.infeasible()) {
+    plan.status = PlanStatus::kNoPlan;
+    plan.reason = *problem.infeasible();
+    return plan;
+  }
+  const search::SearchResult result = search::best_first_search(problem.problem(), config, limits);
+  plan.stats = result.stats;
+  plan.search_ms = result.stats.search_ms;
+  switch (result.status) {
+    case search::SearchStatus::kSolved: plan.status = PlanStatus::kSolved; break;
+    case search::SearchStatus::kNoPlan:
+      plan.status = PlanStatus::kNoPlan;
+      plan.reason = "the search explored every reachable situation (" + std::to_string(result.stats.expanded) +
+                    " expanded) without reaching the goal";
+      break;
+    case search::SearchStatus::kLimitReached:
+      plan.status = PlanStatus::kLimitReached;
+      plan.reason = std::string("stopped at the ") + search::to_string(result.stop) + " limit after " +
+                    std::to_string(result.stats.expanded) + " situations expanded; best cost estimate reached " +
+                    std::to_string(result.stats.best_estimate) + " of " +
+                    std::to_string(result.stats.initial_estimate) + " at the start";
+      break;
+  }
+  const DuploParts& parts = problem.parts();
+  int index = 0;
+  for (const search::PlanStep& s : result.steps) {
+    DuploStep step;
+    step.index = ++index;
+    step.kind = static_cast<DuploActionKind>(s.action.kind);
+    for (std::uint8_t k = 0; k < s.manipulators.count; ++k) step.manipulators.push_back(s.manipulators.ids[k]);
+    step.grip_part = s.action.args[0];
+    step.parts = {step.grip_part};
+    if (step.kind == kActionPick) {
+      step.axis = s.action.args[2];
+    } else {
+      step.target = GridPose{s.action.args[1], s.action.args[2], s.action.args[3], s.action.args[4]};
+      step.axis = s.action.args[5];
+      const auto& goal = parts.parts[step.grip_part].goal_pose;
+      step.to_goal = goal && *goal == step.target;
+    }
+    plan.steps.push_back(std::move(step));
+  }
+  return plan;
+}
+
+PlanRun plan_duplo(const Layout& goal, const Layout& scene, const search::SearchConfig& config,
+                   const search::SearchLimits& limits, DuploOptions options) {
+  const auto start = std::chrono::steady_clock::now();
+  PlanRun run;
+  options.skill_hints = options.skill_hints || config.domain_hints;
+  options.deadlock_veto = options.skill_hints && config.deadlock_prediction;
+  run.problem = std::make_unique<DuploProblem>(goal, scene, std::move(options));
+  run.plan = solve(*run.problem, config, limits);
+  run.plan.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,49 @@
+#pragma once
+// Planning a DUPLO problem end to end, and the plan in domain terms: each step
+// names its parts, gripper, jaw axis and, for a place, the target pose.
+
+#include <string>
+#include <vector>
+
+#include "duplo/duplo_problem.hpp"
+#include "search/best_first_search.hpp"
+
+namespace fabplan::duplo {
+
+enum class PlanStatus { kSolved, kNoPlan, kLimitReached };
+[[nodiscard]] const char* to_string(PlanStatus status);
+
+struct DuploStep {
+  int index = 0;  // 1-based
+  DuploActionKind kind = kActionPick;
+  std::vector<ManipulatorId> manipulators;
+  PartIndex grip_part = 0;
+  int axis = 0;  // scene axis the jaws close along: 0 = X, 1 = Z
+  std::vector<PartIndex> parts;
+  GridPose target;       // place: pose of grip_part
+  bool to_goal = false;  // place: every placed part lands in its goal pose
+};
+
+struct DuploPlan {
+  PlanStatus status = PlanStatus::kNoPlan;
+  std::string reason;  // why, when not solved
+  std::string config;
+  std::vector<DuploStep> steps;
+  search::SearchStatistics stats;
+  double search_ms = 0;
+  double total_ms = 0;  // analysis + search + plan extraction (set by plan_duplo)
+};
+
+// Searches and turns the result into steps.
+[[nodiscard]] DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config,
+                              const search::SearchLimits& limits);
+
+// Sets up the problem from layouts and solves it; total_ms covers both.
+struct PlanRun {
+  std::unique_ptr<DuploProblem> problem;
+  DuploPlan plan;
+};
+[[nodiscard]] PlanRun plan_duplo(const Layout& goal, const Layout& scene, const search::SearchConfig& config,
+                                 const search::SearchLimits& limits, DuploOptions options = {});
+
+}  // namespace fabplan::duplo

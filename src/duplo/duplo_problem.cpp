@@ -1,0 +1,160 @@
+#include "duplo/duplo_problem.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "duplo/colours.hpp"
+
+namespace fabplan::duplo {
+namespace {
+
+// Parts of the same canonical shape and colour are interchangeable.
+bool same_kind(const DuploPart& part, const Brick& brick) {
+  return part.colour == brick.colour && part.shape->canonical == brick.shape->canonical;
+}
+
+}  // namespace
+
+std::string describe_part(const DuploParts& parts, PartIndex p) {
+  const DuploPart& part = parts.parts[static_cast<std::size_t>(p)];
+  return colour_name(part.colour) + " " + describe_shape(*part.shape) + " (scene line " + std::to_string(part.line) +
+         ")";
+}
+
+DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions options)
+    : options_(std::move(options)) {
+  assign_parts(goal, scene);
+  context_.parts = &parts_;
+  context_.table = &table_;
+  context_.types = DuploAttributeTypes::register_in(table_);
+  context_.manipulators = &options_.cell;
+  context_.fingers = options_.fingers;
+  context_.hints = options_.skill_hints;
+
+  analyzer_ = std::make_unique<BrickAnalyzer>(context_);
+  std::vector<AttributeId> ids;
+  analyzer_->analyze(DuploConstructionPlan(parts_, DuploConstructionPlan::Poses::kGoal), table_, ids);
+  problem_.goal = Situation(ids, table_);
+  ids.clear();
+  analyzer_->analyze(DuploConstructionPlan(parts_, DuploConstructionPlan::Poses::kScene), table_, ids);
+  problem_.initial = Situation(ids, table_);
+  find_goal_supports();
+
+  world_ = std::make_unique<DuploWorld>(parts_, table_, context_.types, problem_.goal);
+  context_.world = world_.get();
+  order_check_ = std::make_unique<AssemblyOrderCheck>(parts_, options_.fingers);
+  deadlock_ = std::make_unique<DeadlockPredictor>(context_, *order_check_);
+  pickup_ = std::make_unique<PickupSkill>(context_, options_.deadlock_veto ? deadlock_.get() : nullptr);
+  place_ = std::make_unique<PlaceSkill>(context_);
+  manipulators_ = std::make_unique<cell::RobotGripperModule>(options_.cell, table_);
+
+  problem_.attributes = &table_;
+  problem_.part_count = parts_.parts.size();
+  problem_.manipulators = options_.cell;
+  problem_.model = world_.get();
+  problem_.skills = {pickup_.get(), place_.get()};
+  problem_.manipulator_module = manipulators_.get();
+  problem_.filters = {deadlock_.get()};
+  check_feasibility();
+}
+
+void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
+  parts_.plate = scene.plate;
+  parts_.goal_bricks = goal.bricks;
+  DuploPart plate;
+  plate.shape = scene.plate.shape;
+  plate.id = scene.plate.id;
+  plate.line = scene.plate.line;
+  parts_.parts.push_back(plate);
+  for (const Brick& b : scene.bricks) {
+    DuploPart part;
+    part.shape = b.shape;
+    part.colour = b.colour;
+    part.id = b.id;
+    part.line = b.line;
+    part.scene_pose = b.pose;
+    parts_.parts.push_back(part);
+  }
+
+  // The k-th goal brick of a shape and colour takes the k-th such scene part,
+  // except that a scene part already standing exactly where a goal brick of
+  // its kind goes fills that one.
+  parts_.slot_part.assign(goal.bricks.size(), -1);
+  for (std::size_t s = 0; s < goal.bricks.size(); ++s) {
+    const Brick& g = goal.bricks[s];
+    const Box gb = box_of(*g.shape, g.pose);
+    for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
+      DuploPart& part = parts_.parts[p];
+      if (part.goal_slot >= 0 || !same_kind(part, g)) continue;
+      const Box pb = box_of(*part.shape, part.scene_pose);
+      if (pb.i == gb.i && pb.j == gb.j && pb.level == gb.level && pb.ex == gb.ex && pb.ez == gb.ez) {
+        part.goal_slot = static_cast<int>(s);
+        parts_.slot_part[s] = p;
+        break;
+      }
+    }
+  }
+  std::map<std::string, int> missing;
+  for (std::size_t s = 0; s < goal.bricks.size(); ++s) {
+    if (parts_.slot_part[s] >= 0) continue;
+    const Brick& g = goal.bricks[s];
+    for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
+      DuploPart& part = parts_.parts[p];
+      if (part.goal_slot >= 0 || !same_kind(part, g)) continue;
+      part.goal_slot = static_cast<int>(s);
+      parts_.slot_part[s] = p;
+      break;
+    }
+    if (parts_.slot_part[s] < 0) ++missing[colour_name(g.colour) + " " + describe_shape(*g.shape)];
+  }
+  for (std::size_t s = 0; s < goal.bricks.size(); ++s) {
+    const PartIndex p = parts_.slot_part[s];
+    if (p >= 0) parts_.parts[p].goal_pose = goal.bricks[s].pose;
+  }
+  if (!missing.empty()) {
+    std::ostringstream why;
+    why << "the scene lacks parts the goal needs:";
+    bool first = true;
+    for (const auto& [what, count] : missing) {
+      why << (first ? " " : ", ") << count << " x " << what;
+      first = false;
+    }
+    infeasible_ = why.str();
+  }
+}
+
+void DuploProblem::find_goal_supports() {
+  context_.goal_supports.assign(parts_.parts.size(), {});
+  for (AttributeId id : problem_.goal.ids()) {
+    const AttributeKey& k = table_.key(id);
+    if (k.type != context_.types.placement) continue;
+    context_.goal_supports[static_cast<std::size_t>(k.part_a)].push_back(
+        GoalSupport{k.part_b, k.data[0], k.data[1], k.data[2], k.data[3]});
+  }
+}
+
+void DuploProblem::check_feasibility() {
+  if (infeasible_) return;
+  const std::vector<char> nothing_built(parts_.parts.size(), 0);
+  const std::vector<PartIndex> stuck = order_check_->stuck_parts(nothing_built);
+  if (stuck.empty()) return;
+  std::ostringstream why;
+  why << "no order of single-part insertions builds the goal: ";
+  why << stuck.size() << " goal brick(s) can never go in, because whichever of them goes in last finds "
+      << "something on top of it or no free strip beside it for the gripper's fingers:";
+  std::vector<PartIndex> sorted = stuck;
+  std::sort(sorted.begin(), sorted.end(), [&](PartIndex a, PartIndex b) {
+    return parts_.goal_bricks[parts_.parts[a].goal_slot].line < parts_.goal_bricks[parts_.parts[b].goal_slot].line;
+  });
+  for (PartIndex p : sorted) {
+    const Brick& g = parts_.goal_bricks[static_cast<std::size_t>(parts_.parts[p].goal_slot)];
+    why << " goal line " << g.line << " (" << colour_name(g.colour) << " " << describe_shape(*g.shape) << ", level "
+        << g.pose.level << ");";
+  }
+  std::string text = why.str();
+  text.pop_back();
+  infeasible_ = text;
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,69 @@
+#pragma once
+// One DUPLO planning problem, set up from a goal and a scene: the parts and
+// which scene part fills which goal brick, the attribute table, the initial and
+// goal situations from the brick analyzer, and the domain's modules wired into
+// a core PlanningProblem.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cell/robot_gripper_module.hpp"
+#include "core/planning_problem.hpp"
+#include "duplo/assembly_order_check.hpp"
+#include "duplo/brick_analyzer.hpp"
+#include "duplo/deadlock_predictor.hpp"
+#include "duplo/duplo_context.hpp"
+#include "duplo/duplo_world.hpp"
+#include "duplo/pickup_skill.hpp"
+#include "duplo/place_skill.hpp"
+
+namespace fabplan::duplo {
+
+struct DuploOptions {
+  FingerGeometry fingers;
+  bool skill_hints = false;
+  bool deadlock_veto = false;  // with skill_hints: the pick hint also asks deadlock prediction
+  std::vector<Manipulator> cell = cell::default_cell(1);
+};
+
+class DuploProblem {
+ public:
+  DuploProblem(const Layout& goal, const Layout& scene, DuploOptions options);
+  DuploProblem(const DuploProblem&) = delete;
+  DuploProblem& operator=(const DuploProblem&) = delete;
+
+  [[nodiscard]] PlanningProblem& problem() { return problem_; }
+  [[nodiscard]] const DuploParts& parts() const { return parts_; }
+  [[nodiscard]] const DuploContext& context() const { return context_; }
+  [[nodiscard]] const AssemblyOrderCheck& order_check() const { return *order_check_; }
+
+  // Why no plan can exist, found before searching (missing parts, goal parts
+  // that no order can insert); nothing when the search should run.
+  [[nodiscard]] const std::optional<std::string>& infeasible() const { return infeasible_; }
+
+ private:
+  void assign_parts(const Layout& goal, const Layout& scene);
+  void find_goal_supports();
+  void check_feasibility();
+
+  DuploOptions options_;
+  DuploParts parts_;
+  AttributeTable table_;
+  DuploContext context_;
+  PlanningProblem problem_;
+  std::unique_ptr<DuploWorld> world_;
+  std::unique_ptr<AssemblyOrderCheck> order_check_;
+  std::unique_ptr<BrickAnalyzer> analyzer_;
+  std::unique_ptr<PickupSkill> pickup_;
+  std::unique_ptr<PlaceSkill> place_;
+  std::unique_ptr<DeadlockPredictor> deadlock_;
+  std::unique_ptr<cell::RobotGripperModule> manipulators_;
+  std::optional<std::string> infeasible_;
+};
+
+// "yellow 2x4 brick (scene line 12)"
+[[nodiscard]] std::string describe_part(const DuploParts& parts, PartIndex p);
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,171 @@
+#include "duplo/duplo_world.hpp"
+
+#include <algorithm>
+
+namespace fabplan::duplo {
+
+void DuploWorld::Csr::build(std::size_t parts, const std::vector<std::pair<PartIndex, AttributeId>>& pairs) {
+  first.assign(parts + 1, 0);
+  for (const auto& [p, id] : pairs) ++first[static_cast<std::size_t>(p) + 1];
+  for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  ids.resize(pairs.size());
+  fill.assign(first.begin(), first.end() - 1);
+  for (const auto& [p, id] : pairs) ids[fill[static_cast<std::size_t>(p)]++] = id;
+}
+
+DuploWorld::DuploWorld(const DuploParts& parts, const AttributeTable& table, const DuploAttributeTypes& types,
+                       const Situation& goal)
+    : parts_(&parts), table_(&table), types_(types), goal_(&goal), grid_(parts.plate.nx, parts.plate.nz) {
+  for (AttributeId id : goal.ids()) {
+    if (goal_flags_.size() <= id) goal_flags_.resize(id + 1, 0);
+    goal_flags_[id] = 1;
+  }
+}
+
+void DuploWorld::load(const Situation& situation) {
+  ++generation_;
+  const std::size_t n = parts_->parts.size();
+  state_.assign(n, PartState::kAbsent);
+  pose_.assign(n, GridPose{});
+  holder_.assign(n, kNoManipulator);
+  grip_axis_.assign(n, 0);
+  grasp_attr_.assign(n, AttributeTable::kMissing);
+  built_.assign(n, 0);
+  down_grounded_.assign(n, 0);
+  held_.clear();
+  // Clearing only what the last situation occupied is cheaper than the whole grid.
+  for (const Box& b : occupied_) grid_.remove(b);
+  occupied_.clear();
+  for (auto& bucket : by_top_) bucket.clear();
+
+  pairs_.clear();
+  for (AttributeId id : situation.ids()) {
+    const AttributeKey& k = table_->key(id);
+    if (k.type == types_.placement) {
+      pairs_.emplace_back(k.part_a, id);
+    } else if (k.type == types_.grasp) {
+      state_[k.part_a] = PartState::kHeld;
+      holder_[k.part_a] = static_cast<ManipulatorId>(k.data[0]);
+      grip_axis_[k.part_a] = k.data[1];
+      grasp_attr_[k.part_a] = id;
+      held_.push_back(k.part_a);
+    }
+  }
+  by_upper_.build(n, pairs_);
+  for (auto& [p, id] : pairs_) p = table_->key(id).part_b;
+  by_lower_.build(n, pairs_);
+
+  // Poses: breadth first from the plate, each part placed relative to the first
+  // support reached. The plate's top face is level 0.
+  state_[kPlatePart] = PartState::kStanding;
+  queue_.assign(1, kPlatePart);
+  for (std::size_t q = 0; q < queue_.size(); ++q) {
+    const PartIndex lower = queue_[q];
+    const GridPose& lp = pose_[lower];
+    const int top = lower == kPlatePart ? 0 : lp.level + parts_->parts[lower].shape->height_levels;
+    for (AttributeId id : by_lower_.of(lower)) {
+      const AttributeKey& k = table_->key(id);
+      if (state_[k.part_a] != PartState::kAbsent) continue;
+      state_[k.part_a] = PartState::kStanding;
+      pose_[k.part_a] = GridPose{lp.i + k.data[0], lp.j + k.data[1], top, k.data[2]};
+      queue_.push_back(k.part_a);
+    }
+  }
+
+  // Occupancy, parts by top level, and support chains, in order of level.
+  for (std::size_t q = 1; q < queue_.size(); ++q) {
+    const PartIndex p = queue_[q];
+    const Box b = box(p);
+    grid_.add(b);
+    occupied_.push_back(b);
+    if (by_top_.size() <= static_cast<std::size_t>(b.top())) by_top_.resize(static_cast<std::size_t>(b.top()) + 1);
+    by_top_[static_cast<std::size_t>(b.top())].push_back(p);
+  }
+  std::vector<PartIndex>& order = queue_;
+  std::stable_sort(order.begin() + 1, order.end(),
+                   [&](PartIndex a, PartIndex b) { return pose_[a].level < pose_[b].level; });
+  for (std::size_t q = 1; q < order.size(); ++q) {
+    const PartIndex p = order[q];
+    for (AttributeId id : by_upper_.of(p)) {
+      const PartIndex lower = table_->key(id).part_b;
+      if (lower == kPlatePart || down_grounded_[lower]) {
+        down_grounded_[p] = 1;
+        break;
+      }
+    }
+  }
+
+  // Built: goal parts reached from the plate through goal attributes only.
+  queue_.assign(1, kPlatePart);
+  for (std::size_t q = 0; q < queue_.size(); ++q) {
+    for (AttributeId id : by_lower_.of(queue_[q])) {
+      const PartIndex upper = table_->key(id).part_a;
+      if (built_[upper] || id >= goal_flags_.size() || !goal_flags_[id]) continue;
+      built_[upper] = 1;
+      queue_.push_back(upper);
+    }
+  }
+}
+
+void DuploWorld::placements_of(PartIndex p, std::vector<AttributeId>& out) const {
+  for (AttributeId id : by_upper_.of(p)) out.push_back(id);
+}
+
+void DuploWorld::parts_below(const Box& b, std::vector<PartIndex>& out) const {
+  if (static_cast<std::size_t>(b.level) >= by_top_.size()) return;
+  for (PartIndex p : by_top_[static_cast<std::size_t>(b.level)]) {
+    if (box(p).overlaps_footprint(b)) out.push_back(p);
+  }
+}
+
+bool DuploWorld::any_part_below(const Box& b) const {
+  if (static_cast<std::size_t>(b.level) >= by_top_.size()) return false;
+  for (PartIndex p : by_top_[static_cast<std::size_t>(b.level)]) {
+    if (box(p).overlaps_footprint(b)) return true;
+  }
+  return false;
+}
+
+bool DuploWorld::on_plate_studs(const Box& b) const {
+  if (b.level != 0) return false;
+  for (int j = b.j; j < b.j + b.ez; ++j) {
+    for (int i = b.i; i < b.i + b.ex; ++i) {
+      if (parts_->plate.has_stud(i, j)) return true;
+    }
+  }
+  return false;
+}
+
+bool DuploWorld::rest_stays_grounded(PartIndex removed) const {
+  // Nothing stands on `removed`, so only its supports can lose their way to the
+  // plate, and a support held up from below cannot.
+  bool all_held_from_below = true;
+  for (AttributeId id : by_upper_.of(removed)) {
+    const PartIndex lower = table_->key(id).part_b;
+    if (lower != kPlatePart && !down_grounded_[lower]) all_held_from_below = false;
+  }
+  if (all_held_from_below) return true;
+
+  // Rare (a part hanging under another): search the whole structure.
+  std::vector<char> seen(parts_->parts.size(), 0);
+  std::vector<PartIndex> queue{kPlatePart};
+  seen[kPlatePart] = 1;
+  seen[removed] = 1;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const PartIndex p = queue[q];
+    auto visit = [&](PartIndex other) {
+      if (!seen[other] && state_[other] == PartState::kStanding) {
+        seen[other] = 1;
+        queue.push_back(other);
+      }
+    };
+    for (AttributeId id : by_lower_.of(p)) visit(table_->key(id).part_a);
+    for (AttributeId id : by_upper_.of(p)) visit(table_->key(id).part_b);
+  }
+  for (std::size_t p = 0; p < parts_->parts.size(); ++p) {
+    if (state_[p] == PartState::kStanding && !seen[p]) return false;
+  }
+  return true;
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,92 @@
+#pragma once
+// The DUPLO world model of one situation: where every part is (standing on the
+// grid, held by a gripper, or not there), the occupancy of the stud columns,
+// and which attributes involve each part. Derived from the situation's
+// attributes once per expanded situation; skills and filters read it.
+
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "core/modules.hpp"
+#include "duplo/duplo_attributes.hpp"
+#include "duplo/duplo_parts.hpp"
+#include "duplo/occupancy.hpp"
+
+namespace fabplan::duplo {
+
+enum class PartState : std::uint8_t { kAbsent, kStanding, kHeld };
+
+class DuploWorld final : public SituationModel {
+ public:
+  DuploWorld(const DuploParts& parts, const AttributeTable& table, const DuploAttributeTypes& types,
+             const Situation& goal);
+
+  void load(const Situation& situation) override;
+
+  [[nodiscard]] const DuploParts& parts() const { return *parts_; }
+  [[nodiscard]] std::size_t part_count() const { return parts_->parts.size(); }
+  [[nodiscard]] PartState state(PartIndex p) const { return state_[p]; }
+  [[nodiscard]] const GridPose& pose(PartIndex p) const { return pose_[p]; }
+  [[nodiscard]] Box box(PartIndex p) const { return box_of(*parts_->parts[p].shape, pose_[p]); }
+  [[nodiscard]] ManipulatorId holder(PartIndex p) const { return holder_[p]; }
+  [[nodiscard]] int grip_axis(PartIndex p) const { return grip_axis_[p]; }
+  [[nodiscard]] AttributeId grasp_attribute(PartIndex p) const { return grasp_attr_[p]; }
+  // Goal part standing at its goal pose and tied to the plate through goal attributes.
+  [[nodiscard]] bool built(PartIndex p) const { return built_[p] != 0; }
+  [[nodiscard]] const std::vector<char>& built_flags() const { return built_; }
+  [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
+  [[nodiscard]] OccupancyGrid& grid() { return grid_; }
+  [[nodiscard]] const std::vector<PartIndex>& held_parts() const { return held_; }
+  // Changes with every load: lets readers cache per-situation results.
+  [[nodiscard]] std::uint64_t generation() const { return generation_; }
+
+  // Attributes in which p is the upper part of a placement (its supports).
+  void placements_of(PartIndex p, std::vector<AttributeId>& out) const;
+
+  // Standing parts whose top is at `box.level` and that share a cell with its footprint.
+  void parts_below(const Box& box, std::vector<PartIndex>& out) const;
+  [[nodiscard]] bool any_part_below(const Box& box) const;
+  // Whether a part with this footprint at level 0 plugs into a plate stud.
+  [[nodiscard]] bool on_plate_studs(const Box& box) const;
+  // Whether every standing part other than `removed` stays connected to the
+  // plate when `removed`, which has nothing on top, is lifted.
+  [[nodiscard]] bool rest_stays_grounded(PartIndex removed) const;
+
+ private:
+  const DuploParts* parts_;
+  const AttributeTable* table_;
+  DuploAttributeTypes types_;
+  const Situation* goal_;
+  std::vector<char> goal_flags_;  // by attribute id
+
+  OccupancyGrid grid_;
+  std::vector<Box> occupied_;  // boxes added to grid_ by the last load
+  std::vector<PartState> state_;
+  std::vector<GridPose> pose_;
+  std::vector<ManipulatorId> holder_;
+  std::vector<int> grip_axis_;
+  std::vector<AttributeId> grasp_attr_;
+  std::vector<char> built_;
+  std::vector<char> down_grounded_;  // held up by a chain of supports down to the plate
+  std::vector<PartIndex> held_;
+  std::vector<std::vector<PartIndex>> by_top_;  // standing parts by top level
+  // Placement attributes by upper part and by lower part (CSR layouts).
+  struct Csr {
+    std::vector<std::uint32_t> first;
+    std::vector<AttributeId> ids;
+    std::vector<std::uint32_t> fill;
+    void build(std::size_t parts, const std::vector<std::pair<PartIndex, AttributeId>>& pairs);
+    [[nodiscard]] std::span<const AttributeId> of(PartIndex p) const {
+      return {ids.data() + first[p], ids.data() + first[p + 1]};
+    }
+  };
+  Csr by_upper_;
+  Csr by_lower_;
+  std::vector<std::pair<PartIndex, AttributeId>> pairs_;
+  std::vector<PartIndex> queue_;
+  std::uint64_t generation_ = 0;
+};
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,420 @@
+#include "duplo/layout.hpp"
+
+// GCC 12 at -O2/-O3 reports a false -Wrestrict inside std::string operator+ when
+// InputError's message is built inline (GCC bug 105329); harmless, silenced here.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "core/input_error.hpp"
+
+namespace fabplan::duplo {
+namespace {
+
+constexpr double kPitch = 40.0;       // LDU per stud cell
+constexpr double kLevel = 24.0;       // LDU per level
+constexpr double kGridTolerance = 0.05;  // in cells / levels
+constexpr double kMatrixTolerance = 1e-3;
+
+using Vec3 = std::array<double, 3>;
+using Mat3 = std::array<double, 9>;
+
+Mat3 multiply(const Mat3& a, const Mat3& b) {
+  Mat3 out{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      double s = 0.0;
+      for (int k = 0; k < 3; ++k) s += a[r * 3 + k] * b[k * 3 + c];
+      out[r * 3 + c] = s;
+    }
+  }
+  return out;
+}
+
+Mat3 transpose(const Mat3& m) { return {m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]}; }
+
+Vec3 apply(const Mat3& m, const Vec3& p) {
+  Vec3 out{};
+  for (int r = 0; r < 3; ++r) out[r] = m[r * 3] * p[0] + m[r * 3 + 1] * p[1] + m[r * 3 + 2] * p[2];
+  return out;
+}
+
+double determinant(const Mat3& m) {
+  return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+}
+
+// R_k = [cos 0 sin; 0 1 0; -sin 0 cos] for k quarter turns.
+Mat3 quarter_turn_matrix(int k) {
+  static constexpr int kCos[4] = {1, 0, -1, 0};
+  static constexpr int kSin[4] = {0, 1, 0, -1};
+  const int r = ((k % 4) + 4) % 4;
+  const double c = kCos[r];
+  const double s = kSin[r];
+  return {c, 0, s, 0, 1, 0, -s, 0, c};
+}
+
+bool near(double a, double b) { return std::abs(a - b) <= kMatrixTolerance; }
+
+enum class TurnCheck { kOk, kTilted, kMirrored };
+
+// The quarter turn k with m == R_k, or why there is none.
+TurnCheck quarter_turn_of(const Mat3& m, int& k) {
+  if (determinant(m) < 0.0) return TurnCheck::kMirrored;
+  for (int turn = 0; turn < 4; ++turn) {
+    const Mat3 r = quarter_turn_matrix(turn);
+    bool same = true;
+    for (int e = 0; e < 9 && same; ++e) same = near(m[e], r[e]);
+    if (same) {
+      k = turn;
+      return TurnCheck::kOk;
+    }
+  }
+  return TurnCheck::kTilted;
+}
+
+std::string format_ldu(double v) {
+  char buffer[32];
+  if (std::abs(v - std::round(v)) < 0.05) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", std::round(v));
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.1f", v);
+  }
+  return buffer;
+}
+
+[[noreturn]] void fail(const LdrawPart& part, const std::string& reason) {
+  throw InputError(part.file, part.line, reason);
+}
+
+int checked_turn(const LdrawPart& part, const Mat3& m, const std::string& what) {
+  int k = 0;
+  switch (quarter_turn_of(m, k)) {
+    case TurnCheck::kOk:
+      return k;
+    case TurnCheck::kMirrored:
+      fail(part, what + " is mirrored: its matrix has a negative determinant");
+    case TurnCheck::kTilted:
+      break;
+  }
+  fail(part, what + " is tilted: its matrix is not a quarter turn about the vertical");
+}
+
+// A part with its catalogue entry.
+struct Placed {
+  const LdrawPart* part = nullptr;
+  const PartShape* shape = nullptr;
+};
+
+std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& catalogue) {
+  std::vector<Placed> out;
+  out.reserve(model.parts.size());
+  for (const LdrawPart& part : model.parts) {
+    const PartShape* shape = catalogue.find(part.part);
+    if (shape == nullptr) fail(part, "unknown part " + part.part + " (not in the DUPLO part catalogue)");
+    out.push_back({&part, shape});
+  }
+  return out;
+}
+
+std::string list_base_plates(const PartCatalogue& catalogue) {
+  std::vector<std::string> names;
+  for (const PartShape& shape : catalogue.shapes()) {
+    if (shape.kind == PartKind::kBaseplate && shape.canonical == shape.file) names.push_back(shape.file);
+  }
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) out += k + 1 == names.size() ? " or " : ", ";
+    out += names[k];
+  }
+  return out;
+}
+
+// The single base plate among the parts, or nullptr when there is none (InputError for two).
+const Placed* find_base_plate(const std::vector<Placed>& parts) {
+  const Placed* plate = nullptr;
+  for (const Placed& p : parts) {
+    if (p.shape->kind != PartKind::kBaseplate) continue;
+    if (plate != nullptr) {
+      fail(*p.part, "second base plate " + p.part->part + " (the first is at line " +
+                        std::to_string(plate->part->line) + "): a model has exactly one base plate");
+    }
+    plate = &p;
+  }
+  return plate;
+}
+
+Plate make_plate(const Placed& placed) {
+  const LdrawPart& part = *placed.part;
+  checked_turn(part, part.matrix, "base plate " + part.part);
+  Plate plate;
+  plate.id = part.id;
+  plate.line = part.line;
+  plate.shape = placed.shape;
+  plate.nx = placed.shape->studs_x;
+  plate.nz = placed.shape->studs_z;
+  plate.position = part.position;
+  plate.matrix = part.matrix;
+  return plate;
+}
+
+// A part's pose in a grid frame, before rounding: footprint minimum corner in cells
+// (cell 0 of a frame with nx = nz = 0 is centred on the origin's corner), bottom level.
+struct ContinuousPose {
+  double i = 0.0;
+  double j = 0.0;
+  double level = 0.0;
+  int rot = 0;
+};
+
+ContinuousPose continuous_pose(const Placed& placed, const Vec3& position, const Mat3& matrix, int nx, int nz) {
+  const PartShape& shape = *placed.shape;
+  ContinuousPose out;
+  const int k = checked_turn(*placed.part, matrix, "part " + placed.part->part);
+  out.rot = k % shape.symmetry_period();
+  const Extent ext = footprint_extent(shape, k);
+  out.i = (position[0] - 20.0 * ext.x + 20.0 * nx) / kPitch;
+  out.j = (position[2] - 20.0 * ext.z + 20.0 * nz) / kPitch;
+  out.level = -position[1] / kLevel - shape.height_levels;
+  return out;
+}
+
+int snap_to_grid(const LdrawPart& part, double value, double unit, const char* axis, const char* what) {
+  const double r = std::round(value);
+  if (std::abs(value - r) > kGridTolerance) {
+    fail(part, "part " + part.part + " is off the stud grid (" + axis + " is " +
+                   format_ldu(std::abs(value - r) * unit) + " LDU from " + what + ")");
+  }
+  return static_cast<int>(r);
+}
+
+GridPose snap_pose(const Placed& placed, const ContinuousPose& c) {
+  const LdrawPart& part = *placed.part;
+  GridPose pose;
+  pose.i = snap_to_grid(part, c.i, kPitch, "X", "a stud position");
+  pose.j = snap_to_grid(part, c.j, kPitch, "Z", "a stud position");
+  pose.level = snap_to_grid(part, c.level, kLevel, "Y", "a level");
+  pose.rot = c.rot;
+  return pose;
+}
+
+Brick make_brick(const Placed& placed, const GridPose& pose) {
+  if (pose.level < 0) {
+    fail(*placed.part, "part " + placed.part->part + " is below the base plate (its bottom is on level " +
+                           std::to_string(pose.level) + ")");
+  }
+  Brick brick;
+  brick.id = placed.part->id;
+  brick.file = placed.part->file;
+  brick.line = placed.part->line;
+  brick.shape = placed.shape;
+  brick.colour = placed.part->colour;
+  brick.pose = pose;
+  return brick;
+}
+
+// Converts every non-plate part into the frame of a plate pose (position, matrix).
+std::vector<Brick> bricks_on_plate(const std::vector<Placed>& parts, const Vec3& plate_position,
+                                   const Mat3& plate_matrix, int nx, int nz) {
+  const Mat3 inverse = transpose(plate_matrix);  // a quarter turn: orthogonal
+  std::vector<Brick> out;
+  for (const Placed& p : parts) {
+    if (p.shape->kind == PartKind::kBaseplate) continue;
+    const Vec3 d{p.part->position[0] - plate_position[0], p.part->position[1] - plate_position[1],
+                 p.part->position[2] - plate_position[2]};
+    const Vec3 local = apply(inverse, d);
+    const Mat3 local_matrix = multiply(inverse, p.part->matrix);
+    out.push_back(make_brick(p, snap_pose(p, continuous_pose(p, local, local_matrix, nx, nz))));
+  }
+  return out;
+}
+
+struct Box {
+  int i0, j0, i1, j1;  // half-open
+};
+
+Box footprint(const Brick& b) {
+  const Extent e = footprint_extent(*b.shape, b.pose.rot);
+  return {b.pose.i, b.pose.j, b.pose.i + e.x, b.pose.j + e.z};
+}
+
+bool share_cell(const Box& a, const Box& b) { return a.i0 < b.i1 && b.i0 < a.i1 && a.j0 < b.j1 && b.j0 < a.j1; }
+
+void check_overlaps(const std::vector<Brick>& bricks) {
+  std::map<std::array<int, 3>, std::size_t> owner;
+  for (std::size_t n = 0; n < bricks.size(); ++n) {
+    const Brick& b = bricks[n];
+    const Box box = footprint(b);
+    for (int level = b.pose.level; level < b.pose.level + b.shape->height_levels; ++level) {
+      for (int i = box.i0; i < box.i1; ++i) {
+        for (int j = box.j0; j < box.j1; ++j) {
+          auto [it, inserted] = owner.try_emplace({i, j, level}, n);
+          if (!inserted) {
+            const Brick& other = bricks[it->second];
+            throw InputError(b.file, b.line,
+                             "part " + b.shape->file + " overlaps part at line " + std::to_string(other.line) +
+                                 " (cell " + std::to_string(i) + "," + std::to_string(j) + " level " +
+                                 std::to_string(level) + ")");
+          }
+        }
+      }
+    }
+  }
+}
+
+// Every brick must reach the plate through connections. With ground_level_zero, any
+// brick on level 0 stands on the plate (a goal without a plate of its own).
+void check_support(const Layout& layout, bool ground_level_zero) {
+  const std::vector<Brick>& bricks = layout.bricks;
+  const std::size_t n = bricks.size();
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (const Brick& b : bricks) boxes.push_back(footprint(b));
+  std::vector<bool> connected(n, false);
+  std::vector<std::size_t> queue;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (bricks[k].pose.level != 0) continue;
+    bool grounded = ground_level_zero;
+    for (int i = boxes[k].i0; i < boxes[k].i1 && !grounded; ++i) {
+      for (int j = boxes[k].j0; j < boxes[k].j1 && !grounded; ++j) grounded = layout.plate.has_stud(i, j);
+    }
+    if (grounded) {
+      connected[k] = true;
+      queue.push_back(k);
+    }
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Brick& a = bricks[queue[head]];
+    const int a_top = a.pose.level + a.shape->height_levels;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (connected[k]) continue;
+      const Brick& b = bricks[k];
+      const int b_top = b.pose.level + b.shape->height_levels;
+      if ((b.pose.level == a_top || a.pose.level == b_top) && share_cell(boxes[queue[head]], boxes[k])) {
+        connected[k] = true;
+        queue.push_back(k);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!connected[k]) {
+      throw InputError(bricks[k].file, bricks[k].line,
+                       "part " + bricks[k].shape->file +
+                           " floats: it is not connected to the base plate through other parts");
+    }
+  }
+}
+
+int floor_div(int a, int b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
+
+// A goal without a plate: one shared stud grid, lowest part on level 0, centred or at `at`.
+std::vector<Brick> bricks_without_plate(const std::vector<Placed>& parts, const Plate& scene_plate,
+                                        std::optional<std::array<int, 2>> at) {
+  std::vector<ContinuousPose> poses;
+  for (const Placed& p : parts) poses.push_back(continuous_pose(p, p.part->position, p.part->matrix, 0, 0));
+  if (poses.empty()) return {};
+  // The grid offset of the first part, and the lowest bottom.
+  const double oi = poses[0].i - std::round(poses[0].i);
+  const double oj = poses[0].j - std::round(poses[0].j);
+  double lowest = poses[0].level;
+  for (const ContinuousPose& c : poses) lowest = std::min(lowest, c.level);
+  std::vector<GridPose> grid;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    ContinuousPose c = poses[k];
+    c.i -= oi;
+    c.j -= oj;
+    c.level -= lowest;
+    grid.push_back(snap_pose(parts[k], c));
+  }
+  int min_i = grid[0].i;
+  int min_j = grid[0].j;
+  int max_i = min_i;
+  int max_j = min_j;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const Extent e = footprint_extent(*parts[k].shape, grid[k].rot);
+    min_i = std::min(min_i, grid[k].i);
+    min_j = std::min(min_j, grid[k].j);
+    max_i = std::max(max_i, grid[k].i + e.x);
+    max_j = std::max(max_j, grid[k].j + e.z);
+  }
+  const int i0 = at ? (*at)[0] : floor_div(scene_plate.nx - (max_i - min_i), 2);
+  const int j0 = at ? (*at)[1] : floor_div(scene_plate.nz - (max_j - min_j), 2);
+  std::vector<Brick> out;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    GridPose pose = grid[k];
+    pose.i += i0 - min_i;
+    pose.j += j0 - min_j;
+    out.push_back(make_brick(parts[k], pose));
+  }
+  return out;
+}
+
+}  // namespace
+
+Extent footprint_extent(const PartShape& shape, int rot) {
+  return rot % 2 == 0 ? Extent{shape.studs_x, shape.studs_z} : Extent{shape.studs_z, shape.studs_x};
+}
+
+bool Plate::has_stud(int i, int j) const {
+  if (!on_plate(i, j)) return false;
+  if (shape != nullptr && shape->studless_corners) {
+    const bool edge_i = i == 0 || i == nx - 1;
+    const bool edge_j = j == 0 || j == nz - 1;
+    if (edge_i && edge_j) return false;
+  }
+  return true;
+}
+
+Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue) {
+  const std::vector<Placed> parts = resolve_parts(model, catalogue);
+  const Placed* plate_part = find_base_plate(parts);
+  if (plate_part == nullptr) throw InputError(model.path, 0, "no base plate (" + list_base_plates(catalogue) + ")");
+  Layout layout;
+  layout.path = model.path;
+  layout.plate = make_plate(*plate_part);
+  layout.bricks = bricks_on_plate(parts, layout.plate.position, layout.plate.matrix, layout.plate.nx, layout.plate.nz);
+  check_overlaps(layout.bricks);
+  check_support(layout, false);
+  return layout;
+}
+
+Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue, const Plate& scene_plate,
+                        std::optional<std::array<int, 2>> at) {
+  const std::vector<Placed> parts = resolve_parts(model, catalogue);
+  const Placed* plate_part = find_base_plate(parts);
+  Layout layout;
+  layout.path = model.path;
+  layout.plate = scene_plate;
+  if (plate_part != nullptr) {
+    const Plate goal_plate = make_plate(*plate_part);
+    const std::string scene_file = scene_plate.shape != nullptr ? scene_plate.shape->canonical : std::string("?");
+    if (goal_plate.shape->canonical != scene_file) {
+      fail(*plate_part->part, "the goal's base plate " + plate_part->part->part + " (" +
+                                  describe_shape(*goal_plate.shape) + ") differs from the scene's base plate " +
+                                  scene_file);
+    }
+    layout.bricks = bricks_on_plate(parts, goal_plate.position, goal_plate.matrix, goal_plate.nx, goal_plate.nz);
+  } else {
+    layout.bricks = bricks_without_plate(parts, scene_plate, at);
+  }
+  check_overlaps(layout.bricks);
+  check_support(layout, plate_part == nullptr);
+  return layout;
+}
+
+LdrawPose to_ldraw_pose(const Plate& plate, const PartShape& shape, const GridPose& pose) {
+  const Extent ext = footprint_extent(shape, pose.rot);
+  const Vec3 local{kPitch * pose.i + 20.0 * ext.x - 20.0 * plate.nx, -kLevel * (pose.level + shape.height_levels),
+                   kPitch * pose.j + 20.0 * ext.z - 20.0 * plate.nz};
+  const Vec3 turned = apply(plate.matrix, local);
+  LdrawPose out;
+  for (int k = 0; k < 3; ++k) out.position[k] = turned[k] + plate.position[k] + 0.0;
+  out.matrix = multiply(plate.matrix, quarter_turn_matrix(pose.rot));
+  for (double& v : out.matrix) v += 0.0;
+  return out;
+}
+
+}  // namespace fabplan::duplo

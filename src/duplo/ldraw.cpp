@@ -1,0 +1,332 @@
+#include "duplo/ldraw.hpp"
+
+// GCC 12 at -O2/-O3 reports a false -Wrestrict inside std::string operator+ when
+// InputError's message is built inline (GCC bug 105329); harmless, silenced here.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "core/input_error.hpp"
+#include "duplo/catalogue.hpp"
+
+namespace fabplan::duplo {
+namespace {
+
+constexpr int kMaxDepth = 32;
+constexpr double kPositionSnap = 0.05;  // LDU
+constexpr double kMatrixSnap = 1e-3;
+constexpr std::size_t kType1Fields = 15;
+
+using Vec3 = std::array<double, 3>;
+using Mat3 = std::array<double, 9>;
+
+constexpr Mat3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Submodel names compare case-insensitively and with either slash.
+std::string submodel_key(std::string_view name) {
+  std::string key = lower(trim(name));
+  std::replace(key.begin(), key.end(), '\\', '/');
+  return key;
+}
+
+bool ends_with(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+double snap_position(double v) {
+  const double r = std::round(v);
+  return (std::abs(v - r) <= kPositionSnap ? r : v) + 0.0;  // + 0.0 turns -0 into 0
+}
+
+double snap_matrix(double v) {
+  for (double t : {-1.0, 0.0, 1.0}) {
+    if (std::abs(v - t) <= kMatrixSnap) return t + 0.0;
+  }
+  return v;
+}
+
+Mat3 multiply(const Mat3& a, const Mat3& b) {
+  Mat3 out{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      double s = 0.0;
+      for (int k = 0; k < 3; ++k) s += a[r * 3 + k] * b[k * 3 + c];
+      out[r * 3 + c] = s;
+    }
+  }
+  return out;
+}
+
+Vec3 transform(const Mat3& m, const Vec3& p, const Vec3& offset) {
+  Vec3 out{};
+  for (int r = 0; r < 3; ++r) out[r] = m[r * 3] * p[0] + m[r * 3 + 1] * p[1] + m[r * 3 + 2] * p[2] + offset[r];
+  return out;
+}
+
+struct SourceLine {
+  int file_line = 0;   // 1-based in the whole file
+  int block_line = 0;  // 1-based within its FILE block (the "0 FILE" line is 1); == file_line in an .ldr
+  std::string_view text;
+};
+
+struct Block {
+  std::string name;
+  std::vector<SourceLine> lines;
+};
+
+struct Type1 {
+  int colour = 16;
+  Vec3 position{};
+  Mat3 matrix{};
+  std::string name;  // as written (may contain spaces)
+};
+
+// Splits off whitespace-separated tokens; the rest after the last one is the file name.
+Type1 parse_type1(std::string_view text, const std::string& file, int line) {
+  std::vector<std::string_view> tokens;
+  std::size_t pos = 0;
+  while (tokens.size() < kType1Fields - 1) {
+    while (pos < text.size() && is_space(text[pos])) ++pos;
+    if (pos >= text.size()) break;
+    const std::size_t start = pos;
+    while (pos < text.size() && !is_space(text[pos])) ++pos;
+    tokens.push_back(text.substr(start, pos - start));
+  }
+  const std::string_view name = trim(text.substr(std::min(pos, text.size())));
+  const std::size_t count = tokens.size() + (name.empty() ? 0 : 1);
+  if (count < kType1Fields) {
+    throw InputError(file, line,
+                     "malformed part line: expected 15 fields (1 colour x y z a b c d e f g h i file), got " +
+                         std::to_string(count));
+  }
+  Type1 out;
+  {
+    std::string_view c = tokens[1];
+    int base = 10;
+    if (c.size() > 2 && c[0] == '0' && (c[1] == 'x' || c[1] == 'X')) {  // direct colours 0x2RRGGBB
+      c.remove_prefix(2);
+      base = 16;
+    }
+    const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), out.colour, base);
+    if (ec != std::errc() || ptr != c.data() + c.size()) {
+      throw InputError(file, line, "malformed part line: colour '" + std::string(tokens[1]) + "' is not an integer");
+    }
+  }
+  static constexpr const char* kNames[] = {"x", "y", "z", "a", "b", "c", "d", "e", "f", "g", "h", "i"};
+  for (std::size_t k = 0; k < 12; ++k) {
+    const std::string_view t = tokens[2 + k];
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
+      throw InputError(file, line,
+                       std::string("malformed part line: ") + kNames[k] + " '" + std::string(t) + "' is not a number");
+    }
+    if (k < 3) {
+      out.position[k] = snap_position(v);
+    } else {
+      out.matrix[k - 3] = snap_matrix(v);
+    }
+  }
+  out.name = std::string(name);
+  return out;
+}
+
+class Reader {
+ public:
+  Reader(std::string_view text, const std::string& path) : path_(path) { split_blocks(text); }
+
+  LdrawModel read() {
+    LdrawModel model;
+    model.path = path_;
+    if (!blocks_.empty()) {
+      std::vector<std::string> stack;
+      expand(0, Vec3{}, kIdentity, 16, "", 0, stack, model.parts);
+    }
+    return model;
+  }
+
+ private:
+  void split_blocks(std::string_view text) {
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+    std::vector<std::string_view> lines;
+    while (true) {
+      const std::size_t end = text.find('\n');
+      std::string_view line = text.substr(0, end);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      lines.push_back(line);
+      if (end == std::string_view::npos) break;
+      text.remove_prefix(end + 1);
+    }
+    const auto file_name = [](std::string_view line) -> std::optional<std::string_view> {
+      std::string_view t = trim(line);
+      if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return std::nullopt;
+      t = trim(t.substr(1));
+      if (t.size() < 5 || lower(t.substr(0, 4)) != "file" || !is_space(t[4])) return std::nullopt;
+      return trim(t.substr(5));
+    };
+    const auto is_nofile = [](std::string_view line) {
+      std::string_view t = trim(line);
+      if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return false;
+      return lower(trim(t.substr(1))) == "nofile";
+    };
+    const bool mpd = std::any_of(lines.begin(), lines.end(), [&](std::string_view l) { return file_name(l).has_value(); });
+    if (!mpd) {
+      Block block;
+      block.name = path_;
+      for (std::size_t k = 0; k < lines.size(); ++k) {
+        const int n = static_cast<int>(k) + 1;
+        block.lines.push_back({n, n, lines[k]});
+      }
+      blocks_.push_back(std::move(block));
+      return;
+    }
+    Block* current = nullptr;
+    int start = 0;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const int n = static_cast<int>(k) + 1;
+      if (auto name = file_name(lines[k])) {
+        blocks_.push_back(Block{std::string(*name), {}});
+        current = &blocks_.back();
+        start = n;
+        continue;
+      }
+      if (is_nofile(lines[k])) {
+        current = nullptr;
+        continue;
+      }
+      if (current != nullptr) current->lines.push_back({n, n - start + 1, lines[k]});
+    }
+  }
+
+  const Block* find_block(std::string_view name) const {
+    const std::string key = submodel_key(name);
+    for (const Block& block : blocks_) {
+      if (submodel_key(block.name) == key) return &block;
+    }
+    return nullptr;
+  }
+
+  void expand(std::size_t block_index, const Vec3& position, const Mat3& matrix, int colour, const std::string& prefix,
+              int depth, std::vector<std::string>& stack, std::vector<LdrawPart>& out) {
+    const Block& block = blocks_[block_index];
+    stack.push_back(block.name);
+    for (const SourceLine& line : block.lines) {
+      const std::string_view t = trim(line.text);
+      if (t.empty()) continue;
+      const char type = t[0];
+      if (t.size() > 1 && !is_space(t[1])) {
+        throw InputError(path_, line.file_line, "unrecognised line (an LDraw line starts with its type 0-5)");
+      }
+      if (type == '0' || (type >= '2' && type <= '5')) continue;  // comments, meta commands, geometry
+      if (type != '1') {
+        throw InputError(path_, line.file_line, "unrecognised line (an LDraw line starts with its type 0-5)");
+      }
+      const Type1 ref = parse_type1(t, path_, line.file_line);
+      const int world_colour = ref.colour == 16 ? colour : ref.colour;
+      Vec3 world_position = transform(matrix, ref.position, position);
+      Mat3 world_matrix = multiply(matrix, ref.matrix);
+      for (double& v : world_position) v = snap_position(v);
+      for (double& v : world_matrix) v = snap_matrix(v);
+      const std::string id = prefix + std::to_string(line.block_line);
+
+      if (const Block* sub = find_block(ref.name)) {
+        const std::string key = submodel_key(sub->name);
+        if (std::any_of(stack.begin(), stack.end(), [&](const std::string& s) { return submodel_key(s) == key; })) {
+          std::string chain;
+          for (const std::string& s : stack) chain += s + " -> ";
+          throw InputError(path_, line.file_line, "submodel cycle: " + chain + sub->name);
+        }
+        if (depth + 1 > kMaxDepth) {
+          throw InputError(path_, line.file_line,
+                           "submodels nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        }
+        expand(static_cast<std::size_t>(sub - blocks_.data()), world_position, world_matrix, world_colour, id + "/",
+               depth + 1, stack, out);
+        continue;
+      }
+      const std::string lowered = lower(ref.name);
+      if (ends_with(lowered, ".ldr") || ends_with(lowered, ".mpd")) {
+        throw InputError(path_, line.file_line,
+                         "submodel '" + ref.name + "' not found (no '0 FILE " + ref.name + "' block in this file)");
+      }
+      LdrawPart part;
+      part.id = id;
+      part.file = path_;
+      part.line = line.file_line;
+      part.part = normalise_part_name(ref.name);
+      part.colour = world_colour;
+      part.position = world_position;
+      part.matrix = world_matrix;
+      out.push_back(std::move(part));
+    }
+    stack.pop_back();
+  }
+
+  std::string path_;
+  std::vector<Block> blocks_;  // the first is the main model
+};
+
+std::string format_number(double v) {
+  v = v + 0.0;
+  if (std::abs(v - std::round(v)) < 1e-9 && std::abs(v) < 1e15) {
+    return std::to_string(static_cast<long long>(std::llround(v)));
+  }
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  (void)ec;
+  return std::string(buffer, ptr);
+}
+
+}  // namespace
+
+LdrawModel read_ldraw_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "cannot read the file");
+  return parse_ldraw(buffer.str(), path);
+}
+
+LdrawModel parse_ldraw(std::string_view text, const std::string& display_name) {
+  Reader reader(text, display_name);
+  return reader.read();
+}
+
+std::string write_ldraw(const std::vector<LdrawPart>& parts, const std::string& title) {
+  std::string clean = title;
+  std::replace(clean.begin(), clean.end(), '\n', ' ');
+  std::replace(clean.begin(), clean.end(), '\r', ' ');
+  std::string out = "0 " + clean + "\n0 Name: " + clean + "\n";
+  for (const LdrawPart& part : parts) {
+    out += "1 " + std::to_string(part.colour);
+    for (double v : part.position) out += " " + format_number(v);
+    for (double v : part.matrix) out += " " + format_number(v);
+    out += " " + part.part + "\n";
+  }
+  return out;
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,93 @@
+#include "duplo/occupancy.hpp"
+
+#include <algorithm>
+
+namespace fabplan::duplo {
+namespace {
+
+// Bits [from, to) of a 128-bit mask split into two words.
+std::uint64_t word_bits(int from, int to, int word) {
+  const int lo = std::max(from, word * 64);
+  const int hi = std::min(to, word * 64 + 64);
+  if (lo >= hi) return 0;
+  const int n = hi - lo;
+  const std::uint64_t ones = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1);
+  return ones << (lo - word * 64);
+}
+
+}  // namespace
+
+Box box_of(const PartShape& shape, const GridPose& pose) {
+  const Extent e = footprint_extent(shape, pose.rot);
+  return Box{pose.i, pose.j, e.x, e.z, pose.level, shape.height_levels};
+}
+
+OccupancyGrid::OccupancyGrid(int nx, int nz)
+    : OccupancyGrid(-kGridMargin, -kGridMargin, nx + 2 * kGridMargin, nz + 2 * kGridMargin) {}
+
+OccupancyGrid::OccupancyGrid(int i0, int j0, int width, int depth)
+    : i0_(i0), j0_(j0), i1_(i0 + width), j1_(j0 + depth), width_(static_cast<std::size_t>(width)) {
+  columns_.assign(width_ * static_cast<std::size_t>(depth), Column{});
+}
+
+bool OccupancyGrid::contains(const Box& b) const {
+  return in_grid(b.i, b.j) && in_grid(b.i + b.ex - 1, b.j + b.ez - 1) && b.level >= 0 && b.top() <= kMaxLevels;
+}
+
+void OccupancyGrid::clear() { std::fill(columns_.begin(), columns_.end(), Column{}); }
+
+void OccupancyGrid::add(const Box& b) {
+  const std::uint64_t lo = word_bits(b.level, b.top(), 0);
+  const std::uint64_t hi = word_bits(b.level, b.top(), 1);
+  for (int j = b.j; j < b.j + b.ez; ++j) {
+    for (int i = b.i; i < b.i + b.ex; ++i) {
+      Column& c = columns_[index(i, j)];
+      c.lo |= lo;
+      c.hi |= hi;
+    }
+  }
+}
+
+void OccupancyGrid::remove(const Box& b) {
+  const std::uint64_t lo = ~word_bits(b.level, b.top(), 0);
+  const std::uint64_t hi = ~word_bits(b.level, b.top(), 1);
+  for (int j = b.j; j < b.j + b.ez; ++j) {
+    for (int i = b.i; i < b.i + b.ex; ++i) {
+      Column& c = columns_[index(i, j)];
+      c.lo &= lo;
+      c.hi &= hi;
+    }
+  }
+}
+
+bool OccupancyGrid::rect_any_at_or_above(int i0, int j0, int ex, int ez, int level) const {
+  const std::uint64_t lo = word_bits(level, kMaxLevels, 0);
+  const std::uint64_t hi = word_bits(level, kMaxLevels, 1);
+  // Cells outside the grid hold nothing: clip the rectangle.
+  const int ia = std::max(i0, i0_);
+  const int ib = std::min(i0 + ex, i1_);
+  const int ja = std::max(j0, j0_);
+  const int jb = std::min(j0 + ez, j1_);
+  for (int j = ja; j < jb; ++j) {
+    for (int i = ia; i < ib; ++i) {
+      const Column& c = columns_[index(i, j)];
+      if ((c.lo & lo) | (c.hi & hi)) return true;
+    }
+  }
+  return false;
+}
+
+bool OccupancyGrid::any_at_or_above(const Box& b, int level) const {
+  return rect_any_at_or_above(b.i, b.j, b.ex, b.ez, level);
+}
+
+bool OccupancyGrid::finger_strips_free(const Box& b, int axis, int strip) const {
+  if (axis == 0) {
+    return !rect_any_at_or_above(b.i - strip, b.j, strip, b.ez, b.level) &&
+           !rect_any_at_or_above(b.i + b.ex, b.j, strip, b.ez, b.level);
+  }
+  return !rect_any_at_or_above(b.i, b.j - strip, b.ex, strip, b.level) &&
+         !rect_any_at_or_above(b.i, b.j + b.ez, b.ex, strip, b.level);
+}
+
+}  // namespace fabplan::duplo

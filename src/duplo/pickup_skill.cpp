@@ -1,0 +1,57 @@
+#include "duplo/pickup_skill.hpp"
+
+#include "duplo/grip_rules.hpp"
+
+namespace fabplan::duplo {
+
+void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) const {
+  const DuploWorld& world = *context_->world;
+  const bool hints = context_->hints && context_->gripper_count() == 1;
+  if (hints && !world.held_parts().empty()) return;  // the only gripper is busy
+  for (PartIndex p = 1; p < static_cast<PartIndex>(world.part_count()); ++p) {
+    if (world.state(p) != PartState::kStanding) continue;
+    const PartShape& shape = *world.parts().parts[p].shape;
+    const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
+    bool proposed = false;
+    for (int local = 0; local < grasps; ++local) {
+      const auto axis = pick_axis(world, context_->fingers, p, local);
+      if (!axis) continue;
+      // With the hint, one grasp that gets the part to its goal is enough: both
+      // lead to the same situation once it is placed.
+      if (hints && (proposed || !can_go_to_goal_after_lifting(p, local))) continue;
+      proposed = true;
+      ProcessAction a;
+      a.kind = kActionPick;
+      a.behaviours = kBehaviourMove | kBehaviourGrasp;
+      a.args = {p, local, *axis, 0, 0, 0};
+      out.push_back(a);
+    }
+  }
+}
+
+bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) const {
+  const auto& goal = context_->parts->parts[p].goal_pose;
+  if (!goal || *goal == context_->world->pose(p)) return false;  // nowhere to go, or already there
+  // Ask the place rules on the world with p lifted out of its cells.
+  DuploWorld& world = *context_->world;
+  const Box box = world.box(p);
+  world.grid().remove(box);
+  const bool fits = place_axis(world, context_->fingers, p, local_axis, *goal).has_value();
+  world.grid().add(box);
+  return fits && !(veto_ && veto_->dooms(p, *goal));
+}
+
+bool PickupSkill::apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const {
+  const PartIndex p = action.args[0];
+  const ManipulatorId gripper = context_->gripper_of(manipulators);
+  if (gripper == kNoManipulator) return false;
+  context_->world->placements_of(p, out.removes);
+  AttributeTraits traits;
+  traits.structural = false;
+  traits.occupies = gripper;
+  out.establishes.push_back(
+      context_->table->intern(context_->types.grasp_key(p, gripper, action.args[1]), traits));
+  return true;
+}
+
+}  // namespace fabplan::duplo

@@ -1,0 +1,35 @@
+#pragma once
+// PickupSkillModule (paper, section 6): grasp and lift each free-standing part.
+// Single grasp: exactly the gripped part comes up. Each way of holding a
+// rectangular part (jaws along its length or across) is its own action, since
+// it decides where the part can go; a square part can be turned in the jaws.
+
+#include "core/modules.hpp"
+#include "duplo/deadlock_predictor.hpp"
+#include "duplo/duplo_context.hpp"
+
+namespace fabplan::duplo {
+
+// Pick args: {part, local grasp axis, scene axis of the jaws}.
+class PickupSkill final : public SkillModule {
+ public:
+  // `veto`, when given, is asked whether the goal placement a hint counts on
+  // would be pruned as a deadlock.
+  explicit PickupSkill(const DuploContext& context, const DeadlockPredictor* veto = nullptr)
+      : context_(&context), veto_(veto) {}
+  [[nodiscard]] std::string_view name() const override { return "duplo.pickup"; }
+  void propose(const Situation& situation, std::vector<ProcessAction>& out) const override;
+  bool apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const override;
+
+ private:
+  // The skill hint (one gripper, single grasp): a pick is worth proposing only
+  // when the part can go straight to its goal pose. Nothing else can change the
+  // world while the only gripper holds it, and putting a part down anywhere
+  // but its goal only has to be undone later.
+  [[nodiscard]] bool can_go_to_goal_after_lifting(PartIndex p, int local_axis) const;
+
+  const DuploContext* context_;
+  const DeadlockPredictor* veto_;
+};
+
+}  // namespace fabplan::duplo

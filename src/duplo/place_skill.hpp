@@ -1,0 +1,28 @@
+#pragma once
+// PlaceSkillModule (paper, section 6): put a held part where the goal wants it,
+// relative to its supports as they stand now. Placing plugs every stud it
+// lands on at once (the executionally equivalent attributes are established
+// together, whatever they are).
+
+#include "core/modules.hpp"
+#include "duplo/duplo_context.hpp"
+
+namespace fabplan::duplo {
+
+// Place args: {part, i, j, level, rot, scene axis of the jaws}.
+class PlaceSkill final : public SkillModule {
+ public:
+  explicit PlaceSkill(const DuploContext& context) : context_(&context) {}
+  [[nodiscard]] std::string_view name() const override { return "duplo.place"; }
+  void propose(const Situation& situation, std::vector<ProcessAction>& out) const override;
+  bool apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const override;
+
+  [[nodiscard]] static GridPose target_of(const ProcessAction& action) {
+    return GridPose{action.args[1], action.args[2], action.args[3], action.args[4]};
+  }
+
+ private:
+  const DuploContext* context_;
+};
+
+}  // namespace fabplan::duplo

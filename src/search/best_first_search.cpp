@@ -1,0 +1,172 @@
+#include "search/best_first_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <queue>
+#include <unordered_set>
+
+#include "search/cost_model.hpp"
+#include "search/successor_generator.hpp"
+
+namespace fabplan::search {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using NodeIndex = std::uint32_t;
+constexpr NodeIndex kRoot = 0xffffffffu;
+
+struct Node {
+  Situation situation;
+  NodeIndex parent = kRoot;
+  ProcessAction action;
+  ManipulatorSet manipulators;
+  double g = 0;
+  int h = 0;
+  bool closed = false;
+};
+
+struct OpenEntry {
+  double f;
+  int h;
+  std::uint64_t seq;  // later entries first among equals: a depth-first tie-break
+  NodeIndex node;
+};
+
+struct OpenOrder {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.h != b.h) return a.h > b.h;
+    return a.seq < b.seq;
+  }
+};
+
+// Situations are stored once, in the node vector; the index looks them up by node.
+struct NodeHash {
+  const std::vector<Node>* nodes;
+  std::size_t operator()(NodeIndex n) const noexcept { return (*nodes)[n].situation.hash(); }
+};
+struct NodeEqual {
+  const std::vector<Node>* nodes;
+  bool operator()(NodeIndex a, NodeIndex b) const noexcept {
+    return (*nodes)[a].situation == (*nodes)[b].situation;
+  }
+};
+
+std::size_t node_bytes(const Node& n) {
+  // Node itself, its situation's ids, and an index slot with hash-table overhead.
+  return sizeof(Node) + n.situation.size() * sizeof(AttributeId) + 3 * sizeof(void*) + sizeof(OpenEntry);
+}
+
+}  // namespace
+
+const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kSolved: return "solved";
+    case SearchStatus::kNoPlan: return "no_plan";
+    case SearchStatus::kLimitReached: return "limit_reached";
+  }
+  return "?";
+}
+
+SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& config,
+                               const SearchLimits& limits) {
+  const auto start = Clock::now();
+  SearchResult result;
+  SearchStatistics& stats = result.stats;
+  const PaperCost cost(problem, config.bottom_up);
+  SuccessorGenerator generator(problem, config.deadlock_prediction);
+  const double w = config.heuristic_weight;
+
+  std::vector<Node> nodes;
+  nodes.reserve(1024);
+  std::unordered_set<NodeIndex, NodeHash, NodeEqual> index(1024, NodeHash{&nodes}, NodeEqual{&nodes});
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
+  std::uint64_t seq = 0;
+  std::size_t memory = 0;
+
+  Node root;
+  root.situation = problem.initial;
+  root.h = cost(root.situation);
+  stats.initial_estimate = root.h;
+  stats.best_estimate = root.h;
+  memory += node_bytes(root);
+  nodes.push_back(std::move(root));
+  index.insert(0);
+  open.push(OpenEntry{w * nodes[0].h, nodes[0].h, seq++, 0});
+
+  std::vector<Successor> successors;
+  auto finish = [&](SearchStatus status, StopReason stop) {
+    result.status = status;
+    result.stop = stop;
+    stats.peak_memory_bytes = memory;
+    stats.search_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return result;
+  };
+
+  while (!open.empty()) {
+    const OpenEntry top = open.top();
+    open.pop();
+    Node& current = nodes[top.node];
+    if (current.closed || top.f != current.g + w * current.h) continue;  // stale entry
+
+    if (is_goal(current.situation, problem.goal, *problem.attributes)) {
+      result.plan_cost = current.g;
+      for (NodeIndex n = top.node; nodes[n].parent != kRoot; n = nodes[n].parent) {
+        result.steps.push_back(PlanStep{nodes[n].action, nodes[n].manipulators});
+      }
+      std::reverse(result.steps.begin(), result.steps.end());
+      return finish(SearchStatus::kSolved, StopReason::kNone);
+    }
+    if (stats.expanded >= limits.max_states) return finish(SearchStatus::kLimitReached, StopReason::kMaxStates);
+    if ((stats.expanded & 31) == 0 && std::isfinite(limits.time_limit_s) &&
+        std::chrono::duration<double>(Clock::now() - start).count() > limits.time_limit_s) {
+      return finish(SearchStatus::kLimitReached, StopReason::kTimeLimit);
+    }
+
+    current.closed = true;
+    ++stats.expanded;
+    const NodeIndex parent_index = top.node;
+    const double parent_g = current.g;
+    const int parent_h = current.h;
+    stats.pruned += generator.expand(nodes[parent_index].situation, successors);
+
+    for (Successor& s : successors) {
+      ++stats.generated;
+      const int h = cost(s.situation);
+      const double weight =
+          config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
+      const double g = parent_g + weight;
+      // Look the situation up without copying it: a candidate node at the end.
+      nodes.push_back(Node{std::move(s.situation), parent_index, s.action, s.manipulators, g, h, false});
+      const auto candidate = static_cast<NodeIndex>(nodes.size() - 1);
+      auto [it, inserted] = index.insert(candidate);
+      if (!inserted) {
+        Node& known = nodes[*it];
+        if (g < known.g) {
+          known.g = g;
+          known.parent = parent_index;
+          known.action = s.action;
+          known.manipulators = s.manipulators;
+          if (known.closed) {
+            known.closed = false;
+            ++stats.reopened;
+          }
+          open.push(OpenEntry{g + w * known.h, known.h, seq++, *it});
+        } else {
+          ++stats.duplicates;
+        }
+        nodes.pop_back();
+        continue;
+      }
+      memory += node_bytes(nodes.back());
+      stats.best_estimate = std::min(stats.best_estimate, h);
+      open.push(OpenEntry{g + w * h, h, seq++, candidate});
+    }
+    if (memory > limits.max_memory_bytes) return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
+  }
+  return finish(SearchStatus::kNoPlan, StopReason::kNone);
+}
+
+}  // namespace fabplan::search

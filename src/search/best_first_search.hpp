@@ -1,0 +1,35 @@
+#pragma once
+// A* (and weighted A*) over situations: the loop is written once, statistics
+// are kept in fixed fields, limits stop it with a result instead of a crash.
+
+#include <string>
+#include <vector>
+
+#include "core/planning_problem.hpp"
+#include "search/limits.hpp"
+#include "search/search_config.hpp"
+#include "search/statistics.hpp"
+
+namespace fabplan::search {
+
+enum class SearchStatus { kSolved, kNoPlan, kLimitReached };
+
+[[nodiscard]] const char* to_string(SearchStatus status);
+
+struct PlanStep {
+  ProcessAction action;
+  ManipulatorSet manipulators;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::kNoPlan;
+  StopReason stop = StopReason::kNone;
+  std::vector<PlanStep> steps;
+  SearchStatistics stats;
+  double plan_cost = 0;  // sum of edge weights along the plan
+};
+
+[[nodiscard]] SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& config,
+                                             const SearchLimits& limits);
+
+}  // namespace fabplan::search

@@ -1,0 +1,38 @@
+#pragma once
+// The paper's cost estimate (section 5): the number of goal attributes still to
+// establish plus the number of established attributes to remove. With
+// bottom-up preference (section 6) only established goal attributes that are
+// transitively connected to a fixpoint through established goal attributes
+// count as done, and only attributes connected to a fixpoint in the situation
+// count as to be removed (a grasp, which ties a part to a gripper, does not).
+
+#include <vector>
+
+#include "core/planning_problem.hpp"
+
+namespace fabplan::search {
+
+class PaperCost {
+ public:
+  PaperCost(const PlanningProblem& problem, bool bottom_up);
+  [[nodiscard]] int operator()(const Situation& situation) const;
+  [[nodiscard]] bool bottom_up() const { return bottom_up_; }
+
+ private:
+  // Marks parts connected to a fixpoint through the chosen attributes.
+  template <typename Keep>
+  void anchor(const Situation& situation, Keep keep, std::vector<char>& anchored) const;
+
+  [[nodiscard]] bool in_goal(AttributeId id) const { return id < goal_flags_.size() && goal_flags_[id]; }
+
+  const PlanningProblem* problem_;
+  bool bottom_up_;
+  std::vector<char> goal_flags_;  // by attribute id; attributes interned later are never goal attributes
+  mutable std::vector<PartIndex> parent_;  // union-find scratch
+  mutable std::vector<char> fixed_;
+  mutable std::vector<char> root_fixed_;
+  mutable std::vector<char> in_goal_structure_;
+  mutable std::vector<char> in_situation_;
+};
+
+}  // namespace fabplan::search

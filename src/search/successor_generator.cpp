@@ -1,0 +1,41 @@
+#include "search/successor_generator.hpp"
+
+namespace fabplan::search {
+
+std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector<Successor>& out) {
+  out.clear();
+  PlanningProblem& p = *problem_;
+  p.model->load(situation);
+  std::uint64_t pruned = 0;
+  for (std::size_t s = 0; s < p.skills.size(); ++s) {
+    actions_.clear();
+    p.skills[s]->propose(situation, actions_);
+    for (ProcessAction& action : actions_) {
+      action.skill = static_cast<std::uint16_t>(s);
+      sets_.clear();
+      p.manipulator_module->assign(action, situation, sets_);
+      for (const ManipulatorSet& set : sets_) {
+        transition_.clear();
+        if (!p.skills[s]->apply(action, set, transition_)) continue;
+        Situation child = situation.changed(transition_.removes, transition_.establishes, *p.attributes);
+        bool rejected = false;
+        if (use_filters_) {
+          for (const SituationFilter* filter : p.filters) {
+            if (filter->rejects(situation, action, child)) {
+              rejected = true;
+              break;
+            }
+          }
+        }
+        if (rejected) {
+          ++pruned;
+          continue;
+        }
+        out.push_back(Successor{action, set, std::move(child)});
+      }
+    }
+  }
+  return pruned;
+}
+
+}  // namespace fabplan::search

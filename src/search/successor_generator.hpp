@@ -1,0 +1,35 @@
+#pragma once
+// The paper's steps 2-4 for one situation: skills propose process actions,
+// manipulator modules assign manipulator sets, skills compute the resulting
+// situations, filters drop the doomed ones.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/planning_problem.hpp"
+
+namespace fabplan::search {
+
+struct Successor {
+  ProcessAction action;
+  ManipulatorSet manipulators;
+  Situation situation;
+};
+
+class SuccessorGenerator {
+ public:
+  SuccessorGenerator(PlanningProblem& problem, bool use_filters)
+      : problem_(&problem), use_filters_(use_filters) {}
+
+  // Replaces `out` with the successors of `situation`; returns how many the filters dropped.
+  std::uint64_t expand(const Situation& situation, std::vector<Successor>& out);
+
+ private:
+  PlanningProblem* problem_;
+  bool use_filters_;
+  std::vector<ProcessAction> actions_;
+  std::vector<ManipulatorSet> sets_;
+  Transition transition_;
+};
+
+}  // namespace fabplan::search

@@ -1,0 +1,769 @@
+#include "sim/plan_checker.hpp"
+
+// Replays a plan on boxes of stud cells. Every part, wherever it stands, takes a
+// box of cells (a footprint rectangle times a run of levels), so cell sets are
+// kept as boxes and the world as columns: stud cell (x, z) -> the standing parts
+// that have cells in it. The rules and their order follow
+// shared/tools/validate_plan.py step by step; where that script reports "the
+// first" offending part in its dictionary order, this one reports the same part
+// (scene parts in file order, then feeder parts in the order they were taken).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace fabplan::sim {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kLevelLdu = 24.0;    // LDU per level
+constexpr double kStudPitch = 40.0;   // LDU per stud cell
+constexpr double kMatrixTol = 1e-3;   // matrix entries must be this close to integers
+constexpr double kGridTol = 0.05;     // cells and levels must be this close to integers
+
+// A box of cells: x in [x0, x0 + ex), z in [z0, z0 + ez), level in [l0, l0 + h).
+struct Box {
+  int x0 = 0;
+  int z0 = 0;
+  int l0 = 0;
+  int ex = 0;
+  int ez = 0;
+  int h = 0;
+  [[nodiscard]] int top() const { return l0 + h; }
+  friend bool operator==(const Box&, const Box&) = default;
+};
+
+// Lexicographic (x, z, level) order, the order of Python tuples.
+using Cell = std::tuple<int, int, int>;
+
+[[nodiscard]] Cell min_cell(const Box& b) { return {b.x0, b.z0, b.l0}; }
+
+// Turn by a quarter about the vertical: (x, z) -> (-z, x).
+[[nodiscard]] Box quarter_turn(const Box& b) {
+  return Box{-(b.z0 + b.ez - 1), b.x0, b.l0, b.ez, b.ex, b.h};
+}
+
+// The checker's own footprint geometry (independent of layout.cpp on purpose).
+[[nodiscard]] Box box_of(const duplo::PartShape& shape, const duplo::GridPose& pose) {
+  const bool odd = (pose.rot % 2) != 0;
+  return Box{pose.i, pose.j, pose.level, odd ? shape.studs_z : shape.studs_x,
+             odd ? shape.studs_x : shape.studs_z, shape.height_levels};
+}
+
+[[nodiscard]] std::uint64_t column_key(int x, int z) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32U) |
+         static_cast<std::uint64_t>(static_cast<std::uint32_t>(z));
+}
+
+// ---- Python-style text, so that messages read like validate_plan.py's ----
+
+[[nodiscard]] std::string py_repr(const std::string& s) {
+  const bool has_single = s.find('\'') != std::string::npos;
+  const bool has_double = s.find('"') != std::string::npos;
+  const char q = (has_single && !has_double) ? '"' : '\'';
+  std::string out(1, q);
+  for (char c : s) {
+    if (c == '\\' || c == q) out += '\\';
+    out += c;
+  }
+  out += q;
+  return out;
+}
+
+// str() of a JSON value as Python would print it after json.load.
+[[nodiscard]] std::string py_str(const json& v) {
+  if (v.is_null()) return "None";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "True" : "False";
+  return v.dump();
+}
+
+// repr() of a JSON value.
+[[nodiscard]] std::string py_repr(const json& v) {
+  if (v.is_string()) return py_repr(v.get<std::string>());
+  if (v.is_array()) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + py_repr(v[k]);
+    return out + "]";
+  }
+  return py_str(v);
+}
+
+template <typename Range>
+[[nodiscard]] std::string py_list(const Range& ids) {
+  std::string out = "[";
+  bool first = true;
+  for (const std::string& s : ids) {
+    out += (first ? "" : ", ") + py_repr(s);
+    first = false;
+  }
+  return out + "]";
+}
+
+// ---- JSON access that never throws ----
+
+[[nodiscard]] const json* member(const json& obj, const char* key) {
+  if (!obj.is_object()) return nullptr;
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+// The value's str() or "None" when absent.
+[[nodiscard]] std::string member_str(const json& obj, const char* key) {
+  const json* v = member(obj, key);
+  return v ? py_str(*v) : "None";
+}
+
+[[nodiscard]] bool read_numbers(const json* v, std::size_t n, double* out) {
+  if (!v || !v->is_array() || v->size() != n) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(*v)[k].is_number()) return false;
+    out[k] = (*v)[k].get<double>();
+  }
+  return true;
+}
+
+// ---- the world ----
+
+struct PartState {
+  std::string id;
+  std::string canonical;  // shape identity for goal filling
+  int colour = 16;
+  int sx = 0;  // studs along local X
+  int sz = 0;  // studs along local Z
+  int h = 0;   // levels
+  bool standing = false;
+  Box box;
+};
+
+struct Held {
+  int grip_part = -1;
+  std::vector<int> parts;  // sorted by id
+  std::vector<Box> old;    // boxes when picked, same order as parts
+};
+
+struct Failure {
+  int step = 0;
+  std::string message;
+};
+
+class Replay {
+ public:
+  Replay(const duplo::Layout& scene, const duplo::PartCatalogue& catalogue, const CheckOptions& options)
+      : scene_(scene), catalogue_(catalogue), options_(options) {
+    const auto& pm = scene.plate.matrix;
+    const bool zero = std::all_of(pm.begin(), pm.end(), [](double v) { return v == 0.0; });
+    // A plate with no matrix at all (a hand-built layout) stands unturned.
+    const std::array<double, 9> m = zero ? std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1} : pm;
+    // The inverse of a rotation is its transpose.
+    inv_ = {m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]};
+    studless_corners_ = scene.plate.shape != nullptr && scene.plate.shape->studless_corners;
+  }
+
+  std::optional<Failure> run(const duplo::Layout& goal, const json& plan, CheckResult& result);
+
+ private:
+  // -- geometry --
+  [[nodiscard]] bool has_stud(int x, int z) const {
+    const int nx = scene_.plate.nx;
+    const int nz = scene_.plate.nz;
+    if (x < 0 || z < 0 || x >= nx || z >= nz) return false;
+    if (studless_corners_ && (x == 0 || x == nx - 1) && (z == 0 || z == nz - 1)) return false;
+    return true;
+  }
+  [[nodiscard]] bool on_plate_studs(const Box& b) const {
+    if (b.l0 != 0) return false;
+    for (int x = b.x0; x < b.x0 + b.ex; ++x)
+      for (int z = b.z0; z < b.z0 + b.ez; ++z)
+        if (has_stud(x, z)) return true;
+    return false;
+  }
+  // validate_plan.py's Grid.cells: an LDraw pose in the scene frame to a box, or
+  // the reason it is not one.
+  [[nodiscard]] std::optional<Box> pose_box(const PartState& part, const json& pose, std::string& why) const;
+
+  // -- columns of standing parts --
+  void add(int p) {
+    const Box& b = parts_[static_cast<std::size_t>(p)].box;
+    for (int x = b.x0; x < b.x0 + b.ex; ++x)
+      for (int z = b.z0; z < b.z0 + b.ez; ++z) columns_[column_key(x, z)].push_back(p);
+    parts_[static_cast<std::size_t>(p)].standing = true;
+  }
+  void remove(int p) {
+    const Box& b = parts_[static_cast<std::size_t>(p)].box;
+    for (int x = b.x0; x < b.x0 + b.ex; ++x)
+      for (int z = b.z0; z < b.z0 + b.ez; ++z) {
+        auto it = columns_.find(column_key(x, z));
+        if (it == columns_.end()) continue;
+        auto& v = it->second;
+        v.erase(std::remove(v.begin(), v.end(), p), v.end());
+        if (v.empty()) columns_.erase(it);
+      }
+    parts_[static_cast<std::size_t>(p)].standing = false;
+  }
+  [[nodiscard]] const std::vector<int>* column(int x, int z) const {
+    const auto it = columns_.find(column_key(x, z));
+    return it == columns_.end() ? nullptr : &it->second;
+  }
+  template <typename Fn>
+  void for_each_neighbour(int a, Fn&& fn) const {  // fn(p, p_is_above_a)
+    const Box& b = parts_[static_cast<std::size_t>(a)].box;
+    for (int x = b.x0; x < b.x0 + b.ex; ++x)
+      for (int z = b.z0; z < b.z0 + b.ez; ++z)
+        if (const auto* col = column(x, z))
+          for (int p : *col) {
+            if (p == a) continue;
+            const Box& o = parts_[static_cast<std::size_t>(p)].box;
+            if (o.l0 == b.top()) fn(p, true);
+            else if (o.top() == b.l0) fn(p, false);
+          }
+  }
+
+  // -- rules --
+  // A standing part (not excluded) with a cell above the lowest of `boxes` in a column.
+  [[nodiscard]] int part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const;
+  // nullopt when free, else the reason; `rank` orders candidate blockers.
+  [[nodiscard]] std::optional<std::string> fingers_blocked(const Box& grip, const json* axis,
+                                                           const std::vector<int>& rank) const;
+  // Standing parts (among those `member` says) not connected to the plate, sorted by id.
+  [[nodiscard]] std::set<std::string> unsupported(const std::vector<char>& member) const;
+
+  [[nodiscard]] std::vector<int> where_rank() const {
+    std::vector<int> r(parts_.size());
+    for (std::size_t k = 0; k < r.size(); ++k) r[k] = static_cast<int>(k);
+    return r;
+  }
+  [[nodiscard]] std::vector<char> standing_mask() const {
+    std::vector<char> m(parts_.size(), 0);
+    for (std::size_t k = 0; k < parts_.size(); ++k) m[k] = parts_[k].standing ? 1 : 0;
+    return m;
+  }
+
+  int part_index(const std::string& id) const {
+    const auto it = index_.find(id);
+    return it == index_.end() ? -1 : it->second;
+  }
+
+  const duplo::Layout& scene_;
+  const duplo::PartCatalogue& catalogue_;
+  const CheckOptions& options_;
+  std::array<double, 9> inv_{};
+  bool studless_corners_ = false;
+  std::vector<PartState> parts_;  // in validate_plan.py's `where` order
+  std::unordered_map<std::string, int> index_;
+  std::unordered_map<std::uint64_t, std::vector<int>> columns_;
+};
+
+std::optional<Box> Replay::pose_box(const PartState& part, const json& pose, std::string& why) const {
+  if (!pose.is_object()) {
+    why = "the pose is not an object";
+    return std::nullopt;
+  }
+  double pos[3];
+  double mat[9];
+  if (!read_numbers(member(pose, "position"), 3, pos)) {
+    why = "position is not a list of 3 numbers";
+    return std::nullopt;
+  }
+  if (!read_numbers(member(pose, "matrix"), 9, mat)) {
+    why = "matrix is not a list of 9 numbers";
+    return std::nullopt;
+  }
+  const auto& pp = scene_.plate.position;
+  const double d[3] = {pos[0] - pp[0], pos[1] - pp[1], pos[2] - pp[2]};
+  double lp[3];
+  for (int r = 0; r < 3; ++r) lp[r] = inv_[3 * r] * d[0] + inv_[3 * r + 1] * d[1] + inv_[3 * r + 2] * d[2];
+  double lm[9];
+  int rm[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      lm[3 * r + c] = inv_[3 * r] * mat[c] + inv_[3 * r + 1] * mat[3 + c] + inv_[3 * r + 2] * mat[6 + c];
+    }
+  bool upright = true;
+  for (int k = 0; k < 9; ++k) {
+    const double rounded = std::nearbyint(lm[k]);
+    if (!std::isfinite(lm[k]) || std::abs(rounded) > 1e6 || std::abs(lm[k] - rounded) > kMatrixTol) {
+      upright = false;
+      break;
+    }
+    rm[k] = static_cast<int>(rounded);
+  }
+  if (upright && (rm[4] != 1 || rm[1] != 0 || rm[3] != 0 || rm[5] != 0 || rm[7] != 0)) upright = false;
+  int ex = 0;
+  int ez = 0;
+  if (upright) {
+    ex = std::abs(rm[0]) * part.sx + std::abs(rm[2]) * part.sz;  // studs along plate X
+    ez = std::abs(rm[6]) * part.sx + std::abs(rm[8]) * part.sz;
+    // validate_plan.py has no answer for a flattened footprint (it crashes): not upright.
+    if (ex <= 0 || ez <= 0) upright = false;
+  }
+  if (!upright) {
+    why = "not upright on the plate grid";
+    return std::nullopt;
+  }
+  const double half = kStudPitch / 2.0;
+  const double x0 = lp[0] - half * ex + half * scene_.plate.nx;
+  const double z0 = lp[2] - half * ez + half * scene_.plate.nz;
+  const double bottom = -(lp[1] + kLevelLdu * part.h) / kLevelLdu;
+  const double vals[3] = {x0 / kStudPitch, z0 / kStudPitch, bottom};
+  int iv[3];
+  for (int k = 0; k < 3; ++k) {
+    const double rounded = std::nearbyint(vals[k]);
+    if (!std::isfinite(vals[k]) || std::abs(rounded) > 1e8 || std::abs(vals[k] - rounded) > kGridTol) {
+      why = "off the stud grid";
+      return std::nullopt;
+    }
+    iv[k] = static_cast<int>(rounded);
+  }
+  if (iv[2] < 0) {
+    why = "below the plate";
+    return std::nullopt;
+  }
+  return Box{iv[0], iv[1], iv[2], ex, ez, part.h};
+}
+
+int Replay::part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const {
+  std::unordered_map<std::uint64_t, int> lowest;  // column -> lowest level of `boxes`
+  for (const Box& b : boxes)
+    for (int x = b.x0; x < b.x0 + b.ex; ++x)
+      for (int z = b.z0; z < b.z0 + b.ez; ++z) {
+        auto [it, fresh] = lowest.emplace(column_key(x, z), b.l0);
+        if (!fresh) it->second = std::min(it->second, b.l0);
+      }
+  int best = -1;
+  for (const auto& [key, low] : lowest) {
+    const auto it = columns_.find(key);
+    if (it == columns_.end()) continue;
+    for (int p : it->second) {
+      if (excluded[static_cast<std::size_t>(p)]) continue;
+      if (parts_[static_cast<std::size_t>(p)].box.top() - 1 > low && (best < 0 || p < best)) best = p;
+    }
+  }
+  return best;
+}
+
+std::optional<std::string> Replay::fingers_blocked(const Box& g, const json* axis,
+                                                   const std::vector<int>& rank) const {
+  std::vector<std::pair<int, int>> strip;
+  const std::string ax = (axis && axis->is_string()) ? axis->get<std::string>() : std::string();
+  if (axis && axis->is_string() && ax == "x") {
+    for (int z = g.z0; z < g.z0 + g.ez; ++z) {
+      strip.emplace_back(g.x0 - 1, z);
+      strip.emplace_back(g.x0 + g.ex, z);
+    }
+  } else if (axis && axis->is_string() && ax == "z") {
+    for (int x = g.x0; x < g.x0 + g.ex; ++x) {
+      strip.emplace_back(x, g.z0 - 1);
+      strip.emplace_back(x, g.z0 + g.ez);
+    }
+  } else {
+    return "unknown grip axis " + (axis ? py_repr(*axis) : std::string("None"));
+  }
+  int best = -1;
+  for (const auto& [x, z] : strip)
+    if (const auto* col = column(x, z))
+      for (int p : *col)
+        if (parts_[static_cast<std::size_t>(p)].box.top() > g.l0 &&
+            (best < 0 || rank[static_cast<std::size_t>(p)] < rank[static_cast<std::size_t>(best)]))
+          best = p;
+  if (best < 0) return std::nullopt;
+  return "finger strip blocked by part " + parts_[static_cast<std::size_t>(best)].id;
+}
+
+std::set<std::string> Replay::unsupported(const std::vector<char>& member) const {
+  std::vector<char> grounded(parts_.size(), 0);
+  std::vector<int> frontier;
+  for (std::size_t k = 0; k < parts_.size(); ++k)
+    if (member[k] && on_plate_studs(parts_[k].box)) {
+      grounded[k] = 1;
+      frontier.push_back(static_cast<int>(k));
+    }
+  while (!frontier.empty()) {
+    const int a = frontier.back();
+    frontier.pop_back();
+    for_each_neighbour(a, [&](int p, bool) {
+      const auto u = static_cast<std::size_t>(p);
+      if (member[u] && !grounded[u]) {
+        grounded[u] = 1;
+        frontier.push_back(p);
+      }
+    });
+  }
+  std::set<std::string> loose;
+  for (std::size_t k = 0; k < parts_.size(); ++k)
+    if (member[k] && !grounded[k]) loose.insert(parts_[k].id);
+  return loose;
+}
+
+std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, CheckResult& result) {
+  const auto fail0 = [](std::string m) { return Failure{0, std::move(m)}; };
+  if (!plan.is_object()) return fail0("the plan is not a JSON object");
+  const json* schema = member(plan, "schema");
+  if (!schema || !schema->is_string() || schema->get<std::string>() != "fabplan.plan/1")
+    return fail0("schema is not fabplan.plan/1");
+  const json* status = member(plan, "status");
+  if (!status || !status->is_string() || status->get<std::string>() != "solved")
+    return fail0("status " + member_str(plan, "status") + ": " + member_str(plan, "reason"));
+
+  // The scene as the replay's start.
+  for (const duplo::Brick& b : scene_.bricks) {
+    if (b.shape == nullptr) return fail0("scene part " + b.id + " unknown to this checker");
+    if (index_.count(b.id)) return fail0("scene part " + b.id + " appears twice");
+    PartState s;
+    s.id = b.id;
+    s.canonical = b.shape->canonical.empty() ? b.shape->file : b.shape->canonical;
+    s.colour = b.colour;
+    s.sx = b.shape->studs_x;
+    s.sz = b.shape->studs_z;
+    s.h = b.shape->height_levels;
+    s.box = box_of(*b.shape, b.pose);
+    index_.emplace(s.id, static_cast<int>(parts_.size()));
+    parts_.push_back(std::move(s));
+  }
+  {
+    std::unordered_map<std::uint64_t, std::vector<int>> seen;  // column -> parts so far
+    for (std::size_t k = 0; k < parts_.size(); ++k) {
+      const Box& b = parts_[k].box;
+      for (int x = b.x0; x < b.x0 + b.ex; ++x)
+        for (int z = b.z0; z < b.z0 + b.ez; ++z) {
+          auto& col = seen[column_key(x, z)];
+          for (int o : col) {
+            const Box& ob = parts_[static_cast<std::size_t>(o)].box;
+            if (ob.l0 < b.top() && b.l0 < ob.top())
+              return fail0("scene parts " + parts_[k].id + " and " + parts_[static_cast<std::size_t>(o)].id +
+                           " overlap");
+          }
+          col.push_back(static_cast<int>(k));
+        }
+    }
+  }
+  for (std::size_t k = 0; k < parts_.size(); ++k) add(static_cast<int>(k));
+
+  struct GoalBrick {
+    std::string canonical;
+    int colour = 16;
+    Box box;
+  };
+  std::vector<GoalBrick> goal_bricks;
+  for (const duplo::Brick& b : goal.bricks) {
+    if (b.shape == nullptr) return fail0("goal part " + b.id + " unknown to this checker");
+    goal_bricks.push_back(
+        {b.shape->canonical.empty() ? b.shape->file : b.shape->canonical, b.colour, box_of(*b.shape, b.pose)});
+  }
+
+  static const json kEmptyObject = json::object();
+  static const json kEmptyArray = json::array();
+  const json* cell = member(plan, "cell");
+  if (cell && !cell->is_object()) cell = nullptr;
+  std::set<std::string> grippers;
+  if (cell)
+    if (const json* mans = member(*cell, "manipulators"); mans && mans->is_array())
+      for (const json& m : *mans) {
+        const json* kind = member(m, "kind");
+        const json* name = member(m, "name");
+        if (kind && kind->is_string() && kind->get<std::string>() == "gripper") {
+          if (!name || !name->is_string()) return fail0("cell lists a gripper without a name");
+          grippers.insert(name->get<std::string>());
+        }
+      }
+  if (grippers.empty()) return fail0("cell lists no gripper");
+
+  const json* steps_json = member(plan, "steps");
+  if (steps_json && !steps_json->is_array()) return fail0("steps is not a list");
+  const json& steps = steps_json ? *steps_json : kEmptyArray;
+  result.steps = static_cast<int>(steps.size());
+
+  std::map<std::string, Held> held;
+  std::set<std::string> moved;
+  std::map<std::string, int> fed;
+
+  int k = 0;
+  for (const json& st : steps) {
+    ++k;
+    const auto fail = [k](std::string m) { return Failure{k, "step " + std::to_string(k) + ": " + std::move(m)}; };
+    if (!st.is_object()) return fail("the step is not an object");
+    const json* act = member(st, "action");
+    const json* mans = member(st, "manipulators");
+    if (mans && !mans->is_array()) return fail("manipulators is not a list");
+    std::vector<std::string> g;
+    if (mans)
+      for (const json& m : *mans)
+        if (m.is_string() && grippers.count(m.get<std::string>())) g.push_back(m.get<std::string>());
+    if (g.size() != 1) return fail("expected one gripper among " + py_repr(mans ? *mans : kEmptyArray));
+    const std::string gripper = g.front();
+    const json* grip = member(st, "grip");
+    if (grip && !grip->is_object()) return fail("grip is not an object");
+    if (!grip) grip = &kEmptyObject;
+    const json* gpart_json = member(*grip, "part");
+    const json* axis = member(*grip, "axis");
+    const std::optional<std::string> gpart =
+        (gpart_json && gpart_json->is_string()) ? std::optional<std::string>(gpart_json->get<std::string>())
+                                                : std::nullopt;
+    const std::string gpart_text = gpart_json ? py_str(*gpart_json) : "None";
+    const json* parts_json = member(st, "parts");
+    std::set<std::string> parts;
+    if (parts_json) {
+      if (!parts_json->is_array()) return fail("parts is not a list of part ids");
+      for (const json& p : *parts_json) {
+        if (!p.is_string()) return fail("parts is not a list of part ids");
+        parts.insert(p.get<std::string>());
+      }
+    }
+    const std::string action = (act && act->is_string()) ? act->get<std::string>() : std::string();
+    const bool is_pick = act && act->is_string() && action == "pick";
+    const bool is_place = act && act->is_string() && action == "place";
+
+    if (is_pick && member(st, "feeder")) {
+      ++result.picks;
+      const json& fname_json = *member(st, "feeder");
+      const json* feeders = cell ? member(*cell, "feeders") : nullptr;
+      const json* feeder = nullptr;
+      if (feeders && feeders->is_array())
+        for (const json& f : *feeders) {
+          const json* n = member(f, "name");
+          if (n && *n == fname_json) feeder = &f;  // the last of that name, as a dict would keep
+        }
+      if (!feeder) return fail("unknown feeder " + py_repr(fname_json));
+      const std::string fname = py_str(fname_json);
+      const int taken = ++fed[fname];
+      const json* count = member(*feeder, "count");
+      if (count && !count->is_null()) {
+        if (!count->is_number()) return fail("feeder " + fname + " has a count that is not a number");
+        if (static_cast<double>(taken) > count->get<double>()) return fail("feeder " + fname + " is empty");
+      }
+      const std::string pid = fname + "/" + std::to_string(taken);
+      if (held.count(gripper)) return fail("gripper " + gripper + " already holds parts");
+      if (parts != std::set<std::string>{pid} || gpart != pid)
+        return fail("a feeder pick takes part " + pid + ", the plan says " + py_list(parts));
+      const json* fpart = member(*feeder, "part");
+      if (!fpart || !fpart->is_string()) return fail("feeder " + fname + " names no part");
+      const duplo::PartShape* shape = catalogue_.find(fpart->get<std::string>());
+      if (shape == nullptr) return fail("feeder part " + fpart->get<std::string>() + " unknown to this checker");
+      if (!shape->canonical.empty() && shape->canonical != shape->file)
+        if (const duplo::PartShape* canon = catalogue_.find(shape->canonical)) shape = canon;
+      const json* fcolour = member(*feeder, "color");
+      if (!fcolour || !fcolour->is_number_integer()) return fail("feeder " + fname + " has no integer color");
+      int p = part_index(pid);
+      if (p < 0) {
+        p = static_cast<int>(parts_.size());
+        parts_.emplace_back();
+        index_.emplace(pid, p);
+      } else if (parts_[static_cast<std::size_t>(p)].standing) {
+        remove(p);
+      }
+      PartState& s = parts_[static_cast<std::size_t>(p)];
+      s.id = pid;
+      s.canonical = shape->canonical.empty() ? shape->file : shape->canonical;
+      s.colour = fcolour->get<int>();
+      s.sx = shape->studs_x;
+      s.sz = shape->studs_z;
+      s.h = shape->height_levels;
+      s.standing = false;
+      // A fresh part in the jaws, in its own frame: only its shape matters.
+      held[gripper] = Held{p, {p}, {Box{0, 0, 0, s.sx, s.sz, s.h}}};
+      moved.insert(pid);
+    } else if (is_pick) {
+      ++result.picks;
+      if (held.count(gripper)) return fail("gripper " + gripper + " already holds parts");
+      const int gp = gpart ? part_index(*gpart) : -1;
+      if (gp < 0 || !parts_[static_cast<std::size_t>(gp)].standing)
+        return fail("grip part " + gpart_text + " is not standing");
+      // What comes up: the component of the gripped part once its lower connections are cut.
+      std::vector<char> in_comp(parts_.size(), 0);
+      std::vector<int> comp{gp};
+      in_comp[static_cast<std::size_t>(gp)] = 1;
+      for (std::size_t q = 0; q < comp.size(); ++q) {
+        const int a = comp[q];
+        for_each_neighbour(a, [&](int p, bool above) {
+          const auto u = static_cast<std::size_t>(p);
+          if (in_comp[u] || !parts_[u].standing) return;
+          if (above || a != gp) {
+            in_comp[u] = 1;
+            comp.push_back(p);
+          }
+        });
+      }
+      std::set<std::string> comp_ids;
+      for (int a : comp) comp_ids.insert(parts_[static_cast<std::size_t>(a)].id);
+      for (const std::string& id : comp_ids) {  // in id order
+        const int a = part_index(id);
+        if (a != gp && on_plate_studs(parts_[static_cast<std::size_t>(a)].box))
+          return fail("lifting " + *gpart + " would tear part " + id + " off the base plate");
+      }
+      if (parts != comp_ids)
+        return fail("pick lifts " + py_list(comp_ids) + " but the plan says " + py_list(parts));
+      if (options_.single_grasp && comp.size() != 1)
+        return fail("single grasp, but " + std::to_string(comp.size()) + " parts come up");
+      std::vector<Box> lifted;
+      for (int a : comp) lifted.push_back(parts_[static_cast<std::size_t>(a)].box);
+      if (const int blk = part_above(lifted, in_comp); blk >= 0)
+        return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the lifted parts");
+      if (auto why = fingers_blocked(parts_[static_cast<std::size_t>(gp)].box, axis, where_rank()))
+        return fail("pick " + *gpart + ": " + *why);
+      std::vector<char> rest = standing_mask();
+      for (int a : comp) rest[static_cast<std::size_t>(a)] = 0;
+      if (auto loose = unsupported(rest); !loose.empty())
+        return fail("parts " + py_list(loose) + " lose their connection to the plate");
+      Held h;
+      h.grip_part = gp;
+      for (const std::string& id : comp_ids) {
+        const int a = part_index(id);
+        h.parts.push_back(a);
+        h.old.push_back(parts_[static_cast<std::size_t>(a)].box);
+        remove(a);
+        moved.insert(id);
+      }
+      held[gripper] = std::move(h);
+    } else if (is_place) {
+      ++result.places;
+      const auto hit = held.find(gripper);
+      if (hit == held.end()) return fail("gripper " + gripper + " holds nothing");
+      const Held& h = hit->second;
+      std::set<std::string> comp_ids;
+      for (int a : h.parts) comp_ids.insert(parts_[static_cast<std::size_t>(a)].id);
+      if (parts != comp_ids)
+        return fail("place of " + py_list(parts) + " but the gripper holds " + py_list(comp_ids));
+      const std::string& hpart = parts_[static_cast<std::size_t>(h.grip_part)].id;
+      if (gpart != hpart) return fail("grip part " + gpart_text + " differs from the picked " + hpart);
+      const json* poses = member(st, "poses");
+      if (poses && !poses->is_object()) return fail("poses is not an object");
+      std::vector<Box> fresh;
+      for (int a : h.parts) {  // sorted by id
+        const PartState& s = parts_[static_cast<std::size_t>(a)];
+        const json* pose = poses ? member(*poses, s.id.c_str()) : nullptr;
+        if (!pose) return fail("no pose for part " + s.id);
+        std::string why;
+        const auto box = pose_box(s, *pose, why);
+        if (!box) return fail("part " + s.id + ": bad pose (" + why + ")");
+        fresh.push_back(*box);
+      }
+      // Rigid: relative offsets kept up to a quarter turn about the vertical.
+      Cell an = min_cell(fresh.front());
+      for (const Box& b : fresh) an = std::min(an, min_cell(b));
+      bool rigid = false;
+      std::vector<Box> turned = h.old;
+      for (int turn = 0; turn < 4 && !rigid; ++turn) {
+        if (turn > 0)
+          for (Box& b : turned) b = quarter_turn(b);
+        Cell ao = min_cell(turned.front());
+        for (const Box& b : turned) ao = std::min(ao, min_cell(b));
+        const int dx = std::get<0>(an) - std::get<0>(ao);
+        const int dz = std::get<1>(an) - std::get<1>(ao);
+        const int dl = std::get<2>(an) - std::get<2>(ao);
+        rigid = true;
+        for (std::size_t q = 0; q < turned.size() && rigid; ++q) {
+          Box moved_box = turned[q];
+          moved_box.x0 += dx;
+          moved_box.z0 += dz;
+          moved_box.l0 += dl;
+          rigid = moved_box == fresh[q];
+        }
+      }
+      if (!rigid) return fail("placed parts are not a rigid move of what was picked");
+      int collide = -1;
+      for (const Box& b : fresh)
+        for (int x = b.x0; x < b.x0 + b.ex; ++x)
+          for (int z = b.z0; z < b.z0 + b.ez; ++z)
+            if (const auto* col = column(x, z))
+              for (int p : *col) {
+                const Box& o = parts_[static_cast<std::size_t>(p)].box;
+                if (o.l0 < b.top() && b.l0 < o.top() && (collide < 0 || p < collide)) collide = p;
+              }
+      if (collide >= 0)
+        return fail("placed parts collide with part " + parts_[static_cast<std::size_t>(collide)].id);
+      const std::vector<char> none(parts_.size(), 0);
+      if (const int blk = part_above(fresh, none); blk >= 0)
+        return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the placed parts (no way down)");
+      // `after`: the standing parts in order, then the placed ones.
+      std::vector<int> rank = where_rank();
+      const int base = static_cast<int>(parts_.size());
+      Box grip_box;
+      for (std::size_t q = 0; q < h.parts.size(); ++q) {
+        const int a = h.parts[q];
+        rank[static_cast<std::size_t>(a)] = base + static_cast<int>(q);
+        parts_[static_cast<std::size_t>(a)].box = fresh[q];
+        add(a);
+        if (a == h.grip_part) grip_box = fresh[q];
+      }
+      if (auto why = fingers_blocked(grip_box, axis, rank)) return fail("place " + hpart + ": " + *why);
+      if (auto loose = unsupported(standing_mask()); !loose.empty())
+        return fail("parts " + py_list(loose) + " stand unconnected to the plate");
+      held.erase(hit);
+    } else {
+      return fail("unknown action " + (act ? py_repr(*act) : std::string("None")));
+    }
+  }
+
+  if (!held.empty()) return fail0("the plan ends with parts still held");
+  std::map<std::tuple<int, int, int, int, int, int>, int> by_box;
+  for (std::size_t q = 0; q < parts_.size(); ++q)
+    if (parts_[q].standing) {
+      const Box& b = parts_[q].box;
+      by_box.emplace(std::make_tuple(b.x0, b.z0, b.l0, b.ex, b.ez, b.h), static_cast<int>(q));
+    }
+  for (const GoalBrick& gb : goal_bricks) {
+    const Box& b = gb.box;
+    const auto it = by_box.find(std::make_tuple(b.x0, b.z0, b.l0, b.ex, b.ez, b.h));
+    if (it == by_box.end()) {
+      // sorted(cells)[:2], as the Python prints them
+      std::vector<Cell> first;
+      for (int x = b.x0; x < b.x0 + b.ex && first.size() < 2; ++x)
+        for (int z = b.z0; z < b.z0 + b.ez && first.size() < 2; ++z)
+          for (int l = b.l0; l < b.top() && first.size() < 2; ++l) first.emplace_back(x, z, l);
+      std::string cells = "[";
+      for (std::size_t q = 0; q < first.size(); ++q) {
+        const auto& [x, z, l] = first[q];
+        cells += (q ? ", (" : "(") + std::to_string(x) + ", " + std::to_string(z) + ", " + std::to_string(l) + ")";
+      }
+      cells += "]";
+      return fail0("goal brick " + gb.canonical + " colour " + std::to_string(gb.colour) + " at cells " + cells +
+                   "... is not filled");
+    }
+    const PartState& s = parts_[static_cast<std::size_t>(it->second)];
+    if (s.canonical != gb.canonical || s.colour != gb.colour)
+      return fail0("goal brick " + gb.canonical + "/" + std::to_string(gb.colour) + " is filled by part " + s.id +
+                   " = (" + py_repr(s.canonical) + ", " + std::to_string(s.colour) + ")");
+  }
+  result.moved = static_cast<int>(moved.size());
+  return std::nullopt;
+}
+
+}  // namespace
+
+CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+                       const duplo::PartCatalogue& catalogue, const CheckOptions& options) {
+  CheckResult result;
+  try {
+    Replay replay(scene, catalogue, options);
+    if (auto failure = replay.run(goal, plan, result)) {
+      result.valid = false;
+      result.step = failure->step;
+      result.message = std::move(failure->message);
+      return result;
+    }
+    result.valid = true;
+    result.step = 0;
+    std::ostringstream out;
+    out << "VALID steps=" << result.steps << " picks=" << result.picks << " places=" << result.places
+        << " moved=" << result.moved;
+    result.message = out.str();
+  } catch (const std::exception& e) {  // a safety net: malformed input must not escape as an exception
+    result.valid = false;
+    result.message = std::string("malformed plan: ") + e.what();
+  }
+  return result;
+}
+
+}  // namespace fabplan::sim

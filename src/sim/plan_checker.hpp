@@ -1,0 +1,39 @@
+#pragma once
+// The project's own plan checker: replays a fabplan.plan/1 file on a world model
+// of stud cells built from the goal and scene layouts, and reports the first rule
+// of plan-format.md ("What makes a plan valid") that a step breaks.
+//
+// Written independently of the planner's skills on purpose: it is the second,
+// simpler implementation of the same rules, so a bug in the fast search code
+// cannot hide behind the same bug here.
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "duplo/catalogue.hpp"
+#include "duplo/layout.hpp"
+
+namespace fabplan::sim {
+
+struct CheckOptions {
+  bool single_grasp = false;  // also require that every pick lifts exactly one part
+};
+
+struct CheckResult {
+  bool valid = false;
+  int step = 0;         // 1-based step that broke a rule; 0 when the problem is not a step's
+  std::string message;  // "VALID steps=52 picks=26 places=26 moved=26" or the broken rule
+  int steps = 0;
+  int picks = 0;
+  int places = 0;
+  int moved = 0;  // distinct parts moved at least once
+};
+
+// `goal` must be mapped onto the scene's plate (make_goal_layout). Parts taken
+// from feeders are looked up in `catalogue` by the feeder's part name.
+[[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene,
+                                     const nlohmann::json& plan, const duplo::PartCatalogue& catalogue,
+                                     const CheckOptions& options = {});
+
+}  // namespace fabplan::sim

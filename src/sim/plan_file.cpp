@@ -1,0 +1,158 @@
+#include "sim/plan_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "duplo/colours.hpp"
+
+namespace fabplan::sim {
+namespace {
+
+using nlohmann::json;
+using duplo::DuploParts;
+using duplo::DuploStep;
+
+// Integral values are written as integers: poses stay as readable as LDraw lines.
+json number(double v) {
+  const double r = std::round(v);
+  if (std::abs(v - r) < 1e-9 && std::abs(r) < 1e15) return static_cast<long long>(r);
+  return v;
+}
+
+json pose_json(const DuploParts& parts, PartIndex p, const duplo::GridPose& pose) {
+  const duplo::LdrawPose lp = duplo::to_ldraw_pose(parts.plate, *parts.parts[p].shape, pose);
+  json position = json::array();
+  for (double v : lp.position) position.push_back(number(v));
+  json matrix = json::array();
+  for (double v : lp.matrix) matrix.push_back(number(v));
+  return json{{"position", position}, {"matrix", matrix}};
+}
+
+const char* axis_name(int axis) { return axis == 0 ? "x" : "z"; }
+
+std::string where(const duplo::GridPose& pose) {
+  return "cell " + std::to_string(pose.i) + "," + std::to_string(pose.j) + " level " + std::to_string(pose.level);
+}
+
+}  // namespace
+
+json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan, const PlanFileInfo& info) {
+  const DuploParts& parts = problem.parts();
+  const auto& cell = *problem.context().manipulators;
+  json out;
+  out["schema"] = "fabplan.plan/1";
+  out["goal_file"] = info.goal_file;
+  out["scene_file"] = info.scene_file ? json(*info.scene_file) : json(nullptr);
+  if (info.scene_ldraw) out["scene_ldraw"] = *info.scene_ldraw;
+  out["status"] = duplo::to_string(plan.status);
+  out["reason"] = plan.reason.empty() ? json(nullptr) : json(plan.reason);
+  out["config"] = plan.config;
+
+  json manipulators = json::array();
+  for (const Manipulator& m : cell) {
+    json j{{"name", m.name}, {"kind", to_string(m.kind)}};
+    if (m.mounted_on != kNoManipulator) j["mounted_on"] = cell[static_cast<std::size_t>(m.mounted_on)].name;
+    manipulators.push_back(j);
+  }
+  out["cell"] = json{{"manipulators", manipulators}, {"feeders", json::array()}};
+
+  std::vector<char> moved(parts.parts.size(), 0);
+  for (const DuploStep& s : plan.steps) {
+    for (PartIndex p : s.parts) moved[static_cast<std::size_t>(p)] = 1;
+  }
+  json part_list = json::array();
+  for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
+    if (!moved[p]) continue;
+    const duplo::DuploPart& part = parts.parts[p];
+    json j{{"id", part.id}, {"part", part.shape->file}, {"color", part.colour}};
+    j["goal_line"] = part.goal_slot >= 0 ? json(parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)].line)
+                                         : json(nullptr);
+    part_list.push_back(j);
+  }
+  out["parts"] = part_list;
+
+  json steps = json::array();
+  for (const DuploStep& s : plan.steps) {
+    json j;
+    j["index"] = s.index;
+    j["action"] = s.kind == duplo::kActionPick ? "pick" : "place";
+    json names = json::array();
+    for (ManipulatorId m : s.manipulators) names.push_back(cell[static_cast<std::size_t>(m)].name);
+    j["manipulators"] = names;
+    j["grip"] = json{{"part", parts.parts[s.grip_part].id}, {"axis", axis_name(s.axis)}};
+    json ids = json::array();
+    for (PartIndex p : s.parts) ids.push_back(parts.parts[p].id);
+    j["parts"] = ids;
+    if (s.kind == duplo::kActionPlace) {
+      j["target"] = s.to_goal ? "goal" : "intermediate";
+      j["poses"] = json{{parts.parts[s.grip_part].id, pose_json(parts, s.grip_part, s.target)}};
+    }
+    steps.push_back(j);
+  }
+  out["steps"] = steps;
+
+  const auto& st = plan.stats;
+  out["stats"] = json{{"expanded", st.expanded},
+                      {"generated", st.generated},
+                      {"pruned", st.pruned},
+                      {"duplicates", st.duplicates},
+                      {"reopened", st.reopened},
+                      {"initial_estimate", st.initial_estimate},
+                      {"best_estimate", st.best_estimate},
+                      {"peak_memory_bytes", st.peak_memory_bytes},
+                      {"search_ms", plan.search_ms},
+                      {"total_ms", plan.total_ms},
+                      {"parse_ms", info.parse_ms}};
+  return out;
+}
+
+std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan) {
+  const DuploParts& parts = problem.parts();
+  const auto& cell = *problem.context().manipulators;
+  std::vector<duplo::GridPose> at(parts.parts.size());
+  for (std::size_t p = 1; p < parts.parts.size(); ++p) at[p] = parts.parts[p].scene_pose;
+  std::ostringstream out;
+  for (const DuploStep& s : plan.steps) {
+    const duplo::DuploPart& part = parts.parts[s.grip_part];
+    std::string what = duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" + part.id + "]";
+    std::string move;
+    if (s.kind == duplo::kActionPick) {
+      move = "from " + where(at[s.grip_part]);
+    } else {
+      move = "to   " + where(s.target) + (s.to_goal ? " (goal)" : " (aside)");
+      at[s.grip_part] = s.target;
+    }
+    std::string team;
+    for (ManipulatorId m : s.manipulators) team += (team.empty() ? "" : " ") + cell[static_cast<std::size_t>(m)].name;
+    char line[256];
+    std::snprintf(line, sizeof line, "%4d  %-5s  %-28s %-30s jaws along %s   %s\n", s.index,
+                  s.kind == duplo::kActionPick ? "pick" : "place", what.c_str(), move.c_str(), axis_name(s.axis),
+                  team.c_str());
+    out << line;
+  }
+  return out.str();
+}
+
+std::string stats_to_text(const duplo::DuploPlan& plan, double parse_ms) {
+  int picks = 0;
+  for (const DuploStep& s : plan.steps) picks += s.kind == duplo::kActionPick;
+  std::ostringstream out;
+  char line[320];
+  std::snprintf(line, sizeof line, "Plan: %s, %zu step(s) (%d pick(s), %zu place(s)), config %s.\n",
+                duplo::to_string(plan.status), plan.steps.size(), picks, plan.steps.size() - static_cast<std::size_t>(picks),
+                plan.config.c_str());
+  out << line;
+  std::snprintf(line, sizeof line,
+                "Expanded %llu situation(s), generated %llu, pruned %llu by deadlock prediction, %llu duplicate(s).\n",
+                static_cast<unsigned long long>(plan.stats.expanded), static_cast<unsigned long long>(plan.stats.generated),
+                static_cast<unsigned long long>(plan.stats.pruned), static_cast<unsigned long long>(plan.stats.duplicates));
+  out << line;
+  std::snprintf(line, sizeof line, "Search time: %.3f ms. Total time: %.3f ms (reading the files: %.3f ms).\n",
+                plan.search_ms, plan.total_ms, parse_ms);
+  out << line;
+  return out.str();
+}
+
+}  // namespace fabplan::sim

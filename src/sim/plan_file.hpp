@@ -1,0 +1,30 @@
+#pragma once
+// Writing plans: the fabplan.plan/1 file (plan-format.md) and the readable
+// text the CLI prints. Both come from the same DuploPlan.
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "duplo/duplo_plan.hpp"
+
+namespace fabplan::sim {
+
+struct PlanFileInfo {
+  std::string goal_file;
+  std::optional<std::string> scene_file;   // null when the scene was generated
+  std::optional<std::string> scene_ldraw;  // the generated scene's text
+  double parse_ms = 0;                     // reading the LDraw files (reported apart from planning)
+};
+
+[[nodiscard]] nlohmann::json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
+                                          const PlanFileInfo& info);
+
+// One line per step: "  3  pick   red 2x4 brick [12]   from cell 4,7 level 0   jaws along z   robot1 gripper1".
+[[nodiscard]] std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan);
+
+// The statistics block with fixed wording, for people and scripts.
+[[nodiscard]] std::string stats_to_text(const duplo::DuploPlan& plan, double parse_ms);
+
+}  // namespace fabplan::sim

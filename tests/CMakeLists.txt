@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# One test program per module folder, so a module's tests build and run on their own.
+function(fabplan_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock fabplan_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FABPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FABPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+fabplan_test_suite(core_tests core fabplan_core)
+fabplan_test_suite(search_tests search fabplan_search)
+fabplan_test_suite(duplo_tests duplo fabplan_duplo)
+fabplan_test_suite(sim_tests sim fabplan_sim)
+fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)
+if(TARGET e2e_tests)
+  target_compile_definitions(e2e_tests PRIVATE FABPLAN_EXE="$<TARGET_FILE:fabplan>")
+  add_dependencies(e2e_tests fabplan)
+endif()
