@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
 
 namespace fabplan::sim {
@@ -524,6 +525,38 @@ TEST_F(Feeders, WrongIdentityAndUnknownFeeder) {
   p = plan;
   p["steps"][0]["feeder"] = "blue";
   expect_invalid(check(goal, scene, p), 1, "step 1: unknown feeder 'blue'");
+}
+
+// The diamond fixture through the real reader and layouts: yellow on the plate at
+// the centre, red and blue overhanging it left and right one level up, green on
+// top bridging them. Scene cells (README grid: centre X = -460 + 40 i): yellow
+// (2, 8), red (14, 15), blue (6, 3), green (7, 18); goal cells yellow (11, 11),
+// red (10, 11) and blue (12, 11) on level 2, green (11, 11) on level 4.
+TEST(Diamond, HandWrittenPlanIsValid) {
+  const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+  const auto catalogue = duplo::PartCatalogue::builtin();
+  const Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue);
+  const Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "diamond.ldr"), catalogue, scene.plate);
+  const auto at = [](double x, double y, double z) {
+    return json{{"position", {x, y, z}}, {"matrix", {1, 0, 0, 0, 1, 0, 0, 0, 1}}};
+  };
+  json plan = base_plan();
+  add_pick(plan, "8", "x", {"8"});  // yellow
+  add_place(plan, "8", "x", {{"8", at(0, -48, 0)}});
+  add_pick(plan, "9", "x", {"9"});  // red
+  add_place(plan, "9", "x", {{"9", at(-40, -96, 0)}});
+  add_pick(plan, "10", "x", {"10"});  // blue: along X red would be in the finger strip
+  add_place(plan, "10", "z", {{"10", at(40, -96, 0)}});
+  add_pick(plan, "11", "x", {"11"});  // green
+  add_place(plan, "11", "x", {{"11", at(0, -144, 0)}});
+  const auto r = check_plan(goal, scene, plan, catalogue);
+  EXPECT_TRUE(r.valid) << r.message;
+  EXPECT_EQ(r.message, "VALID steps=8 picks=4 places=4 moved=4");
+
+  plan["steps"][5]["grip"]["axis"] = "x";
+  const auto blocked = check_plan(goal, scene, plan, catalogue);
+  EXPECT_EQ(blocked.step, 6);
+  EXPECT_EQ(blocked.message, "step 6: place 10: finger strip blocked by part 9");
 }
 
 }  // namespace

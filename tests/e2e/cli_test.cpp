@@ -1,0 +1,553 @@
+// End-to-end tests of the fabplan command line: the program is run as a user
+// runs it (a child process), and its exit code, its text and its plan files are
+// checked against ARCHITECTURE.md ("The program") and plan-format.md.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kExe = FABPLAN_EXE;
+const std::string kSource = FABPLAN_SOURCE_DIR;
+const std::string kData = FABPLAN_TEST_DATA;
+const std::string kExamples = kSource + "/examples/duplo";
+const std::string kE2e = kData + "/e2e";
+const std::string kPythonValidator = kSource + "/../shared/tools/validate_plan.py";
+
+constexpr int kExitSolved = 0;
+constexpr int kExitPlanInvalid = 1;
+constexpr int kExitNoPlan = 10;
+constexpr int kExitLimit = 11;
+constexpr int kExitBadInput = 20;
+
+struct Result {
+  int status = -1;       // exit status (WEXITSTATUS), -1 if the child did not exit normally
+  std::string out;       // standard output
+  std::string err;       // standard error
+  double seconds = 0;    // wall time
+  [[nodiscard]] std::string all() const { return out + err; }
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+bool python_validator_available() {
+  return fs::exists(kPythonValidator) && std::system("command -v python3 >/dev/null 2>&1") == 0;
+}
+
+// Runs `command` (a shell command line) in `dir`, capturing standard output and error.
+Result run_shell(const fs::path& dir, const std::string& command) {
+  const fs::path out = dir / "stdout.txt";
+  const fs::path err = dir / "stderr.txt";
+  const std::string line =
+      "cd " + quote(dir.string()) + " && " + command + " >" + quote(out.string()) + " 2>" + quote(err.string());
+  const auto start = std::chrono::steady_clock::now();
+  const int raw = std::system(line.c_str());
+  Result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+std::string args_line(const std::vector<std::string>& args) {
+  std::string s;
+  for (const std::string& a : args) s += " " + quote(a);
+  return s;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+    dir_ = fs::temp_directory_path() / ("fabplan_e2e_" + std::to_string(::getpid()) + "_" + name);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) {
+      std::error_code ec;
+      fs::remove_all(dir_, ec);
+    }
+  }
+
+  Result fabplan(const std::vector<std::string>& args) const { return run_shell(dir_, quote(kExe) + args_line(args)); }
+  Result python_validate(const std::vector<std::string>& args) const {
+    return run_shell(dir_, "python3 " + quote(kPythonValidator) + args_line(args));
+  }
+  [[nodiscard]] std::string path(const std::string& file) const { return (dir_ / file).string(); }
+  [[nodiscard]] json read_json(const std::string& file) const {
+    const std::string text = read_file(dir_ / file);
+    json j = json::parse(text, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << file << " is not valid JSON:\n" << text.substr(0, 2000);
+    return j;
+  }
+
+  fs::path dir_;
+};
+
+std::string show(const Result& r) {
+  return "exit " + std::to_string(r.status) + "\n--- stdout ---\n" + r.out.substr(0, 4000) + "\n--- stderr ---\n" +
+         r.err.substr(0, 4000);
+}
+
+// The checks every solved plan file must pass.
+void expect_solved_plan(const json& plan, std::size_t steps) {
+  ASSERT_TRUE(plan.is_object());
+  EXPECT_EQ(plan.value("schema", ""), "fabplan.plan/1");
+  EXPECT_EQ(plan.value("status", ""), "solved");
+  ASSERT_TRUE(plan.contains("steps") && plan["steps"].is_array());
+  EXPECT_EQ(plan["steps"].size(), steps);
+  for (std::size_t k = 0; k < plan["steps"].size(); ++k) {
+    const json& s = plan["steps"][k];
+    EXPECT_EQ(s.value("index", -1), static_cast<int>(k + 1)) << "step " << k + 1;
+    EXPECT_EQ(s.value("action", ""), k % 2 == 0 ? "pick" : "place") << "step " << k + 1;
+  }
+  ASSERT_TRUE(plan.contains("stats") && plan["stats"].is_object());
+  ASSERT_TRUE(plan["stats"].contains("expanded") && plan["stats"]["expanded"].is_number());
+  EXPECT_GT(plan["stats"]["expanded"].get<double>(), 0);
+}
+
+// ---------------------------------------------------------------------------
+// 1. The examples in both configurations, checked by `fabplan validate` and by
+//    the independent Python checker.
+
+struct ExampleCase {
+  std::string model;
+  std::string config;
+  std::size_t steps;
+};
+
+std::string example_name(const ::testing::TestParamInfo<ExampleCase>& info) {
+  return info.param.model + "_" + info.param.config;
+}
+
+class ExamplePlan : public Cli, public ::testing::WithParamInterface<ExampleCase> {};
+
+TEST_P(ExamplePlan, SolvesAndValidates) {
+  const ExampleCase& c = GetParam();
+  const std::string goal = kExamples + "/" + c.model + ".ldr";
+  const std::string scene = kExamples + "/" + c.model + "-scene.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", scene, "--config", c.config, "--json", "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  expect_solved_plan(read_json("plan.json"), c.steps);
+
+  const Result v = fabplan({"validate", goal, scene, path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  EXPECT_EQ(v.out.rfind("VALID", 0), 0u) << show(v);
+  const Result v1 = fabplan({"validate", goal, scene, path("plan.json"), "--single-grasp"});
+  EXPECT_EQ(v1.status, kExitSolved) << show(v1);
+  EXPECT_EQ(v1.out.rfind("VALID", 0), 0u) << show(v1);
+}
+
+TEST_P(ExamplePlan, PythonValidatorAgrees) {
+  if (!python_validator_available()) {
+    GTEST_SKIP() << "python3 or " << kPythonValidator << " not available: independent check skipped";
+  }
+  const ExampleCase& c = GetParam();
+  const std::string goal = kExamples + "/" + c.model + ".ldr";
+  const std::string scene = kExamples + "/" + c.model + "-scene.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", scene, "--config", c.config, "--json", "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const Result p = python_validate({goal, scene, path("plan.json"), "--single-grasp"});
+  EXPECT_EQ(p.status, 0) << show(p);
+  EXPECT_EQ(p.out.rfind("VALID steps=" + std::to_string(c.steps) + " ", 0), 0u) << show(p);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExamplePlan,
+                         ::testing::Values(ExampleCase{"house", "fast", 52}, ExampleCase{"house", "paper", 52},
+                                           ExampleCase{"diamond", "fast", 8}, ExampleCase{"diamond", "paper", 8}),
+                         example_name);
+
+// A plan that breaks a rule is caught by validate (exit 1): drop the last place.
+TEST_F(Cli, ValidateRejectsATruncatedPlan) {
+  const std::string goal = kExamples + "/diamond.ldr";
+  const std::string scene = kExamples + "/diamond-scene.ldr";
+  ASSERT_EQ(fabplan({"plan", goal, "--scene", scene, "--json", "plan.json", "-q"}).status, kExitSolved);
+  json plan = read_json("plan.json");
+  plan["steps"].erase(plan["steps"].size() - 1);
+  write_file(dir_ / "truncated.json", plan.dump(1));
+  const Result v = fabplan({"validate", goal, scene, path("truncated.json")});
+  EXPECT_EQ(v.status, kExitPlanInvalid) << show(v);
+  EXPECT_EQ(v.out.rfind("INVALID: ", 0), 0u) << show(v);
+}
+
+// ---------------------------------------------------------------------------
+// 2. No arguments beyond `plan`: the bundled house.
+
+TEST_F(Cli, PlanWithoutArgumentsPlansTheBuiltInHouse) {
+  const Result r = fabplan({"plan", "--json", "plan.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("Expanded"), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("Search time"), std::string::npos) << show(r);
+  expect_solved_plan(read_json("plan.json"), 52);
+}
+
+TEST_F(Cli, PlanWithoutArgumentsPrintsStatistics) {
+  const Result r = fabplan({"plan"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("Expanded"), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("Search time"), std::string::npos) << show(r);
+}
+
+// ---------------------------------------------------------------------------
+// 3. Generated scenes.
+
+class Scatter : public Cli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(Scatter, HouseOnScatteredScene) {
+  const std::string seed = std::to_string(GetParam());
+  const std::string goal = kExamples + "/house.ldr";
+  const Result r = fabplan({"plan", goal, "--scatter", seed, "--config", "fast", "--json", "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = read_json("plan.json");
+  expect_solved_plan(plan, 52);
+  ASSERT_TRUE(plan.contains("scene_file"));
+  EXPECT_TRUE(plan["scene_file"].is_null());
+  ASSERT_TRUE(plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string());
+  EXPECT_NE(plan["scene_ldraw"].get<std::string>().find("3437"), std::string::npos);
+
+  const Result v = fabplan({"validate", goal, "-", path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  EXPECT_EQ(v.out.rfind("VALID", 0), 0u) << show(v);
+
+  if (python_validator_available()) {
+    const Result p = python_validate({goal, "-", path("plan.json"), "--single-grasp"});
+    EXPECT_EQ(p.status, 0) << show(p);
+    EXPECT_EQ(p.out.rfind("VALID steps=52 ", 0), 0u) << show(p);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, Scatter, ::testing::Range(1, 21));
+
+TEST_F(Cli, ScatterIsReproducible) {
+  const std::string goal = kExamples + "/house.ldr";
+  ASSERT_EQ(fabplan({"plan", goal, "--scatter", "7", "--json", "a.json", "-q"}).status, kExitSolved);
+  ASSERT_EQ(fabplan({"plan", goal, "--scatter", "7", "--json", "b.json", "-q"}).status, kExitSolved);
+  ASSERT_EQ(fabplan({"plan", goal, "--scatter", "8", "--json", "c.json", "-q"}).status, kExitSolved);
+  const json a = read_json("a.json");
+  const json b = read_json("b.json");
+  const json c = read_json("c.json");
+  ASSERT_TRUE(a["scene_ldraw"].is_string() && b["scene_ldraw"].is_string() && c["scene_ldraw"].is_string());
+  EXPECT_EQ(a["scene_ldraw"].get<std::string>(), b["scene_ldraw"].get<std::string>());
+  EXPECT_NE(a["scene_ldraw"].get<std::string>(), c["scene_ldraw"].get<std::string>()) << "seeds 7 and 8 give one scene";
+}
+
+TEST_F(Cli, PythonValidatorOnScatteredScenes) {
+  if (!python_validator_available()) {
+    GTEST_SKIP() << "python3 or " << kPythonValidator << " not available: independent check of --scatter skipped";
+  }
+  SUCCEED() << "checked inside Seeds/Scatter.HouseOnScatteredScene";
+}
+
+// ---------------------------------------------------------------------------
+// 4. Every example with a -scene partner.
+
+TEST_F(Cli, EveryExampleWithASceneIsSolvedAndValid) {
+  std::vector<std::string> models;
+  for (const auto& entry : fs::directory_iterator(kExamples)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".ldr" || name.find("-scene") != std::string::npos) continue;
+    const std::string stem = entry.path().stem().string();
+    if (fs::exists(fs::path(kExamples) / (stem + "-scene.ldr"))) models.push_back(stem);
+  }
+  std::sort(models.begin(), models.end());
+  EXPECT_NE(std::find(models.begin(), models.end(), "house"), models.end());
+  EXPECT_NE(std::find(models.begin(), models.end(), "diamond"), models.end());
+  for (const std::string& m : models) {
+    SCOPED_TRACE(m);
+    const std::string goal = kExamples + "/" + m + ".ldr";
+    const std::string scene = kExamples + "/" + m + "-scene.ldr";
+    const std::string plan_file = m + ".json";
+    const Result r = fabplan({"plan", goal, "--scene", scene, "--json", plan_file, "-q"});
+    ASSERT_EQ(r.status, kExitSolved) << show(r);
+    const json plan = read_json(plan_file);
+    EXPECT_EQ(plan.value("status", ""), "solved");
+    EXPECT_EQ(plan["steps"].size() % 2, 0u);
+    const Result v = fabplan({"validate", goal, scene, path(plan_file)});
+    EXPECT_EQ(v.status, kExitSolved) << show(v);
+    EXPECT_EQ(v.out.rfind("VALID", 0), 0u) << show(v);
+    if (python_validator_available()) {
+      const Result p = python_validate({goal, scene, path(plan_file)});
+      EXPECT_EQ(p.status, 0) << show(p);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// 5. Bad input: exit 20, naming the file, the line and the reason.
+
+struct BadCase {
+  std::string name;
+  std::vector<std::string> args;
+  std::string file;    // the file the message must name
+  int line;            // its line (0: the message must not name a line)
+  std::string reason;  // a regex the message must contain (case-insensitive)
+};
+
+std::string bad_name(const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; }
+
+class BadInput : public Cli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(BadInput, ExitsTwentyNamingFileLineAndReason) {
+  const BadCase& c = GetParam();
+  const Result r = fabplan(c.args);
+  EXPECT_EQ(r.status, kExitBadInput) << show(r);
+  const std::string text = r.all();
+  if (c.line > 0) {
+    EXPECT_NE(text.find(c.file + ":" + std::to_string(c.line) + ":"), std::string::npos)
+        << "expected '" << c.file << ":" << c.line << ":' in\n" << show(r);
+  } else {
+    EXPECT_NE(text.find(c.file), std::string::npos) << show(r);
+    EXPECT_EQ(text.find(c.file + ":"), text.find(c.file + ": ")) << "a line number where none exists\n" << show(r);
+  }
+  EXPECT_TRUE(std::regex_search(text, std::regex(c.reason, std::regex::icase)))
+      << "reason /" << c.reason << "/ not in\n" << show(r);
+}
+
+std::vector<BadCase> bad_cases() {
+  const std::string diamond = kExamples + "/diamond.ldr";
+  const std::string house_scene = kExamples + "/house-scene.ldr";
+  auto scene = [&](const std::string& name, int line, const std::string& reason) {
+    const std::string file = kE2e + "/" + name + ".ldr";
+    return BadCase{name, {"plan", diamond, "--scene", file}, file, line, reason};
+  };
+  const std::string leocad = kData + "/ldraw/leocad_tutorial1.ldr";
+  return {
+      BadCase{"unknown_part", {"plan", leocad, "--scene", house_scene}, leocad, 2, "3710"},
+      scene("tilted_part", 9, "tilt|rotat|vertical|turn"),
+      scene("off_grid_part", 9, "grid|stud"),
+      scene("overlapping_parts", 9, "overlap"),
+      scene("floating_part", 9, "float|not connected|support"),
+      scene("short_type1_line", 9, "malformed|fields|tokens|short|expected"),
+      BadCase{"missing_file",
+              {"plan", kE2e + "/no_such_model.ldr", "--scene", house_scene},
+              kE2e + "/no_such_model.ldr",
+              0,
+              "cannot (open|read)"},
+      BadCase{"missing_scene_file",
+              {"plan", diamond, "--scene", kE2e + "/no_such_scene.ldr"},
+              kE2e + "/no_such_scene.ldr",
+              0,
+              "cannot (open|read)"},
+      scene("no_base_plate", 0, "no base plate"),
+      scene("two_base_plates", 7, "second base plate|one base plate"),
+      BadCase{"unknown_config", {"plan", "@diamond.ldr", "--config", "nonsense"}, "--config", 0, "nonsense"},
+      BadCase{"malformed_plan_json",
+              {"validate", diamond, kExamples + "/diamond-scene.ldr", kE2e + "/malformed_plan.json"},
+              kE2e + "/malformed_plan.json",
+              3,
+              "JSON"},
+      BadCase{"unknown_built_in", {"plan", "@castle.ldr"}, "@castle.ldr", 0, "built-in"},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadInput, ::testing::ValuesIn(bad_cases()), bad_name);
+
+// A goal part off the grid is reported in the goal file, too.
+TEST_F(Cli, BadGoalNamesTheGoalFile) {
+  const std::string goal = kE2e + "/off_grid_part.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", kExamples + "/diamond-scene.ldr"});
+  EXPECT_EQ(r.status, kExitBadInput) << show(r);
+  EXPECT_NE(r.all().find(goal + ":9:"), std::string::npos) << show(r);
+}
+
+// validate reads its inputs with the same checks (exit 20, not 1).
+TEST_F(Cli, ValidateWithBadSceneExitsTwenty) {
+  const std::string goal = kExamples + "/diamond.ldr";
+  ASSERT_EQ(fabplan({"plan", goal, "--scene", kExamples + "/diamond-scene.ldr", "--json", "plan.json", "-q"}).status,
+            kExitSolved);
+  const std::string scene = kE2e + "/overlapping_parts.ldr";
+  const Result v = fabplan({"validate", goal, scene, path("plan.json")});
+  EXPECT_EQ(v.status, kExitBadInput) << show(v);
+  EXPECT_NE(v.all().find(scene + ":9:"), std::string::npos) << show(v);
+}
+
+TEST_F(Cli, ValidateMissingPlanFileExitsTwenty) {
+  const Result v = fabplan({"validate", kExamples + "/diamond.ldr", kExamples + "/diamond-scene.ldr", path("none.json")});
+  EXPECT_EQ(v.status, kExitBadInput) << show(v);
+  EXPECT_NE(v.all().find("none.json"), std::string::npos) << show(v);
+}
+
+// ---------------------------------------------------------------------------
+// 6. No plan (exit 10), with the reason, reported quickly.
+
+TEST_F(Cli, RingThatFingersCannotCloseHasNoPlan) {
+  const std::string goal = kE2e + "/ring_pinwheel_goal.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", kE2e + "/ring_pinwheel_scene.ldr", "--json", "plan.json"});
+  EXPECT_EQ(r.status, kExitNoPlan) << show(r);
+  EXPECT_LT(r.seconds, 10.0) << "no plan must be reported quickly";
+  const std::string text = r.all();
+  EXPECT_NE(text.find("goal line"), std::string::npos) << show(r);
+  for (int line : {7, 8, 9, 10}) {
+    EXPECT_TRUE(std::regex_search(text, std::regex("\\b" + std::to_string(line) + "\\b")))
+        << "ring brick at goal line " << line << " not named\n" << show(r);
+  }
+  const json plan = read_json("plan.json");
+  EXPECT_EQ(plan.value("status", ""), "no_plan");
+  ASSERT_TRUE(plan.contains("reason") && plan["reason"].is_string());
+  EXPECT_NE(plan["reason"].get<std::string>().find("goal line"), std::string::npos);
+}
+
+// Eight 2x2 bricks round a 2x2 hole: every edge brick can be gripped across the
+// ring (one finger in the hole), so by plan-format.md's rules this ring is buildable.
+TEST_F(Cli, RingOfEightTwoByTwoIsBuildableThroughTheHole) {
+  const std::string goal = kE2e + "/ring8_goal.ldr";
+  const std::string scene = kE2e + "/ring8_scene.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", scene, "--json", "plan.json", "-q"});
+  EXPECT_LT(r.seconds, 10.0);
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  expect_solved_plan(read_json("plan.json"), 16);
+  const Result v = fabplan({"validate", goal, scene, path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  if (python_validator_available()) {
+    const Result p = python_validate({goal, scene, path("plan.json"), "--single-grasp"});
+    EXPECT_EQ(p.status, 0) << show(p);
+  }
+}
+
+TEST_F(Cli, GoalNeedingABrickTheSceneLacksHasNoPlan) {
+  const Result r = fabplan({"plan", kExamples + "/diamond.ldr", "--scene", kE2e + "/missing_brick_scene.ldr",
+                            "--json", "plan.json"});
+  EXPECT_EQ(r.status, kExitNoPlan) << show(r);
+  EXPECT_LT(r.seconds, 10.0);
+  // The missing part is the green (colour 2) 2x2 brick, 3437.
+  const std::regex missing("green 2x2|3437", std::regex::icase);
+  EXPECT_TRUE(std::regex_search(r.all(), missing)) << show(r);
+  const json plan = read_json("plan.json");
+  EXPECT_EQ(plan.value("status", ""), "no_plan");
+  ASSERT_TRUE(plan["reason"].is_string());
+  EXPECT_TRUE(std::regex_search(plan["reason"].get<std::string>(), missing)) << plan["reason"];
+}
+
+// ---------------------------------------------------------------------------
+// 7. Limits (exit 11).
+
+TEST_F(Cli, MaxStatesLimitExitsEleven) {
+  const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scene", kExamples + "/house-scene.ldr", "--config",
+                            "paper", "--max-states", "5", "--json", "plan.json"});
+  EXPECT_EQ(r.status, kExitLimit) << show(r);
+  const json plan = read_json("plan.json");
+  EXPECT_EQ(plan.value("schema", ""), "fabplan.plan/1");
+  EXPECT_EQ(plan.value("status", ""), "limit_reached");
+  ASSERT_TRUE(plan.contains("reason") && plan["reason"].is_string()) << plan.dump(1).substr(0, 1000);
+  EXPECT_FALSE(plan["reason"].get<std::string>().empty());
+}
+
+TEST_F(Cli, TimeLimitExitsEleven) {
+  const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scene", kExamples + "/house-scene.ldr", "--config",
+                            "paper", "--time-limit", "0.000001", "--json", "plan.json"});
+  EXPECT_EQ(r.status, kExitLimit) << show(r);
+  const json plan = read_json("plan.json");
+  EXPECT_EQ(plan.value("status", ""), "limit_reached");
+  ASSERT_TRUE(plan.contains("reason") && plan["reason"].is_string());
+  EXPECT_FALSE(plan["reason"].get<std::string>().empty());
+}
+
+TEST_F(Cli, TimeLimitWithFastConfigExitsEleven) {
+  const Result r = fabplan({"plan", "@house.ldr", "--time-limit", "0.000001", "--json", "plan.json"});
+  EXPECT_EQ(r.status, kExitLimit) << show(r);
+  EXPECT_EQ(read_json("plan.json").value("status", ""), "limit_reached");
+}
+
+// ---------------------------------------------------------------------------
+// 8. The plan on standard output.
+
+TEST_F(Cli, JsonToStandardOutput) {
+  const Result r = fabplan({"plan", "@diamond.ldr", "--json", "-"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(plan.is_discarded()) << "stdout is not JSON:\n" << show(r);
+  expect_solved_plan(plan, 8);
+  EXPECT_NE(r.err.find("Expanded"), std::string::npos) << show(r);
+}
+
+// ---------------------------------------------------------------------------
+// 9. modules, help, unknown options.
+
+TEST_F(Cli, ModulesListsPickupAndConfigs) {
+  const Result r = fabplan({"modules"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("duplo.pickup"), std::string::npos) << show(r);
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bfast\\b"))) << show(r);
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bpaper\\b"))) << show(r);
+}
+
+TEST_F(Cli, HelpExitsZero) {
+  const Result r = fabplan({"--help"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.all().find("plan"), std::string::npos) << show(r);
+  const Result p = fabplan({"plan", "--help"});
+  EXPECT_EQ(p.status, kExitSolved) << show(p);
+  EXPECT_NE(p.all().find("--scatter"), std::string::npos) << show(p);
+}
+
+TEST_F(Cli, UnknownOptionExitsTwenty) {
+  const Result r = fabplan({"plan", "--no-such-option"});
+  EXPECT_EQ(r.status, kExitBadInput) << show(r);
+  EXPECT_NE(r.all().find("--no-such-option"), std::string::npos) << show(r);
+  const Result n = fabplan({});
+  EXPECT_EQ(n.status, kExitBadInput) << show(n);
+  const Result u = fabplan({"frobnicate"});
+  EXPECT_EQ(u.status, kExitBadInput) << show(u);
+}
+
+// ---------------------------------------------------------------------------
+// 10. The MPD sample as a goal.
+
+TEST_F(Cli, MpdCornerOnItsScene) {
+  const std::string goal = kData + "/ldraw/duplo_corner.mpd";
+  const std::string scene = kE2e + "/duplo_corner_scene.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", scene, "--json", "plan.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = read_json("plan.json");
+  expect_solved_plan(plan, 10);
+  // Every goal part of the MPD (five, two from each use of the submodel) is filled.
+  std::vector<int> goal_lines;
+  for (const json& p : plan["parts"]) goal_lines.push_back(p.value("goal_line", -1));
+  EXPECT_EQ(goal_lines.size(), 5u) << plan["parts"].dump();
+  const Result v = fabplan({"validate", goal, scene, path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  EXPECT_EQ(v.out.rfind("VALID", 0), 0u) << show(v);
+}
+
+}  // namespace
