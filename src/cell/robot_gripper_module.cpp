@@ -1,13 +1,24 @@
 #include "cell/robot_gripper_module.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace fabplan::cell {
 
-RobotGripperModule::RobotGripperModule(std::vector<Manipulator> manipulators, const AttributeTable& table)
-    : manipulators_(std::move(manipulators)), table_(&table) {
+RobotGripperModule::RobotGripperModule(std::vector<Manipulator> manipulators)
+    : manipulators_(std::move(manipulators)) {
+  if (manipulators_.size() > kMaxManipulators) {
+    throw std::invalid_argument("a cell holds at most " + std::to_string(kMaxManipulators) + " manipulators");
+  }
   for (std::size_t k = 0; k < manipulators_.size(); ++k) {
-    if (manipulators_[k].kind == ManipulatorKind::kGripper) grippers_.push_back(static_cast<ManipulatorId>(k));
+    const Manipulator& m = manipulators_[k];
+    if (m.kind != ManipulatorKind::kGripper) continue;
+    if (m.mounted_on != kNoManipulator &&
+        (static_cast<std::size_t>(m.mounted_on) >= manipulators_.size() ||
+         manipulators_[static_cast<std::size_t>(m.mounted_on)].kind != ManipulatorKind::kRobot)) {
+      throw std::invalid_argument("gripper " + m.name + " is not mounted on a robot of the cell");
+    }
+    grippers_.push_back(static_cast<ManipulatorId>(k));
   }
 }
 
@@ -19,28 +30,16 @@ ManipulatorSet RobotGripperModule::team_of(ManipulatorId gripper) const {
   return set;
 }
 
-const std::vector<char>& RobotGripperModule::busy(const Situation& situation) const {
-  if (busy_valid_ && busy_hash_ == situation.hash()) return busy_;
-  busy_.assign(manipulators_.size(), 0);
-  for (AttributeId id : situation.ids()) {
-    const std::int16_t m = table_->traits(id).occupies;
-    if (m >= 0) busy_[static_cast<std::size_t>(m)] = 1;
-  }
-  busy_hash_ = situation.hash();
-  busy_valid_ = true;
-  return busy_;
-}
-
-void RobotGripperModule::assign(const ProcessAction& action, const Situation& situation,
+void RobotGripperModule::assign(const ProcessAction& action, const Situation&, ManipulatorMask busy,
                                 std::vector<ManipulatorSet>& out) const {
   if (action.holder != kNoManipulator) {
     out.push_back(team_of(action.holder));
     return;
   }
-  if (!(action.behaviours & kBehaviourGrasp)) return;
-  const std::vector<char>& b = busy(situation);
+  // Grasping needs a free gripper; moving alone (no parts to hold) any robot's gripper team.
   for (ManipulatorId g : grippers_) {
-    if (!b[static_cast<std::size_t>(g)]) out.push_back(team_of(g));
+    const bool free = !(busy >> g & 1);
+    if (free || !(action.behaviours & kBehaviourGrasp)) out.push_back(team_of(g));
   }
 }
 

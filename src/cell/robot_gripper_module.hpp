@@ -14,24 +14,20 @@ namespace fabplan::cell {
 
 class RobotGripperModule final : public ManipulatorModule {
  public:
-  RobotGripperModule(std::vector<Manipulator> manipulators, const AttributeTable& table);
+  // Throws std::invalid_argument for more than kMaxManipulators manipulators
+  // or a gripper mounted on something that is not a robot of the cell.
+  explicit RobotGripperModule(std::vector<Manipulator> manipulators);
   [[nodiscard]] std::string_view name() const override { return "cell.robot-gripper"; }
-  void assign(const ProcessAction& action, const Situation& situation,
+  void assign(const ProcessAction& action, const Situation& situation, ManipulatorMask busy,
               std::vector<ManipulatorSet>& out) const override;
 
   [[nodiscard]] const std::vector<Manipulator>& manipulators() const { return manipulators_; }
 
  private:
   [[nodiscard]] ManipulatorSet team_of(ManipulatorId gripper) const;
-  // Grippers kept busy by the situation's attributes (cached for the last situation asked about).
-  [[nodiscard]] const std::vector<char>& busy(const Situation& situation) const;
 
   std::vector<Manipulator> manipulators_;
   std::vector<ManipulatorId> grippers_;
-  const AttributeTable* table_;
-  mutable std::uint64_t busy_hash_ = 0;
-  mutable bool busy_valid_ = false;
-  mutable std::vector<char> busy_;
 };
 
 // The paper's cell with n robots: robot1..n, each with gripper1..n mounted.

@@ -38,4 +38,8 @@ struct ManipulatorSet {
 
 [[nodiscard]] const char* to_string(ManipulatorKind kind);
 
+// One bit per manipulator (a cell has at most 64).
+using ManipulatorMask = std::uint64_t;
+inline constexpr std::size_t kMaxManipulators = 64;
+
 }  // namespace fabplan

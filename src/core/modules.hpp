@@ -54,8 +54,9 @@ class ManipulatorModule {
  public:
   virtual ~ManipulatorModule() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
-  // Every set of manipulators able to run the action in the situation.
-  virtual void assign(const ProcessAction& action, const Situation& situation,
+  // Every set of manipulators able to run the action in the situation, where
+  // `busy` marks the manipulators its attributes keep occupied.
+  virtual void assign(const ProcessAction& action, const Situation& situation, ManipulatorMask busy,
                       std::vector<ManipulatorSet>& out) const = 0;
 };
 

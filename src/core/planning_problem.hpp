@@ -29,4 +29,7 @@ struct PlanningProblem {
 // counted is established beyond them (nothing held, nothing misplaced).
 [[nodiscard]] bool is_goal(const Situation& situation, const Situation& goal, const AttributeTable& table);
 
+// The manipulators a situation keeps busy (attributes with traits.occupies).
+[[nodiscard]] ManipulatorMask occupied_manipulators(const Situation& situation, const AttributeTable& table);
+
 }  // namespace fabplan

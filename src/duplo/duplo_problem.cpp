@@ -47,7 +47,7 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   deadlock_ = std::make_unique<DeadlockPredictor>(context_, *order_check_);
   pickup_ = std::make_unique<PickupSkill>(context_, options_.deadlock_veto ? deadlock_.get() : nullptr);
   place_ = std::make_unique<PlaceSkill>(context_);
-  manipulators_ = std::make_unique<cell::RobotGripperModule>(options_.cell, table_);
+  manipulators_ = std::make_unique<cell::RobotGripperModule>(options_.cell);
 
   problem_.attributes = &table_;
   problem_.part_count = parts_.parts.size();

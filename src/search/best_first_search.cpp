@@ -80,8 +80,8 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   const double w = config.heuristic_weight;
 
   std::vector<Node> nodes;
-  nodes.reserve(1024);
-  std::unordered_set<NodeIndex, NodeHash, NodeEqual> index(1024, NodeHash{&nodes}, NodeEqual{&nodes});
+  nodes.reserve(64);
+  std::unordered_set<NodeIndex, NodeHash, NodeEqual> index(64, NodeHash{&nodes}, NodeEqual{&nodes});
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
   std::uint64_t seq = 0;
   std::size_t memory = 0;

@@ -19,6 +19,7 @@ PaperCost::PaperCost(const PlanningProblem& problem, bool bottom_up)
     if (goal_flags_.size() <= id) goal_flags_.resize(id + 1, 0);
     goal_flags_[id] = 1;
   }
+  anchor(problem.goal, [](AttributeId) { return true; }, anchored_in_goal_);
 }
 
 template <typename Keep>
@@ -33,9 +34,10 @@ void PaperCost::anchor(const Situation& situation, Keep keep, std::vector<char>&
     const AttributeTraits& t = table.traits(id);
     if (!t.structural || !keep(id)) continue;
     const AttributeKey& k = table.key(id);
+    if (k.part_a < 0 || k.part_a >= n) continue;  // a fact about no part anchors nothing
     if (t.fixpoint) {
       fixed[k.part_a] = 1;
-    } else if (k.part_a != kNoPart && k.part_b != kNoPart) {
+    } else if (k.part_b >= 0 && k.part_b < n) {
       parent_[find_root(parent_, k.part_a)] = find_root(parent_, k.part_b);
     }
   }
@@ -75,9 +77,11 @@ int PaperCost::operator()(const Situation& situation) const {
   for (AttributeId id : situation.ids()) {
     const AttributeTraits& t = table.traits(id);
     const AttributeKey& k = table.key(id);
+    const bool part_known = k.part_a >= 0 && static_cast<std::size_t>(k.part_a) < problem_->part_count;
     if (in_goal(id)) {
-      if (t.structural && in_goal_structure_[k.part_a]) ++done;
-    } else if (t.counted && t.structural && in_situation_[k.part_a]) {
+      // Facts that tie no parts to a fixpoint, even in the goal, count as soon as they hold.
+      if (!t.structural || !part_known || !anchored_in_goal_[k.part_a] || in_goal_structure_[k.part_a]) ++done;
+    } else if (t.counted && t.structural && part_known && in_situation_[k.part_a]) {
       ++to_remove;
     }
   }

@@ -17,7 +17,7 @@ struct SearchConfig {
                                     // part cannot be placed anywhere by the only gripper)
 };
 
-// "paper", "fast" (the default), "astar-unit".
+// "fast" (the default) and "paper".
 [[nodiscard]] const std::vector<SearchConfig>& standard_configs();
 // nullptr when unknown.
 [[nodiscard]] const SearchConfig* find_config(const std::string& name);

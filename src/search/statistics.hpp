@@ -20,7 +20,7 @@ struct SearchStatistics {
   double search_ms = 0;
 };
 
-// "Expanded 53 situation(s), generated 410, pruned 12, search time 0.41 ms."
+// "Expanded 53 situation(s), generated 410, pruned 12, duplicates 0. Search time 0.410 ms."
 [[nodiscard]] std::string to_text(const SearchStatistics& stats);
 
 }  // namespace fabplan::search

@@ -6,6 +6,7 @@ std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector
   out.clear();
   PlanningProblem& p = *problem_;
   p.model->load(situation);
+  const ManipulatorMask busy = occupied_manipulators(situation, *p.attributes);
   std::uint64_t pruned = 0;
   for (std::size_t s = 0; s < p.skills.size(); ++s) {
     actions_.clear();
@@ -13,7 +14,7 @@ std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector
     for (ProcessAction& action : actions_) {
       action.skill = static_cast<std::uint16_t>(s);
       sets_.clear();
-      p.manipulator_module->assign(action, situation, sets_);
+      p.manipulator_module->assign(action, situation, busy, sets_);
       for (const ManipulatorSet& set : sets_) {
         transition_.clear();
         if (!p.skills[s]->apply(action, set, transition_)) continue;

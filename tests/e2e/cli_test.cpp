@@ -279,6 +279,53 @@ TEST_F(Cli, PythonValidatorOnScatteredScenes) {
   SUCCEED() << "checked inside Seeds/Scatter.HouseOnScatteredScene";
 }
 
+TEST_F(Cli, WriteSceneWritesTheScatteredScene) {
+  const std::string goal = kExamples + "/house.ldr";
+  const Result r =
+      fabplan({"plan", goal, "--scatter", "3", "--write-scene", "scene.ldr", "--json", "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = read_json("plan.json");
+  ASSERT_TRUE(plan["scene_ldraw"].is_string());
+  EXPECT_EQ(read_file(dir_ / "scene.ldr"), plan["scene_ldraw"].get<std::string>());
+  const Result v = fabplan({"validate", goal, path("scene.ldr"), path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  // The same plan replayed on a different scene breaks a rule (exit 1, not 0 or 20).
+  const Result w = fabplan({"validate", goal, kExamples + "/house-scene.ldr", path("plan.json")});
+  EXPECT_EQ(w.status, kExitPlanInvalid) << show(w);
+  EXPECT_EQ(w.out.rfind("INVALID: ", 0), 0u) << show(w);
+}
+
+TEST_F(Cli, ValidateDashNeedsSceneLdrawInThePlan) {
+  ASSERT_EQ(fabplan({"plan", "@diamond.ldr", "--json", "plan.json", "-q"}).status, kExitSolved);
+  const Result v = fabplan({"validate", "@diamond.ldr", "-", path("plan.json")});
+  EXPECT_EQ(v.status, kExitBadInput) << show(v);
+  EXPECT_NE(v.all().find("scene_ldraw"), std::string::npos) << show(v);
+}
+
+TEST_F(Cli, SceneAndScatterExcludeEachOther) {
+  const Result r = fabplan({"plan", "@diamond.ldr", "--scatter", "1", "--scene", "@diamond-scene.ldr"});
+  EXPECT_EQ(r.status, kExitBadInput) << show(r);
+  const Result n = fabplan({"plan", "@diamond.ldr", "--scatter", "-1"});
+  EXPECT_EQ(n.status, kExitBadInput) << show(n);
+}
+
+// --scatter-anywhere: "bricks may also lie on the goal's footprint (the plan clears the site)".
+TEST_F(Cli, ScatterAnywhereClearsTheSite) {
+  // BUG: for most seeds `fabplan plan examples/duplo/house.ldr --scatter 5 --scatter-anywhere`
+  // exits 10 "the search explored every reachable situation (99 expanded) without reaching
+  // the goal" (seeds 1,2,4..8 likewise; only 3 solves), and with --config paper it runs into
+  // the max-memory limit. The place skill only places parts at their goal poses, so a brick
+  // lying on the footprint can never be set aside, although plan-format.md allows
+  // "intermediate" places and a plan plainly exists. Exit 10 claims "no plan exists".
+  GTEST_SKIP() << "BUG: --scatter-anywhere gives no plan (exit 10) for most seeds: no set-aside moves";
+  const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scatter", "5", "--scatter-anywhere", "--json",
+                            "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  expect_solved_plan(read_json("plan.json"), 52);
+  const Result v = fabplan({"validate", kExamples + "/house.ldr", "-", path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+}
+
 // ---------------------------------------------------------------------------
 // 4. Every example with a -scene partner.
 
@@ -548,6 +595,24 @@ TEST_F(Cli, MpdCornerOnItsScene) {
   const Result v = fabplan({"validate", goal, scene, path("plan.json")});
   EXPECT_EQ(v.status, kExitSolved) << show(v);
   EXPECT_EQ(v.out.rfind("VALID", 0), 0u) << show(v);
+  // The Python checker is not asked: it does not know the DUPLO plate 40666
+  // ("INVALID: scene part 40666 unknown to this checker").
+}
+
+// The goal brick a part fills, named by goal_line, should tell the goal bricks apart.
+TEST_F(Cli, MpdGoalLinesTellSubmodelUsesApart) {
+  // BUG (or a gap in plan-format.md): both uses of the submodel "wall segment.ldr" give
+  // goal_line 25 (its red and main-colour bottom bricks) and goal_line 27 (both yellow top
+  // bricks): the line inside the submodel, not a chain like the scene ids ("11/25", "13/25").
+  // So `parts[].goal_line` does not identify the goal brick for an MPD goal.
+  GTEST_SKIP() << "BUG: MPD goal bricks from a submodel used twice share one goal_line";
+  const std::string goal = kData + "/ldraw/duplo_corner.mpd";
+  const Result r = fabplan({"plan", goal, "--scene", kE2e + "/duplo_corner_scene.ldr", "--json", "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  std::vector<std::string> lines;
+  for (const json& p : read_json("plan.json")["parts"]) lines.push_back(p["goal_line"].dump());
+  std::sort(lines.begin(), lines.end());
+  EXPECT_EQ(std::adjacent_find(lines.begin(), lines.end()), lines.end());
 }
 
 }  // namespace
