@@ -14,6 +14,11 @@ option(FABPLAN_BENCH "Build the benchmarks" ON)
 add_library(fabplan_warnings INTERFACE)
 target_compile_options(fabplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                                   $<$<BOOL:${FABPLAN_WERROR}>:-Werror>)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside std::string concatenation at -O2/-O3
+  # (GCC bug 105329).
+  target_compile_options(fabplan_warnings INTERFACE -Wno-restrict)
+endif()
 if(FABPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

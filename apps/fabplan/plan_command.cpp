@@ -1,6 +1,7 @@
 // fabplan plan: set up, search, print and write the plan.
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -72,7 +73,8 @@ int run_plan(PlanArgs& a) {
   text << "fabplan: " << in.goal_file << " on " << in.scene_file.value_or("a scattered scene") << ", "
        << in.goal.bricks.size() << " goal brick(s), config " << config.name << "\n";
   if (!a.quiet) text << sim::plan_to_text(*run.problem, plan);
-  if (plan.status != duplo::PlanStatus::kSolved) text << "No plan: " << plan.reason << "\n";
+  if (plan.status == duplo::PlanStatus::kNoPlan) text << "No plan: " << plan.reason << "\n";
+  if (plan.status == duplo::PlanStatus::kLimitReached) text << "Stopped: " << plan.reason << "\n";
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty()) {
     write_text_file(a.json_path, sim::plan_to_json(*run.problem, plan, info).dump(1) + "\n");
@@ -90,13 +92,29 @@ int run_plan(PlanArgs& a) {
 
 }  // namespace
 
+const CLI::Validator kNonNegative(
+    [](const std::string& text) {
+      return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos
+                 ? std::string()
+                 : "must be a non-negative integer, not '" + text + "'";
+    },
+    "SEED");
+const CLI::Validator kPositive(
+    [](const std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      return end && *end == '\0' && v > 0 && std::isfinite(v) ? std::string()
+                                                               : "must be a positive number, not '" + text + "'";
+    },
+    "POSITIVE");
+
 Command add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* sub = app.add_subcommand("plan", "plan the assembly of a goal model from a scene (default: the built-in house)");
   sub->add_option("goal", args->input.goal, "goal model (.ldr/.mpd), or @house.ldr / @diamond.ldr")->capture_default_str();
   auto* scene = sub->add_option("--scene", args->input.scene, "initial scene (.ldr/.mpd)");
   auto* scatter = sub->add_option("--scatter", args->scatter, "replace the scene with the paper's random set-up of this seed")
-                      ->check(CLI::NonNegativeNumber);
+                      ->check(kNonNegative);
   scene->excludes(scatter);
   sub->add_flag("--scatter-anywhere", args->input.scatter_anywhere,
                 "with --scatter: bricks may also lie on the goal's footprint (the plan clears the site)");
@@ -105,9 +123,11 @@ Command add_plan_command(CLI::App& app) {
       ->expected(2)->delimiter(',');
   sub->add_option("--config", args->config, "search configuration: fast or paper")->capture_default_str();
   sub->add_option("--json", args->json_path, "write the plan file (fabplan.plan/1) here; '-' = standard output");
-  sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)");
-  sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)");
+  sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)")
+      ->check(kPositive);
+  sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)")->check(kPositive);
   sub->add_option("--max-memory", args->max_memory_mb, "stop when the search holds this many MiB (exit 11)")
+      ->check(kPositive)
       ->capture_default_str();
   sub->add_option("--robots", args->robots, "robots in the default cell, each with a WSG 50 gripper")
       ->check(CLI::Range(1, 8))->capture_default_str();

@@ -1,11 +1,5 @@
 #include "duplo/layout.hpp"
 
-// GCC 12 at -O2/-O3 reports a false -Wrestrict inside std::string operator+ when
-// InputError's message is built inline (GCC bug 105329); harmless, silenced here.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
-
 #include <cmath>
 #include <cstdio>
 #include <map>

@@ -67,8 +67,14 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
     if (!moved[p]) continue;
     const duplo::DuploPart& part = parts.parts[p];
     json j{{"id", part.id}, {"part", part.shape->file}, {"color", part.colour}};
-    j["goal_line"] = part.goal_slot >= 0 ? json(parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)].line)
-                                         : json(nullptr);
+    if (part.goal_slot >= 0) {
+      const duplo::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
+      j["goal_line"] = g.line;
+      j["goal_id"] = g.id;  // tells apart two uses of one MPD submodel, which share goal_line
+    } else {
+      j["goal_line"] = nullptr;
+      j["goal_id"] = nullptr;
+    }
     part_list.push_back(j);
   }
   out["parts"] = part_list;

@@ -599,20 +599,17 @@ TEST_F(Cli, MpdCornerOnItsScene) {
   // ("INVALID: scene part 40666 unknown to this checker").
 }
 
-// The goal brick a part fills, named by goal_line, should tell the goal bricks apart.
-TEST_F(Cli, MpdGoalLinesTellSubmodelUsesApart) {
-  // BUG (or a gap in plan-format.md): both uses of the submodel "wall segment.ldr" give
-  // goal_line 25 (its red and main-colour bottom bricks) and goal_line 27 (both yellow top
-  // bricks): the line inside the submodel, not a chain like the scene ids ("11/25", "13/25").
-  // So `parts[].goal_line` does not identify the goal brick for an MPD goal.
-  GTEST_SKIP() << "BUG: MPD goal bricks from a submodel used twice share one goal_line";
-  const std::string goal = kData + "/ldraw/duplo_corner.mpd";
+// goal_line is the line of the goal brick's type-1 line, which two uses of one
+// submodel share; goal_id (the chain of line numbers, like scene ids) tells them apart.
+TEST_F(Cli, MpdGoalIdsTellSubmodelUsesApart) {  const std::string goal = kData + "/ldraw/duplo_corner.mpd";
   const Result r = fabplan({"plan", goal, "--scene", kE2e + "/duplo_corner_scene.ldr", "--json", "plan.json", "-q"});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
-  std::vector<std::string> lines;
-  for (const json& p : read_json("plan.json")["parts"]) lines.push_back(p["goal_line"].dump());
-  std::sort(lines.begin(), lines.end());
-  EXPECT_EQ(std::adjacent_find(lines.begin(), lines.end()), lines.end());
+  std::vector<std::string> ids;
+  const json plan = read_json("plan.json");
+  for (const json& p : plan["parts"]) ids.push_back(p["goal_id"].get<std::string>());
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
+  EXPECT_NE(std::find(ids.begin(), ids.end(), "11/6"), ids.end());
 }
 
 }  // namespace
