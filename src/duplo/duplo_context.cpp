@@ -23,6 +23,9 @@ void DuploContext::goal_targets(PartIndex p, std::vector<GridPose>& out) const {
     if (s.support == kPlatePart) {
       pose = GridPose{s.di, s.dj, 0, s.rot};
     } else {
+      // With hints only the goal pose itself: a goal-shaped sub-assembly built
+      // on parts lying elsewhere has to be taken apart again (single grasp).
+      if (hints && !world->built(s.support)) continue;
       if (world->state(s.support) != PartState::kStanding) continue;
       const GridPose& sp = world->pose(s.support);
       if (sp.rot != s.support_rot) continue;  // the offset only holds for the goal's orientation

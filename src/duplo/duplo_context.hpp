@@ -11,6 +11,7 @@
 #include "duplo/duplo_parts.hpp"
 #include "duplo/duplo_world.hpp"
 #include "duplo/finger_geometry.hpp"
+#include "duplo/set_aside.hpp"
 
 namespace fabplan::duplo {
 
@@ -34,6 +35,8 @@ struct DuploContext {
   FingerGeometry fingers;
   bool hints = false;  // skip actions that provably lead nowhere (single gripper)
   std::vector<std::vector<GoalSupport>> goal_supports;  // per part
+  const SetAside* set_aside = nullptr;
+  int aside_places = 2;  // free places offered to a held part that cannot go to its goal
 
   [[nodiscard]] int gripper_count() const;
   [[nodiscard]] ManipulatorId gripper_of(const ManipulatorSet& set) const;

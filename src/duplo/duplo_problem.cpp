@@ -31,6 +31,7 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   context_.manipulators = &options_.cell;
   context_.fingers = options_.fingers;
   context_.hints = options_.skill_hints;
+  context_.aside_places = options_.skill_hints ? 1 : 2;  // with hints: the best place only
 
   analyzer_ = std::make_unique<BrickAnalyzer>(context_);
   std::vector<AttributeId> ids;
@@ -44,6 +45,8 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   world_ = std::make_unique<DuploWorld>(parts_, table_, context_.types, problem_.goal);
   context_.world = world_.get();
   order_check_ = std::make_unique<AssemblyOrderCheck>(parts_, options_.fingers);
+  set_aside_ = std::make_unique<SetAside>(parts_, options_.fingers);
+  context_.set_aside = options_.set_aside ? set_aside_.get() : nullptr;
   deadlock_ = std::make_unique<DeadlockPredictor>(context_, *order_check_);
   pickup_ = std::make_unique<PickupSkill>(context_, options_.deadlock_veto ? deadlock_.get() : nullptr);
   place_ = std::make_unique<PlaceSkill>(context_);

@@ -25,6 +25,7 @@ struct DuploOptions {
   FingerGeometry fingers;
   bool skill_hints = false;
   bool deadlock_veto = false;  // with skill_hints: the pick hint also asks deadlock prediction
+  bool set_aside = true;       // held parts that cannot go to their goal may wait aside
   std::vector<Manipulator> cell = cell::default_cell(1);
 };
 
@@ -55,6 +56,7 @@ class DuploProblem {
   PlanningProblem problem_;
   std::unique_ptr<DuploWorld> world_;
   std::unique_ptr<AssemblyOrderCheck> order_check_;
+  std::unique_ptr<SetAside> set_aside_;
   std::unique_ptr<BrickAnalyzer> analyzer_;
   std::unique_ptr<PickupSkill> pickup_;
   std::unique_ptr<PlaceSkill> place_;

@@ -118,6 +118,25 @@ void DuploWorld::parts_below(const Box& b, std::vector<PartIndex>& out) const {
   }
 }
 
+int DuploWorld::used_columns(int i0, int j0, int ex, int ez) const {
+  // Window: the plate and one cell around it; sat(a, b) counts columns with i < a, j < b.
+  const int w = parts_->plate.nx + 2;
+  const int d = parts_->plate.nz + 2;
+  auto at = [&](int a, int b) -> int& { return used_sat_[static_cast<std::size_t>(a + b * (w + 1))]; };
+  if (used_sat_generation_ != generation_ || used_sat_.empty()) {
+    used_sat_.assign(static_cast<std::size_t>((w + 1) * (d + 1)), 0);
+    for (int b = 1; b <= d; ++b) {
+      for (int a = 1; a <= w; ++a) {
+        at(a, b) = at(a - 1, b) + at(a, b - 1) - at(a - 1, b - 1) + (grid_.column_used(a - 2, b - 2) ? 1 : 0);
+      }
+    }
+    used_sat_generation_ = generation_;
+  }
+  const int a0 = std::clamp(i0 + 1, 0, w), a1 = std::clamp(i0 + ex + 1, 0, w);
+  const int b0 = std::clamp(j0 + 1, 0, d), b1 = std::clamp(j0 + ez + 1, 0, d);
+  return at(a1, b1) - at(a0, b1) - at(a1, b0) + at(a0, b0);
+}
+
 bool DuploWorld::any_part_below(const Box& b) const {
   if (static_cast<std::size_t>(b.level) >= by_top_.size()) return false;
   for (PartIndex p : by_top_[static_cast<std::size_t>(b.level)]) {

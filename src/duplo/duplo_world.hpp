@@ -39,6 +39,11 @@ class DuploWorld final : public SituationModel {
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
   [[nodiscard]] OccupancyGrid& grid() { return grid_; }
   [[nodiscard]] const std::vector<PartIndex>& held_parts() const { return held_; }
+  // How many stud columns in [i0, i0+ex) x [j0, j0+ez) hold anything, for
+  // rectangles within one cell of the plate; a summed-area table built on
+  // first use after each load, so each question costs four look-ups.
+  [[nodiscard]] int used_columns(int i0, int j0, int ex, int ez) const;
+
   // Changes with every load: lets readers cache per-situation results.
   [[nodiscard]] std::uint64_t generation() const { return generation_; }
 
@@ -87,6 +92,8 @@ class DuploWorld final : public SituationModel {
   std::vector<std::pair<PartIndex, AttributeId>> pairs_;
   std::vector<PartIndex> queue_;
   std::uint64_t generation_ = 0;
+  mutable std::vector<int> used_sat_;
+  mutable std::uint64_t used_sat_generation_ = 0;
 };
 
 }  // namespace fabplan::duplo

@@ -48,6 +48,12 @@ class OccupancyGrid {
   // cells beside the two faces perpendicular to that axis, along the whole
   // face, must be empty at the box's levels and above.
   [[nodiscard]] bool finger_strips_free(const Box& box, int axis, int strip) const;
+  // Whether anything occupies the column at (i, j).
+  [[nodiscard]] bool column_used(int i, int j) const {
+    if (!in_grid(i, j)) return false;
+    const Column& c = columns_[index(i, j)];
+    return (c.lo | c.hi) != 0;
+  }
 
  private:
   struct Column {

@@ -1,5 +1,7 @@
 #include "duplo/pickup_skill.hpp"
 
+#include <optional>
+
 #include "duplo/grip_rules.hpp"
 
 namespace fabplan::duplo {
@@ -8,25 +10,45 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
   const DuploWorld& world = *context_->world;
   const bool hints = context_->hints && context_->gripper_count() == 1;
   if (hints && !world.held_parts().empty()) return;  // the only gripper is busy
+  // With the hint, parts lying on the goal's site are cleared first: they must
+  // move anyway, and nothing on the site can be finished while they lie there.
+  std::vector<ProcessAction> clearing;
   for (PartIndex p = 1; p < static_cast<PartIndex>(world.part_count()); ++p) {
     if (world.state(p) != PartState::kStanding) continue;
     const PartShape& shape = *world.parts().parts[p].shape;
     const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
+    const bool in_the_way = hints && context_->set_aside && context_->set_aside->in_the_way(world, p);
+    const bool maybe_in_the_way =
+        hints && context_->set_aside && context_->set_aside->maybe_in_the_way(world, p);
+    std::optional<ProcessAction> aside;
     bool proposed = false;
     for (int local = 0; local < grasps; ++local) {
       const auto axis = pick_axis(world, context_->fingers, p, local);
       if (!axis) continue;
-      // With the hint, one grasp that gets the part to its goal is enough: both
-      // lead to the same situation once it is placed.
-      if (hints && (proposed || !can_go_to_goal_after_lifting(p, local))) continue;
-      proposed = true;
       ProcessAction a;
       a.kind = kActionPick;
       a.behaviours = kBehaviourMove | kBehaviourGrasp;
       a.args = {p, local, *axis, 0, 0, 0};
-      out.push_back(a);
+      if (!hints) {
+        out.push_back(a);
+        continue;
+      }
+      // One grasp that gets the part to its goal is enough: every such grasp
+      // leads to the same situation once the part is placed.
+      if (proposed) continue;
+      if (can_go_to_goal_after_lifting(p, local)) {
+        (in_the_way ? clearing : out).push_back(a);
+        proposed = true;
+      } else if (maybe_in_the_way && !aside) {
+        aside = a;
+      }
     }
+    // Beside the footprint, moving it aside is one option among the others.
+    if (!proposed && aside) (in_the_way ? clearing : out).push_back(*aside);
   }
+  // Clearing moves commute: one at a time, in part order, spares the search
+  // every permutation of them.
+  if (!clearing.empty()) out.assign(1, clearing.front());
 }
 
 bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) const {

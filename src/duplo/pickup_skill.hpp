@@ -23,9 +23,10 @@ class PickupSkill final : public SkillModule {
 
  private:
   // The skill hint (one gripper, single grasp): a pick is worth proposing only
-  // when the part can go straight to its goal pose. Nothing else can change the
-  // world while the only gripper holds it, and putting a part down anywhere
-  // but its goal only has to be undone later.
+  // when the part can go straight to its goal pose, or lies on the goal's
+  // site (its footprint, or beside it where fingers need room). Parts on the
+  // footprint are cleared first. Nothing else can change the world while the only gripper holds it,
+  // and putting any other part down elsewhere only has to be undone later.
   [[nodiscard]] bool can_go_to_goal_after_lifting(PartIndex p, int local_axis) const;
 
   const DuploContext* context_;

@@ -8,18 +8,29 @@ void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& out) cons
   const DuploWorld& world = *context_->world;
   std::vector<GridPose> targets;
   for (PartIndex p : world.held_parts()) {
-    targets.clear();
-    context_->goal_targets(p, targets);
-    for (const GridPose& t : targets) {
+    auto propose_at = [&](const GridPose& t) {
       const auto axis = place_axis(world, context_->fingers, p, world.grip_axis(p), t);
-      if (!axis) continue;
+      if (!axis) return false;
       ProcessAction a;
       a.kind = kActionPlace;
       a.behaviours = kBehaviourMove | kBehaviourRelease;
       a.holder = world.holder(p);
       a.args = {p, t.i, t.j, t.level, t.rot, *axis};
       out.push_back(a);
+      return true;
+    };
+    targets.clear();
+    context_->goal_targets(p, targets);
+    const auto& goal = context_->parts->parts[p].goal_pose;
+    bool to_goal = false;
+    for (const GridPose& t : targets) {
+      if (propose_at(t) && goal && t == *goal) to_goal = true;
     }
+    // A part that can go nowhere the goal wants waits aside.
+    if (to_goal || !context_->set_aside) continue;
+    targets.clear();
+    context_->set_aside->places(world, p, context_->aside_places, targets);
+    for (const GridPose& t : targets) propose_at(t);
   }
 }
 

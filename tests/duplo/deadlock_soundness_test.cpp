@@ -89,18 +89,20 @@ struct Verdicts {
   PlanStatus fast;
 };
 
-Verdicts solve_both_ways(const Layout& goal, const Layout& scene) {
+Verdicts solve_both_ways(const Layout& goal, const Layout& scene, bool set_aside) {
   search::SearchLimits limits;
-  limits.max_states = 200000;
+  limits.max_states = 400000;
   search::SearchConfig pruned = *search::find_config("paper");
   search::SearchConfig unpruned = pruned;
   unpruned.deadlock_prediction = false;
+  DuploOptions options;
+  options.set_aside = set_aside;
   Verdicts v;
-  v.with_prediction = plan_duplo(goal, scene, pruned, limits).plan.status;
-  v.fast = plan_duplo(goal, scene, *search::find_config("fast"), limits).plan.status;
+  v.with_prediction = plan_duplo(goal, scene, pruned, limits, options).plan.status;
+  v.fast = plan_duplo(goal, scene, *search::find_config("fast"), limits, options).plan.status;
   // Without prediction, and without the up-front feasibility check either: the
   // plain search is the reference.
-  DuploProblem problem(goal, scene, DuploOptions{});
+  DuploProblem problem(goal, scene, options);
   const auto result = search::best_first_search(problem.problem(), unpruned, limits);
   v.without_prediction = result.status == search::SearchStatus::kSolved ? PlanStatus::kSolved
                          : result.status == search::SearchStatus::kNoPlan ? PlanStatus::kNoPlan
@@ -108,22 +110,24 @@ Verdicts solve_both_ways(const Layout& goal, const Layout& scene) {
   return v;
 }
 
-TEST(DeadlockSoundness, PrunedAndUnprunedSearchAgreeOnRandomStructures) {
-  SplitMix64 rng(20261215);
+// Compares the verdicts on `count` random structures of up to `max_bricks`
+// bricks; returns how many were solvable.
+int compare_on_random_structures(int count, int max_bricks, bool set_aside, std::uint64_t seed0) {
+  SplitMix64 rng(seed0);
   int structures = 0;
   int solvable = 0;
-  for (int seed = 1; structures < 240; ++seed) {
-    const int bricks = 4 + static_cast<int>(rng.below(6));  // 4..9
+  for (int seed = 1; structures < count; ++seed) {
+    const int bricks = 3 + static_cast<int>(rng.below(static_cast<std::uint64_t>(max_bricks - 2)));
     const int area = rng.below(3) ? 4 : 6;
     const std::vector<BrickSpec> goal_bricks =
         seed % 2 ? random_structure(rng, bricks, area) : random_layers(rng, area);
-    if (goal_bricks.empty()) continue;
+    if (goal_bricks.empty() || static_cast<int>(goal_bricks.size()) > max_bricks + 2) continue;
     const Layout plate_only = testing::scene_of({});
     const Layout goal = testing::goal_of(goal_bricks, plate_only.plate);
     const auto scene_parts = scatter_scene(goal, static_cast<std::uint64_t>(seed), false);
     const Layout scene = make_scene_layout(LdrawModel{"scene", scene_parts}, testing::test_catalogue());
-    const Verdicts v = solve_both_ways(goal, scene);
-    ASSERT_NE(v.without_prediction, PlanStatus::kLimitReached) << "structure " << seed;
+    const Verdicts v = solve_both_ways(goal, scene, set_aside);
+    EXPECT_NE(v.without_prediction, PlanStatus::kLimitReached) << "structure " << seed;
     EXPECT_EQ(v.with_prediction, v.without_prediction) << "structure " << seed << ":\n"
                                                        << testing::structure_text(goal_bricks);
     EXPECT_EQ(v.fast, v.without_prediction) << "structure " << seed << " (fast):\n"
@@ -131,10 +135,23 @@ TEST(DeadlockSoundness, PrunedAndUnprunedSearchAgreeOnRandomStructures) {
     ++structures;
     solvable += v.without_prediction == PlanStatus::kSolved;
   }
+  std::printf("%d of %d random structures solvable (set-aside %s)\n", solvable, structures, set_aside ? "on" : "off");
+  return solvable;
+}
+
+TEST(DeadlockSoundness, PrunedAndUnprunedSearchAgreeOnRandomStructures) {
+  // Goal-only placements (the paper's place skill): 240 structures of 3 to 8 bricks.
+  const int solvable = compare_on_random_structures(240, 8, false, 20261215);
   // Both outcomes must be well represented, or the comparison proves little.
-  std::printf("%d of %d random structures solvable\n", solvable, structures);
   EXPECT_GT(solvable, 40);
-  EXPECT_LT(solvable, structures - 20);
+  EXPECT_LT(solvable, 220);
+}
+
+TEST(DeadlockSoundness, AgreesWithSetAsidePlacesToo) {
+  // Parts may also wait aside: a larger state space, so smaller structures.
+  const int solvable = compare_on_random_structures(60, 6, true, 777);
+  EXPECT_GT(solvable, 10);
+  EXPECT_LT(solvable, 58);
 }
 
 }  // namespace

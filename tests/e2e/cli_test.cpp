@@ -311,19 +311,18 @@ TEST_F(Cli, SceneAndScatterExcludeEachOther) {
 
 // --scatter-anywhere: "bricks may also lie on the goal's footprint (the plan clears the site)".
 TEST_F(Cli, ScatterAnywhereClearsTheSite) {
-  // BUG: for most seeds `fabplan plan examples/duplo/house.ldr --scatter 5 --scatter-anywhere`
-  // exits 10 "the search explored every reachable situation (99 expanded) without reaching
-  // the goal" (seeds 1,2,4..8 likewise; only 3 solves), and with --config paper it runs into
-  // the max-memory limit. The place skill only places parts at their goal poses, so a brick
-  // lying on the footprint can never be set aside, although plan-format.md allows
-  // "intermediate" places and a plan plainly exists. Exit 10 claims "no plan exists".
-  GTEST_SKIP() << "BUG: --scatter-anywhere gives no plan (exit 10) for most seeds: no set-aside moves";
-  const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scatter", "5", "--scatter-anywhere", "--json",
-                            "plan.json", "-q"});
-  ASSERT_EQ(r.status, kExitSolved) << show(r);
-  expect_solved_plan(read_json("plan.json"), 52);
-  const Result v = fabplan({"validate", kExamples + "/house.ldr", "-", path("plan.json")});
-  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  for (const char* seed : {"1", "2", "5", "8"}) {
+    const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scatter", seed, "--scatter-anywhere", "--json",
+                              "plan.json", "-q"});
+    ASSERT_EQ(r.status, kExitSolved) << "seed " << seed << "\n" << show(r);
+    const json plan = read_json("plan.json");
+    ASSERT_GE(plan["steps"].size(), 52u) << "seed " << seed;
+    bool aside = false;
+    for (const json& s : plan["steps"]) aside = aside || s.value("target", "") == "intermediate";
+    EXPECT_TRUE(aside) << "seed " << seed << ": nothing set aside";
+    const Result v = fabplan({"validate", kExamples + "/house.ldr", "-", path("plan.json"), "--single-grasp"});
+    EXPECT_EQ(v.status, kExitSolved) << "seed " << seed << "\n" << show(v);
+  }
 }
 
 // ---------------------------------------------------------------------------

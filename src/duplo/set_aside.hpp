@@ -1,0 +1,40 @@
+#pragma once
+// Clearing the site: parts that lie where the goal will stand (or where its
+// fingers will need room) have to be moved out of the way, and a held part
+// that cannot go to its goal yet needs somewhere to wait. The skill proposes a
+// small set of good free places for that, not every cell: on the plate, off
+// the goal's footprint and finger room, with a free stud around them so they
+// block no other pick, nearest first to where the part lay in the scene.
+
+#include <vector>
+
+#include "duplo/duplo_world.hpp"
+#include "duplo/finger_geometry.hpp"
+
+namespace fabplan::duplo {
+
+class SetAside {
+ public:
+  SetAside(const DuploParts& parts, const FingerGeometry& fingers);
+
+  // Standing part p, not built, lying on the goal's footprint: it must move.
+  [[nodiscard]] bool in_the_way(const DuploWorld& world, PartIndex p) const;
+  // ... or beside it, where the fingers of a goal brick may need room: it may have to move.
+  [[nodiscard]] bool maybe_in_the_way(const DuploWorld& world, PartIndex p) const;
+
+  // Up to `count` free level-0 poses for part p (held, so not in the grid).
+  void places(const DuploWorld& world, PartIndex p, int count, std::vector<GridPose>& out) const;
+
+ private:
+  [[nodiscard]] static bool touches(const std::vector<char>& mask, const Plate& plate, const Box& box);
+  // Keep-out cells in a rectangle on the plate (summed-area table).
+  [[nodiscard]] int keep_out_count(int i0, int j0, int ex, int ez) const;
+
+  const DuploParts* parts_;
+  FingerGeometry fingers_;
+  std::vector<char> footprint_;  // plate cells under the goal
+  std::vector<char> keep_out_;   // ... and its finger strips
+  std::vector<int> keep_out_sat_;
+};
+
+}  // namespace fabplan::duplo
