@@ -21,6 +21,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(FABPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # The sanitizers' instrumentation makes GCC 12 report -Wmaybe-uninitialized
+  # inside the standard library (std::regex, std::function), not in our code.
+  target_compile_options(fabplan_warnings INTERFACE -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
