@@ -3,7 +3,7 @@
 # nothing that is already there. Safe to run again.
 set -euo pipefail
 
-packages=(build-essential cmake ninja-build pkg-config python3
+packages=(build-essential cmake ninja-build pkg-config python3 clang-format clang-tidy
           libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev)
 

@@ -51,8 +51,9 @@ std::string read_text(const std::string& path) {
 duplo::LdrawModel read_model(const std::string& path) {
   if (const BuiltIn* b = find_built_in(path)) return duplo::parse_ldraw(b->text(), path);
   if (!path.empty() && path[0] == '@') {
-    throw InputError(path, 0, "no such built-in example (there are @house.ldr, @house-scene.ldr, @diamond.ldr, "
-                              "@diamond-scene.ldr)");
+    throw InputError(path, 0,
+                     "no such built-in example (there are @house.ldr, @house-scene.ldr, @diamond.ldr, "
+                     "@diamond-scene.ldr)");
   }
   return duplo::read_ldraw_file(path);
 }
@@ -78,13 +79,12 @@ Inputs load_inputs(const InputOptions& options) {
     plate.part = plate_part;
     plate.colour = 71;
     plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    const duplo::Layout plate_only =
-        duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, in.catalogue);
+    const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, in.catalogue);
     in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at);
     const auto parts = duplo::scatter_scene(in.goal, *options.scatter_seed, options.scatter_anywhere);
     const std::string name = "scatter-" + std::to_string(*options.scatter_seed) + ".ldr";
-    in.scene_ldraw = duplo::write_ldraw(parts, "fabplan scatter scene, seed " +
-                                                   std::to_string(*options.scatter_seed) + ", for " + options.goal);
+    in.scene_ldraw = duplo::write_ldraw(
+        parts, "fabplan scatter scene, seed " + std::to_string(*options.scatter_seed) + ", for " + options.goal);
     in.scene = duplo::make_scene_layout(duplo::parse_ldraw(*in.scene_ldraw, name), in.catalogue);
   } else {
     duplo::LdrawModel scene_model;

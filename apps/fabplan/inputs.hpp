@@ -17,12 +17,12 @@ namespace fabplan::app {
 
 struct InputOptions {
   std::string goal = "@house.ldr";
-  std::optional<std::string> scene;          // default: the goal's bundled scene for built-ins
-  std::optional<std::string> scene_text;     // scene given as LDraw text (a plan's scene_ldraw)
+  std::optional<std::string> scene;       // default: the goal's bundled scene for built-ins
+  std::optional<std::string> scene_text;  // scene given as LDraw text (a plan's scene_ldraw)
   std::optional<std::uint64_t> scatter_seed;
   bool scatter_anywhere = false;
   std::optional<std::array<int, 2>> at;
-  std::optional<std::string> parts_file;     // extra catalogue rows
+  std::optional<std::string> parts_file;  // extra catalogue rows
 };
 
 struct Inputs {

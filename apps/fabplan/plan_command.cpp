@@ -1,8 +1,8 @@
 // fabplan plan: set up, search, print and write the plan.
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -83,9 +83,12 @@ int run_plan(PlanArgs& a) {
   const double process_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   text << "Command time: " << process_ms << " ms.\n";
   switch (plan.status) {
-    case duplo::PlanStatus::kSolved: return kExitSolved;
-    case duplo::PlanStatus::kNoPlan: return kExitNoPlan;
-    case duplo::PlanStatus::kLimitReached: return kExitLimit;
+    case duplo::PlanStatus::kSolved:
+      return kExitSolved;
+    case duplo::PlanStatus::kNoPlan:
+      return kExitNoPlan;
+    case duplo::PlanStatus::kLimitReached:
+      return kExitLimit;
   }
   return kExitInternal;
 }
@@ -104,23 +107,27 @@ const CLI::Validator kPositive(
       char* end = nullptr;
       const double v = std::strtod(text.c_str(), &end);
       return end && *end == '\0' && v > 0 && std::isfinite(v) ? std::string()
-                                                               : "must be a positive number, not '" + text + "'";
+                                                              : "must be a positive number, not '" + text + "'";
     },
     "POSITIVE");
 
 Command add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* sub = app.add_subcommand("plan", "plan the assembly of a goal model from a scene (default: the built-in house)");
-  sub->add_option("goal", args->input.goal, "goal model (.ldr/.mpd), or @house.ldr / @diamond.ldr")->capture_default_str();
+  CLI::App* sub =
+      app.add_subcommand("plan", "plan the assembly of a goal model from a scene (default: the built-in house)");
+  sub->add_option("goal", args->input.goal, "goal model (.ldr/.mpd), or @house.ldr / @diamond.ldr")
+      ->capture_default_str();
   auto* scene = sub->add_option("--scene", args->input.scene, "initial scene (.ldr/.mpd)");
-  auto* scatter = sub->add_option("--scatter", args->scatter, "replace the scene with the paper's random set-up of this seed")
-                      ->check(kNonNegative);
+  auto* scatter =
+      sub->add_option("--scatter", args->scatter, "replace the scene with the paper's random set-up of this seed")
+          ->check(kNonNegative);
   scene->excludes(scatter);
   sub->add_flag("--scatter-anywhere", args->input.scatter_anywhere,
                 "with --scatter: bricks may also lie on the goal's footprint (the plan clears the site)");
   sub->add_option("--write-scene", args->write_scene, "with --scatter: also write the generated scene to this file");
   sub->add_option("--at", args->at, "stud cell I J of the minimum corner of a goal without a base plate")
-      ->expected(2)->delimiter(',');
+      ->expected(2)
+      ->delimiter(',');
   sub->add_option("--config", args->config, "search configuration: fast or paper")->capture_default_str();
   sub->add_option("--json", args->json_path, "write the plan file (fabplan.plan/1) here; '-' = standard output");
   sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)")
@@ -130,7 +137,8 @@ Command add_plan_command(CLI::App& app) {
       ->check(kPositive)
       ->capture_default_str();
   sub->add_option("--robots", args->robots, "robots in the default cell, each with a WSG 50 gripper")
-      ->check(CLI::Range(1, 8))->capture_default_str();
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
   sub->add_flag("--no-deadlock-prediction", args->no_deadlock_prediction, "switch early deadlock prediction off");
   sub->add_flag("--no-bottom-up", args->no_bottom_up, "switch the bottom-up preference of the cost estimate off");
   sub->add_option("--parts", args->input.parts_file, "extra part catalogue rows (TSV as data/duplo/duplo_parts.tsv)");

@@ -5,8 +5,7 @@
 
 namespace fabplan::cell {
 
-RobotGripperModule::RobotGripperModule(std::vector<Manipulator> manipulators)
-    : manipulators_(std::move(manipulators)) {
+RobotGripperModule::RobotGripperModule(std::vector<Manipulator> manipulators) : manipulators_(std::move(manipulators)) {
   if (manipulators_.size() > kMaxManipulators) {
     throw std::invalid_argument("a cell holds at most " + std::to_string(kMaxManipulators) + " manipulators");
   }

@@ -31,10 +31,10 @@ struct AttributeKey {
 
 // Properties the search needs to know about an attribute, fixed at interning.
 struct AttributeTraits {
-  bool fixpoint = false;    // anchors part_a in the world (bottom-up preference counts from these)
-  bool structural = true;   // relates parts of the product (a grasp relates a part and a gripper: false)
-  bool counted = true;      // must be gone before the goal is reached when the goal does not want it
-                            // (false for facts about parts the goal does not use)
+  bool fixpoint = false;       // anchors part_a in the world (bottom-up preference counts from these)
+  bool structural = true;      // relates parts of the product (a grasp relates a part and a gripper: false)
+  bool counted = true;         // must be gone before the goal is reached when the goal does not want it
+                               // (false for facts about parts the goal does not use)
   std::int16_t occupies = -1;  // manipulator this attribute keeps busy (a gripper that holds), or -1
 };
 

@@ -4,8 +4,10 @@ namespace fabplan {
 
 const char* to_string(ManipulatorKind kind) {
   switch (kind) {
-    case ManipulatorKind::kRobot: return "robot";
-    case ManipulatorKind::kGripper: return "gripper";
+    case ManipulatorKind::kRobot:
+      return "robot";
+    case ManipulatorKind::kGripper:
+      return "gripper";
   }
   return "?";
 }

@@ -27,8 +27,7 @@ class AnalyzerModule {
   virtual ~AnalyzerModule() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
   // Appends the attributes the plan establishes.
-  virtual void analyze(const ConstructionPlan& plan, AttributeTable& table,
-                       std::vector<AttributeId>& out) const = 0;
+  virtual void analyze(const ConstructionPlan& plan, AttributeTable& table, std::vector<AttributeId>& out) const = 0;
 };
 
 // The domain's derived view of one situation (geometry, occupancy), loaded
@@ -46,8 +45,7 @@ class SkillModule {
   // Process actions possible in the situation the domain's model has loaded.
   virtual void propose(const Situation& situation, std::vector<ProcessAction>& out) const = 0;
   // The change when `action` runs with `manipulators`; false when it cannot.
-  virtual bool apply(const ProcessAction& action, const ManipulatorSet& manipulators,
-                     Transition& out) const = 0;
+  virtual bool apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const = 0;
 };
 
 class ManipulatorModule {

@@ -20,9 +20,9 @@ enum Behaviour : std::uint8_t {
 };
 
 struct ProcessAction {
-  std::uint16_t skill = 0;       // index of the proposing skill in PlanningProblem::skills
-  std::uint16_t kind = 0;        // the skill's own action kind
-  std::uint8_t behaviours = 0;   // Behaviour bits needed
+  std::uint16_t skill = 0;                // index of the proposing skill in PlanningProblem::skills
+  std::uint16_t kind = 0;                 // the skill's own action kind
+  std::uint8_t behaviours = 0;            // Behaviour bits needed
   ManipulatorId holder = kNoManipulator;  // must be performed by this gripper (it holds the parts)
   std::array<std::int32_t, 6> args{};     // the skill's parameters: parts, axis, target
   friend bool operator==(const ProcessAction&, const ProcessAction&) = default;

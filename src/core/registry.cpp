@@ -6,11 +6,16 @@ namespace fabplan {
 
 const char* to_string(ModuleRole role) {
   switch (role) {
-    case ModuleRole::kAnalyzer: return "analyzer";
-    case ModuleRole::kSkill: return "skill";
-    case ModuleRole::kManipulator: return "manipulator";
-    case ModuleRole::kFilter: return "filter";
-    case ModuleRole::kWorldModel: return "world model";
+    case ModuleRole::kAnalyzer:
+      return "analyzer";
+    case ModuleRole::kSkill:
+      return "skill";
+    case ModuleRole::kManipulator:
+      return "manipulator";
+    case ModuleRole::kFilter:
+      return "filter";
+    case ModuleRole::kWorldModel:
+      return "world model";
   }
   return "?";
 }

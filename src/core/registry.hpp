@@ -13,8 +13,8 @@ enum class ModuleRole { kAnalyzer, kSkill, kManipulator, kFilter, kWorldModel };
 [[nodiscard]] const char* to_string(ModuleRole role);
 
 struct ModuleOption {
-  std::string name;     // "--grasp"
-  std::string values;   // "single"
+  std::string name;    // "--grasp"
+  std::string values;  // "single"
   std::string meaning;
 };
 

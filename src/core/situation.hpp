@@ -26,9 +26,7 @@ class Situation {
   [[nodiscard]] Situation changed(std::span<const AttributeId> removed, std::span<const AttributeId> added,
                                   const AttributeTable& table) const;
 
-  friend bool operator==(const Situation& a, const Situation& b) {
-    return a.hash_ == b.hash_ && a.ids_ == b.ids_;
-  }
+  friend bool operator==(const Situation& a, const Situation& b) { return a.hash_ == b.hash_ && a.ids_ == b.ids_; }
 
  private:
   std::vector<AttributeId> ids_;

@@ -27,9 +27,7 @@ OccupancyGrid goal_window(const DuploParts& parts, int strip) {
 }
 
 // Whether `blocker` lies over any cell of `box` (goal boxes never intersect).
-bool covers(const Box& blocker, const Box& box) {
-  return blocker.overlaps_footprint(box) && blocker.top() > box.top();
-}
+bool covers(const Box& blocker, const Box& box) { return blocker.overlaps_footprint(box) && blocker.top() > box.top(); }
 
 // Whether `blocker` sits in a finger strip of `box` for `axis`, at the box's
 // levels or above.
@@ -134,15 +132,15 @@ bool AssemblyOrderCheck::still_completes_with_first(const InsertionOrder& order,
     if (covers(pb, rb)) return false;
     std::uint8_t axes = order.free_axes[k];
     for (int axis = 0; axis < 2; ++axis) {
-      if ((axes >> axis & 1) && in_strip(pb, rb, axis, fingers_.strip_cells)) axes &= static_cast<std::uint8_t>(~(1 << axis));
+      if ((axes >> axis & 1) && in_strip(pb, rb, axis, fingers_.strip_cells))
+        axes &= static_cast<std::uint8_t>(~(1 << axis));
     }
     if (!axes) return false;
   }
   return false;  // p was not missing: nothing known
 }
 
-std::vector<PartIndex> AssemblyOrderCheck::stuck_parts(const std::vector<char>& built,
-                                                       InsertionOrder* order) const {
+std::vector<PartIndex> AssemblyOrderCheck::stuck_parts(const std::vector<char>& built, InsertionOrder* order) const {
   std::vector<char> present(parts_->parts.size(), 0);
   std::vector<PartIndex> missing;
   for (PartIndex p : goal_parts_) {

@@ -50,7 +50,7 @@ class AssemblyOrderCheck {
 
   const DuploParts* parts_;
   FingerGeometry fingers_;
-  std::vector<PartIndex> goal_parts_;   // in order of goal level, lowest first
+  std::vector<PartIndex> goal_parts_;  // in order of goal level, lowest first
   OccupancyGrid full_goal_;
   std::vector<std::vector<PartIndex>> below_;  // goal supports (kPlatePart for the plate)
   std::vector<std::vector<PartIndex>> above_;

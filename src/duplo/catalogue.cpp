@@ -149,8 +149,7 @@ PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& 
   int line_no = 0;
   for (std::string_view raw : split(text, '\n')) {
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-    if (!raw.empty() && raw.front() == '\t' && !rows.empty() &&
-        split(rows.back().second, '\t').size() < kColumns) {
+    if (!raw.empty() && raw.front() == '\t' && !rows.empty() && split(rows.back().second, '\t').size() < kColumns) {
       rows.back().second += raw;
       continue;
     }
@@ -166,8 +165,7 @@ PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& 
     const RowParser row(source_name, row_line);
     const std::vector<std::string_view> cells = split(raw, '\t');
     if (cells.size() < kColumns) {
-      row.fail("expected " + std::to_string(kColumns) + " tab-separated columns, got " +
-               std::to_string(cells.size()));
+      row.fail("expected " + std::to_string(kColumns) + " tab-separated columns, got " + std::to_string(cells.size()));
     }
     PartShape shape;
     shape.file = normalise_part_name(cells[0]);
@@ -181,9 +179,8 @@ PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& 
     const std::vector<double> stud_z = row.studs(cells[9], "top_stud_z");
 
     // LEGO System parts (20 LDU pitch) and anything else off the DUPLO grid are not ours.
-    const bool on_grid = is_multiple_of_pitch(bx[1] - bx[0]) && is_multiple_of_pitch(bz[1] - bz[0]) &&
-                         bx[1] > bx[0] && bz[1] > bz[0] && studs_on_pitch(stud_x, bx[0]) &&
-                         studs_on_pitch(stud_z, bz[0]);
+    const bool on_grid = is_multiple_of_pitch(bx[1] - bx[0]) && is_multiple_of_pitch(bz[1] - bz[0]) && bx[1] > bx[0] &&
+                         bz[1] > bz[0] && studs_on_pitch(stud_x, bx[0]) && studs_on_pitch(stud_z, bz[0]);
     if (!on_grid) continue;
     shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / kPitch));
     shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / kPitch));
@@ -221,8 +218,7 @@ PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& 
 
 void PartCatalogue::merge(const PartCatalogue& other) {
   for (const PartShape& shape : other.shapes_) {
-    auto it = std::find_if(shapes_.begin(), shapes_.end(),
-                           [&](const PartShape& s) { return s.file == shape.file; });
+    auto it = std::find_if(shapes_.begin(), shapes_.end(), [&](const PartShape& s) { return s.file == shape.file; });
     if (it != shapes_.end()) {
       *it = shape;
     } else {

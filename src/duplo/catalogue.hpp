@@ -18,9 +18,9 @@ struct PartShape {
   std::string title;      // "Duplo Brick  2 x  2"
   std::string canonical;  // file of the part it is an alias of ("31460.dat" -> "3437.dat"), else == file
   PartKind kind = PartKind::kBrick;
-  int studs_x = 0;        // footprint along the part's local X
-  int studs_z = 0;        // footprint along the part's local Z
-  int height_levels = 0;  // body height in levels: brick 2 (or 4 for x2), plate 1, base plate 0
+  int studs_x = 0;                // footprint along the part's local X
+  int studs_z = 0;                // footprint along the part's local Z
+  int height_levels = 0;          // body height in levels: brick 2 (or 4 for x2), plate 1, base plate 0
   bool studless_corners = false;  // base plate without studs on its four corner cells (4268)
 
   // Quarter turns about the vertical that map the footprint onto itself:

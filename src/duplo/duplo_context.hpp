@@ -33,7 +33,7 @@ struct DuploContext {
   DuploWorld* world = nullptr;  // read by the modules; the pick hint lifts a part out of it for a moment
   const std::vector<Manipulator>* manipulators = nullptr;
   FingerGeometry fingers;
-  bool hints = false;  // skip actions that provably lead nowhere (single gripper)
+  bool hints = false;                                   // skip actions that provably lead nowhere (single gripper)
   std::vector<std::vector<GoalSupport>> goal_supports;  // per part
   const SetAside* set_aside = nullptr;
   int aside_places = 2;  // free places offered to a held part that cannot go to its goal

@@ -21,15 +21,15 @@ struct DuploPart {
   std::string id;  // scene id ("12")
   int line = 0;    // scene line
   GridPose scene_pose;
-  int goal_slot = -1;                // index in DuploParts::goal_bricks, or -1 when the goal does not use it
+  int goal_slot = -1;  // index in DuploParts::goal_bricks, or -1 when the goal does not use it
   std::optional<GridPose> goal_pose;
 };
 
 struct DuploParts {
   Plate plate;
-  std::vector<DuploPart> parts;     // [0] is the plate
-  std::vector<Brick> goal_bricks;   // the goal layout's bricks, in goal file order
-  std::vector<PartIndex> slot_part; // goal slot -> part filling it
+  std::vector<DuploPart> parts;      // [0] is the plate
+  std::vector<Brick> goal_bricks;    // the goal layout's bricks, in goal file order
+  std::vector<PartIndex> slot_part;  // goal slot -> part filling it
 
   [[nodiscard]] bool is_goal_part(PartIndex p) const { return p == kPlatePart || parts[p].goal_slot >= 0; }
   [[nodiscard]] Box goal_box(PartIndex p) const { return box_of(*parts[p].shape, *parts[p].goal_pose); }

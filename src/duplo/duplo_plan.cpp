@@ -6,9 +6,12 @@ namespace fabplan::duplo {
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kSolved: return "solved";
-    case PlanStatus::kNoPlan: return "no_plan";
-    case PlanStatus::kLimitReached: return "limit_reached";
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kNoPlan:
+      return "no_plan";
+    case PlanStatus::kLimitReached:
+      return "limit_reached";
   }
   return "?";
 }
@@ -25,7 +28,9 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
   plan.stats = result.stats;
   plan.search_ms = result.stats.search_ms;
   switch (result.status) {
-    case search::SearchStatus::kSolved: plan.status = PlanStatus::kSolved; break;
+    case search::SearchStatus::kSolved:
+      plan.status = PlanStatus::kSolved;
+      break;
     case search::SearchStatus::kNoPlan:
       plan.status = PlanStatus::kNoPlan;
       plan.reason = "the search explored every reachable situation (" + std::to_string(result.stats.expanded) +

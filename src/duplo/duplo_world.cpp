@@ -15,7 +15,7 @@ void DuploWorld::Csr::build(std::size_t parts, const std::vector<std::pair<PartI
 
 DuploWorld::DuploWorld(const DuploParts& parts, const AttributeTable& table, const DuploAttributeTypes& types,
                        const Situation& goal)
-    : parts_(&parts), table_(&table), types_(types), goal_(&goal), grid_(parts.plate.nx, parts.plate.nz) {
+    : parts_(&parts), table_(&table), types_(types), grid_(parts.plate.nx, parts.plate.nz) {
   for (AttributeId id : goal.ids()) {
     if (goal_flags_.size() <= id) goal_flags_.resize(id + 1, 0);
     goal_flags_[id] = 1;

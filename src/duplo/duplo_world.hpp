@@ -63,7 +63,6 @@ class DuploWorld final : public SituationModel {
   const DuploParts* parts_;
   const AttributeTable* table_;
   DuploAttributeTypes types_;
-  const Situation* goal_;
   std::vector<char> goal_flags_;  // by attribute id
 
   OccupancyGrid grid_;

@@ -13,9 +13,7 @@ struct FingerGeometry {
   int strip_cells = 1;            // free stud cells each finger needs beside the face
 
   // Whether the jaws can close on a part `cells` studs long along the jaw axis.
-  [[nodiscard]] bool can_span(int cells) const {
-    return cells * kLduPerStud * kMillimetresPerLdu <= max_opening_mm;
-  }
+  [[nodiscard]] bool can_span(int cells) const { return cells * kLduPerStud * kMillimetresPerLdu <= max_opening_mm; }
 };
 
 }  // namespace fabplan::duplo

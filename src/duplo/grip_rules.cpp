@@ -30,8 +30,7 @@ std::optional<int> pick_axis(const DuploWorld& world, const FingerGeometry& fing
   if (world.state(p) != PartState::kStanding || p == kPlatePart) return std::nullopt;
   const Box box = world.box(p);
   if (world.grid().any_at_or_above(box, box.top())) return std::nullopt;  // something on top
-  const auto axis =
-      free_axis(world.grid(), fingers, *world.parts().parts[p].shape, box, local_axis, world.pose(p).rot);
+  const auto axis = free_axis(world.grid(), fingers, *world.parts().parts[p].shape, box, local_axis, world.pose(p).rot);
   if (!axis || !world.rest_stays_grounded(p)) return std::nullopt;
   return axis;
 }
@@ -42,7 +41,7 @@ std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fin
   const Box box = box_of(shape, pose);
   const OccupancyGrid& grid = world.grid();
   if (!grid.contains(box)) return std::nullopt;
-  if (grid.any_at_or_above(box, box.level)) return std::nullopt;  // taken, or no way down
+  if (grid.any_at_or_above(box, box.level)) return std::nullopt;                      // taken, or no way down
   if (!world.on_plate_studs(box) && !world.any_part_below(box)) return std::nullopt;  // nothing to plug onto
   return free_axis(grid, fingers, shape, box, local_axis, pose.rot);
 }

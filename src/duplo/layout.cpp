@@ -9,8 +9,8 @@
 namespace fabplan::duplo {
 namespace {
 
-constexpr double kPitch = 40.0;       // LDU per stud cell
-constexpr double kLevel = 24.0;       // LDU per level
+constexpr double kPitch = 40.0;          // LDU per stud cell
+constexpr double kLevel = 24.0;          // LDU per level
 constexpr double kGridTolerance = 0.05;  // in cells / levels
 constexpr double kMatrixTolerance = 1e-3;
 
@@ -295,9 +295,9 @@ void check_support(const Layout& layout, bool ground_level_zero) {
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (!connected[k]) {
-      throw InputError(bricks[k].file, bricks[k].line,
-                       "part " + bricks[k].shape->file +
-                           " floats: it is not connected to the base plate through other parts");
+      throw InputError(
+          bricks[k].file, bricks[k].line,
+          "part " + bricks[k].shape->file + " floats: it is not connected to the base plate through other parts");
     }
   }
 }
@@ -308,6 +308,7 @@ int floor_div(int a, int b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0
 std::vector<Brick> bricks_without_plate(const std::vector<Placed>& parts, const Plate& scene_plate,
                                         std::optional<std::array<int, 2>> at) {
   std::vector<ContinuousPose> poses;
+  poses.reserve(parts.size());
   for (const Placed& p : parts) poses.push_back(continuous_pose(p, p.part->position, p.part->matrix, 0, 0));
   if (poses.empty()) return {};
   // The grid offset of the first part, and the lowest bottom.

@@ -43,8 +43,8 @@ struct Plate {
   std::string id;  // part id in its file
   int line = 0;
   const PartShape* shape = nullptr;
-  int nx = 0;  // stud cells along plate X
-  int nz = 0;  // stud cells along plate Z
+  int nx = 0;                        // stud cells along plate X
+  int nz = 0;                        // stud cells along plate Z
   std::array<double, 3> position{};  // pose of the plate in its file's frame
   std::array<double, 9> matrix{};    // a quarter turn about Y (checked)
   [[nodiscard]] bool on_plate(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < nz; }
@@ -63,7 +63,7 @@ struct Brick {
 
 struct Layout {
   std::string path;
-  Plate plate;  // the scene's plate (for a goal: the plate it is mapped onto)
+  Plate plate;                // the scene's plate (for a goal: the plate it is mapped onto)
   std::vector<Brick> bricks;  // every non-plate part, in file order
 };
 
@@ -75,8 +75,7 @@ struct Layout {
 // plate of its own, the goal's plate is aligned with the scene's (same plate part,
 // else InputError). Without one, the goal is centred on the scene's plate, lowest
 // part on level 0, unless `at` names the stud cell of its minimum corner.
-[[nodiscard]] Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
-                                      const Plate& scene_plate,
+[[nodiscard]] Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue, const Plate& scene_plate,
                                       std::optional<std::array<int, 2>> at = std::nullopt);
 
 // Pose of a part at a grid pose in the scene file's frame (through the plate's pose).

@@ -185,7 +185,8 @@ class Reader {
       if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return false;
       return lower(trim(t.substr(1))) == "nofile";
     };
-    const bool mpd = std::any_of(lines.begin(), lines.end(), [&](std::string_view l) { return file_name(l).has_value(); });
+    const bool mpd =
+        std::any_of(lines.begin(), lines.end(), [&](std::string_view l) { return file_name(l).has_value(); });
     if (!mpd) {
       Block block;
       block.name = path_;

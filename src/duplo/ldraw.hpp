@@ -12,17 +12,17 @@
 namespace fabplan::duplo {
 
 struct LdrawPart {
-  std::string id;      // "12" or "40/3"
-  std::string file;    // the file the type-1 line is in (for error messages)
-  int line = 0;        // line number of the part's own type-1 line in that file
-  std::string part;    // normalised part name, e.g. "3437.dat"
+  std::string id;    // "12" or "40/3"
+  std::string file;  // the file the type-1 line is in (for error messages)
+  int line = 0;      // line number of the part's own type-1 line in that file
+  std::string part;  // normalised part name, e.g. "3437.dat"
   int colour = 16;
   std::array<double, 3> position{};  // LDU, in the main model's frame
   std::array<double, 9> matrix{};    // row-major a b c d e f g h i, main model's frame
 };
 
 struct LdrawModel {
-  std::string path;  // as given, used in messages
+  std::string path;              // as given, used in messages
   std::vector<LdrawPart> parts;  // in file order (depth-first through submodels)
 };
 

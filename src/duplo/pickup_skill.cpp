@@ -18,8 +18,7 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     const PartShape& shape = *world.parts().parts[p].shape;
     const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
     const bool in_the_way = hints && context_->set_aside && context_->set_aside->in_the_way(world, p);
-    const bool maybe_in_the_way =
-        hints && context_->set_aside && context_->set_aside->maybe_in_the_way(world, p);
+    const bool maybe_in_the_way = hints && context_->set_aside && context_->set_aside->maybe_in_the_way(world, p);
     std::optional<ProcessAction> aside;
     bool proposed = false;
     for (int local = 0; local < grasps; ++local) {
@@ -71,8 +70,7 @@ bool PickupSkill::apply(const ProcessAction& action, const ManipulatorSet& manip
   AttributeTraits traits;
   traits.structural = false;
   traits.occupies = gripper;
-  out.establishes.push_back(
-      context_->table->intern(context_->types.grasp_key(p, gripper, action.args[1]), traits));
+  out.establishes.push_back(context_->table->intern(context_->types.grasp_key(p, gripper, action.args[1]), traits));
   return true;
 }
 

@@ -1,6 +1,5 @@
 #include "duplo/scatter.hpp"
 
-
 #include "core/input_error.hpp"
 #include "duplo/occupancy.hpp"
 

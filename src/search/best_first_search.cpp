@@ -49,9 +49,7 @@ struct NodeHash {
 };
 struct NodeEqual {
   const std::vector<Node>* nodes;
-  bool operator()(NodeIndex a, NodeIndex b) const noexcept {
-    return (*nodes)[a].situation == (*nodes)[b].situation;
-  }
+  bool operator()(NodeIndex a, NodeIndex b) const noexcept { return (*nodes)[a].situation == (*nodes)[b].situation; }
 };
 
 std::size_t node_bytes(const Node& n) {
@@ -63,15 +61,17 @@ std::size_t node_bytes(const Node& n) {
 
 const char* to_string(SearchStatus status) {
   switch (status) {
-    case SearchStatus::kSolved: return "solved";
-    case SearchStatus::kNoPlan: return "no_plan";
-    case SearchStatus::kLimitReached: return "limit_reached";
+    case SearchStatus::kSolved:
+      return "solved";
+    case SearchStatus::kNoPlan:
+      return "no_plan";
+    case SearchStatus::kLimitReached:
+      return "limit_reached";
   }
   return "?";
 }
 
-SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& config,
-                               const SearchLimits& limits) {
+SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& config, const SearchLimits& limits) {
   const auto start = Clock::now();
   SearchResult result;
   SearchStatistics& stats = result.stats;
@@ -135,8 +135,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     for (Successor& s : successors) {
       ++stats.generated;
       const int h = cost(s.situation);
-      const double weight =
-          config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
+      const double weight = config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
       const double g = parent_g + weight;
       // Look the situation up without copying it: a candidate node at the end.
       nodes.push_back(Node{std::move(s.situation), parent_index, s.action, s.manipulators, g, h, false});

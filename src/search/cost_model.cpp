@@ -13,13 +13,13 @@ PartIndex find_root(std::vector<PartIndex>& parent, PartIndex x) {
 
 }  // namespace
 
-PaperCost::PaperCost(const PlanningProblem& problem, bool bottom_up)
-    : problem_(&problem), bottom_up_(bottom_up) {
+PaperCost::PaperCost(const PlanningProblem& problem, bool bottom_up) : problem_(&problem), bottom_up_(bottom_up) {
   for (AttributeId id : problem.goal.ids()) {
     if (goal_flags_.size() <= id) goal_flags_.resize(id + 1, 0);
     goal_flags_[id] = 1;
   }
-  anchor(problem.goal, [](AttributeId) { return true; }, anchored_in_goal_);
+  anchor(
+      problem.goal, [](AttributeId) { return true; }, anchored_in_goal_);
 }
 
 template <typename Keep>
@@ -70,8 +70,10 @@ int PaperCost::operator()(const Situation& situation) const {
     return cost + static_cast<int>(goal.ids().end() - g);
   }
 
-  anchor(situation, [&](AttributeId id) { return in_goal(id); }, in_goal_structure_);
-  anchor(situation, [](AttributeId) { return true; }, in_situation_);
+  anchor(
+      situation, [&](AttributeId id) { return in_goal(id); }, in_goal_structure_);
+  anchor(
+      situation, [](AttributeId) { return true; }, in_situation_);
   int done = 0;
   int to_remove = 0;
   for (AttributeId id : situation.ids()) {

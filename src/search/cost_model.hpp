@@ -27,8 +27,8 @@ class PaperCost {
 
   const PlanningProblem* problem_;
   bool bottom_up_;
-  std::vector<char> goal_flags_;  // by attribute id; attributes interned later are never goal attributes
-  std::vector<char> anchored_in_goal_;  // parts tied to a fixpoint in the goal itself
+  std::vector<char> goal_flags_;           // by attribute id; attributes interned later are never goal attributes
+  std::vector<char> anchored_in_goal_;     // parts tied to a fixpoint in the goal itself
   mutable std::vector<PartIndex> parent_;  // union-find scratch
   mutable std::vector<char> fixed_;
   mutable std::vector<char> root_fixed_;

@@ -9,10 +9,11 @@ namespace fabplan::search {
 
 const std::vector<SearchConfig>& standard_configs() {
   static const std::vector<SearchConfig> configs = {
-      {"fast", "weighted A* (w = 5) on the paper's bottom-up cost, with deadlock prediction and skill hints",
-       true, true, 5.0, true, true},
-      {"paper", "the paper's A*: bottom-up cost estimate, edge weight = drop in cost (at least 1), "
-                "early deadlock prediction",
+      {"fast", "weighted A* (w = 5) on the paper's bottom-up cost, with deadlock prediction and skill hints", true,
+       true, 5.0, true, true},
+      {"paper",
+       "the paper's A*: bottom-up cost estimate, edge weight = drop in cost (at least 1), "
+       "early deadlock prediction",
        true, true, 1.0, true, false},
   };
   return configs;
@@ -27,10 +28,14 @@ const SearchConfig* find_config(const std::string& name) {
 
 const char* to_string(StopReason reason) {
   switch (reason) {
-    case StopReason::kNone: return "none";
-    case StopReason::kMaxStates: return "max-states";
-    case StopReason::kTimeLimit: return "time-limit";
-    case StopReason::kMemoryLimit: return "max-memory";
+    case StopReason::kNone:
+      return "none";
+    case StopReason::kMaxStates:
+      return "max-states";
+    case StopReason::kTimeLimit:
+      return "time-limit";
+    case StopReason::kMemoryLimit:
+      return "max-memory";
   }
   return "?";
 }

@@ -15,8 +15,8 @@ struct SearchStatistics {
   std::uint64_t duplicates = 0;  // successors already known with an equal or better cost
   std::uint64_t reopened = 0;    // known situations reached again more cheaply
   std::size_t peak_memory_bytes = 0;
-  int initial_estimate = 0;      // cost estimate of the initial situation
-  int best_estimate = 0;         // lowest cost estimate reached
+  int initial_estimate = 0;  // cost estimate of the initial situation
+  int best_estimate = 0;     // lowest cost estimate reached
   double search_ms = 0;
 };
 

@@ -18,8 +18,7 @@ struct Successor {
 
 class SuccessorGenerator {
  public:
-  SuccessorGenerator(PlanningProblem& problem, bool use_filters)
-      : problem_(&problem), use_filters_(use_filters) {}
+  SuccessorGenerator(PlanningProblem& problem, bool use_filters) : problem_(&problem), use_filters_(use_filters) {}
 
   // Replaces `out` with the successors of `situation`; returns how many the filters dropped.
   std::uint64_t expand(const Situation& situation, std::vector<Successor>& out);

@@ -28,10 +28,10 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kLevelLdu = 24.0;    // LDU per level
-constexpr double kStudPitch = 40.0;   // LDU per stud cell
-constexpr double kMatrixTol = 1e-3;   // matrix entries must be this close to integers
-constexpr double kGridTol = 0.05;     // cells and levels must be this close to integers
+constexpr double kLevelLdu = 24.0;   // LDU per level
+constexpr double kStudPitch = 40.0;  // LDU per stud cell
+constexpr double kMatrixTol = 1e-3;  // matrix entries must be this close to integers
+constexpr double kGridTol = 0.05;    // cells and levels must be this close to integers
 
 // A box of cells: x in [x0, x0 + ex), z in [z0, z0 + ez), level in [l0, l0 + h).
 struct Box {
@@ -51,15 +51,17 @@ using Cell = std::tuple<int, int, int>;
 [[nodiscard]] Cell min_cell(const Box& b) { return {b.x0, b.z0, b.l0}; }
 
 // Turn by a quarter about the vertical: (x, z) -> (-z, x).
-[[nodiscard]] Box quarter_turn(const Box& b) {
-  return Box{-(b.z0 + b.ez - 1), b.x0, b.l0, b.ez, b.ex, b.h};
-}
+[[nodiscard]] Box quarter_turn(const Box& b) { return Box{-(b.z0 + b.ez - 1), b.x0, b.l0, b.ez, b.ex, b.h}; }
 
 // The checker's own footprint geometry (independent of layout.cpp on purpose).
 [[nodiscard]] Box box_of(const duplo::PartShape& shape, const duplo::GridPose& pose) {
   const bool odd = (pose.rot % 2) != 0;
-  return Box{pose.i, pose.j, pose.level, odd ? shape.studs_z : shape.studs_x,
-             odd ? shape.studs_x : shape.studs_z, shape.height_levels};
+  return Box{pose.i,
+             pose.j,
+             pose.level,
+             odd ? shape.studs_z : shape.studs_x,
+             odd ? shape.studs_x : shape.studs_z,
+             shape.height_levels};
 }
 
 [[nodiscard]] std::uint64_t column_key(int x, int z) {
@@ -226,8 +228,10 @@ class Replay {
           for (int p : *col) {
             if (p == a) continue;
             const Box& o = parts_[static_cast<std::size_t>(p)].box;
-            if (o.l0 == b.top()) fn(p, true);
-            else if (o.top() == b.l0) fn(p, false);
+            if (o.l0 == b.top())
+              fn(p, true);
+            else if (o.top() == b.l0)
+              fn(p, false);
           }
   }
 
@@ -354,8 +358,7 @@ int Replay::part_above(const std::vector<Box>& boxes, const std::vector<char>& e
   return best;
 }
 
-std::optional<std::string> Replay::fingers_blocked(const Box& g, const json* axis,
-                                                   const std::vector<int>& rank) const {
+std::optional<std::string> Replay::fingers_blocked(const Box& g, const json* axis, const std::vector<int>& rank) const {
   std::vector<std::pair<int, int>> strip;
   const std::string ax = (axis && axis->is_string()) ? axis->get<std::string>() : std::string();
   if (axis && axis->is_string() && ax == "x") {
@@ -508,9 +511,9 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
     if (!grip) grip = &kEmptyObject;
     const json* gpart_json = member(*grip, "part");
     const json* axis = member(*grip, "axis");
-    const std::optional<std::string> gpart =
-        (gpart_json && gpart_json->is_string()) ? std::optional<std::string>(gpart_json->get<std::string>())
-                                                : std::nullopt;
+    const std::optional<std::string> gpart = (gpart_json && gpart_json->is_string())
+                                                 ? std::optional<std::string>(gpart_json->get<std::string>())
+                                                 : std::nullopt;
     const std::string gpart_text = gpart_json ? py_str(*gpart_json) : "None";
     const json* parts_json = member(st, "parts");
     std::set<std::string> parts;
@@ -602,11 +605,11 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
         if (a != gp && on_plate_studs(parts_[static_cast<std::size_t>(a)].box))
           return fail("lifting " + *gpart + " would tear part " + id + " off the base plate");
       }
-      if (parts != comp_ids)
-        return fail("pick lifts " + py_list(comp_ids) + " but the plan says " + py_list(parts));
+      if (parts != comp_ids) return fail("pick lifts " + py_list(comp_ids) + " but the plan says " + py_list(parts));
       if (options_.single_grasp && comp.size() != 1)
         return fail("single grasp, but " + std::to_string(comp.size()) + " parts come up");
       std::vector<Box> lifted;
+      lifted.reserve(comp.size());
       for (int a : comp) lifted.push_back(parts_[static_cast<std::size_t>(a)].box);
       if (const int blk = part_above(lifted, in_comp); blk >= 0)
         return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the lifted parts");
@@ -633,8 +636,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       const Held& h = hit->second;
       std::set<std::string> comp_ids;
       for (int a : h.parts) comp_ids.insert(parts_[static_cast<std::size_t>(a)].id);
-      if (parts != comp_ids)
-        return fail("place of " + py_list(parts) + " but the gripper holds " + py_list(comp_ids));
+      if (parts != comp_ids) return fail("place of " + py_list(parts) + " but the gripper holds " + py_list(comp_ids));
       const std::string& hpart = parts_[static_cast<std::size_t>(h.grip_part)].id;
       if (gpart != hpart) return fail("grip part " + gpart_text + " differs from the picked " + hpart);
       const json* poses = member(st, "poses");
@@ -681,8 +683,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
                 const Box& o = parts_[static_cast<std::size_t>(p)].box;
                 if (o.l0 < b.top() && b.l0 < o.top() && (collide < 0 || p < collide)) collide = p;
               }
-      if (collide >= 0)
-        return fail("placed parts collide with part " + parts_[static_cast<std::size_t>(collide)].id);
+      if (collide >= 0) return fail("placed parts collide with part " + parts_[static_cast<std::size_t>(collide)].id);
       const std::vector<char> none(parts_.size(), 0);
       if (const int blk = part_above(fresh, none); blk >= 0)
         return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the placed parts (no way down)");

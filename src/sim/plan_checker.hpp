@@ -32,8 +32,7 @@ struct CheckResult {
 
 // `goal` must be mapped onto the scene's plate (make_goal_layout). Parts taken
 // from feeders are looked up in `catalogue` by the feeder's part name.
-[[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene,
-                                     const nlohmann::json& plan, const duplo::PartCatalogue& catalogue,
-                                     const CheckOptions& options = {});
+[[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+                                     const duplo::PartCatalogue& catalogue, const CheckOptions& options = {});
 
 }  // namespace fabplan::sim

@@ -10,9 +10,9 @@
 namespace fabplan::sim {
 namespace {
 
-using nlohmann::json;
 using duplo::DuploParts;
 using duplo::DuploStep;
+using nlohmann::json;
 
 // Integral values are written as integers: poses stay as readable as LDraw lines.
 json number(double v) {
@@ -122,7 +122,8 @@ std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploP
   std::ostringstream out;
   for (const DuploStep& s : plan.steps) {
     const duplo::DuploPart& part = parts.parts[s.grip_part];
-    std::string what = duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" + part.id + "]";
+    std::string what =
+        duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" + part.id + "]";
     std::string move;
     if (s.kind == duplo::kActionPick) {
       move = "from " + where(at[s.grip_part]);
@@ -147,13 +148,14 @@ std::string stats_to_text(const duplo::DuploPlan& plan, double parse_ms) {
   std::ostringstream out;
   char line[320];
   std::snprintf(line, sizeof line, "Plan: %s, %zu step(s) (%d pick(s), %zu place(s)), config %s.\n",
-                duplo::to_string(plan.status), plan.steps.size(), picks, plan.steps.size() - static_cast<std::size_t>(picks),
-                plan.config.c_str());
+                duplo::to_string(plan.status), plan.steps.size(), picks,
+                plan.steps.size() - static_cast<std::size_t>(picks), plan.config.c_str());
   out << line;
-  std::snprintf(line, sizeof line,
-                "Expanded %llu situation(s), generated %llu, pruned %llu by deadlock prediction, %llu duplicate(s).\n",
-                static_cast<unsigned long long>(plan.stats.expanded), static_cast<unsigned long long>(plan.stats.generated),
-                static_cast<unsigned long long>(plan.stats.pruned), static_cast<unsigned long long>(plan.stats.duplicates));
+  std::snprintf(
+      line, sizeof line,
+      "Expanded %llu situation(s), generated %llu, pruned %llu by deadlock prediction, %llu duplicate(s).\n",
+      static_cast<unsigned long long>(plan.stats.expanded), static_cast<unsigned long long>(plan.stats.generated),
+      static_cast<unsigned long long>(plan.stats.pruned), static_cast<unsigned long long>(plan.stats.duplicates));
   out << line;
   std::snprintf(line, sizeof line, "Search time: %.3f ms. Total time: %.3f ms (reading the files: %.3f ms).\n",
                 plan.search_ms, plan.total_ms, parse_ms);

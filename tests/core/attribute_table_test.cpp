@@ -10,8 +10,7 @@
 namespace fabplan {
 namespace {
 
-AttributeKey make_key(AttributeType type, PartIndex a, PartIndex b = kNoPart,
-                      std::int32_t d0 = 0) {
+AttributeKey make_key(AttributeType type, PartIndex a, PartIndex b = kNoPart, std::int32_t d0 = 0) {
   AttributeKey key;
   key.type = type;
   key.part_a = a;
@@ -91,8 +90,7 @@ TEST(AttributeTable, RegisterTypeIsIdempotentPerName) {
   const AttributeType fix = table.register_type("fixpoint");
   EXPECT_NE(fix, on);
   EXPECT_NE(fix, holding);
-  EXPECT_THROW((void)table.type_name(static_cast<AttributeType>(99)),
-               std::out_of_range);
+  EXPECT_THROW((void)table.type_name(static_cast<AttributeType>(99)), std::out_of_range);
 }
 
 TEST(AttributeTable, FindReturnsMissingForUnknownKeys) {
@@ -103,8 +101,7 @@ TEST(AttributeTable, FindReturnsMissingForUnknownKeys) {
   EXPECT_EQ(table.find(make_key(t, 0, 1)), id);
   EXPECT_EQ(table.find(make_key(t, 1, 0)), AttributeTable::kMissing);
   EXPECT_EQ(table.find(make_key(t, 0, 1, 5)), AttributeTable::kMissing);
-  EXPECT_EQ(table.find(make_key(static_cast<AttributeType>(t + 1), 0, 1)),
-            AttributeTable::kMissing);
+  EXPECT_EQ(table.find(make_key(static_cast<AttributeType>(t + 1), 0, 1)), AttributeTable::kMissing);
   // find() does not intern.
   EXPECT_EQ(table.size(), 1u);
 }
@@ -137,5 +134,5 @@ TEST(AttributeTable, ZobristHashesDifferForDifferentKeys) {
   EXPECT_EQ(other.hash(x), table.hash(table.find(make_key(on, 3, 4, 1))));
 }
 
-} // namespace
-} // namespace fabplan
+}  // namespace
+}  // namespace fabplan

@@ -14,12 +14,8 @@ DomainInfo make_domain(std::string name) {
   DomainInfo d;
   d.name = std::move(name);
   d.description = "a test domain";
-  d.modules.push_back(ModuleInfo{ModuleRole::kSkill,
-                                 "pick",
-                                 "picks a block",
-                                 {{"--grasp", "single", "one"}}});
-  d.modules.push_back(
-      ModuleInfo{ModuleRole::kAnalyzer, "tower", "reads a tower", {}});
+  d.modules.push_back(ModuleInfo{ModuleRole::kSkill, "pick", "picks a block", {{"--grasp", "single", "one"}}});
+  d.modules.push_back(ModuleInfo{ModuleRole::kAnalyzer, "tower", "reads a tower", {}});
   return d;
 }
 
@@ -34,13 +30,13 @@ TEST(Registry, AddAndFind) {
   registry.add(make_domain("blocks"));
   registry.add(make_domain("duplo"));
   ASSERT_EQ(registry.domains().size(), 2u);
-  const DomainInfo *blocks = registry.find("blocks");
+  const DomainInfo* blocks = registry.find("blocks");
   ASSERT_NE(blocks, nullptr);
   EXPECT_EQ(blocks->name, "blocks");
   ASSERT_EQ(blocks->modules.size(), 2u);
   EXPECT_EQ(blocks->modules[0].role, ModuleRole::kSkill);
   EXPECT_EQ(blocks->modules[0].options.at(0).name, "--grasp");
-  const DomainInfo *duplo = registry.find("duplo");
+  const DomainInfo* duplo = registry.find("duplo");
   ASSERT_NE(duplo, nullptr);
   EXPECT_EQ(duplo->name, "duplo");
   EXPECT_EQ(registry.find("lego"), nullptr);
@@ -54,7 +50,7 @@ TEST(Registry, DuplicateDomainNameThrows) {
   EXPECT_EQ(registry.domains().size(), 1u);
   try {
     registry.add(make_domain("blocks"));
-  } catch (const std::invalid_argument &e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("blocks"), std::string::npos);
   }
 }
@@ -67,5 +63,5 @@ TEST(Registry, RoleNames) {
   EXPECT_STREQ(to_string(ModuleRole::kWorldModel), "world model");
 }
 
-} // namespace
-} // namespace fabplan
+}  // namespace
+}  // namespace fabplan

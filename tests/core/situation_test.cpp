@@ -15,7 +15,7 @@ namespace fabplan {
 namespace {
 
 class SituationTest : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
     type_ = table_.register_type("fact");
     for (PartIndex p = 0; p < 64; ++p) {
@@ -23,13 +23,11 @@ protected:
       key.type = type_;
       key.part_a = p;
       AttributeTraits traits;
-      traits.counted = (p % 4) != 3; // every fourth fact is uncounted
+      traits.counted = (p % 4) != 3;  // every fourth fact is uncounted
       ids_.push_back(table_.intern(key, traits));
     }
   }
-  Situation make(std::vector<AttributeId> ids) const {
-    return Situation(std::move(ids), table_);
-  }
+  Situation make(std::vector<AttributeId> ids) const { return Situation(std::move(ids), table_); }
 
   AttributeTable table_;
   AttributeType type_ = 0;
@@ -41,8 +39,7 @@ TEST_F(SituationTest, ConstructionSortsAndDedupes) {
   const std::vector<AttributeId> expected{1, 3, 5, 9};
   EXPECT_EQ(std::vector<AttributeId>(s.ids().begin(), s.ids().end()), expected);
   EXPECT_EQ(s.size(), 4u);
-  EXPECT_EQ(s.hash(),
-            table_.hash(1) ^ table_.hash(3) ^ table_.hash(5) ^ table_.hash(9));
+  EXPECT_EQ(s.hash(), table_.hash(1) ^ table_.hash(3) ^ table_.hash(5) ^ table_.hash(9));
   EXPECT_EQ(s, make({1, 3, 5, 9}));
 }
 
@@ -102,8 +99,7 @@ TEST_F(SituationTest, ChangedRemovesThenAdds) {
 
 TEST_F(SituationTest, ChangedKeepsHashEqualToFromScratch) {
   std::mt19937 rng(20240611u);
-  std::uniform_int_distribution<AttributeId> pick(
-      0, static_cast<AttributeId>(ids_.size() - 1));
+  std::uniform_int_distribution<AttributeId> pick(0, static_cast<AttributeId>(ids_.size() - 1));
   std::uniform_int_distribution<int> count(0, 5);
   std::set<AttributeId> reference{3, 10, 20};
   Situation s = make({3, 10, 20});
@@ -111,21 +107,14 @@ TEST_F(SituationTest, ChangedKeepsHashEqualToFromScratch) {
     std::vector<AttributeId> rem;
     std::vector<AttributeId> add;
     // Mix present and absent ids on both sides.
-    for (int k = count(rng); k > 0; --k)
-      rem.push_back(pick(rng));
-    if (!reference.empty() && step % 2 == 0)
-      rem.push_back(*reference.begin());
-    for (int k = count(rng); k > 0; --k)
-      add.push_back(pick(rng));
-    if (!reference.empty() && step % 3 == 0)
-      add.push_back(*reference.rbegin());
-    for (AttributeId id : rem)
-      reference.erase(id);
-    for (AttributeId id : add)
-      reference.insert(id);
+    for (int k = count(rng); k > 0; --k) rem.push_back(pick(rng));
+    if (!reference.empty() && step % 2 == 0) rem.push_back(*reference.begin());
+    for (int k = count(rng); k > 0; --k) add.push_back(pick(rng));
+    if (!reference.empty() && step % 3 == 0) add.push_back(*reference.rbegin());
+    for (AttributeId id : rem) reference.erase(id);
+    for (AttributeId id : add) reference.insert(id);
     s = s.changed(rem, add, table_);
-    const Situation scratch =
-        make(std::vector<AttributeId>(reference.begin(), reference.end()));
+    const Situation scratch = make(std::vector<AttributeId>(reference.begin(), reference.end()));
     ASSERT_EQ(std::vector<AttributeId>(s.ids().begin(), s.ids().end()),
               std::vector<AttributeId>(reference.begin(), reference.end()))
         << "step " << step;
@@ -140,8 +129,7 @@ TEST_F(SituationTest, Equality) {
   EXPECT_FALSE(make({1, 2}) == make({1, 3}));
   EXPECT_FALSE(make({1, 2}) == make({1, 2, 3}));
   EXPECT_FALSE(make({}) == make({0}));
-  EXPECT_EQ(SituationHash{}(make({4, 5})),
-            static_cast<std::size_t>(make({5, 4}).hash()));
+  EXPECT_EQ(SituationHash{}(make({4, 5})), static_cast<std::size_t>(make({5, 4}).hash()));
 }
 
 TEST_F(SituationTest, IsGoalAllGoalIdsPresent) {
@@ -178,5 +166,5 @@ TEST_F(SituationTest, IsGoalRejectsCountedExtras) {
   EXPECT_FALSE(is_goal(make({4}), make({}), table_));
 }
 
-} // namespace
-} // namespace fabplan
+}  // namespace
+}  // namespace fabplan

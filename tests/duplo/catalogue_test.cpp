@@ -66,10 +66,10 @@ TEST(PartCatalogue, BuiltinBasePlates) {
     bool studless_corners;
   };
   // The table's stud counts are nx * nz - 4 for all four plates, so all have studless corners.
-  for (const Expected& e : {Expected{"4268.dat", 24, 24, "24x24 base plate", true},
-                            Expected{"6475.dat", 24, 16, "16x24 base plate", true},
-                            Expected{"6851.dat", 16, 12, "12x16 base plate", true},
-                            Expected{"31043.dat", 12, 8, "8x12 base plate", true}}) {
+  for (const Expected& e :
+       {Expected{"4268.dat", 24, 24, "24x24 base plate", true}, Expected{"6475.dat", 24, 16, "16x24 base plate", true},
+        Expected{"6851.dat", 16, 12, "12x16 base plate", true},
+        Expected{"31043.dat", 12, 8, "8x12 base plate", true}}) {
     SCOPED_TRACE(e.file);
     const PartShape* shape = catalogue.find(e.file);
     ASSERT_NE(shape, nullptr);
@@ -113,9 +113,10 @@ TEST(PartCatalogue, FromTsvAndMerge) {
 }
 
 TEST(PartCatalogue, MalformedRowNamesTheLine) {
-  const std::string bad = std::string(kHeader) +
-                          "1.dat\tx\tBrick\t[-40,40]\t[-11,48]\t[-40,40]\t4\t[0.0]\t[-20.0, 20.0]\t[-20.0, 20.0]\t1\n"
-                          "2.dat\tx\tBrick\t[-40,forty]\t[-11,48]\t[-40,40]\t4\t[0.0]\t[-20.0, 20.0]\t[-20.0, 20.0]\t1\n";
+  const std::string bad =
+      std::string(kHeader) +
+      "1.dat\tx\tBrick\t[-40,40]\t[-11,48]\t[-40,40]\t4\t[0.0]\t[-20.0, 20.0]\t[-20.0, 20.0]\t1\n"
+      "2.dat\tx\tBrick\t[-40,forty]\t[-11,48]\t[-40,40]\t4\t[0.0]\t[-20.0, 20.0]\t[-20.0, 20.0]\t1\n";
   try {
     (void)PartCatalogue::from_tsv(bad, "more.tsv");
     FAIL() << "expected InputError";

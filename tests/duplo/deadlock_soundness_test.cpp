@@ -104,7 +104,7 @@ Verdicts solve_both_ways(const Layout& goal, const Layout& scene, bool set_aside
   // plain search is the reference.
   DuploProblem problem(goal, scene, options);
   const auto result = search::best_first_search(problem.problem(), unpruned, limits);
-  v.without_prediction = result.status == search::SearchStatus::kSolved ? PlanStatus::kSolved
+  v.without_prediction = result.status == search::SearchStatus::kSolved   ? PlanStatus::kSolved
                          : result.status == search::SearchStatus::kNoPlan ? PlanStatus::kNoPlan
                                                                           : PlanStatus::kLimitReached;
   return v;

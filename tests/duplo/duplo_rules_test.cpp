@@ -83,9 +83,9 @@ TEST(GripRules, PlaceNeedsSupportAndFreeCells) {
   DuploWorld& w = f.world();
   // Lift part 1 out of the grid to ask place questions about it.
   w.grid().remove(w.box(1));
-  EXPECT_TRUE(place_axis(w, f.fingers(), 1, 0, GridPose{10, 10, 2, 0}));    // on top of part 2
-  EXPECT_FALSE(place_axis(w, f.fingers(), 1, 0, GridPose{10, 10, 0, 0}));   // taken
-  EXPECT_FALSE(place_axis(w, f.fingers(), 1, 0, GridPose{15, 15, 2, 0}));   // floating
+  EXPECT_TRUE(place_axis(w, f.fingers(), 1, 0, GridPose{10, 10, 2, 0}));   // on top of part 2
+  EXPECT_FALSE(place_axis(w, f.fingers(), 1, 0, GridPose{10, 10, 0, 0}));  // taken
+  EXPECT_FALSE(place_axis(w, f.fingers(), 1, 0, GridPose{15, 15, 2, 0}));  // floating
   // On the stud-less corner cell only... a 2x2 at (0,0) still covers three studs.
   EXPECT_TRUE(place_axis(w, f.fingers(), 1, 0, GridPose{0, 0, 0, 0}));
   w.grid().add(w.box(1));

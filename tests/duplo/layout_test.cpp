@@ -265,8 +265,8 @@ TEST(Layout, OffGrid) {
                  "(Z is 10 LDU from a stud position)");
   expect_message(scene_error(on_plate("1 14 0 -53 0 1 0 0 0 1 0 0 0 1 3437.dat\n")), 3, "(Y is 5 LDU from a level)");
   // Small noise is accepted.
-  EXPECT_NO_THROW((void)make_scene_layout(
-      parse_ldraw(on_plate("1 14 1.5 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n"), "x.ldr"), catalogue()));
+  EXPECT_NO_THROW((void)make_scene_layout(parse_ldraw(on_plate("1 14 1.5 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n"), "x.ldr"),
+                                          catalogue()));
 }
 
 TEST(Layout, BelowThePlate) {
@@ -274,9 +274,9 @@ TEST(Layout, BelowThePlate) {
 }
 
 TEST(Layout, Overlapping) {
-  const InputError e = scene_error(on_plate(
-      "1 14 -80 -48 -80 1 0 0 0 1 0 0 0 1 3437.dat\n"
-      "1 14 -40 -48 -80 1 0 0 0 1 0 0 0 1 3011.dat\n"));
+  const InputError e =
+      scene_error(on_plate("1 14 -80 -48 -80 1 0 0 0 1 0 0 0 1 3437.dat\n"
+                           "1 14 -40 -48 -80 1 0 0 0 1 0 0 0 1 3011.dat\n"));
   expect_message(e, 4, "x.ldr:4: part 3011.dat overlaps part at line 3 (cell 9,9 level 0)");
   // Bricks overlap in their upper level too.
   expect_message(scene_error(on_plate("1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n"
@@ -286,9 +286,9 @@ TEST(Layout, Overlapping) {
 }
 
 TEST(Layout, Floating) {
-  const InputError e = scene_error(on_plate(
-      "1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n"
-      "1 14 200 -96 0 1 0 0 0 1 0 0 0 1 3437.dat\n"));
+  const InputError e =
+      scene_error(on_plate("1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n"
+                           "1 14 200 -96 0 1 0 0 0 1 0 0 0 1 3437.dat\n"));
   expect_message(e, 4, "x.ldr:4: part 3437.dat floats: it is not connected to the base plate through other parts");
   // On the 24x24 plate's studless corner only: not connected.
   expect_message(scene_error(on_plate("1 14 -480 -48 -480 1 0 0 0 1 0 0 0 1 3437.dat\n")), 3, "floats");

@@ -36,10 +36,10 @@ constexpr int kExitLimit = 11;
 constexpr int kExitBadInput = 20;
 
 struct Result {
-  int status = -1;       // exit status (WEXITSTATUS), -1 if the child did not exit normally
-  std::string out;       // standard output
-  std::string err;       // standard error
-  double seconds = 0;    // wall time
+  int status = -1;     // exit status (WEXITSTATUS), -1 if the child did not exit normally
+  std::string out;     // standard output
+  std::string err;     // standard error
+  double seconds = 0;  // wall time
   [[nodiscard]] std::string all() const { return out + err; }
 };
 
@@ -98,7 +98,8 @@ class Cli : public ::testing::Test {
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
     dir_ = fs::temp_directory_path() / ("fabplan_e2e_" + std::to_string(::getpid()) + "_" + name);
     fs::remove_all(dir_);
     fs::create_directories(dir_);
@@ -281,8 +282,7 @@ TEST_F(Cli, PythonValidatorOnScatteredScenes) {
 
 TEST_F(Cli, WriteSceneWritesTheScatteredScene) {
   const std::string goal = kExamples + "/house.ldr";
-  const Result r =
-      fabplan({"plan", goal, "--scatter", "3", "--write-scene", "scene.ldr", "--json", "plan.json", "-q"});
+  const Result r = fabplan({"plan", goal, "--scatter", "3", "--write-scene", "scene.ldr", "--json", "plan.json", "-q"});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
   const json plan = read_json("plan.json");
   ASSERT_TRUE(plan["scene_ldraw"].is_string());
@@ -312,8 +312,8 @@ TEST_F(Cli, SceneAndScatterExcludeEachOther) {
 // --scatter-anywhere: "bricks may also lie on the goal's footprint (the plan clears the site)".
 TEST_F(Cli, ScatterAnywhereClearsTheSite) {
   for (const char* seed : {"1", "2", "5", "8"}) {
-    const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scatter", seed, "--scatter-anywhere", "--json",
-                              "plan.json", "-q"});
+    const Result r = fabplan(
+        {"plan", kExamples + "/house.ldr", "--scatter", seed, "--scatter-anywhere", "--json", "plan.json", "-q"});
     ASSERT_EQ(r.status, kExitSolved) << "seed " << seed << "\n" << show(r);
     const json plan = read_json("plan.json");
     ASSERT_GE(plan["steps"].size(), 52u) << "seed " << seed;
@@ -381,13 +381,15 @@ TEST_P(BadInput, ExitsTwentyNamingFileLineAndReason) {
   const std::string text = r.all();
   if (c.line > 0) {
     EXPECT_NE(text.find(c.file + ":" + std::to_string(c.line) + ":"), std::string::npos)
-        << "expected '" << c.file << ":" << c.line << ":' in\n" << show(r);
+        << "expected '" << c.file << ":" << c.line << ":' in\n"
+        << show(r);
   } else {
     EXPECT_NE(text.find(c.file), std::string::npos) << show(r);
     EXPECT_EQ(text.find(c.file + ":"), text.find(c.file + ": ")) << "a line number where none exists\n" << show(r);
   }
   EXPECT_TRUE(std::regex_search(text, std::regex(c.reason, std::regex::icase)))
-      << "reason /" << c.reason << "/ not in\n" << show(r);
+      << "reason /" << c.reason << "/ not in\n"
+      << show(r);
 }
 
 std::vector<BadCase> bad_cases() {
@@ -449,7 +451,8 @@ TEST_F(Cli, ValidateWithBadSceneExitsTwenty) {
 }
 
 TEST_F(Cli, ValidateMissingPlanFileExitsTwenty) {
-  const Result v = fabplan({"validate", kExamples + "/diamond.ldr", kExamples + "/diamond-scene.ldr", path("none.json")});
+  const Result v =
+      fabplan({"validate", kExamples + "/diamond.ldr", kExamples + "/diamond-scene.ldr", path("none.json")});
   EXPECT_EQ(v.status, kExitBadInput) << show(v);
   EXPECT_NE(v.all().find("none.json"), std::string::npos) << show(v);
 }
@@ -466,7 +469,8 @@ TEST_F(Cli, RingThatFingersCannotCloseHasNoPlan) {
   EXPECT_NE(text.find("goal line"), std::string::npos) << show(r);
   for (int line : {7, 8, 9, 10}) {
     EXPECT_TRUE(std::regex_search(text, std::regex("\\b" + std::to_string(line) + "\\b")))
-        << "ring brick at goal line " << line << " not named\n" << show(r);
+        << "ring brick at goal line " << line << " not named\n"
+        << show(r);
   }
   const json plan = read_json("plan.json");
   EXPECT_EQ(plan.value("status", ""), "no_plan");
@@ -492,8 +496,8 @@ TEST_F(Cli, RingOfEightTwoByTwoIsBuildableThroughTheHole) {
 }
 
 TEST_F(Cli, GoalNeedingABrickTheSceneLacksHasNoPlan) {
-  const Result r = fabplan({"plan", kExamples + "/diamond.ldr", "--scene", kE2e + "/missing_brick_scene.ldr",
-                            "--json", "plan.json"});
+  const Result r = fabplan(
+      {"plan", kExamples + "/diamond.ldr", "--scene", kE2e + "/missing_brick_scene.ldr", "--json", "plan.json"});
   EXPECT_EQ(r.status, kExitNoPlan) << show(r);
   EXPECT_LT(r.seconds, 10.0);
   // The missing part is the green (colour 2) 2x2 brick, 3437.
@@ -600,7 +604,8 @@ TEST_F(Cli, MpdCornerOnItsScene) {
 
 // goal_line is the line of the goal brick's type-1 line, which two uses of one
 // submodel share; goal_id (the chain of line numbers, like scene ids) tells them apart.
-TEST_F(Cli, MpdGoalIdsTellSubmodelUsesApart) {  const std::string goal = kData + "/ldraw/duplo_corner.mpd";
+TEST_F(Cli, MpdGoalIdsTellSubmodelUsesApart) {
+  const std::string goal = kData + "/ldraw/duplo_corner.mpd";
   const Result r = fabplan({"plan", goal, "--scene", kE2e + "/duplo_corner_scene.ldr", "--json", "plan.json", "-q"});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
   std::vector<std::string> ids;

@@ -12,7 +12,7 @@ namespace fabplan::search {
 namespace {
 
 class CostModelTest : public ::testing::Test {
-protected:
+ protected:
   static constexpr PartIndex kTable = 0;
   static constexpr PartIndex kA = 1;
   static constexpr PartIndex kB = 2;
@@ -41,7 +41,7 @@ protected:
     k.part_b = y;
     return table_.intern(k);
   }
-  AttributeId grasp(PartIndex x) { // a gripper holds x: counted, not structural
+  AttributeId grasp(PartIndex x) {  // a gripper holds x: counted, not structural
     AttributeKey k;
     k.type = grasp_type_;
     k.part_a = x;
@@ -50,7 +50,7 @@ protected:
     t.occupies = 1;
     return table_.intern(k, t);
   }
-  AttributeId note(PartIndex x) { // a fact the goal does not care about
+  AttributeId note(PartIndex x) {  // a fact the goal does not care about
     AttributeKey k;
     k.type = note_type_;
     k.part_a = x;
@@ -58,12 +58,8 @@ protected:
     t.counted = false;
     return table_.intern(k, t);
   }
-  Situation make(std::vector<AttributeId> ids) {
-    return Situation(std::move(ids), table_);
-  }
-  void set_goal(std::vector<AttributeId> ids) {
-    problem_.goal = make(std::move(ids));
-  }
+  Situation make(std::vector<AttributeId> ids) { return Situation(std::move(ids), table_); }
+  void set_goal(std::vector<AttributeId> ids) { problem_.goal = make(std::move(ids)); }
 
   AttributeTable table_;
   PlanningProblem problem_;
@@ -80,11 +76,11 @@ TEST_F(CostModelTest, WithoutBottomUpCountsMissingGoalsAndCountedExtras) {
   EXPECT_EQ(cost(make({fix_})), 2);
   EXPECT_EQ(cost(make({fix_, on(kA, kTable)})), 1);
   EXPECT_EQ(cost(make({fix_, on(kA, kTable), grasp(kB)})),
-            2); // a grasp is a counted extra
+            2);  // a grasp is a counted extra
   EXPECT_EQ(cost(make({fix_, on(kA, kTable), on(kB, kA), note(kC)})),
-            0); // uncounted extra
+            0);  // uncounted extra
   EXPECT_EQ(cost(make({fix_, on(kA, kTable), on(kB, kA), on(kC, kD)})),
-            1); // unanchored, still counted
+            1);  // unanchored, still counted
   EXPECT_EQ(cost(make({fix_, on(kC, kTable), on(kA, kC), on(kB, kA)})), 3);
   EXPECT_EQ(cost(make({on(kB, kTable), on(kA, kB)})), 5);
 }
@@ -93,8 +89,7 @@ TEST_F(CostModelTest, WithoutBottomUpMatchesSetFormulaOnRandomSituations) {
   std::vector<AttributeId> all{fix_, note(kA), note(kB), grasp(kA), grasp(kC)};
   for (PartIndex x = 1; x < 5; ++x) {
     for (PartIndex y = 0; y < 5; ++y) {
-      if (x != y)
-        all.push_back(on(x, y));
+      if (x != y) all.push_back(on(x, y));
     }
   }
   set_goal({fix_, on(kA, kTable), on(kB, kA), on(kC, kB), note(kD)});
@@ -104,20 +99,16 @@ TEST_F(CostModelTest, WithoutBottomUpMatchesSetFormulaOnRandomSituations) {
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<AttributeId> ids;
     for (AttributeId id : all) {
-      if (take(rng))
-        ids.push_back(id);
+      if (take(rng)) ids.push_back(id);
     }
     const Situation s = make(ids);
     int expected = 0;
-    for (AttributeId g : problem_.goal.ids())
-      expected += s.contains(g) ? 0 : 1;
+    for (AttributeId g : problem_.goal.ids()) expected += s.contains(g) ? 0 : 1;
     for (AttributeId id : s.ids()) {
-      if (!problem_.goal.contains(id) && table_.traits(id).counted)
-        ++expected;
+      if (!problem_.goal.contains(id) && table_.traits(id).counted) ++expected;
     }
     ASSERT_EQ(cost(s), expected) << "trial " << trial;
-    ASSERT_EQ(cost(s) == 0, is_goal(s, problem_.goal, table_))
-        << "trial " << trial;
+    ASSERT_EQ(cost(s) == 0, is_goal(s, problem_.goal, table_)) << "trial " << trial;
   }
 }
 
@@ -129,8 +120,7 @@ TEST_F(CostModelTest, BottomUpGoalIsZero) {
   EXPECT_EQ(cost(make({fix_, on(kA, kTable), on(kB, kA), note(kC)})), 0);
 }
 
-TEST_F(CostModelTest,
-       BottomUpCountsGoalAttributesConnectedThroughGoalAttributes) {
+TEST_F(CostModelTest, BottomUpCountsGoalAttributesConnectedThroughGoalAttributes) {
   set_goal({fix_, on(kA, kTable), on(kB, kA), on(kC, kB)});
   const PaperCost cost(problem_, true);
   // Connected chain from the fixpoint: all count as done.
@@ -169,13 +159,11 @@ TEST_F(CostModelTest, BottomUpDoesNotCountUnanchoredExtras) {
   const PaperCost bottom_up(problem_, true);
   const PaperCost plain(problem_, false);
   // c on d, and d stands on nothing: not connected to a fixpoint in S.
-  const Situation floating =
-      make({fix_, on(kA, kTable), on(kB, kA), on(kC, kD)});
+  const Situation floating = make({fix_, on(kA, kTable), on(kB, kA), on(kC, kD)});
   EXPECT_EQ(bottom_up(floating), 0);
   EXPECT_EQ(plain(floating), 1);
   // Once d stands on the table, both extras count.
-  const Situation anchored =
-      make({fix_, on(kA, kTable), on(kB, kA), on(kC, kD), on(kD, kTable)});
+  const Situation anchored = make({fix_, on(kA, kTable), on(kB, kA), on(kC, kD), on(kD, kTable)});
   EXPECT_EQ(bottom_up(anchored), 2);
   // Anchored through a goal attribute also counts: c on b.
   EXPECT_EQ(bottom_up(make({fix_, on(kA, kTable), on(kB, kA), on(kC, kB)})), 1);
@@ -185,8 +173,7 @@ TEST_F(CostModelTest, AttributesInternedAfterConstructionAreNotGoals) {
   set_goal({fix_, on(kA, kTable)});
   const PaperCost bottom_up(problem_, true);
   const PaperCost plain(problem_, false);
-  const AttributeId late =
-      on(kD, kTable); // interned after the cost models were built
+  const AttributeId late = on(kD, kTable);  // interned after the cost models were built
   ASSERT_GT(late, on(kA, kTable));
   const Situation s = make({fix_, on(kA, kTable), late});
   EXPECT_EQ(plain(s), 1);
@@ -197,7 +184,7 @@ TEST_F(CostModelTest, BottomUpWithAPartlessAttribute) {
   // An attribute about no part (AttributeKey's default part_a) ties nothing
   // to a fixpoint: it counts as done as soon as it holds.
   AttributeKey k;
-  k.type = table_.register_type("global"); // part_a = part_b = kNoPart
+  k.type = table_.register_type("global");  // part_a = part_b = kNoPart
   const AttributeId global = table_.intern(k);
   set_goal({fix_, on(kA, kTable), global});
   const PaperCost cost(problem_, true);
@@ -215,5 +202,5 @@ TEST_F(CostModelTest, BottomUpEstimateOfTheGoalIsZero) {
   EXPECT_EQ(cost(problem_.goal), 0);
 }
 
-} // namespace
-} // namespace fabplan::search
+}  // namespace
+}  // namespace fabplan::search

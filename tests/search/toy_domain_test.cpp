@@ -41,7 +41,7 @@ SearchConfig fast_config() {
   SearchConfig c = paper_config();
   c.name = "fast";
   c.heuristic_weight = 5.0;
-  c.domain_hints = true; // the toy's skills ignore it
+  c.domain_hints = true;  // the toy's skills ignore it
   return c;
 }
 
@@ -61,22 +61,20 @@ struct Edge {
   Situation next;
 };
 
-std::vector<Edge> edges(PlanningProblem &p, const Situation &s) {
+std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
   std::vector<Edge> out;
   p.model->load(s);
   for (std::size_t k = 0; k < p.skills.size(); ++k) {
     std::vector<ProcessAction> actions;
     p.skills[k]->propose(s, actions);
-    for (ProcessAction &a : actions) {
+    for (ProcessAction& a : actions) {
       a.skill = static_cast<std::uint16_t>(k);
       std::vector<ManipulatorSet> sets;
       p.manipulator_module->assign(a, s, occupied_manipulators(s, *p.attributes), sets);
-      for (const ManipulatorSet &m : sets) {
+      for (const ManipulatorSet& m : sets) {
         Transition t;
-        if (!p.skills[k]->apply(a, m, t))
-          continue;
-        out.push_back(
-            Edge{a, m, s.changed(t.removes, t.establishes, *p.attributes)});
+        if (!p.skills[k]->apply(a, m, t)) continue;
+        out.push_back(Edge{a, m, s.changed(t.removes, t.establishes, *p.attributes)});
       }
     }
   }
@@ -85,43 +83,34 @@ std::vector<Edge> edges(PlanningProblem &p, const Situation &s) {
 
 // Plays the plan from the initial situation; every step must be one the modules
 // offer.
-::testing::AssertionResult replays(PlanningProblem &p,
-                                   const std::vector<search::PlanStep> &steps,
-                                   Situation *final_situation = nullptr) {
+::testing::AssertionResult replays(PlanningProblem& p, const std::vector<search::PlanStep>& steps,
+                                   Situation* final_situation = nullptr) {
   Situation s = p.initial;
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    const search::PlanStep &step = steps[i];
-    if (step.action.skill >= p.skills.size())
-      return ::testing::AssertionFailure() << "step " << i << ": bad skill";
+    const search::PlanStep& step = steps[i];
+    if (step.action.skill >= p.skills.size()) return ::testing::AssertionFailure() << "step " << i << ": bad skill";
     bool offered = false;
-    for (const Edge &e : edges(p, s)) {
-      if (e.action == step.action && e.manipulators == step.manipulators)
-        offered = true;
+    for (const Edge& e : edges(p, s)) {
+      if (e.action == step.action && e.manipulators == step.manipulators) offered = true;
     }
-    if (!offered)
-      return ::testing::AssertionFailure()
-             << "step " << i << " is not offered by the modules";
+    if (!offered) return ::testing::AssertionFailure() << "step " << i << " is not offered by the modules";
     Transition t;
-    if (!p.skills[step.action.skill]->apply(step.action, step.manipulators,
-                                            t)) {
-      return ::testing::AssertionFailure()
-             << "step " << i << " cannot be applied";
+    if (!p.skills[step.action.skill]->apply(step.action, step.manipulators, t)) {
+      return ::testing::AssertionFailure() << "step " << i << " cannot be applied";
     }
     s = s.changed(t.removes, t.establishes, *p.attributes);
   }
-  if (final_situation)
-    *final_situation = s;
-  if (!is_goal(s, p.goal, *p.attributes))
-    return ::testing::AssertionFailure() << "final situation is not the goal";
+  if (final_situation) *final_situation = s;
+  if (!is_goal(s, p.goal, *p.attributes)) return ::testing::AssertionFailure() << "final situation is not the goal";
   return ::testing::AssertionSuccess();
 }
 
 struct BfsResult {
-  int length = -1;           // shortest plan, -1 when none
-  std::size_t reachable = 0; // situations reachable from the initial one
+  int length = -1;            // shortest plan, -1 when none
+  std::size_t reachable = 0;  // situations reachable from the initial one
 };
 
-BfsResult brute_force(PlanningProblem &p, bool stop_at_goal) {
+BfsResult brute_force(PlanningProblem& p, bool stop_at_goal) {
   BfsResult r;
   std::unordered_map<Situation, int, SituationHash> depth;
   std::queue<Situation> queue;
@@ -132,14 +121,11 @@ BfsResult brute_force(PlanningProblem &p, bool stop_at_goal) {
     queue.pop();
     const int d = depth.at(s);
     if (is_goal(s, p.goal, *p.attributes)) {
-      if (r.length < 0)
-        r.length = d;
-      if (stop_at_goal)
-        break;
+      if (r.length < 0) r.length = d;
+      if (stop_at_goal) break;
     }
-    for (Edge &e : edges(p, s)) {
-      if (depth.emplace(e.next, d + 1).second)
-        queue.push(std::move(e.next));
+    for (Edge& e : edges(p, s)) {
+      if (depth.emplace(e.next, d + 1).second) queue.push(std::move(e.next));
     }
   }
   r.reachable = depth.size();
@@ -147,16 +133,14 @@ BfsResult brute_force(PlanningProblem &p, bool stop_at_goal) {
 }
 
 // Random arrangement of all blocks into towers (fixed generator).
-Towers random_towers(int blocks, std::mt19937 &rng) {
+Towers random_towers(int blocks, std::mt19937& rng) {
   std::vector<PartIndex> order;
-  for (PartIndex b = 0; b < blocks; ++b)
-    order.push_back(b);
+  for (PartIndex b = 0; b < blocks; ++b) order.push_back(b);
   std::shuffle(order.begin(), order.end(), rng);
   Towers towers;
   std::bernoulli_distribution new_tower(0.4);
   for (PartIndex b : order) {
-    if (towers.empty() || new_tower(rng))
-      towers.emplace_back();
+    if (towers.empty() || new_tower(rng)) towers.emplace_back();
     towers.back().push_back(b);
   }
   return towers;
@@ -185,7 +169,7 @@ TEST(ToyDomain, ModelAndSkills) {
   EXPECT_EQ(picks[0].args[0], kB);
   std::vector<ProcessAction> places;
   d.place().propose(s, places);
-  EXPECT_EQ(places.size(), 2u); // onto the table, onto b
+  EXPECT_EQ(places.size(), 2u);  // onto the table, onto b
   // The only gripper is busy: the pick gets no manipulators, the place gets the
   // holder.
   std::vector<ManipulatorSet> sets;
@@ -197,15 +181,13 @@ TEST(ToyDomain, ModelAndSkills) {
 }
 
 TEST(ToyDomain, IncludesNoDuploHeader) {
-  for (const char *file :
-       {"/tests/search/toy_domain.hpp", "/tests/search/toy_domain_test.cpp"}) {
+  for (const char* file : {"/tests/search/toy_domain.hpp", "/tests/search/toy_domain_test.cpp"}) {
     std::ifstream in(std::string(FABPLAN_SOURCE_DIR) + file);
     ASSERT_TRUE(in) << file;
     std::string line;
     while (std::getline(in, line)) {
       if (line.rfind("#include", 0) == 0) {
-        EXPECT_EQ(line.find("duplo"), std::string::npos)
-            << file << ": " << line;
+        EXPECT_EQ(line.find("duplo"), std::string::npos) << file << ": " << line;
       }
     }
   }
@@ -213,10 +195,8 @@ TEST(ToyDomain, IncludesNoDuploHeader) {
 
 TEST(ToySearch, PaperReversesThreeTowerOptimally) {
   BlocksDomain d(3);
-  PlanningProblem p =
-      d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
-  const SearchResult r =
-      search::best_first_search(p, paper_config(), SearchLimits{});
+  PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
+  const SearchResult r = search::best_first_search(p, paper_config(), SearchLimits{});
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   EXPECT_EQ(r.stop, StopReason::kNone);
   EXPECT_EQ(r.steps.size(), 6u);
@@ -235,19 +215,13 @@ TEST(ToySearch, PaperReversesThreeTowerOptimally) {
   EXPECT_EQ(r.stats.pruned, 0u);
   EXPECT_GT(r.stats.peak_memory_bytes, 0u);
   const std::string text = search::to_text(r.stats);
-  EXPECT_EQ(text.rfind("Expanded " + std::to_string(r.stats.expanded) +
-                           " situation(s)",
-                       0),
-            0u)
-      << text;
+  EXPECT_EQ(text.rfind("Expanded " + std::to_string(r.stats.expanded) + " situation(s)", 0), 0u) << text;
 }
 
 TEST(ToySearch, FastFindsAPlanThatReplays) {
   BlocksDomain d(4);
-  PlanningProblem p =
-      d.problem(d.situation({{0, 1, 2, 3}}), d.situation({{3, 2}, {1, 0}}));
-  const SearchResult r =
-      search::best_first_search(p, fast_config(), SearchLimits{});
+  PlanningProblem p = d.problem(d.situation({{0, 1, 2, 3}}), d.situation({{3, 2}, {1, 0}}));
+  const SearchResult r = search::best_first_search(p, fast_config(), SearchLimits{});
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   EXPECT_TRUE(replays(p, r.steps));
   EXPECT_GE(static_cast<int>(r.steps.size()), brute_force(p, true).length);
@@ -258,10 +232,8 @@ TEST(ToySearch, FastFindsAPlanThatReplays) {
 
 TEST(ToySearch, InitialGoalNeedsNoStep) {
   BlocksDomain d(2);
-  PlanningProblem p =
-      d.problem(d.situation({{kA}, {kB}}), d.situation({{kB}, {kA}}));
-  const SearchResult r =
-      search::best_first_search(p, paper_config(), SearchLimits{});
+  PlanningProblem p = d.problem(d.situation({{kA}, {kB}}), d.situation({{kB}, {kA}}));
+  const SearchResult r = search::best_first_search(p, paper_config(), SearchLimits{});
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   EXPECT_TRUE(r.steps.empty());
   EXPECT_EQ(r.stats.expanded, 0u);
@@ -273,7 +245,7 @@ TEST(ToySearch, InitialGoalNeedsNoStep) {
 TEST(ToySearch, PaperLengthIsOptimalOnRandomInstances) {
   std::mt19937 rng(7u);
   for (int instance = 0; instance < 24; ++instance) {
-    const int blocks = 2 + instance % 3; // 2..4
+    const int blocks = 2 + instance % 3;  // 2..4
     const int robots = 1 + (instance / 3) % 2;
     BlocksDomain d(blocks, robots);
     const Towers from = random_towers(blocks, rng);
@@ -281,25 +253,19 @@ TEST(ToySearch, PaperLengthIsOptimalOnRandomInstances) {
     PlanningProblem p = d.problem(d.situation(from), d.situation(to));
     const int optimal = brute_force(p, true).length;
     ASSERT_GE(optimal, 0);
-    for (const SearchConfig &config :
-         {paper_config(), fast_config(), unit_config()}) {
-      const SearchResult r =
-          search::best_first_search(p, config, SearchLimits{});
-      ASSERT_EQ(r.status, SearchStatus::kSolved)
-          << config.name << " instance " << instance;
-      EXPECT_TRUE(replays(p, r.steps))
-          << config.name << " instance " << instance;
+    for (const SearchConfig& config : {paper_config(), fast_config(), unit_config()}) {
+      const SearchResult r = search::best_first_search(p, config, SearchLimits{});
+      ASSERT_EQ(r.status, SearchStatus::kSolved) << config.name << " instance " << instance;
+      EXPECT_TRUE(replays(p, r.steps)) << config.name << " instance " << instance;
       // The paper's estimate changes by at most 1 per pick or place here, so
       // its edge weights are 1 and its A* is optimal in steps. The unit-cost
       // estimate without bottom-up may overestimate (a place removes a grasp
       // and adds a goal).
       if (config.name == "paper") {
         EXPECT_DOUBLE_EQ(r.plan_cost, static_cast<double>(optimal)) << instance;
-        EXPECT_EQ(static_cast<int>(r.steps.size()), optimal)
-            << config.name << " instance " << instance;
+        EXPECT_EQ(static_cast<int>(r.steps.size()), optimal) << config.name << " instance " << instance;
       } else {
-        EXPECT_GE(static_cast<int>(r.steps.size()), optimal)
-            << config.name << " instance " << instance;
+        EXPECT_GE(static_cast<int>(r.steps.size()), optimal) << config.name << " instance " << instance;
       }
     }
   }
@@ -307,8 +273,7 @@ TEST(ToySearch, PaperLengthIsOptimalOnRandomInstances) {
 
 TEST(ToySearch, MaxStatesOneStopsTheSearch) {
   BlocksDomain d(3);
-  PlanningProblem p =
-      d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
+  PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
   SearchLimits limits;
   limits.max_states = 1;
   const SearchResult r = search::best_first_search(p, paper_config(), limits);
@@ -322,8 +287,7 @@ TEST(ToySearch, MaxStatesOneStopsTheSearch) {
 
 TEST(ToySearch, MemoryAndTimeLimitsStopTheSearch) {
   BlocksDomain d(3);
-  PlanningProblem p =
-      d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
+  PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
   SearchLimits memory;
   memory.max_memory_bytes = 1;
   SearchResult r = search::best_first_search(p, paper_config(), memory);
@@ -331,7 +295,7 @@ TEST(ToySearch, MemoryAndTimeLimitsStopTheSearch) {
   EXPECT_EQ(r.stop, StopReason::kMemoryLimit);
   EXPECT_EQ(r.stats.expanded, 1u);
   SearchLimits time;
-  time.time_limit_s = 0.0; // already over when the first situation is popped
+  time.time_limit_s = 0.0;  // already over when the first situation is popped
   r = search::best_first_search(p, paper_config(), time);
   EXPECT_EQ(r.status, SearchStatus::kLimitReached);
   EXPECT_EQ(r.stop, StopReason::kTimeLimit);
@@ -342,14 +306,12 @@ TEST(ToySearch, MemoryAndTimeLimitsStopTheSearch) {
 TEST(ToySearch, UnreachableGoalGivesNoPlanAfterExpandingEverything) {
   BlocksDomain d(3, 1, /*ghosts=*/1);
   Situation goal = d.situation({{kC, kB, kA}});
-  const std::vector<AttributeId> ghost_on_table{
-      d.on(d.ghost(0), d.table_part())};
+  const std::vector<AttributeId> ghost_on_table{d.on(d.ghost(0), d.table_part())};
   goal = goal.changed({}, ghost_on_table, d.attributes());
   PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), goal);
   const BfsResult bfs = brute_force(p, false);
   ASSERT_EQ(bfs.length, -1);
-  for (const SearchConfig &config :
-       {paper_config(), fast_config(), unit_config()}) {
+  for (const SearchConfig& config : {paper_config(), fast_config(), unit_config()}) {
     const SearchResult r = search::best_first_search(p, config, SearchLimits{});
     EXPECT_EQ(r.status, SearchStatus::kNoPlan) << config.name;
     EXPECT_EQ(r.stop, StopReason::kNone) << config.name;
@@ -365,12 +327,9 @@ TEST(ToySearch, UnreachableGoalGivesNoPlanAfterExpandingEverything) {
 }
 
 class RejectAll final : public SituationFilter {
-public:
-  [[nodiscard]] std::string_view name() const override {
-    return "test.reject-all";
-  }
-  [[nodiscard]] bool rejects(const Situation &, const ProcessAction &,
-                             const Situation &) const override {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "test.reject-all"; }
+  [[nodiscard]] bool rejects(const Situation&, const ProcessAction&, const Situation&) const override {
     ++calls;
     return true;
   }
@@ -379,24 +338,21 @@ public:
 
 TEST(ToySearch, FilterThatRejectsEverythingGivesNoPlan) {
   BlocksDomain d(3);
-  PlanningProblem p =
-      d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
+  PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
   RejectAll filter;
   p.filters.push_back(&filter);
-  const SearchResult r =
-      search::best_first_search(p, paper_config(), SearchLimits{});
+  const SearchResult r = search::best_first_search(p, paper_config(), SearchLimits{});
   EXPECT_EQ(r.status, SearchStatus::kNoPlan);
   EXPECT_EQ(r.stats.expanded, 1u);
   EXPECT_EQ(r.stats.generated, 0u);
-  EXPECT_EQ(r.stats.pruned, 1u); // only c can be picked, by the only gripper
+  EXPECT_EQ(r.stats.pruned, 1u);  // only c can be picked, by the only gripper
   EXPECT_EQ(filter.calls, 1);
 
   // Without deadlock prediction the filters are not asked.
   SearchConfig no_filters = paper_config();
   no_filters.deadlock_prediction = false;
   filter.calls = 0;
-  const SearchResult r2 =
-      search::best_first_search(p, no_filters, SearchLimits{});
+  const SearchResult r2 = search::best_first_search(p, no_filters, SearchLimits{});
   EXPECT_EQ(r2.status, SearchStatus::kSolved);
   EXPECT_EQ(r2.stats.pruned, 0u);
   EXPECT_EQ(filter.calls, 0);
@@ -404,48 +360,40 @@ TEST(ToySearch, FilterThatRejectsEverythingGivesNoPlan) {
 
 // Scripted mock skills that count their calls.
 class CountingSkill final : public SkillModule {
-public:
-  explicit CountingSkill(const SkillModule &inner) : inner_(&inner) {}
-  [[nodiscard]] std::string_view name() const override {
-    return "test.counting";
-  }
-  void propose(const Situation &s,
-               std::vector<ProcessAction> &out) const override {
+ public:
+  explicit CountingSkill(const SkillModule& inner) : inner_(&inner) {}
+  [[nodiscard]] std::string_view name() const override { return "test.counting"; }
+  void propose(const Situation& s, std::vector<ProcessAction>& out) const override {
     ++proposes;
     inner_->propose(s, out);
   }
-  bool apply(const ProcessAction &a, const ManipulatorSet &m,
-             Transition &out) const override {
+  bool apply(const ProcessAction& a, const ManipulatorSet& m, Transition& out) const override {
     ++applies;
     return inner_->apply(a, m, out);
   }
   mutable int proposes = 0;
   mutable int applies = 0;
 
-private:
-  const SkillModule *inner_;
+ private:
+  const SkillModule* inner_;
 };
 
 // Proposes one scripted action per call that can never be applied.
 class ScriptedSkill final : public SkillModule {
-public:
-  [[nodiscard]] std::string_view name() const override {
-    return "test.scripted";
-  }
-  void propose(const Situation &,
-               std::vector<ProcessAction> &out) const override {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "test.scripted"; }
+  void propose(const Situation&, std::vector<ProcessAction>& out) const override {
     ++proposes;
     ProcessAction a;
     a.kind = 99;
     a.behaviours = kBehaviourGrasp;
     out.push_back(a);
   }
-  bool apply(const ProcessAction &a, const ManipulatorSet &,
-             Transition &) const override {
+  bool apply(const ProcessAction& a, const ManipulatorSet&, Transition&) const override {
     ++applies;
     EXPECT_EQ(a.kind, 99);
     EXPECT_EQ(a.skill,
-              2); // the generator numbers skills by their place in the problem
+              2);  // the generator numbers skills by their place in the problem
     return false;
   }
   mutable int proposes = 0;
@@ -457,10 +405,9 @@ TEST(ToySearch, ProposeIsCalledOncePerExpandedSituationPerSkill) {
   CountingSkill pick(d.pick());
   CountingSkill place(d.place());
   ScriptedSkill scripted;
-  for (const SearchConfig &config : {paper_config(), fast_config()}) {
+  for (const SearchConfig& config : {paper_config(), fast_config()}) {
     pick.proposes = place.proposes = scripted.proposes = scripted.applies = 0;
-    PlanningProblem p =
-        d.problem(d.situation({{kA, kB, kC}}), d.situation({{kB}, {kA, kC}}));
+    PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kB}, {kA, kC}}));
     p.skills = {&pick, &place, &scripted};
     const int loads_before = d.model().loads();
     const SearchResult r = search::best_first_search(p, config, SearchLimits{});
@@ -470,22 +417,19 @@ TEST(ToySearch, ProposeIsCalledOncePerExpandedSituationPerSkill) {
     EXPECT_EQ(pick.proposes, expanded) << config.name;
     EXPECT_EQ(place.proposes, expanded) << config.name;
     EXPECT_EQ(scripted.proposes, expanded) << config.name;
-    EXPECT_EQ(d.model().loads() - loads_before, expanded)
-        << config.name; // one load per expansion
+    EXPECT_EQ(d.model().loads() - loads_before, expanded) << config.name;  // one load per expansion
     // The scripted action gets one manipulator set per free gripper and is
     // never a successor.
     EXPECT_LE(scripted.applies, expanded);
     EXPECT_GT(scripted.applies, 0);
-    EXPECT_TRUE(replays(p, r.steps))
-        << config.name; // after counting: replays() proposes too
+    EXPECT_TRUE(replays(p, r.steps)) << config.name;  // after counting: replays() proposes too
   }
 }
 
 TEST(ToySearch, SuccessorGeneratorCountsOnceAndRespectsBusyGripper) {
   BlocksDomain d(3);
   const ManipulatorId g = d.first_gripper();
-  PlanningProblem p = d.problem(d.situation({{kA}, {kB}}, {{kC, g}}),
-                                d.situation({{kA, kB, kC}}));
+  PlanningProblem p = d.problem(d.situation({{kA}, {kB}}, {{kC, g}}), d.situation({{kA, kB, kC}}));
   CountingSkill pick(d.pick());
   CountingSkill place(d.place());
   p.skills = {&pick, &place};
@@ -495,16 +439,15 @@ TEST(ToySearch, SuccessorGeneratorCountsOnceAndRespectsBusyGripper) {
   EXPECT_EQ(pick.proposes, 1);
   EXPECT_EQ(place.proposes, 1);
   EXPECT_EQ(pick.applies,
-            0); // the only gripper holds c: picks get no manipulators
-  ASSERT_EQ(out.size(), 3u); // c onto the table, onto a, onto b
-  for (const search::Successor &s : out) {
+            0);               // the only gripper holds c: picks get no manipulators
+  ASSERT_EQ(out.size(), 3u);  // c onto the table, onto a, onto b
+  for (const search::Successor& s : out) {
     EXPECT_EQ(s.action.kind, kPlace);
     EXPECT_EQ(s.action.skill, 1);
     EXPECT_FALSE(s.situation.contains(d.holding(kC, g)));
-    EXPECT_TRUE(s.situation.contains(
-        d.on(kC, static_cast<PartIndex>(s.action.args[1]))));
+    EXPECT_TRUE(s.situation.contains(d.on(kC, static_cast<PartIndex>(s.action.args[1]))));
   }
 }
 
-} // namespace
-} // namespace fabplan::toy
+}  // namespace
+}  // namespace fabplan::toy

@@ -67,22 +67,23 @@ json pose(const PartShape& shape, int i, int j, int level, int rot = 0) {
                                                          {-1, 0, 0, 0, 1, 0, 0, 0, -1},
                                                          {0, 0, -1, 0, 1, 0, 1, 0, 0}}};
   const auto& m = kTurns[static_cast<std::size_t>(rot % 4)];
-  return json{{"position", {-20 * kN + 40 * i + 20 * ex, -24 * (level + shape.height_levels), -20 * kN + 40 * j + 20 * ez}},
-              {"matrix", json(std::vector<int>(m.begin(), m.end()))}};
+  return json{
+      {"position", {-20 * kN + 40 * i + 20 * ex, -24 * (level + shape.height_levels), -20 * kN + 40 * j + 20 * ez}},
+      {"matrix", json(std::vector<int>(m.begin(), m.end()))}};
 }
 
 json base_plan() {
-  return json{{"schema", "fabplan.plan/1"},
-              {"goal_file", "goal.ldr"},
-              {"scene_file", "scene.ldr"},
-              {"status", "solved"},
-              {"reason", nullptr},
-              {"cell",
-               {{"manipulators",
-                 json::array({{{"name", "robot1"}, {"kind", "robot"}},
-                              {{"name", "gripper1"}, {"kind", "gripper"}, {"mounted_on", "robot1"}}})}}},
-              {"parts", json::array()},
-              {"steps", json::array()}};
+  return json{
+      {"schema", "fabplan.plan/1"},
+      {"goal_file", "goal.ldr"},
+      {"scene_file", "scene.ldr"},
+      {"status", "solved"},
+      {"reason", nullptr},
+      {"cell",
+       {{"manipulators", json::array({{{"name", "robot1"}, {"kind", "robot"}},
+                                      {{"name", "gripper1"}, {"kind", "gripper"}, {"mounted_on", "robot1"}}})}}},
+      {"parts", json::array()},
+      {"steps", json::array()}};
 }
 
 void add_pick(json& plan, const std::string& part, const std::string& axis, std::vector<std::string> parts) {
@@ -156,8 +157,8 @@ void dump_case(const Layout& goal, const Layout& scene, const json& plan, const 
   if (dir == nullptr) return;
   static int counter = 0;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string base = std::string(dir) + "/" + info->test_suite_name() + "." + info->name() + "." +
-                           std::to_string(++counter);
+  const std::string base =
+      std::string(dir) + "/" + info->test_suite_name() + "." + info->name() + "." + std::to_string(++counter);
   std::ofstream(base + ".scene.ldr") << ldraw_text(scene);
   std::ofstream(base + ".goal.ldr") << ldraw_text(goal);
   std::ofstream(base + ".plan.json") << plan.dump(1);
@@ -327,8 +328,8 @@ TEST_F(TwoBricks, MalformedFieldsGiveMessagesNotExceptions) {
 
 // A tower of 2x2s on the plate: 2 on the plate, 3 on 2, 4 on 3.
 struct Tower : ::testing::Test {
-  Layout scene = make_layout({brick("2", kBrick2x2, 14, 5, 5, 0), brick("3", kBrick2x2, 4, 5, 5, 2),
-                              brick("4", kBrick2x2, 1, 5, 5, 4)});
+  Layout scene = make_layout(
+      {brick("2", kBrick2x2, 14, 5, 5, 0), brick("3", kBrick2x2, 4, 5, 5, 2), brick("4", kBrick2x2, 1, 5, 5, 4)});
   Layout goal = make_layout({});
   json plan = base_plan();
 };
@@ -338,8 +339,8 @@ TEST_F(Tower, PickListsWhatComesUp) {
   add_pick(plan, "3", "x", {"3"});
   expect_invalid(check(goal, scene, plan), 1, "step 1: pick lifts ['3', '4'] but the plan says ['3']");
   // A bridge on two posts comes up alone: gripping it cuts it from the posts.
-  Layout bridge = make_layout({brick("2", kBrick2x2, 1, 5, 5, 0), brick("3", kBrick2x2, 1, 7, 5, 0),
-                               brick("4", kBrick2x4, 4, 5, 5, 2)});
+  Layout bridge = make_layout(
+      {brick("2", kBrick2x2, 1, 5, 5, 0), brick("3", kBrick2x2, 1, 7, 5, 0), brick("4", kBrick2x4, 4, 5, 5, 2)});
   json p = base_plan();
   add_pick(p, "4", "z", {"2", "3", "4"});
   expect_invalid(check(goal, bridge, p), 1, "step 1: pick lifts ['4'] but the plan says ['2', '3', '4']");
@@ -369,8 +370,8 @@ TEST_F(Tower, PartAboveTheLiftedOne) {
 TEST_F(Tower, PartsLosingConnectionToThePlate) {
   // 2 on the plate at its edge, the 2x4 3 on 2 overhanging the edge, and 5 off the
   // plate, hanging under the overhang.
-  Layout s = make_layout({brick("2", kBrick2x2, 1, 0, 10, 0), brick("3", kBrick2x4, 4, -2, 10, 2),
-                          brick("5", kBrick2x2, 1, -2, 10, 0)});
+  Layout s = make_layout(
+      {brick("2", kBrick2x2, 1, 0, 10, 0), brick("3", kBrick2x4, 4, -2, 10, 2), brick("5", kBrick2x2, 1, -2, 10, 0)});
   // Gripping 3 cuts it from the parts below it: 5 stays behind with nothing to hold it.
   add_pick(plan, "3", "z", {"3"});
   expect_invalid(check(goal, s, plan), 1, "step 1: parts ['5'] lose their connection to the plate");
@@ -391,8 +392,8 @@ TEST_F(Tower, NonRigidMultiPartPlace) {
 
 TEST_F(Tower, QuarterTurnRigidPlaceIsAccepted) {
   // 2x4 (3) on the 2x2 (2) overhanging along X; 4 (2x2) on the far end of 3.
-  Layout s = make_layout({brick("2", kBrick2x2, 14, 5, 5, 0), brick("3", kBrick2x4, 4, 5, 5, 2),
-                          brick("4", kBrick2x2, 1, 7, 5, 4)});
+  Layout s = make_layout(
+      {brick("2", kBrick2x2, 14, 5, 5, 0), brick("3", kBrick2x4, 4, 5, 5, 2), brick("4", kBrick2x2, 1, 7, 5, 4)});
   Layout g = make_layout({brick("2", kBrick2x2, 14, 5, 5, 0), brick("7", kBrick2x4, 4, 12, 12, 0, 1),
                           brick("8", kBrick2x2, 1, 12, 14, 2)});
   add_pick(plan, "3", "z", {"3", "4"});
@@ -452,8 +453,8 @@ TEST_F(Fingers, PickStripBlockedAlongZ) {
 
 TEST_F(Fingers, PickStripFreeBelowTheGrippedLevel) {
   // 3 stands next to 2 but lower: 2 sits on a post, 3 is on the plate beside the post.
-  Layout s = make_layout({brick("7", kBrick2x2, 1, 5, 5, 0), brick("2", kBrick2x2, 14, 5, 5, 2),
-                          brick("3", kBrick2x2, 4, 7, 5, 0)});
+  Layout s = make_layout(
+      {brick("7", kBrick2x2, 1, 5, 5, 0), brick("2", kBrick2x2, 14, 5, 5, 2), brick("3", kBrick2x2, 4, 7, 5, 0)});
   add_pick(plan, "2", "x", {"2"});
   add_place(plan, "2", "x", {{"2", pose(kBrick2x2, 5, 5, 2)}});
   EXPECT_TRUE(check(goal, s, plan).valid) << check(goal, s, plan).message;
@@ -520,8 +521,7 @@ TEST_F(Feeders, WrongIdentityAndUnknownFeeder) {
   json p = plan;
   p["steps"][2]["parts"] = {"red-2x4/1"};
   p["steps"][2]["grip"]["part"] = "red-2x4/1";
-  expect_invalid(check(goal, scene, p), 3,
-                 "step 3: a feeder pick takes part red-2x4/2, the plan says ['red-2x4/1']");
+  expect_invalid(check(goal, scene, p), 3, "step 3: a feeder pick takes part red-2x4/2, the plan says ['red-2x4/1']");
   p = plan;
   p["steps"][0]["feeder"] = "blue";
   expect_invalid(check(goal, scene, p), 1, "step 1: unknown feeder 'blue'");
