@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/input_error.hpp"
+#include "duplo/ldraw_pose_math.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -14,32 +15,13 @@ constexpr double kLevel = 24.0;          // LDU per level
 constexpr double kGridTolerance = 0.05;  // in cells / levels
 constexpr double kMatrixTolerance = 1e-3;
 
-using Vec3 = std::array<double, 3>;
-using Mat3 = std::array<double, 9>;
+using pose_math::Mat3;
+using pose_math::Vec3;
+using pose_math::determinant;
+using pose_math::multiply;
+using pose_math::transpose;
 
-Mat3 multiply(const Mat3& a, const Mat3& b) {
-  Mat3 out{};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      double s = 0.0;
-      for (int k = 0; k < 3; ++k) s += a[r * 3 + k] * b[k * 3 + c];
-      out[r * 3 + c] = s;
-    }
-  }
-  return out;
-}
-
-Mat3 transpose(const Mat3& m) { return {m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]}; }
-
-Vec3 apply(const Mat3& m, const Vec3& p) {
-  Vec3 out{};
-  for (int r = 0; r < 3; ++r) out[r] = m[r * 3] * p[0] + m[r * 3 + 1] * p[1] + m[r * 3 + 2] * p[2];
-  return out;
-}
-
-double determinant(const Mat3& m) {
-  return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
-}
+Vec3 apply(const Mat3& m, const Vec3& p) { return pose_math::transform(m, p); }
 
 // R_k = [cos 0 sin; 0 1 0; -sin 0 cos] for k quarter turns.
 Mat3 quarter_turn_matrix(int k) {

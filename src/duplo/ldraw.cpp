@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "duplo/ldraw_pose_math.hpp"
 #include "duplo/catalogue.hpp"
 
 namespace fabplan::duplo {
@@ -19,8 +20,10 @@ constexpr double kPositionSnap = 0.05;  // LDU
 constexpr double kMatrixSnap = 1e-3;
 constexpr std::size_t kType1Fields = 15;
 
-using Vec3 = std::array<double, 3>;
-using Mat3 = std::array<double, 9>;
+using pose_math::Mat3;
+using pose_math::multiply;
+using pose_math::transform;
+using pose_math::Vec3;
 
 constexpr Mat3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
 
@@ -59,24 +62,6 @@ double snap_matrix(double v) {
     if (std::abs(v - t) <= kMatrixSnap) return t + 0.0;
   }
   return v;
-}
-
-Mat3 multiply(const Mat3& a, const Mat3& b) {
-  Mat3 out{};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      double s = 0.0;
-      for (int k = 0; k < 3; ++k) s += a[r * 3 + k] * b[k * 3 + c];
-      out[r * 3 + c] = s;
-    }
-  }
-  return out;
-}
-
-Vec3 transform(const Mat3& m, const Vec3& p, const Vec3& offset) {
-  Vec3 out{};
-  for (int r = 0; r < 3; ++r) out[r] = m[r * 3] * p[0] + m[r * 3 + 1] * p[1] + m[r * 3 + 2] * p[2] + offset[r];
-  return out;
 }
 
 struct SourceLine {
