@@ -1,6 +1,7 @@
 #include "inputs.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -44,6 +45,17 @@ std::string read_text(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// "dir/house.ldr" -> "dir/house-scene.ldr" when that file exists.
+std::optional<std::string> sibling_scene(const std::string& goal) {
+  const std::filesystem::path path(goal);
+  if (path.extension().empty()) return std::nullopt;
+  std::filesystem::path scene = path;
+  scene.replace_filename(path.stem().string() + "-scene" + path.extension().string());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(scene, ec)) return std::nullopt;
+  return scene.string();
 }
 
 }  // namespace
@@ -93,9 +105,15 @@ Inputs load_inputs(const InputOptions& options) {
     } else {
       std::string scene = options.scene.value_or("");
       if (scene.empty()) {
+        // A built-in model's scene, or NAME-scene.ldr beside NAME.ldr.
         const BuiltIn* b = find_built_in(options.goal);
-        if (!b || !b->scene) throw InputError(options.goal, 0, "no scene given: use --scene FILE or --scatter SEED");
-        scene = b->scene;
+        if (b && b->scene) {
+          scene = b->scene;
+        } else if (const auto sibling = sibling_scene(options.goal)) {
+          scene = *sibling;
+        } else {
+          throw InputError(options.goal, 0, "no scene given: use --scene FILE or --scatter SEED");
+        }
       }
       in.scene_file = scene;
       scene_model = read_model(scene);

@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
 #include "search/best_first_search.hpp"
 #include "search/search_config.hpp"
+#include "sim/plan_checker.hpp"
+#include "sim/plan_file.hpp"
 #include "structure_builder.hpp"
 
 namespace fabplan::duplo {
@@ -98,8 +101,19 @@ Verdicts solve_both_ways(const Layout& goal, const Layout& scene, bool set_aside
   DuploOptions options;
   options.set_aside = set_aside;
   Verdicts v;
-  v.with_prediction = plan_duplo(goal, scene, pruned, limits, options).plan.status;
-  v.fast = plan_duplo(goal, scene, *search::find_config("fast"), limits, options).plan.status;
+  const PlanRun with = plan_duplo(goal, scene, pruned, limits, options);
+  const PlanRun fast = plan_duplo(goal, scene, *search::find_config("fast"), limits, options);
+  v.with_prediction = with.plan.status;
+  v.fast = fast.plan.status;
+  // Every plan found is checked by the project's own replay checker.
+  for (const PlanRun* run : {&with, &fast}) {
+    if (run->plan.status != PlanStatus::kSolved) continue;
+    const auto json = sim::plan_to_json(*run->problem, run->plan, sim::PlanFileInfo{"goal", "scene", {}, 0});
+    sim::CheckOptions check;
+    check.single_grasp = true;
+    const sim::CheckResult r = sim::check_plan(goal, scene, json, testing::test_catalogue(), check);
+    EXPECT_TRUE(r.valid) << r.message;
+  }
   // Without prediction, and without the up-front feasibility check either: the
   // plain search is the reference.
   DuploProblem problem(goal, scene, options);
@@ -125,7 +139,8 @@ int compare_on_random_structures(int count, int max_bricks, bool set_aside, std:
     const Layout plate_only = testing::scene_of({});
     const Layout goal = testing::goal_of(goal_bricks, plate_only.plate);
     const auto scene_parts = scatter_scene(goal, static_cast<std::uint64_t>(seed), false);
-    const Layout scene = make_scene_layout(LdrawModel{"scene", scene_parts}, testing::test_catalogue());
+    const Layout scene =
+        make_scene_layout(parse_ldraw(write_ldraw(scene_parts, "scene"), "scene.ldr"), testing::test_catalogue());
     const Verdicts v = solve_both_ways(goal, scene, set_aside);
     EXPECT_NE(v.without_prediction, PlanStatus::kLimitReached) << "structure " << seed;
     EXPECT_EQ(v.with_prediction, v.without_prediction) << "structure " << seed << ":\n"

@@ -617,3 +617,20 @@ TEST_F(Cli, MpdGoalIdsTellSubmodelUsesApart) {
 }
 
 }  // namespace
+
+namespace fabplan_e2e_extra {
+// A goal NAME.ldr without --scene is planned on NAME-scene.ldr beside it.
+TEST(CliScene, SiblingSceneIsFound) {
+  const std::string cmd =
+      std::string(FABPLAN_EXE) + " plan " + FABPLAN_SOURCE_DIR + "/examples/duplo/diamond.ldr -q 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find("diamond-scene.ldr"), std::string::npos) << out;
+  EXPECT_NE(out.find("8 step(s)"), std::string::npos) << out;
+}
+}  // namespace fabplan_e2e_extra
