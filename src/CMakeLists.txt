@@ -19,6 +19,11 @@ fabplan_library(fabplan_duplo duplo)
 target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)
 embed_text(fabplan_duplo duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
 embed_text(fabplan_duplo ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
+# The case-study models travel with the program: `fabplan plan` with no model plans @house.ldr.
+embed_text(fabplan_duplo example_house_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house.ldr")
+embed_text(fabplan_duplo example_house_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house-scene.ldr")
+embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond.ldr")
+embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
 fabplan_library(fabplan_sim sim)
 target_link_libraries(fabplan_sim PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)

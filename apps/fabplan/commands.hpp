@@ -11,5 +11,6 @@ using Command = std::function<int()>;
 Command add_plan_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_modules_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 
 }  // namespace fabplan::app

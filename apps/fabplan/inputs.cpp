@@ -7,37 +7,11 @@
 #include <string_view>
 
 #include "core/input_error.hpp"
+#include "duplo/builtin_models.hpp"
 #include "duplo/scatter.hpp"
-
-namespace fabplan::embedded {
-std::string_view example_house_ldr();
-std::string_view example_house_scene_ldr();
-std::string_view example_diamond_ldr();
-std::string_view example_diamond_scene_ldr();
-}  // namespace fabplan::embedded
 
 namespace fabplan::app {
 namespace {
-
-struct BuiltIn {
-  const char* name;
-  std::string_view (*text)();
-  const char* scene;
-};
-
-constexpr BuiltIn kBuiltIns[] = {
-    {"@house.ldr", embedded::example_house_ldr, "@house-scene.ldr"},
-    {"@house-scene.ldr", embedded::example_house_scene_ldr, nullptr},
-    {"@diamond.ldr", embedded::example_diamond_ldr, "@diamond-scene.ldr"},
-    {"@diamond-scene.ldr", embedded::example_diamond_scene_ldr, nullptr},
-};
-
-const BuiltIn* find_built_in(const std::string& name) {
-  for (const BuiltIn& b : kBuiltIns) {
-    if (name == b.name) return &b;
-  }
-  return nullptr;
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -61,11 +35,9 @@ std::optional<std::string> sibling_scene(const std::string& goal) {
 }  // namespace
 
 duplo::LdrawModel read_model(const std::string& path) {
-  if (const BuiltIn* b = find_built_in(path)) return duplo::parse_ldraw(b->text(), path);
+  if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path)) return duplo::parse_ldraw(b->text, path);
   if (!path.empty() && path[0] == '@') {
-    throw InputError(path, 0,
-                     "no such built-in example (there are @house.ldr, @house-scene.ldr, @diamond.ldr, "
-                     "@diamond-scene.ldr)");
+    throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
   return duplo::read_ldraw_file(path);
 }
@@ -106,9 +78,9 @@ Inputs load_inputs(const InputOptions& options) {
       std::string scene = options.scene.value_or("");
       if (scene.empty()) {
         // A built-in model's scene, or NAME-scene.ldr beside NAME.ldr.
-        const BuiltIn* b = find_built_in(options.goal);
-        if (b && b->scene) {
-          scene = b->scene;
+        const duplo::BuiltinModel* b = duplo::find_builtin_model(options.goal);
+        if (b && !b->scene.empty()) {
+          scene = std::string(b->scene);
         } else if (const auto sibling = sibling_scene(options.goal)) {
           scene = *sibling;
         } else {

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(add_plan_command);
   add(add_validate_command);
   add(add_modules_command);
+  add(add_bench_command);
 
   try {
     app.parse(argc, argv);

@@ -634,3 +634,36 @@ TEST(CliScene, SiblingSceneIsFound) {
   EXPECT_NE(out.find("8 step(s)"), std::string::npos) << out;
 }
 }  // namespace fabplan_e2e_extra
+
+namespace fabplan_e2e_bench {
+// fabplan bench: a few runs of two experiments, both configurations, with
+// records; every plan is replayed by the checker inside the bench.
+TEST(CliBench, RunsExperimentsAndWritesRecords) {
+  const std::string jsonl = ::testing::TempDir() + "/bench.jsonl";
+  const std::string cmd = std::string(FABPLAN_EXE) +
+                          " bench --experiment diamond --experiment house-1 --runs 3 --jsonl " + jsonl + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find("house-1   paper"), std::string::npos) << out;
+  EXPECT_NE(out.find("diamond   fast"), std::string::npos) << out;
+  std::ifstream in(jsonl);
+  int records = 0;
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["status"], "solved") << line;
+    EXPECT_TRUE(j.contains("time_ms") && j.contains("expanded") && j.contains("cpu")) << line;
+    ++records;
+  }
+  EXPECT_EQ(records, 12);  // 2 experiments x 2 configurations x 3 seeds
+}
+
+TEST(CliBench, UnknownExperimentIsBadInput) {
+  const std::string cmd = std::string(FABPLAN_EXE) + " bench --experiment nope >/dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 20);
+}
+}  // namespace fabplan_e2e_bench

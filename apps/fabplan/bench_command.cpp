@@ -1,0 +1,150 @@
+// fabplan bench: the paper's experiments, seed by seed, side by side with the
+// paper's figures (EXPERIMENTS.md).
+
+#include <unistd.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/input_error.hpp"
+#include "exit_codes.hpp"
+#include "sim/experiments.hpp"
+
+namespace fabplan::app {
+namespace {
+
+struct BenchArgs {
+  std::vector<std::string> experiments;
+  int runs = 0;
+  std::string config = "both";
+  std::string jsonl;
+  double time_limit_s = 60;
+  double max_memory_mb = 4096;
+};
+
+std::string cpu_name() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      return colon == std::string::npos ? line : line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
+}
+
+// "[#########           ] 45/100 house-1 paper" on a terminal; a line per tenth elsewhere.
+void progress(const sim::RunRecord& r, int done, int total) {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  if (tty) {
+    const int width = 30;
+    const int filled = total > 0 ? done * width / total : width;
+    std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done << "/" << total << " "
+              << r.experiment << " " << r.config << (done == total ? "\n" : "") << std::flush;
+  } else if (done == total || (total >= 10 && done % (total / 10) == 0)) {
+    std::cerr << r.experiment << " " << r.config << ": " << done << "/" << total << " runs\n";
+  }
+}
+
+int run_bench(const BenchArgs& a) {
+  std::vector<const sim::Experiment*> chosen;
+  if (a.experiments.empty()) {
+    for (const sim::Experiment& e : sim::paper_experiments()) chosen.push_back(&e);
+  }
+  for (const std::string& name : a.experiments) {
+    const sim::Experiment* e = sim::find_experiment(name);
+    if (!e) {
+      std::string known;
+      for (const sim::Experiment& x : sim::paper_experiments()) known += (known.empty() ? "" : ", ") + x.name;
+      throw InputError("--experiment", 0, "unknown experiment '" + name + "' (known: " + known + ")");
+    }
+    chosen.push_back(e);
+  }
+  std::vector<std::string> configs;
+  if (a.config == "both") {
+    configs = {"paper", "fast"};
+  } else if (a.config == "paper" || a.config == "fast") {
+    configs = {a.config};
+  } else {
+    throw InputError("--config", 0, "unknown configuration '" + a.config + "' (known: fast, paper, both)");
+  }
+
+  std::ofstream jsonl;
+  if (!a.jsonl.empty()) {
+    jsonl.open(a.jsonl);
+    if (!jsonl) throw InputError(a.jsonl, 0, "cannot write the file");
+  }
+  const std::string cpu = cpu_name();
+  const std::string host = host_name();
+  sim::BenchOptions options;
+  options.runs = a.runs;
+  options.limits.time_limit_s = a.time_limit_s;
+  options.limits.max_memory_bytes = static_cast<std::size_t>(a.max_memory_mb * 1024 * 1024);
+  options.on_run = [&](const sim::RunRecord& r, int done, int total) {
+    if (jsonl) {
+      const nlohmann::json j{{"experiment", r.experiment},
+                             {"config", r.config},
+                             {"seed", r.seed},
+                             {"status", r.status},
+                             {"reason", r.reason},
+                             {"steps", r.steps},
+                             {"expanded", r.expanded},
+                             {"generated", r.generated},
+                             {"time_ms", r.time_ms},
+                             {"peak_memory_bytes", r.peak_memory_bytes},
+                             {"fabplan_version", "0.1.0"},
+                             {"host", host},
+                             {"cpu", cpu}};
+      jsonl << j.dump() << "\n";
+    }
+    progress(r, done, total);
+  };
+
+  std::vector<sim::ExperimentSummary> summaries;
+  int invalid = 0;
+  for (const sim::Experiment* e : chosen) {
+    for (const std::string& c : configs) {
+      summaries.push_back(sim::run_experiment(*e, c, options));
+      invalid += summaries.back().invalid;
+    }
+  }
+  std::cout << "fabplan bench on " << cpu << " (" << host << "); time = analysis + search + plan extraction per run;"
+            << " paper: Java on an i7-7600U 2.8 GHz\n";
+  std::cout << sim::summaries_to_table(summaries);
+  if (invalid > 0) {
+    std::cout << invalid << " plan(s) failed the replay checker: see the records with status invalid_plan\n";
+    return kExitPlanInvalid;
+  }
+  return kExitSolved;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* sub =
+      app.add_subcommand("bench", "run the paper's experiments (Tables 1 and 2) and print ours beside theirs");
+  sub->add_option("--experiment", args->experiments, "diamond, house-1 ... house-6 (repeatable; default: all)");
+  sub->add_option("--runs", args->runs, "runs per experiment, seeds 1..N (default: the paper's count)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--config", args->config, "paper, fast or both")->capture_default_str();
+  sub->add_option("--jsonl", args->jsonl, "write one JSON record per run to this file");
+  sub->add_option("--time-limit", args->time_limit_s, "seconds per run before it is stopped (reported, not dropped)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--max-memory", args->max_memory_mb, "MiB of search memory per run before it is stopped")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  return [args] { return run_bench(*args); };
+}
+
+}  // namespace fabplan::app

@@ -1,0 +1,269 @@
+#include "sim/experiments.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "duplo/builtin_models.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "duplo/scatter.hpp"
+#include "search/search_config.hpp"
+#include "sim/plan_checker.hpp"
+#include "sim/plan_file.hpp"
+
+namespace fabplan::sim {
+
+const std::vector<Experiment>& paper_experiments() {
+  // EXPERIMENTS.md, "The paper's figures".
+  static const std::vector<Experiment> all = {
+      {"diamond",
+       "diamond, single grasp, bottom-up",
+       "@diamond.ldr",
+       10000,
+       true,
+       true,
+       1,
+       false,
+       {10000, 0.88, 0.79, 15.91, 12, 18, ""}},
+      {"house-1",
+       "house, single grasp, bottom-up",
+       "@house.ldr",
+       100,
+       true,
+       true,
+       1,
+       false,
+       {100, 281.0, 74.0, 368.21, 182, 738, ""}},
+      {"house-2",
+       "house, single grasp, no bottom-up",
+       "@house.ldr",
+       100,
+       false,
+       true,
+       1,
+       false,
+       {100, 368477.0, 214223.0, 519948.7, 8580, 1060000, ""}},
+      {"house-3",
+       "house, multi grasp, bottom-up",
+       "@house.ldr",
+       100,
+       true,
+       true,
+       1,
+       true,
+       {100, 389.0, 137.0, 418.77, 208, 752, ""}},
+      {"house-4",
+       "house, multi grasp, no bottom-up",
+       "@house.ldr",
+       100,
+       false,
+       true,
+       1,
+       true,
+       {100, 1005.0, 432.0, 956.55, 294, 2598, ""}},
+      {"house-5",
+       "house, two robots, single grasp, bottom-up",
+       "@house.ldr",
+       100,
+       true,
+       true,
+       2,
+       false,
+       {100, 9112.0, 5598.0, 1427.42, 556, 3173, ""}},
+      {"house-6",
+       "house, no deadlock prediction",
+       "@house.ldr",
+       1,
+       true,
+       false,
+       1,
+       false,
+       {1, std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt,
+        "> 1,800 s, memory exhausted at > 1.1 M situations"}},
+  };
+  return all;
+}
+
+const Experiment* find_experiment(const std::string& name) {
+  for (const Experiment& e : paper_experiments()) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+namespace {
+
+const duplo::PartCatalogue& catalogue() {
+  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+  return c;
+}
+
+duplo::Layout goal_for_scatter(const std::string& model) {
+  const duplo::BuiltinModel* b = duplo::find_builtin_model(model);
+  const duplo::LdrawModel goal = b ? duplo::parse_ldraw(b->text, model) : duplo::read_ldraw_file(model);
+  duplo::LdrawPart plate;
+  plate.part = "4268.dat";
+  plate.colour = 71;
+  plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, catalogue());
+  return duplo::make_goal_layout(goal, catalogue(), plate_only.plate);
+}
+
+}  // namespace
+
+ExperimentSummary run_experiment(const Experiment& e, const std::string& config_name, const BenchOptions& options) {
+  ExperimentSummary sum;
+  sum.experiment = e.name;
+  sum.config = config_name;
+  if (e.multi_grasp) return sum;  // runs = 0: not available yet
+  const search::SearchConfig* base = search::find_config(config_name);
+  if (!base) throw std::invalid_argument("unknown configuration " + config_name);
+  search::SearchConfig config = *base;
+  config.bottom_up = e.bottom_up;
+  config.deadlock_prediction = e.deadlock_prediction;
+  duplo::DuploOptions duplo_options;
+  duplo_options.cell = cell::default_cell(e.robots);
+
+  const duplo::Layout goal = goal_for_scatter(e.model);
+  const int runs = options.runs > 0 ? options.runs : e.default_runs;
+  std::vector<double> times;
+  std::set<std::size_t> lengths;
+  sum.states_min = ~std::uint64_t{0};
+  std::uint64_t states_total = 0;
+  double time_total = 0;
+  for (int k = 1; k <= runs; ++k) {
+    const auto seed = static_cast<std::uint64_t>(k);
+    const std::string text = duplo::write_ldraw(duplo::scatter_scene(goal, seed, false), "scatter");
+    const duplo::Layout scene = duplo::make_scene_layout(duplo::parse_ldraw(text, "scatter.ldr"), catalogue());
+    const duplo::PlanRun run = duplo::plan_duplo(goal, scene, config, options.limits, duplo_options);
+
+    RunRecord r;
+    r.experiment = e.name;
+    r.config = config_name;
+    r.seed = seed;
+    r.status = duplo::to_string(run.plan.status);
+    r.reason = run.plan.reason;
+    r.steps = run.plan.steps.size();
+    r.expanded = run.plan.stats.expanded;
+    r.generated = run.plan.stats.generated;
+    r.time_ms = run.plan.total_ms;
+    r.peak_memory_bytes = run.plan.stats.peak_memory_bytes;
+    ++sum.runs;
+    sum.peak_memory_bytes = std::max(sum.peak_memory_bytes, r.peak_memory_bytes);
+    if (run.plan.status == duplo::PlanStatus::kSolved) {
+      const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{e.model, std::nullopt, text, 0});
+      CheckOptions check;
+      check.single_grasp = !e.multi_grasp;
+      const CheckResult verdict = check_plan(goal, scene, plan, catalogue(), check);
+      if (!verdict.valid) {
+        r.status = "invalid_plan";
+        r.reason = verdict.message;
+        ++sum.invalid;
+      } else {
+        ++sum.solved;
+        lengths.insert(r.steps);
+        times.push_back(r.time_ms);
+        time_total += r.time_ms;
+        states_total += r.expanded;
+        sum.states_min = std::min(sum.states_min, r.expanded);
+        sum.states_max = std::max(sum.states_max, r.expanded);
+      }
+    } else if (run.plan.status == duplo::PlanStatus::kLimitReached) {
+      ++sum.limited;
+    }
+    if (options.on_run) options.on_run(r, k, runs);
+  }
+  sum.steps.assign(lengths.begin(), lengths.end());
+  if (sum.solved > 0) {
+    sum.avg_ms = time_total / sum.solved;
+    double var = 0;
+    for (double t : times) var += (t - sum.avg_ms) * (t - sum.avg_ms);
+    sum.std_ms = std::sqrt(var / sum.solved);
+    sum.states_avg = static_cast<double>(states_total) / sum.solved;
+    sum.us_per_state = states_total > 0 ? time_total * 1000.0 / static_cast<double>(states_total) : 0;
+  } else {
+    sum.states_min = 0;
+  }
+  return sum;
+}
+
+namespace {
+
+std::string time_text(double ms) {
+  char b[64];
+  if (ms >= 1000.0) {
+    std::snprintf(b, sizeof b, "%.3f s", ms / 1000.0);
+  } else if (ms >= 1.0) {
+    std::snprintf(b, sizeof b, "%.3f ms", ms);
+  } else {
+    std::snprintf(b, sizeof b, "%.1f us", ms * 1000.0);
+  }
+  return b;
+}
+
+std::string states_text(double avg, double lo, double hi) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%.2f (%.0f-%.0f)", avg, lo, hi);
+  return b;
+}
+
+}  // namespace
+
+std::string summaries_to_table(const std::vector<ExperimentSummary>& summaries) {
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-9s %-6s %6s %7s %6s %-24s %-26s %9s | %-34s %s\n", "exp", "config", "runs",
+                "solved", "steps", "avg time (std)", "states avg (min-max)", "us/state", "paper: avg time, states",
+                "speed-up");
+  out << line;
+  for (const ExperimentSummary& s : summaries) {
+    const Experiment* e = find_experiment(s.experiment);
+    std::string paper = "-";
+    if (e) {
+      if (e->paper.avg_ms) {
+        paper = time_text(*e->paper.avg_ms) + ", " +
+                states_text(*e->paper.states_avg, *e->paper.states_min, *e->paper.states_max);
+      } else {
+        paper = e->paper.note;
+      }
+    }
+    if (e && e->multi_grasp) {
+      std::snprintf(line, sizeof line, "%-9s %-6s %6s %s | %-34s\n", s.experiment.c_str(), s.config.c_str(), "-",
+                    "not run: needs multi grasp, which fabplan does not have yet", paper.c_str());
+      out << line;
+      continue;
+    }
+    std::string steps;
+    for (std::size_t n : s.steps) steps += (steps.empty() ? "" : ",") + std::to_string(n);
+    if (steps.empty()) steps = "-";
+    char avg[64];
+    std::snprintf(avg, sizeof avg, "%s (+-%s)", time_text(s.avg_ms).c_str(), time_text(s.std_ms).c_str());
+    std::string speedup = "-";
+    if (e && e->paper.avg_ms && s.solved > 0 && s.avg_ms > 0) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.0fx", *e->paper.avg_ms / s.avg_ms);
+      speedup = b;
+    } else if (e && !e->paper.avg_ms && s.solved > 0) {
+      speedup = "paper: none";
+    }
+    std::snprintf(
+        line, sizeof line, "%-9s %-6s %6d %7d %6s %-24s %-26s %9.2f | %-34s %s\n", s.experiment.c_str(),
+        s.config.c_str(), s.runs, s.solved, steps.c_str(), s.solved ? avg : "-",
+        s.solved
+            ? states_text(s.states_avg, static_cast<double>(s.states_min), static_cast<double>(s.states_max)).c_str()
+            : "-",
+        s.us_per_state, paper.c_str(), speedup.c_str());
+    out << line;
+    if (s.limited || s.invalid) {
+      std::snprintf(line, sizeof line, "%-9s %-6s        %d run(s) stopped at a limit, %d invalid plan(s)\n", "", "",
+                    s.limited, s.invalid);
+      out << line;
+    }
+  }
+  return out.str();
+}
+
+}  // namespace fabplan::sim
