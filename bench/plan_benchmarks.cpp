@@ -58,4 +58,4 @@ BENCHMARK_CAPTURE(plan_case, diamond_fast, std::string("diamond"), std::string("
 BENCHMARK_CAPTURE(plan_case, diamond_paper, std::string("diamond"), std::string("paper"))
     ->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();
+
