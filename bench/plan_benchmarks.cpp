@@ -57,5 +57,3 @@ BENCHMARK_CAPTURE(plan_case, house_paper, std::string("house"), std::string("pap
 BENCHMARK_CAPTURE(plan_case, diamond_fast, std::string("diamond"), std::string("fast"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(plan_case, diamond_paper, std::string("diamond"), std::string("paper"))
     ->Unit(benchmark::kMicrosecond);
-
-

@@ -15,11 +15,11 @@ constexpr double kLevel = 24.0;          // LDU per level
 constexpr double kGridTolerance = 0.05;  // in cells / levels
 constexpr double kMatrixTolerance = 1e-3;
 
-using pose_math::Mat3;
-using pose_math::Vec3;
 using pose_math::determinant;
+using pose_math::Mat3;
 using pose_math::multiply;
 using pose_math::transpose;
+using pose_math::Vec3;
 
 Vec3 apply(const Mat3& m, const Vec3& p) { return pose_math::transform(m, p); }
 

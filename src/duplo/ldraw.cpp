@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
-#include "duplo/ldraw_pose_math.hpp"
 #include "duplo/catalogue.hpp"
+#include "duplo/ldraw_pose_math.hpp"
 
 namespace fabplan::duplo {
 namespace {
