@@ -52,7 +52,7 @@ Inputs load_inputs(const InputOptions& options) {
   in.goal_file = options.goal;
   const duplo::LdrawModel goal_model = read_model(options.goal);
 
-  if (options.scatter_seed) {
+  if (options.scatter_seed || options.empty_scene) {
     // The generated scene's plate: the goal's own plate part, else the 24x24 plate.
     std::string plate_part = "4268.dat";
     for (const duplo::LdrawPart& p : goal_model.parts) {
@@ -65,6 +65,12 @@ Inputs load_inputs(const InputOptions& options) {
     plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, in.catalogue);
     in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at);
+    if (!options.scatter_seed) {
+      in.scene = plate_only;
+      in.scene_ldraw = duplo::write_ldraw({plate}, "empty plate for " + options.goal);
+      in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      return in;
+    }
     const auto parts = duplo::scatter_scene(in.goal, *options.scatter_seed, options.scatter_anywhere);
     const std::string name = "scatter-" + std::to_string(*options.scatter_seed) + ".ldr";
     in.scene_ldraw = duplo::write_ldraw(

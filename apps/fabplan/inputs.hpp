@@ -20,6 +20,7 @@ struct InputOptions {
   std::optional<std::string> scene;       // default: the goal's bundled scene for built-ins
   std::optional<std::string> scene_text;  // scene given as LDraw text (a plan's scene_ldraw)
   std::optional<std::uint64_t> scatter_seed;
+  bool empty_scene = false;  // the goal's plate with nothing on it (parts come from feeders)
   bool scatter_anywhere = false;
   std::optional<std::array<int, 2>> at;
   std::optional<std::string> parts_file;  // extra catalogue rows

@@ -32,6 +32,7 @@ struct PlanArgs {
   bool no_deadlock_prediction = false;
   bool no_bottom_up = false;
   bool quiet = false;
+  std::string feeders;
   std::vector<int> at;
   std::int64_t scatter = -1;
 };
@@ -59,19 +60,28 @@ int run_plan(PlanArgs& a) {
   limits.max_memory_bytes = static_cast<std::size_t>(a.max_memory_mb * 1024.0 * 1024.0);
   if (a.at.size() == 2) a.input.at = std::array<int, 2>{a.at[0], a.at[1]};
   if (a.scatter >= 0) a.input.scatter_seed = static_cast<std::uint64_t>(a.scatter);
+  if (!a.feeders.empty() && a.feeders != "auto") {
+    throw InputError("--feeders", 0, "unknown feeder set-up '" + a.feeders + "' (known: auto)");
+  }
+  // Feeders and no scene: every part comes from a feeder onto an empty plate.
+  if (!a.feeders.empty() && !a.input.scene && !a.input.scatter_seed) a.input.empty_scene = true;
 
   const Inputs in = load_inputs(a.input);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
 
   duplo::DuploOptions options;
   options.cell = cell::default_cell(a.robots);
+  if (a.feeders == "auto") options.feeders = duplo::feeders_for(in.goal);
   duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
   const duplo::DuploPlan& plan = run.plan;
 
   sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms};
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
-  text << "fabplan: " << in.goal_file << " on " << in.scene_file.value_or("a scattered scene") << ", "
-       << in.goal.bricks.size() << " goal brick(s), config " << config.name << "\n";
+  const std::string scene = in.scene_file          ? *in.scene_file
+                            : a.input.scatter_seed ? "scattered scene " + std::to_string(*a.input.scatter_seed)
+                                                   : std::string("an empty plate");
+  text << "fabplan: " << in.goal_file << " on " << scene << ", " << in.goal.bricks.size() << " goal brick(s), config "
+       << config.name << "\n";
   if (!a.quiet) text << sim::plan_to_text(*run.problem, plan);
   if (plan.status == duplo::PlanStatus::kNoPlan) text << "No plan: " << plan.reason << "\n";
   if (plan.status == duplo::PlanStatus::kLimitReached) text << "Stopped: " << plan.reason << "\n";
@@ -142,6 +152,9 @@ Command add_plan_command(CLI::App& app) {
   sub->add_flag("--no-deadlock-prediction", args->no_deadlock_prediction, "switch early deadlock prediction off");
   sub->add_flag("--no-bottom-up", args->no_bottom_up, "switch the bottom-up preference of the cost estimate off");
   sub->add_option("--parts", args->input.parts_file, "extra part catalogue rows (TSV as data/duplo/duplo_parts.tsv)");
+  sub->add_option("--feeders", args->feeders,
+                  "auto: a magazine per shape and colour of the goal supplies what the scene lacks "
+                  "(without --scene: everything, onto an empty plate)");
   sub->add_flag("-q,--quiet", args->quiet, "print only the statistics, not the steps");
   return [args] { return run_plan(*args); };
 }

@@ -23,6 +23,7 @@ void BrickAnalyzer::analyze(const ConstructionPlan& plan, AttributeTable& table,
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
     const DuploPart& part = parts.parts[p];
     if (goal && !part.goal_pose) continue;
+    if (!goal && part.feeder >= 0) continue;  // still in its feeder: not in the scene
     const GridPose pose = goal ? *part.goal_pose : part.scene_pose;
     placed.push_back(Placed{p, pose, box_of(*part.shape, pose)});
   }

@@ -15,6 +15,15 @@ namespace fabplan::duplo {
 
 inline constexpr PartIndex kPlatePart = 0;
 
+// A magazine of one part shape and colour at a fixed pick pose in the cell: it
+// presents one part at a time, clear of everything (plan-format.md).
+struct Feeder {
+  std::string name;  // "red-2x4"
+  const PartShape* shape = nullptr;
+  int colour = 16;
+  std::optional<int> count;  // nothing = unlimited
+};
+
 struct DuploPart {
   const PartShape* shape = nullptr;
   int colour = 16;
@@ -22,6 +31,7 @@ struct DuploPart {
   int line = 0;    // scene line
   GridPose scene_pose;
   int goal_slot = -1;  // index in DuploParts::goal_bricks, or -1 when the goal does not use it
+  int feeder = -1;     // index in DuploParts::feeders for a part that comes from a feeder
   std::optional<GridPose> goal_pose;
 };
 
@@ -30,6 +40,7 @@ struct DuploParts {
   std::vector<DuploPart> parts;      // [0] is the plate
   std::vector<Brick> goal_bricks;    // the goal layout's bricks, in goal file order
   std::vector<PartIndex> slot_part;  // goal slot -> part filling it
+  std::vector<Feeder> feeders;       // the cell's feeders; their parts are indexed after the scene's
 
   [[nodiscard]] bool is_goal_part(PartIndex p) const { return p == kPlatePart || parts[p].goal_slot >= 0; }
   [[nodiscard]] Box goal_box(PartIndex p) const { return box_of(*parts[p].shape, *parts[p].goal_pose); }

@@ -55,6 +55,7 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
     step.parts = {step.grip_part};
     if (step.kind == kActionPick) {
       step.axis = s.action.args[2];
+      step.from_feeder = s.action.args[3] == kFromFeeder;
     } else {
       step.target = GridPose{s.action.args[1], s.action.args[2], s.action.args[3], s.action.args[4]};
       step.axis = s.action.args[5];

@@ -20,8 +20,9 @@ struct DuploStep {
   PartIndex grip_part = 0;
   int axis = 0;  // scene axis the jaws close along: 0 = X, 1 = Z
   std::vector<PartIndex> parts;
-  GridPose target;       // place: pose of grip_part
-  bool to_goal = false;  // place: every placed part lands in its goal pose
+  GridPose target;           // place: pose of grip_part
+  bool to_goal = false;      // place: every placed part lands in its goal pose
+  bool from_feeder = false;  // pick: taken from the part's feeder
 };
 
 struct DuploPlan {

@@ -16,6 +16,21 @@ bool same_kind(const DuploPart& part, const Brick& brick) {
 
 }  // namespace
 
+std::vector<Feeder> feeders_for(const Layout& goal) {
+  std::vector<Feeder> out;
+  for (const Brick& b : goal.bricks) {
+    const bool known = std::any_of(out.begin(), out.end(), [&](const Feeder& f) {
+      return f.colour == b.colour && f.shape->canonical == b.shape->canonical;
+    });
+    if (known) continue;
+    std::string name = colour_name(b.colour) + "-" + describe_shape(*b.shape);
+    name = name.substr(0, name.rfind(' '));  // drop " brick" / " plate"
+    std::replace(name.begin(), name.end(), ' ', '-');
+    out.push_back(Feeder{name, b.shape, b.colour, std::nullopt});
+  }
+  return out;
+}
+
 std::string describe_part(const DuploParts& parts, PartIndex p) {
   const DuploPart& part = parts.parts[static_cast<std::size_t>(p)];
   return colour_name(part.colour) + " " + describe_shape(*part.shape) + " (scene line " + std::to_string(part.line) +
@@ -99,6 +114,8 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
     }
   }
   std::map<std::string, int> missing;
+  parts_.feeders = options_.feeders;
+  std::vector<int> used(parts_.feeders.size(), 0);
   for (std::size_t s = 0; s < goal.bricks.size(); ++s) {
     if (parts_.slot_part[s] >= 0) continue;
     const Brick& g = goal.bricks[s];
@@ -109,7 +126,9 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
       parts_.slot_part[s] = p;
       break;
     }
-    if (parts_.slot_part[s] < 0) ++missing[colour_name(g.colour) + " " + describe_shape(*g.shape)];
+    if (parts_.slot_part[s] < 0 && !take_from_feeder(s, used)) {
+      ++missing[colour_name(g.colour) + " " + describe_shape(*g.shape)];
+    }
   }
   for (std::size_t s = 0; s < goal.bricks.size(); ++s) {
     const PartIndex p = parts_.slot_part[s];
@@ -125,6 +144,25 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
     }
     infeasible_ = why.str();
   }
+}
+
+bool DuploProblem::take_from_feeder(std::size_t slot, std::vector<int>& used) {
+  const Brick& g = parts_.goal_bricks[slot];
+  for (std::size_t f = 0; f < parts_.feeders.size(); ++f) {
+    const Feeder& feeder = parts_.feeders[f];
+    if (feeder.colour != g.colour || feeder.shape->canonical != g.shape->canonical) continue;
+    if (feeder.count && used[f] >= *feeder.count) continue;
+    ++used[f];
+    DuploPart part;
+    part.shape = feeder.shape;
+    part.colour = feeder.colour;
+    part.feeder = static_cast<int>(f);
+    part.goal_slot = static_cast<int>(slot);
+    parts_.slot_part[slot] = static_cast<PartIndex>(parts_.parts.size());
+    parts_.parts.push_back(part);
+    return true;
+  }
+  return false;
 }
 
 void DuploProblem::find_goal_supports() {

@@ -24,8 +24,9 @@ namespace fabplan::duplo {
 struct DuploOptions {
   FingerGeometry fingers;
   bool skill_hints = false;
-  bool deadlock_veto = false;  // with skill_hints: the pick hint also asks deadlock prediction
-  bool set_aside = true;       // held parts that cannot go to their goal may wait aside
+  bool deadlock_veto = false;   // with skill_hints: the pick hint also asks deadlock prediction
+  bool set_aside = true;        // held parts that cannot go to their goal may wait aside
+  std::vector<Feeder> feeders;  // goal bricks the scene cannot fill are taken from these
   std::vector<Manipulator> cell = cell::default_cell(1);
 };
 
@@ -46,6 +47,8 @@ class DuploProblem {
 
  private:
   void assign_parts(const Layout& goal, const Layout& scene);
+  // A part from a feeder of the goal brick's kind for slot s, if one has parts left.
+  bool take_from_feeder(std::size_t slot, std::vector<int>& used);
   void find_goal_supports();
   void check_feasibility();
 
@@ -64,6 +67,9 @@ class DuploProblem {
   std::unique_ptr<cell::RobotGripperModule> manipulators_;
   std::optional<std::string> infeasible_;
 };
+
+// One unlimited feeder per shape and colour the goal uses, named "red-2x4".
+[[nodiscard]] std::vector<Feeder> feeders_for(const Layout& goal);
 
 // "yellow 2x4 brick (scene line 12)"
 [[nodiscard]] std::string describe_part(const DuploParts& parts, PartIndex p);

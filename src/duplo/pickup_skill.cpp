@@ -47,7 +47,39 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
   }
   // Clearing moves commute: one at a time, in part order, spares the search
   // every permutation of them.
-  if (!clearing.empty()) out.assign(1, clearing.front());
+  if (!clearing.empty()) {
+    out.assign(1, clearing.front());
+    return;
+  }
+  propose_feeder_picks(hints, out);
+}
+
+void PickupSkill::propose_feeder_picks(bool hints, std::vector<ProcessAction>& out) const {
+  const DuploWorld& world = *context_->world;
+  const DuploParts& parts = *context_->parts;
+  // A feeder's parts are interchangeable: offer only the first still in it.
+  std::vector<char> offered(parts.feeders.size(), 0);
+  for (PartIndex p = 1; p < static_cast<PartIndex>(world.part_count()); ++p) {
+    const int f = parts.parts[static_cast<std::size_t>(p)].feeder;
+    if (f < 0 || offered[static_cast<std::size_t>(f)] || world.state(p) != PartState::kAbsent) continue;
+    offered[static_cast<std::size_t>(f)] = 1;
+    const PartShape& shape = *parts.parts[static_cast<std::size_t>(p)].shape;
+    const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
+    const auto& goal = parts.parts[static_cast<std::size_t>(p)].goal_pose;
+    for (int local = 0; local < grasps; ++local) {
+      if (!context_->fingers.can_span(local == 0 ? shape.studs_x : shape.studs_z)) continue;
+      if (hints &&
+          !(goal && place_axis(world, context_->fingers, p, local, *goal) && !(veto_ && veto_->dooms(p, *goal)))) {
+        continue;
+      }
+      ProcessAction a;
+      a.kind = kActionPick;
+      a.behaviours = kBehaviourMove | kBehaviourGrasp;
+      a.args = {p, local, local, kFromFeeder, 0, 0};  // the feeder presents the part unturned
+      out.push_back(a);
+      if (hints) break;  // one grasp that reaches the goal is enough
+    }
+  }
 }
 
 bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) const {

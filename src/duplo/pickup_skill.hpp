@@ -10,7 +10,8 @@
 
 namespace fabplan::duplo {
 
-// Pick args: {part, local grasp axis, scene axis of the jaws}.
+// Pick args: {part, local grasp axis, scene axis of the jaws, kFromFeeder or 0}.
+inline constexpr std::int32_t kFromFeeder = 1;
 class PickupSkill final : public SkillModule {
  public:
   // `veto`, when given, is asked whether the goal placement a hint counts on
@@ -28,6 +29,8 @@ class PickupSkill final : public SkillModule {
   // footprint are cleared first. Nothing else can change the world while the only gripper holds it,
   // and putting any other part down elsewhere only has to be undone later.
   [[nodiscard]] bool can_go_to_goal_after_lifting(PartIndex p, int local_axis) const;
+  // Picks from feeders: no grid checks, the part is presented clear of everything.
+  void propose_feeder_picks(bool hints, std::vector<ProcessAction>& out) const;
 
   const DuploContext* context_;
   const DeadlockPredictor* veto_;

@@ -32,6 +32,20 @@ json pose_json(const DuploParts& parts, PartIndex p, const duplo::GridPose& pose
 
 const char* axis_name(int axis) { return axis == 0 ? "x" : "z"; }
 
+// Scene parts keep their scene ids; a part from a feeder is NAME/K, the K-th
+// taken from that feeder in the plan's order (plan-format.md).
+std::vector<std::string> part_ids(const DuploParts& parts, const duplo::DuploPlan& plan) {
+  std::vector<std::string> ids(parts.parts.size());
+  for (std::size_t p = 0; p < parts.parts.size(); ++p) ids[p] = parts.parts[p].id;
+  std::vector<int> taken(parts.feeders.size(), 0);
+  for (const DuploStep& s : plan.steps) {
+    if (!s.from_feeder) continue;
+    const auto f = static_cast<std::size_t>(parts.parts[static_cast<std::size_t>(s.grip_part)].feeder);
+    ids[static_cast<std::size_t>(s.grip_part)] = parts.feeders[f].name + "/" + std::to_string(++taken[f]);
+  }
+  return ids;
+}
+
 std::string where(const duplo::GridPose& pose) {
   return "cell " + std::to_string(pose.i) + "," + std::to_string(pose.j) + " level " + std::to_string(pose.level);
 }
@@ -56,7 +70,15 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
     if (m.mounted_on != kNoManipulator) j["mounted_on"] = cell[static_cast<std::size_t>(m.mounted_on)].name;
     manipulators.push_back(j);
   }
-  out["cell"] = json{{"manipulators", manipulators}, {"feeders", json::array()}};
+  json feeders = json::array();
+  for (const duplo::Feeder& f : parts.feeders) {
+    feeders.push_back(json{{"name", f.name},
+                           {"part", f.shape->file},
+                           {"color", f.colour},
+                           {"count", f.count ? json(*f.count) : json(nullptr)}});
+  }
+  out["cell"] = json{{"manipulators", manipulators}, {"feeders", feeders}};
+  const std::vector<std::string> id = part_ids(parts, plan);
 
   std::vector<char> moved(parts.parts.size(), 0);
   for (const DuploStep& s : plan.steps) {
@@ -66,7 +88,7 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
     if (!moved[p]) continue;
     const duplo::DuploPart& part = parts.parts[p];
-    json j{{"id", part.id}, {"part", part.shape->file}, {"color", part.colour}};
+    json j{{"id", id[static_cast<std::size_t>(p)]}, {"part", part.shape->file}, {"color", part.colour}};
     if (part.goal_slot >= 0) {
       const duplo::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
       j["goal_line"] = g.line;
@@ -87,13 +109,16 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
     json names = json::array();
     for (ManipulatorId m : s.manipulators) names.push_back(cell[static_cast<std::size_t>(m)].name);
     j["manipulators"] = names;
-    j["grip"] = json{{"part", parts.parts[s.grip_part].id}, {"axis", axis_name(s.axis)}};
+    j["grip"] = json{{"part", id[static_cast<std::size_t>(s.grip_part)]}, {"axis", axis_name(s.axis)}};
+    if (s.from_feeder) {
+      j["feeder"] = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
+    }
     json ids = json::array();
-    for (PartIndex p : s.parts) ids.push_back(parts.parts[p].id);
+    for (PartIndex p : s.parts) ids.push_back(id[static_cast<std::size_t>(p)]);
     j["parts"] = ids;
     if (s.kind == duplo::kActionPlace) {
       j["target"] = s.to_goal ? "goal" : "intermediate";
-      j["poses"] = json{{parts.parts[s.grip_part].id, pose_json(parts, s.grip_part, s.target)}};
+      j["poses"] = json{{id[static_cast<std::size_t>(s.grip_part)], pose_json(parts, s.grip_part, s.target)}};
     }
     steps.push_back(j);
   }
@@ -119,14 +144,16 @@ std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploP
   const auto& cell = *problem.context().manipulators;
   std::vector<duplo::GridPose> at(parts.parts.size());
   for (std::size_t p = 1; p < parts.parts.size(); ++p) at[p] = parts.parts[p].scene_pose;
+  const std::vector<std::string> id = part_ids(parts, plan);
   std::ostringstream out;
   for (const DuploStep& s : plan.steps) {
     const duplo::DuploPart& part = parts.parts[s.grip_part];
-    std::string what =
-        duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" + part.id + "]";
+    std::string what = duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" +
+                       id[static_cast<std::size_t>(s.grip_part)] + "]";
     std::string move;
     if (s.kind == duplo::kActionPick) {
-      move = "from " + where(at[s.grip_part]);
+      move = s.from_feeder ? "from feeder " + parts.feeders[static_cast<std::size_t>(part.feeder)].name
+                           : "from " + where(at[s.grip_part]);
     } else {
       move = "to   " + where(s.target) + (s.to_goal ? " (goal)" : " (aside)");
       at[s.grip_part] = s.target;

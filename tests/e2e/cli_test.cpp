@@ -667,3 +667,23 @@ TEST(CliBench, UnknownExperimentIsBadInput) {
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 20);
 }
 }  // namespace fabplan_e2e_bench
+
+namespace fabplan_e2e_feeders {
+// --feeders auto without a scene: every part comes from a feeder onto an empty plate.
+TEST(CliFeeders, HouseFromFeedersIsValid) {
+  const std::string dir = ::testing::TempDir();
+  const std::string plan = dir + "/feeders.json";
+  const std::string run =
+      std::string(FABPLAN_EXE) + " plan @house.ldr --feeders auto -q --json " + plan + " >/dev/null 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(run.c_str())), 0);
+  std::ifstream in(plan);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["steps"].size(), 52u);
+  EXPECT_EQ(j["cell"]["feeders"].size(), 4u);  // yellow and red, 2x2 and 2x4
+  int from_feeders = 0;
+  for (const auto& s : j["steps"]) from_feeders += s.contains("feeder");
+  EXPECT_EQ(from_feeders, 26);
+  const std::string validate = std::string(FABPLAN_EXE) + " validate @house.ldr - " + plan + " >/dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(validate.c_str())), 0);
+}
+}  // namespace fabplan_e2e_feeders
