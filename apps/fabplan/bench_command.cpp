@@ -55,7 +55,24 @@ void progress(const sim::RunRecord& r, int done, int total) {
   }
 }
 
+int run_scale(const BenchArgs& a) {
+  search::SearchLimits limits;
+  limits.time_limit_s = a.time_limit_s;
+  limits.max_memory_bytes = static_cast<std::size_t>(a.max_memory_mb * 1024 * 1024);
+  const std::string config = a.config == "both" ? "fast" : a.config;
+  const sim::ScaleSeries series = sim::run_scale_series({25, 50, 100, 200, 500}, config, limits);
+  std::cout << "fabplan bench --experiment scale on " << cpu_name() << ": generated structures, parts from feeders, "
+            << "config " << config << "\n"
+            << sim::scale_to_table(series);
+  if (series.invalid > 0) {
+    std::cout << series.invalid << " plan(s) failed the replay checker\n";
+    return kExitPlanInvalid;
+  }
+  return kExitSolved;
+}
+
 int run_bench(const BenchArgs& a) {
+  if (a.experiments.size() == 1 && a.experiments[0] == "scale") return run_scale(a);
   std::vector<const sim::Experiment*> chosen;
   if (a.experiments.empty()) {
     for (const sim::Experiment& e : sim::paper_experiments()) chosen.push_back(&e);
@@ -133,7 +150,8 @@ Command add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* sub =
       app.add_subcommand("bench", "run the paper's experiments (Tables 1 and 2) and print ours beside theirs");
-  sub->add_option("--experiment", args->experiments, "diamond, house-1 ... house-6 (repeatable; default: all)");
+  sub->add_option("--experiment", args->experiments,
+                  "diamond, house-1 ... house-6 (repeatable; default: all), or scale alone: the scale series");
   sub->add_option("--runs", args->runs, "runs per experiment, seeds 1..N (default: the paper's count)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--config", args->config, "paper, fast or both")->capture_default_str();

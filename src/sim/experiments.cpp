@@ -10,6 +10,7 @@
 #include "duplo/builtin_models.hpp"
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
+#include "duplo/structure_generators.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
@@ -188,6 +189,75 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
     sum.states_min = 0;
   }
   return sum;
+}
+
+ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& config_name,
+                             const search::SearchLimits& limits) {
+  const search::SearchConfig* config = search::find_config(config_name);
+  if (!config) throw std::invalid_argument("unknown configuration " + config_name);
+  ScaleSeries series;
+  const duplo::Layout plate_only = duplo::make_scene_layout(
+      duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue());
+  for (duplo::StructureKind kind : duplo::all_structure_kinds()) {
+    for (int bricks : sizes) {
+      const std::string text = duplo::write_ldraw(duplo::generate_structure(kind, bricks), "scale");
+      const duplo::Layout goal =
+          duplo::make_goal_layout(duplo::parse_ldraw(text, "scale.ldr"), catalogue(), plate_only.plate);
+      duplo::DuploOptions options;
+      options.feeders = duplo::feeders_for(goal);
+      const duplo::PlanRun run = duplo::plan_duplo(goal, plate_only, *config, limits, options);
+      ScalePoint point{
+          duplo::to_string(kind),  bricks,           duplo::to_string(run.plan.status), run.plan.steps.size(),
+          run.plan.stats.expanded, run.plan.total_ms};
+      if (run.plan.status == duplo::PlanStatus::kSolved) {
+        const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0});
+        CheckOptions check;
+        check.single_grasp = true;
+        const CheckResult verdict = check_plan(goal, plate_only, plan, catalogue(), check);
+        if (!verdict.valid) {
+          point.status = "invalid_plan";
+          ++series.invalid;
+        }
+      }
+      series.points.push_back(point);
+    }
+  }
+  return series;
+}
+
+std::string scale_to_table(const ScaleSeries& series) {
+  std::ostringstream out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-9s %7s %-14s %7s %9s %12s %12s\n", "kind", "bricks", "status", "steps",
+                "expanded", "time ms", "us/situation");
+  out << line;
+  std::string kind;
+  std::vector<std::pair<double, double>> logs;  // (log bricks, log time) of solved points
+  auto exponent = [&]() {
+    if (logs.size() < 2) return;
+    double mx = 0, my = 0;
+    for (auto [x, y] : logs) mx += x, my += y;
+    mx /= static_cast<double>(logs.size());
+    my /= static_cast<double>(logs.size());
+    double sxy = 0, sxx = 0;
+    for (auto [x, y] : logs) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
+    std::snprintf(line, sizeof line, "%-9s growth exponent of total time: %.2f\n", kind.c_str(), sxy / sxx);
+    out << line;
+  };
+  for (const ScalePoint& p : series.points) {
+    if (p.kind != kind) {
+      exponent();
+      kind = p.kind;
+      logs.clear();
+    }
+    std::snprintf(line, sizeof line, "%-9s %7d %-14s %7zu %9llu %12.3f %12.2f\n", p.kind.c_str(), p.bricks,
+                  p.status.c_str(), p.steps, static_cast<unsigned long long>(p.expanded), p.time_ms,
+                  p.expanded ? p.time_ms * 1000.0 / static_cast<double>(p.expanded) : 0.0);
+    out << line;
+    if (p.status == "solved" && p.time_ms > 0) logs.emplace_back(std::log(p.bricks), std::log(p.time_ms));
+  }
+  exponent();
+  return out.str();
 }
 
 namespace {

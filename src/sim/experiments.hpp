@@ -80,6 +80,26 @@ struct BenchOptions {
 [[nodiscard]] ExperimentSummary run_experiment(const Experiment& experiment, const std::string& config,
                                                const BenchOptions& options);
 
+// The scale series: generated structures of growing size, every part from a
+// feeder onto an empty plate, planned with `config`.
+struct ScalePoint {
+  std::string kind;
+  int bricks = 0;
+  std::string status;
+  std::size_t steps = 0;
+  std::uint64_t expanded = 0;
+  double time_ms = 0;
+};
+struct ScaleSeries {
+  std::vector<ScalePoint> points;
+  int invalid = 0;
+};
+[[nodiscard]] ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& config,
+                                           const search::SearchLimits& limits);
+// Time and situations against bricks per kind, with the least-squares slope of
+// log(time) over log(bricks): the growth exponent.
+[[nodiscard]] std::string scale_to_table(const ScaleSeries& series);
+
 // The table: our row beside the paper's, with the speed-up as a ratio.
 [[nodiscard]] std::string summaries_to_table(const std::vector<ExperimentSummary>& summaries);
 

@@ -687,3 +687,25 @@ TEST(CliFeeders, HouseFromFeedersIsValid) {
   EXPECT_EQ(WEXITSTATUS(std::system(validate.c_str())), 0);
 }
 }  // namespace fabplan_e2e_feeders
+
+namespace fabplan_e2e_scale {
+// The scale series plans every generated structure and checks every plan.
+TEST(CliBench, ScaleSeriesSolvesEveryStructure) {
+  const std::string cmd = std::string(FABPLAN_EXE) + " bench --experiment scale 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+  int exponents = 0;
+  for (std::size_t at = out.find("growth exponent"); at != std::string::npos;
+       at = out.find("growth exponent", at + 1)) {
+    ++exponents;
+  }
+  EXPECT_EQ(exponents, 4) << out;  // walls, towers, pyramids, random
+  EXPECT_EQ(out.find("limit_reached"), std::string::npos) << out;
+  EXPECT_EQ(out.find("no_plan"), std::string::npos) << out;
+  EXPECT_NE(out.find("    500 solved"), std::string::npos) << out;
+}
+}  // namespace fabplan_e2e_scale
