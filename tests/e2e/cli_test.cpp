@@ -616,96 +616,63 @@ TEST_F(Cli, MpdGoalIdsTellSubmodelUsesApart) {
   EXPECT_NE(std::find(ids.begin(), ids.end(), "11/6"), ids.end());
 }
 
-}  // namespace
-
-namespace fabplan_e2e_extra {
 // A goal NAME.ldr without --scene is planned on NAME-scene.ldr beside it.
-TEST(CliScene, SiblingSceneIsFound) {
-  const std::string cmd =
-      std::string(FABPLAN_EXE) + " plan " + FABPLAN_SOURCE_DIR + "/examples/duplo/diamond.ldr -q 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
-  EXPECT_NE(out.find("diamond-scene.ldr"), std::string::npos) << out;
-  EXPECT_NE(out.find("8 step(s)"), std::string::npos) << out;
+TEST_F(Cli, SiblingSceneIsFound) {
+  const Result r = fabplan({"plan", kExamples + "/diamond.ldr", "-q"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.all().find("diamond-scene.ldr"), std::string::npos) << show(r);
+  EXPECT_NE(r.all().find("8 step(s)"), std::string::npos) << show(r);
 }
-}  // namespace fabplan_e2e_extra
 
-namespace fabplan_e2e_bench {
-// fabplan bench: a few runs of two experiments, both configurations, with
+// fabplan bench: a few runs of two experiments in both configurations, with
 // records; every plan is replayed by the checker inside the bench.
-TEST(CliBench, RunsExperimentsAndWritesRecords) {
-  const std::string jsonl = ::testing::TempDir() + "/bench.jsonl";
-  const std::string cmd = std::string(FABPLAN_EXE) +
-                          " bench --experiment diamond --experiment house-1 --runs 3 --jsonl " + jsonl + " 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  const int status = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
-  EXPECT_NE(out.find("house-1   paper"), std::string::npos) << out;
-  EXPECT_NE(out.find("diamond   fast"), std::string::npos) << out;
-  std::ifstream in(jsonl);
-  int records = 0;
-  for (std::string line; std::getline(in, line);) {
-    const auto j = nlohmann::json::parse(line);
+TEST_F(Cli, BenchRunsExperimentsAndWritesRecords) {
+  const Result r =
+      fabplan({"bench", "--experiment", "diamond", "--experiment", "house-1", "--runs", "3", "--jsonl", "bench.jsonl"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("house-1   paper"), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("diamond   fast"), std::string::npos) << show(r);
+  std::istringstream records(read_file(path("bench.jsonl")));
+  int count = 0;
+  for (std::string line; std::getline(records, line); ++count) {
+    const json j = json::parse(line);
     EXPECT_EQ(j["status"], "solved") << line;
     EXPECT_TRUE(j.contains("time_ms") && j.contains("expanded") && j.contains("cpu")) << line;
-    ++records;
   }
-  EXPECT_EQ(records, 12);  // 2 experiments x 2 configurations x 3 seeds
+  EXPECT_EQ(count, 12);  // 2 experiments x 2 configurations x 3 seeds
 }
 
-TEST(CliBench, UnknownExperimentIsBadInput) {
-  const std::string cmd = std::string(FABPLAN_EXE) + " bench --experiment nope >/dev/null 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 20);
+TEST_F(Cli, BenchUnknownExperimentIsBadInput) {
+  EXPECT_EQ(fabplan({"bench", "--experiment", "nope"}).status, kExitBadInput);
 }
-}  // namespace fabplan_e2e_bench
 
-namespace fabplan_e2e_feeders {
-// --feeders auto without a scene: every part comes from a feeder onto an empty plate.
-TEST(CliFeeders, HouseFromFeedersIsValid) {
-  const std::string dir = ::testing::TempDir();
-  const std::string plan = dir + "/feeders.json";
-  const std::string run =
-      std::string(FABPLAN_EXE) + " plan @house.ldr --feeders auto -q --json " + plan + " >/dev/null 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(run.c_str())), 0);
-  std::ifstream in(plan);
-  const auto j = nlohmann::json::parse(in);
-  ASSERT_EQ(j["steps"].size(), 52u);
-  EXPECT_EQ(j["cell"]["feeders"].size(), 4u);  // yellow and red, 2x2 and 2x4
-  int from_feeders = 0;
-  for (const auto& s : j["steps"]) from_feeders += s.contains("feeder");
-  EXPECT_EQ(from_feeders, 26);
-  const std::string validate = std::string(FABPLAN_EXE) + " validate @house.ldr - " + plan + " >/dev/null 2>&1";
-  EXPECT_EQ(WEXITSTATUS(std::system(validate.c_str())), 0);
-}
-}  // namespace fabplan_e2e_feeders
-
-namespace fabplan_e2e_scale {
 // The scale series plans every generated structure and checks every plan.
-TEST(CliBench, ScaleSeriesSolvesEveryStructure) {
-  const std::string cmd = std::string(FABPLAN_EXE) + " bench --experiment scale 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+TEST_F(Cli, BenchScaleSeriesSolvesEveryStructure) {
+  const Result r = fabplan({"bench", "--experiment", "scale"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
   int exponents = 0;
-  for (std::size_t at = out.find("growth exponent"); at != std::string::npos;
-       at = out.find("growth exponent", at + 1)) {
+  for (std::size_t at = r.out.find("growth exponent"); at != std::string::npos;
+       at = r.out.find("growth exponent", at + 1)) {
     ++exponents;
   }
-  EXPECT_EQ(exponents, 4) << out;  // walls, towers, pyramids, random
-  EXPECT_EQ(out.find("limit_reached"), std::string::npos) << out;
-  EXPECT_EQ(out.find("no_plan"), std::string::npos) << out;
-  EXPECT_NE(out.find("    500 solved"), std::string::npos) << out;
+  EXPECT_EQ(exponents, 4) << show(r);  // walls, towers, pyramids, random
+  EXPECT_EQ(r.out.find("limit_reached"), std::string::npos) << show(r);
+  EXPECT_EQ(r.out.find("no_plan"), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("    500 solved"), std::string::npos) << show(r);
 }
-}  // namespace fabplan_e2e_scale
+
+// --feeders auto without a scene: every part comes from a feeder onto an empty plate.
+TEST_F(Cli, HouseFromFeedersIsValid) {
+  const Result r = fabplan({"plan", "@house.ldr", "--feeders", "auto", "-q", "--json", "plan.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = read_json("plan.json");
+  ASSERT_EQ(plan["steps"].size(), 52u);
+  EXPECT_EQ(plan["cell"]["feeders"].size(), 4u);  // yellow and red, 2x2 and 2x4
+  int from_feeders = 0;
+  for (const json& s : plan["steps"]) from_feeders += s.contains("feeder");
+  EXPECT_EQ(from_feeders, 26);
+  const Result v = fabplan({"validate", "@house.ldr", "-", path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+}
+
+}  // namespace
