@@ -13,7 +13,7 @@ fabplan_library(fabplan_search search)
 target_link_libraries(fabplan_search PUBLIC fabplan_core)
 
 fabplan_library(fabplan_cell cell)
-target_link_libraries(fabplan_cell PUBLIC fabplan_search fabplan_core)
+target_link_libraries(fabplan_cell PUBLIC fabplan_search fabplan_core PRIVATE nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_duplo duplo)
 target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)

@@ -16,6 +16,7 @@ endfunction()
 
 fabplan_test_suite(core_tests core fabplan_core)
 fabplan_test_suite(search_tests search fabplan_cell fabplan_search)
+fabplan_test_suite(cell_tests cell fabplan_cell)
 fabplan_test_suite(duplo_tests duplo fabplan_duplo fabplan_sim)  # sim: its checker validates every plan
 fabplan_test_suite(sim_tests sim fabplan_sim)
 fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
 #include "commands.hpp"
 #include "core/input_error.hpp"
@@ -33,6 +34,7 @@ struct PlanArgs {
   bool no_bottom_up = false;
   bool quiet = false;
   std::string feeders;
+  std::string cell_file;
   std::vector<int> at;
   std::int64_t scatter = -1;
 };
@@ -45,6 +47,32 @@ void write_text_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(path, 0, "cannot write the file");
   out << text;
+}
+
+// The cell file's robots, grippers and feeders into the domain's options.
+void apply_cell(const cell::CellDescription& cell, const std::string& path, const duplo::PartCatalogue& catalogue,
+                duplo::DuploOptions& options) {
+  options.cell = cell.manipulators;
+  const cell::GripperSpec& first = cell.grippers.front();
+  for (const cell::GripperSpec& g : cell.grippers) {
+    if (g.max_opening_mm != first.max_opening_mm || g.finger_strip_cells != first.finger_strip_cells) {
+      throw InputError(path, 0,
+                       "gripper " + g.name +
+                           ": all grippers of a cell must have the same finger geometry "
+                           "as " +
+                           first.name + " (for now)");
+    }
+  }
+  options.fingers.max_opening_mm = first.max_opening_mm;
+  options.fingers.strip_cells = first.finger_strip_cells;
+  for (std::size_t k = 0; k < cell.feeders.size(); ++k) {
+    const cell::FeederSpec& f = cell.feeders[k];
+    const duplo::PartShape* shape = catalogue.find(f.part);
+    if (!shape || shape->kind == duplo::PartKind::kBaseplate) {
+      throw InputError(path, 0, "feeders[" + std::to_string(k) + "].part: unknown part " + f.part);
+    }
+    options.feeders.push_back(duplo::Feeder{f.name, shape, f.colour, f.count});
+  }
 }
 
 int run_plan(PlanArgs& a) {
@@ -63,15 +91,21 @@ int run_plan(PlanArgs& a) {
   if (!a.feeders.empty() && a.feeders != "auto") {
     throw InputError("--feeders", 0, "unknown feeder set-up '" + a.feeders + "' (known: auto)");
   }
+  std::optional<cell::CellDescription> cell_description;
+  if (!a.cell_file.empty()) cell_description = cell::read_cell_file(a.cell_file);
   // Feeders and no scene: every part comes from a feeder onto an empty plate.
-  if (!a.feeders.empty() && !a.input.scene && !a.input.scatter_seed) a.input.empty_scene = true;
+  const bool any_feeders = !a.feeders.empty() || (cell_description && !cell_description->feeders.empty());
+  if (any_feeders && !a.input.scene && !a.input.scatter_seed) a.input.empty_scene = true;
 
   const Inputs in = load_inputs(a.input);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
 
   duplo::DuploOptions options;
   options.cell = cell::default_cell(a.robots);
-  if (a.feeders == "auto") options.feeders = duplo::feeders_for(in.goal);
+  if (cell_description) apply_cell(*cell_description, a.cell_file, in.catalogue, options);
+  if (a.feeders == "auto") {
+    for (duplo::Feeder& f : duplo::feeders_for(in.goal)) options.feeders.push_back(std::move(f));
+  }
   duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
   const duplo::DuploPlan& plan = run.plan;
 
@@ -146,7 +180,10 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("--max-memory", args->max_memory_mb, "stop when the search holds this many MiB (exit 11)")
       ->check(kPositive)
       ->capture_default_str();
+  auto* cell_option =
+      sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1): robots with their grippers, feeders");
   sub->add_option("--robots", args->robots, "robots in the default cell, each with a WSG 50 gripper")
+      ->excludes(cell_option)
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
   sub->add_flag("--no-deadlock-prediction", args->no_deadlock_prediction, "switch early deadlock prediction off");

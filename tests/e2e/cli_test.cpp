@@ -675,4 +675,18 @@ TEST_F(Cli, HouseFromFeedersIsValid) {
   EXPECT_EQ(v.status, kExitSolved) << show(v);
 }
 
+// A cell file: two named robots and counted feeders; the plan names them.
+TEST_F(Cli, CellFileNamesRobotsAndFeeders) {
+  const Result r = fabplan({"plan", "@house.ldr", "--cell", kSource + "/examples/cells/two-robots-feeders.json", "-q",
+                            "--json", "plan.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = read_json("plan.json");
+  EXPECT_EQ(plan["cell"]["manipulators"][0]["name"], "left");
+  EXPECT_EQ(plan["cell"]["feeders"].size(), 4u);
+  const Result v = fabplan({"validate", "@house.ldr", "-", path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  const Result bad = fabplan({"plan", "--cell", kData + "/e2e/malformed_plan.json"});
+  EXPECT_EQ(bad.status, kExitBadInput) << show(bad);
+}
+
 }  // namespace
