@@ -21,7 +21,7 @@ struct BenchArgs {
   int runs = 0;
   std::string config = "both";
   std::string jsonl;
-  double time_limit_s = 60;
+  double time_limit_s = 10;
   double max_memory_mb = 4096;
 };
 
