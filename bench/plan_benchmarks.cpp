@@ -3,8 +3,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "duplo/catalogue.hpp"
 #include "duplo/duplo_plan.hpp"
@@ -57,3 +59,20 @@ BENCHMARK_CAPTURE(plan_case, house_paper, std::string("house"), std::string("pap
 BENCHMARK_CAPTURE(plan_case, diamond_fast, std::string("diamond"), std::string("fast"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(plan_case, diamond_paper, std::string("diamond"), std::string("paper"))
     ->Unit(benchmark::kMicrosecond);
+
+// A fixed reference workload, measured in the same run, so that results on a
+// shared, noisy machine can be read as ratios: sorting 4,096 integers.
+static void baseline_sort_4096(benchmark::State& state) {
+  std::vector<int> base(4096);
+  std::uint64_t x = 12345;
+  for (int& v : base) {
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    v = static_cast<int>(x >> 33);
+  }
+  for (auto _ : state) {
+    std::vector<int> v = base;
+    std::sort(v.begin(), v.end());
+    benchmark::DoNotOptimize(v.data());
+  }
+}
+BENCHMARK(baseline_sort_4096)->Unit(benchmark::kMicrosecond);

@@ -24,21 +24,23 @@ SetAside::SetAside(const DuploParts& parts, const FingerGeometry& fingers)
     mark(footprint_, b, 0);
     mark(keep_out_, b, fingers.strip_cells);
   }
-  const int w = plate.nx;
-  keep_out_sat_.assign(static_cast<std::size_t>((plate.nx + 1) * (plate.nz + 1)), 0);
-  for (int j = 1; j <= plate.nz; ++j) {
-    for (int i = 1; i <= plate.nx; ++i) {
-      keep_out_sat_[static_cast<std::size_t>(i + j * (w + 1))] =
-          keep_out_sat_[static_cast<std::size_t>(i - 1 + j * (w + 1))] +
-          keep_out_sat_[static_cast<std::size_t>(i + (j - 1) * (w + 1))] -
-          keep_out_sat_[static_cast<std::size_t>(i - 1 + (j - 1) * (w + 1))] +
-          keep_out_[static_cast<std::size_t>(i - 1 + (j - 1) * w)];
-    }
-  }
 }
 
 int SetAside::keep_out_count(int i0, int j0, int ex, int ez) const {
-  const int w = parts_->plate.nx;
+  const Plate& plate = parts_->plate;
+  const int w = plate.nx;
+  if (keep_out_sat_.empty()) {  // built on first use: most plans never set anything aside
+    keep_out_sat_.assign(static_cast<std::size_t>((plate.nx + 1) * (plate.nz + 1)), 0);
+    for (int j = 1; j <= plate.nz; ++j) {
+      for (int i = 1; i <= plate.nx; ++i) {
+        keep_out_sat_[static_cast<std::size_t>(i + j * (w + 1))] =
+            keep_out_sat_[static_cast<std::size_t>(i - 1 + j * (w + 1))] +
+            keep_out_sat_[static_cast<std::size_t>(i + (j - 1) * (w + 1))] -
+            keep_out_sat_[static_cast<std::size_t>(i - 1 + (j - 1) * (w + 1))] +
+            keep_out_[static_cast<std::size_t>(i - 1 + (j - 1) * w)];
+      }
+    }
+  }
   auto at = [&](int a, int b) { return keep_out_sat_[static_cast<std::size_t>(a + b * (w + 1))]; };
   return at(i0 + ex, j0 + ez) - at(i0, j0 + ez) - at(i0 + ex, j0) + at(i0, j0);
 }

@@ -32,9 +32,9 @@ class SetAside {
 
   const DuploParts* parts_;
   FingerGeometry fingers_;
-  std::vector<char> footprint_;  // plate cells under the goal
-  std::vector<char> keep_out_;   // ... and its finger strips
-  std::vector<int> keep_out_sat_;
+  std::vector<char> footprint_;            // plate cells under the goal
+  std::vector<char> keep_out_;             // ... and its finger strips
+  mutable std::vector<int> keep_out_sat_;  // summed-area table of keep_out_, built on first use
 };
 
 }  // namespace fabplan::duplo
