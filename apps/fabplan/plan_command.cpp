@@ -32,6 +32,7 @@ struct PlanArgs {
   int robots = 1;
   bool no_deadlock_prediction = false;
   bool no_bottom_up = false;
+  std::string grasp = "single";
   bool quiet = false;
   std::string feeders;
   std::string cell_file;
@@ -101,6 +102,7 @@ int run_plan(PlanArgs& a) {
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
 
   duplo::DuploOptions options;
+  options.multi_grasp = a.grasp == "multi";
   options.cell = cell::default_cell(a.robots);
   if (cell_description) apply_cell(*cell_description, a.cell_file, in.catalogue, options);
   if (a.feeders == "auto") {
@@ -188,6 +190,11 @@ Command add_plan_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-deadlock-prediction", args->no_deadlock_prediction, "switch early deadlock prediction off");
   sub->add_flag("--no-bottom-up", args->no_bottom_up, "switch the bottom-up preference of the cost estimate off");
+  sub->add_option("--grasp", args->grasp,
+                  "single: a pick lifts the gripped brick alone; multi: it lifts all that comes up with it, "
+                  "so sub-assemblies can be built aside and moved whole")
+      ->check(CLI::IsMember({"single", "multi"}))
+      ->capture_default_str();
   sub->add_option("--parts", args->input.parts_file, "extra part catalogue rows (TSV as data/duplo/duplo_parts.tsv)");
   sub->add_option("--feeders", args->feeders,
                   "auto: a magazine per shape and colour of the goal supplies what the scene lacks "

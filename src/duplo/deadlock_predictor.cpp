@@ -1,5 +1,6 @@
 #include "duplo/deadlock_predictor.hpp"
 
+#include "duplo/grip_rules.hpp"
 #include "duplo/place_skill.hpp"
 
 namespace fabplan::duplo {
@@ -14,7 +15,27 @@ const InsertionOrder* DeadlockPredictor::parent_order() const {
 }
 
 bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, const Situation&) const {
-  return action.kind == kActionPlace && dooms(action.args[0], PlaceSkill::target_of(action));
+  if (action.kind != kActionPlace) return false;
+  const PartIndex h = action.args[0];
+  const GridPose target = PlaceSkill::target_of(action);
+  return context_->world->carried(h).size() > 1 ? dooms_set(h, target) : dooms(h, target);
+}
+
+bool DeadlockPredictor::dooms_set(PartIndex h, const GridPose& target) const {
+  const DuploWorld& world = *context_->world;
+  // The parts that land in their goal poses count as built (a sub-assembly
+  // completes from below, so landing in place is enough for this test).
+  built_ = world.built_flags();
+  bool any = false;
+  for (PartIndex m : world.carried(h)) {
+    const auto& goal = world.parts().parts[m].goal_pose;
+    if (goal && *goal == carried_pose(world, h, m, target)) {
+      built_[static_cast<std::size_t>(m)] = 1;
+      any = true;
+    }
+  }
+  if (!any || !parent_order()) return false;
+  return !check_->can_complete(built_);
 }
 
 bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const {

@@ -22,6 +22,8 @@ class DeadlockPredictor final : public SituationFilter {
                              const Situation& child) const override;
   // Whether putting p down at `target` in the loaded situation would be rejected.
   [[nodiscard]] bool dooms(PartIndex p, const GridPose& target) const;
+  // The same for a carried sub-assembly put down with gripped part h at `target`.
+  [[nodiscard]] bool dooms_set(PartIndex h, const GridPose& target) const;
 
  private:
   // The loaded situation's insertion order, or nullptr when it is already stuck

@@ -34,6 +34,7 @@ struct DuploContext {
   const std::vector<Manipulator>* manipulators = nullptr;
   FingerGeometry fingers;
   bool hints = false;                                   // skip actions that provably lead nowhere (single gripper)
+  bool multi_grasp = false;                             // a pick lifts all that comes up with the gripped part
   std::vector<std::vector<GoalSupport>> goal_supports;  // per part
   const SetAside* set_aside = nullptr;
   int aside_places = 2;  // free places offered to a held part that cannot go to its goal

@@ -1,6 +1,9 @@
 #include "duplo/duplo_plan.hpp"
 
 #include <chrono>
+#include <stdexcept>
+
+#include "duplo/grip_rules.hpp"
 
 namespace fabplan::duplo {
 
@@ -44,24 +47,41 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
                     std::to_string(result.stats.initial_estimate) + " at the start";
       break;
   }
+  // Replay the plan on the world model: what a pick lifts and where a place
+  // puts every carried part follow from the situation before the step.
   const DuploParts& parts = problem.parts();
+  DuploWorld& world = *problem.context().world;
+  PlanningProblem& p = problem.problem();
+  Situation situation = p.initial;
+  Transition transition;
   int index = 0;
   for (const search::PlanStep& s : result.steps) {
+    world.load(situation);
     DuploStep step;
     step.index = ++index;
     step.kind = static_cast<DuploActionKind>(s.action.kind);
     for (std::uint8_t k = 0; k < s.manipulators.count; ++k) step.manipulators.push_back(s.manipulators.ids[k]);
     step.grip_part = s.action.args[0];
-    step.parts = {step.grip_part};
     if (step.kind == kActionPick) {
       step.axis = s.action.args[2];
       step.from_feeder = s.action.args[3] == kFromFeeder;
+      if (step.from_feeder || !world.lifted_with(step.grip_part, step.parts)) step.parts = {step.grip_part};
     } else {
-      step.target = GridPose{s.action.args[1], s.action.args[2], s.action.args[3], s.action.args[4]};
+      step.target = PlaceSkill::target_of(s.action);
       step.axis = s.action.args[5];
-      const auto& goal = parts.parts[step.grip_part].goal_pose;
-      step.to_goal = goal && *goal == step.target;
+      step.to_goal = true;
+      for (PartIndex m : world.carried(step.grip_part)) {
+        step.parts.push_back(m);
+        step.poses.push_back(carried_pose(world, step.grip_part, m, step.target));
+        const auto& goal = parts.parts[m].goal_pose;
+        step.to_goal = step.to_goal && goal && *goal == step.poses.back();
+      }
     }
+    transition.clear();
+    if (!p.skills[s.action.skill]->apply(s.action, s.manipulators, transition)) {
+      throw std::logic_error("plan step " + std::to_string(step.index) + " does not replay");
+    }
+    situation = situation.changed(transition.removes, transition.establishes, *p.attributes);
     plan.steps.push_back(std::move(step));
   }
   return plan;

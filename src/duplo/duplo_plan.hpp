@@ -18,11 +18,12 @@ struct DuploStep {
   DuploActionKind kind = kActionPick;
   std::vector<ManipulatorId> manipulators;
   PartIndex grip_part = 0;
-  int axis = 0;  // scene axis the jaws close along: 0 = X, 1 = Z
-  std::vector<PartIndex> parts;
-  GridPose target;           // place: pose of grip_part
-  bool to_goal = false;      // place: every placed part lands in its goal pose
-  bool from_feeder = false;  // pick: taken from the part's feeder
+  int axis = 0;                  // scene axis the jaws close along: 0 = X, 1 = Z
+  std::vector<PartIndex> parts;  // all that moves, grip_part first
+  std::vector<GridPose> poses;   // place: the new pose of each of `parts`
+  GridPose target;               // place: pose of grip_part
+  bool to_goal = false;          // place: every placed part lands in its goal pose
+  bool from_feeder = false;      // pick: taken from the part's feeder
 };
 
 struct DuploPlan {

@@ -46,6 +46,7 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   context_.manipulators = &options_.cell;
   context_.fingers = options_.fingers;
   context_.hints = options_.skill_hints;
+  context_.multi_grasp = options_.multi_grasp;
   context_.aside_places = options_.skill_hints ? 1 : 2;  // with hints: the best place only
 
   analyzer_ = std::make_unique<BrickAnalyzer>(context_);
@@ -61,7 +62,19 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   context_.world = world_.get();
   order_check_ = std::make_unique<AssemblyOrderCheck>(parts_, options_.fingers);
   set_aside_ = std::make_unique<SetAside>(parts_, options_.fingers);
-  context_.set_aside = options_.set_aside ? set_aside_.get() : nullptr;
+  // The paper's place skill knows no places aside. Without hints they are
+  // offered only where its scenes end: parts that lie in the goal's way or on
+  // each other, and sub-assemblies to be built aside (multi grasp).
+  bool use_set_aside = options_.set_aside;
+  if (use_set_aside && !options_.skill_hints && !options_.multi_grasp) {
+    world_->load(problem_.initial);
+    use_set_aside = false;
+    for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()) && !use_set_aside; ++p) {
+      const bool on_another = world_->state(p) == PartState::kStanding && world_->pose(p).level > 0;
+      use_set_aside = on_another || set_aside_->maybe_in_the_way(*world_, p);
+    }
+  }
+  context_.set_aside = use_set_aside ? set_aside_.get() : nullptr;
   deadlock_ = std::make_unique<DeadlockPredictor>(context_, *order_check_);
   pickup_ = std::make_unique<PickupSkill>(context_, options_.deadlock_veto ? deadlock_.get() : nullptr);
   place_ = std::make_unique<PlaceSkill>(context_);

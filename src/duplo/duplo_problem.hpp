@@ -26,6 +26,7 @@ struct DuploOptions {
   bool skill_hints = false;
   bool deadlock_veto = false;   // with skill_hints: the pick hint also asks deadlock prediction
   bool set_aside = true;        // held parts that cannot go to their goal may wait aside
+  bool multi_grasp = false;     // picks lift sub-assemblies (paper, experiments #3 and #4)
   std::vector<Feeder> feeders;  // goal bricks the scene cannot fill are taken from these
   std::vector<Manipulator> cell = cell::default_cell(1);
 };

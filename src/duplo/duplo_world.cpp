@@ -55,22 +55,32 @@ void DuploWorld::load(const Situation& situation) {
   for (auto& [p, id] : pairs_) p = table_->key(id).part_b;
   by_lower_.build(n, pairs_);
 
-  // Poses: breadth first from the plate, each part placed relative to the first
-  // support reached. The plate's top face is level 0.
+  // Poses: breadth first from the plate; the plate's top face is level 0.
   state_[kPlatePart] = PartState::kStanding;
   queue_.assign(1, kPlatePart);
-  for (std::size_t q = 0; q < queue_.size(); ++q) {
-    const PartIndex lower = queue_[q];
-    const GridPose& lp = pose_[lower];
-    const int top = lower == kPlatePart ? 0 : lp.level + parts_->parts[lower].shape->height_levels;
-    for (AttributeId id : by_lower_.of(lower)) {
-      const AttributeKey& k = table_->key(id);
-      if (state_[k.part_a] != PartState::kAbsent) continue;
-      state_[k.part_a] = PartState::kStanding;
-      pose_[k.part_a] = GridPose{lp.i + k.data[0], lp.j + k.data[1], top, k.data[2]};
-      queue_.push_back(k.part_a);
+  spread(0, PartState::kStanding, kNoManipulator);
+  const std::size_t standing = queue_.size();
+
+  // Carried sets: what hangs together with each gripped part.
+  carried_.clear();
+  carried_first_.assign(n, 0);
+  carried_last_.assign(n, 0);
+  for (PartIndex h : held_) {
+    const std::size_t first = queue_.size();
+    int rot = 0;
+    if (const auto up = by_upper_.of(h); !up.empty()) {
+      rot = table_->key(up.front()).data[2];
+    } else if (const auto down = by_lower_.of(h); !down.empty()) {
+      rot = table_->key(down.front()).data[3];
     }
+    pose_[h] = GridPose{0, 0, 0, rot};
+    queue_.push_back(h);
+    spread(first, PartState::kHeld, holder_[h]);
+    carried_first_[h] = static_cast<std::uint32_t>(carried_.size());
+    carried_.insert(carried_.end(), queue_.begin() + static_cast<std::ptrdiff_t>(first), queue_.end());
+    carried_last_[h] = static_cast<std::uint32_t>(carried_.size());
   }
+  queue_.resize(standing);
 
   // Occupancy, parts by top level, and support chains, in order of level.
   for (std::size_t q = 1; q < queue_.size(); ++q) {
@@ -103,6 +113,31 @@ void DuploWorld::load(const Situation& situation) {
       if (built_[upper] || id >= goal_flags_.size() || !goal_flags_[id]) continue;
       built_[upper] = 1;
       queue_.push_back(upper);
+    }
+  }
+}
+
+void DuploWorld::spread(std::size_t first, PartState state, ManipulatorId holder) {
+  for (std::size_t q = first; q < queue_.size(); ++q) {
+    const PartIndex from = queue_[q];
+    const GridPose& fp = pose_[from];
+    const int top = from == kPlatePart ? 0 : fp.level + parts_->parts[from].shape->height_levels;
+    auto reach = [&](PartIndex p, const GridPose& pose) {
+      state_[p] = state;
+      holder_[p] = state == PartState::kHeld ? holder : kNoManipulator;
+      pose_[p] = pose;
+      queue_.push_back(p);
+    };
+    for (AttributeId id : by_lower_.of(from)) {  // parts standing on `from`
+      const AttributeKey& k = table_->key(id);
+      if (state_[k.part_a] != PartState::kAbsent) continue;
+      reach(k.part_a, GridPose{fp.i + k.data[0], fp.j + k.data[1], top, k.data[2]});
+    }
+    for (AttributeId id : by_upper_.of(from)) {  // parts `from` stands on (a part hanging under it)
+      const AttributeKey& k = table_->key(id);
+      if (state_[k.part_b] != PartState::kAbsent) continue;
+      const int height = parts_->parts[k.part_b].shape->height_levels;
+      reach(k.part_b, GridPose{fp.i - k.data[0], fp.j - k.data[1], fp.level - height, k.data[3]});
     }
   }
 }
@@ -166,10 +201,15 @@ bool DuploWorld::rest_stays_grounded(PartIndex removed) const {
   if (all_held_from_below) return true;
 
   // Rare (a part hanging under another): search the whole structure.
-  std::vector<char> seen(parts_->parts.size(), 0);
+  std::vector<char> lifted(parts_->parts.size(), 0);
+  lifted[removed] = 1;
+  return rest_stays_grounded(lifted);
+}
+
+bool DuploWorld::rest_stays_grounded(const std::vector<char>& removed) const {
+  std::vector<char> seen(removed);
   std::vector<PartIndex> queue{kPlatePart};
   seen[kPlatePart] = 1;
-  seen[removed] = 1;
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const PartIndex p = queue[q];
     auto visit = [&](PartIndex other) {
@@ -183,6 +223,28 @@ bool DuploWorld::rest_stays_grounded(PartIndex removed) const {
   }
   for (std::size_t p = 0; p < parts_->parts.size(); ++p) {
     if (state_[p] == PartState::kStanding && !seen[p]) return false;
+  }
+  return true;
+}
+
+bool DuploWorld::lifted_with(PartIndex p, std::vector<PartIndex>& out) const {
+  const std::size_t first = out.size();
+  out.push_back(p);
+  auto known = [&](PartIndex q) {
+    return std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), q) != out.end();
+  };
+  for (std::size_t q = first; q < out.size(); ++q) {
+    const PartIndex a = out[q];
+    for (AttributeId id : by_lower_.of(a)) {
+      const PartIndex upper = table_->key(id).part_a;
+      if (!known(upper)) out.push_back(upper);
+    }
+    if (a == p) continue;  // p lets go of its own supports
+    for (AttributeId id : by_upper_.of(a)) {
+      const PartIndex lower = table_->key(id).part_b;
+      if (lower == kPlatePart) return false;
+      if (!known(lower)) out.push_back(lower);
+    }
   }
   return true;
 }

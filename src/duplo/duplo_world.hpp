@@ -38,7 +38,14 @@ class DuploWorld final : public SituationModel {
   [[nodiscard]] const std::vector<char>& built_flags() const { return built_; }
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
   [[nodiscard]] OccupancyGrid& grid() { return grid_; }
+  // The gripped parts, one per gripper that holds something.
   [[nodiscard]] const std::vector<PartIndex>& held_parts() const { return held_; }
+  // Gripped part h and every part that came up with it (multi grasp), h first.
+  // Carried parts have state kHeld, the holder of h, and poses relative to h,
+  // which sits at cell (0, 0), level 0 in its own canonical turn.
+  [[nodiscard]] std::span<const PartIndex> carried(PartIndex h) const {
+    return {carried_.data() + carried_first_[h], carried_.data() + carried_last_[h]};
+  }
   // How many stud columns in [i0, i0+ex) x [j0, j0+ez) hold anything, for
   // rectangles within one cell of the plate; a summed-area table built on
   // first use after each load, so each question costs four look-ups.
@@ -58,6 +65,13 @@ class DuploWorld final : public SituationModel {
   // Whether every standing part other than `removed` stays connected to the
   // plate when `removed`, which has nothing on top, is lifted.
   [[nodiscard]] bool rest_stays_grounded(PartIndex removed) const;
+  // The same for a set of parts lifted together (flags by part index).
+  [[nodiscard]] bool rest_stays_grounded(const std::vector<char>& removed) const;
+
+  // What comes up when standing part p is lifted: p and everything still
+  // connected to it once p's own supports let go (plan-format.md), p first.
+  // False when that set reaches the plate (the pick would tear the structure).
+  bool lifted_with(PartIndex p, std::vector<PartIndex>& out) const;
 
  private:
   const DuploParts* parts_;
@@ -90,6 +104,12 @@ class DuploWorld final : public SituationModel {
   Csr by_lower_;
   std::vector<std::pair<PartIndex, AttributeId>> pairs_;
   std::vector<PartIndex> queue_;
+  std::vector<PartIndex> carried_;  // carried sets, one run per gripped part
+  std::vector<std::uint32_t> carried_first_;
+  std::vector<std::uint32_t> carried_last_;
+  // Breadth first over placements in both directions from queue_[first] on:
+  // unreached parts get `state` and a pose relative to the part they are reached from.
+  void spread(std::size_t first, PartState state, ManipulatorId holder);
   std::uint64_t generation_ = 0;
   mutable std::vector<int> used_sat_;
   mutable std::uint64_t used_sat_generation_ = 0;

@@ -46,4 +46,53 @@ std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fin
   return free_axis(grid, fingers, shape, box, local_axis, pose.rot);
 }
 
+std::optional<int> lift_axis(DuploWorld& world, const FingerGeometry& fingers, PartIndex p, int local_axis,
+                             std::vector<PartIndex>& lifted) {
+  lifted.clear();
+  if (world.state(p) != PartState::kStanding || p == kPlatePart) return std::nullopt;
+  if (!world.lifted_with(p, lifted)) return std::nullopt;  // it would tear parts off the plate
+  if (lifted.size() == 1) return pick_axis(world, fingers, p, local_axis);
+  // The fingers close beside p with the whole set still standing.
+  const Box box = world.box(p);
+  const auto axis = free_axis(world.grid(), fingers, *world.parts().parts[p].shape, box, local_axis, world.pose(p).rot);
+  if (!axis) return std::nullopt;
+  // The way up: with the set out of the grid, nothing may remain over its cells.
+  OccupancyGrid& grid = world.grid();
+  for (PartIndex m : lifted) grid.remove(world.box(m));
+  bool blocked = false;
+  for (PartIndex m : lifted) {
+    const Box b = world.box(m);
+    blocked = blocked || grid.any_at_or_above(b, b.level);
+  }
+  for (PartIndex m : lifted) grid.add(world.box(m));
+  if (blocked) return std::nullopt;
+  std::vector<char> removed(world.part_count(), 0);
+  for (PartIndex m : lifted) removed[static_cast<std::size_t>(m)] = 1;
+  if (!world.rest_stays_grounded(removed)) return std::nullopt;
+  return axis;
+}
+
+std::optional<int> place_set_axis(DuploWorld& world, const FingerGeometry& fingers, PartIndex h, int local_axis,
+                                  const GridPose& target) {
+  const auto set = world.carried(h);
+  if (set.size() == 1) return place_axis(world, fingers, h, local_axis, target);
+  if (target.rot != world.pose(h).rot) return std::nullopt;
+  OccupancyGrid& grid = world.grid();
+  bool plugs = false;
+  for (PartIndex m : set) {
+    const Box b = box_of(*world.parts().parts[m].shape, carried_pose(world, h, m, target));
+    if (!grid.contains(b) || grid.any_at_or_above(b, b.level)) return std::nullopt;
+    plugs = plugs || world.on_plate_studs(b) || world.any_part_below(b);
+  }
+  if (!plugs) return std::nullopt;
+  // The fingers need their strips free of the set's other parts too.
+  for (PartIndex m : set.subspan(1)) grid.add(box_of(*world.parts().parts[m].shape, carried_pose(world, h, m, target)));
+  const PartShape& shape = *world.parts().parts[h].shape;
+  const auto axis = free_axis(grid, fingers, shape, box_of(shape, target), local_axis, target.rot);
+  for (PartIndex m : set.subspan(1)) {
+    grid.remove(box_of(*world.parts().parts[m].shape, carried_pose(world, h, m, target)));
+  }
+  return axis;
+}
+
 }  // namespace fabplan::duplo

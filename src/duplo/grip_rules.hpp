@@ -3,6 +3,7 @@
 // skills, the skill hints and deadlock prediction.
 
 #include <optional>
+#include <vector>
 
 #include "duplo/duplo_world.hpp"
 #include "duplo/finger_geometry.hpp"
@@ -27,5 +28,27 @@ namespace fabplan::duplo {
 // the cells are taken or covered, nothing holds it up, or the fingers do not fit.
 [[nodiscard]] std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p,
                                             int local_axis, const GridPose& pose);
+
+// Multi grasp: the scene axis to lift standing part p with all that comes up
+// with it (`lifted`, p first), or nothing when that set reaches the plate, a
+// part that stays lies above it, the fingers do not fit, or the parts that
+// stay would lose their connection to the plate. The world's grid is restored.
+[[nodiscard]] std::optional<int> lift_axis(DuploWorld& world, const FingerGeometry& fingers, PartIndex p,
+                                           int local_axis, std::vector<PartIndex>& lifted);
+
+// Where carried part m lands when the set gripped by h is put down with h at
+// `target` (sets move without turning).
+[[nodiscard]] inline GridPose carried_pose(const DuploWorld& world, PartIndex h, PartIndex m, const GridPose& target) {
+  if (m == h) return target;
+  const GridPose& ph = world.pose(h);
+  const GridPose& pm = world.pose(m);
+  return GridPose{target.i + pm.i - ph.i, target.j + pm.j - ph.j, target.level + pm.level - ph.level, pm.rot};
+}
+
+// place_axis for the whole set held with gripped part h: every part's cells
+// free with nothing above, one of them plugging onto the plate or a standing
+// part, and the fingers free beside h with the set in place.
+[[nodiscard]] std::optional<int> place_set_axis(DuploWorld& world, const FingerGeometry& fingers, PartIndex h,
+                                                int local_axis, const GridPose& target);
 
 }  // namespace fabplan::duplo

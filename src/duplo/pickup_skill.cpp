@@ -22,7 +22,11 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     std::optional<ProcessAction> aside;
     bool proposed = false;
     for (int local = 0; local < grasps; ++local) {
-      const auto axis = pick_axis(world, context_->fingers, p, local);
+      // Without hints, multi grasp offers every part with what comes up with
+      // it; the hints only ever pick parts that can go straight to their goal.
+      const auto axis = context_->multi_grasp && !hints
+                            ? lift_axis(*context_->world, context_->fingers, p, local, lifted_)
+                            : pick_axis(world, context_->fingers, p, local);
       if (!axis) continue;
       ProcessAction a;
       a.kind = kActionPick;

@@ -34,6 +34,7 @@ class PickupSkill final : public SkillModule {
 
   const DuploContext* context_;
   const DeadlockPredictor* veto_;
+  mutable std::vector<PartIndex> lifted_;  // scratch
 };
 
 }  // namespace fabplan::duplo

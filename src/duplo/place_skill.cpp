@@ -1,22 +1,35 @@
 #include "duplo/place_skill.hpp"
 
+#include <algorithm>
+
 #include "duplo/grip_rules.hpp"
 
 namespace fabplan::duplo {
+namespace {
+
+ProcessAction place_action(const DuploWorld& world, PartIndex p, const GridPose& t, int axis) {
+  ProcessAction a;
+  a.kind = kActionPlace;
+  a.behaviours = kBehaviourMove | kBehaviourRelease;
+  a.holder = world.holder(p);
+  a.args = {p, t.i, t.j, t.level, t.rot, axis};
+  return a;
+}
+
+}  // namespace
 
 void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& out) const {
   const DuploWorld& world = *context_->world;
   std::vector<GridPose> targets;
   for (PartIndex p : world.held_parts()) {
+    if (world.carried(p).size() > 1) {
+      propose_set(p, out);
+      continue;
+    }
     auto propose_at = [&](const GridPose& t) {
       const auto axis = place_axis(world, context_->fingers, p, world.grip_axis(p), t);
       if (!axis) return false;
-      ProcessAction a;
-      a.kind = kActionPlace;
-      a.behaviours = kBehaviourMove | kBehaviourRelease;
-      a.holder = world.holder(p);
-      a.args = {p, t.i, t.j, t.level, t.rot, *axis};
-      out.push_back(a);
+      out.push_back(place_action(world, p, t, *axis));
       return true;
     };
     targets.clear();
@@ -34,17 +47,46 @@ void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& out) cons
   }
 }
 
+void PlaceSkill::propose_set(PartIndex h, std::vector<ProcessAction>& out) const {
+  DuploWorld& world = *context_->world;
+  // The set goes wherever one of its parts meets a goal support standing
+  // outside it; the set keeps its turn.
+  std::vector<GridPose> targets;
+  std::vector<GridPose> part_targets;
+  for (PartIndex m : world.carried(h)) {
+    part_targets.clear();
+    context_->goal_targets(m, part_targets);
+    for (const GridPose& t : part_targets) {
+      if (t.rot != world.pose(m).rot) continue;
+      const GridPose& pm = world.pose(m);
+      const GridPose& ph = world.pose(h);
+      const GridPose th{t.i - pm.i + ph.i, t.j - pm.j + ph.j, t.level - pm.level + ph.level, ph.rot};
+      if (std::find(targets.begin(), targets.end(), th) == targets.end()) targets.push_back(th);
+    }
+  }
+  for (const GridPose& t : targets) {
+    const auto axis = place_set_axis(world, context_->fingers, h, world.grip_axis(h), t);
+    if (axis) out.push_back(place_action(world, h, t, *axis));
+  }
+}
+
 bool PlaceSkill::apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const {
   const DuploWorld& world = *context_->world;
   const PartIndex p = action.args[0];
   if (!manipulators.contains(world.holder(p))) return false;
-  const GridPose pose = target_of(action);
-  const Box box = box_of(*world.parts().parts[p].shape, pose);
   out.removes.push_back(world.grasp_attribute(p));
-  if (world.on_plate_studs(box)) out.establishes.push_back(context_->placement(p, pose, kPlatePart, GridPose{}));
+  // Each part of the set plugs onto what stands under it; the set's own
+  // placements stay as they are.
+  const GridPose target = target_of(action);
   std::vector<PartIndex> below;
-  world.parts_below(box, below);
-  for (PartIndex lower : below) out.establishes.push_back(context_->placement(p, pose, lower, world.pose(lower)));
+  for (PartIndex m : world.carried(p)) {
+    const GridPose pose = carried_pose(world, p, m, target);
+    const Box box = box_of(*world.parts().parts[m].shape, pose);
+    if (world.on_plate_studs(box)) out.establishes.push_back(context_->placement(m, pose, kPlatePart, GridPose{}));
+    below.clear();
+    world.parts_below(box, below);
+    for (PartIndex lower : below) out.establishes.push_back(context_->placement(m, pose, lower, world.pose(lower)));
+  }
   return true;
 }
 

@@ -22,6 +22,9 @@ class PlaceSkill final : public SkillModule {
   }
 
  private:
+  // Multi grasp: where a carried sub-assembly held by h may go.
+  void propose_set(PartIndex h, std::vector<ProcessAction>& out) const;
+
   const DuploContext* context_;
 };
 

@@ -119,7 +119,6 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
   ExperimentSummary sum;
   sum.experiment = e.name;
   sum.config = config_name;
-  if (e.multi_grasp) return sum;  // runs = 0: not available yet
   const search::SearchConfig* base = search::find_config(config_name);
   if (!base) throw std::invalid_argument("unknown configuration " + config_name);
   search::SearchConfig config = *base;
@@ -127,6 +126,7 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
   config.deadlock_prediction = e.deadlock_prediction;
   duplo::DuploOptions duplo_options;
   duplo_options.cell = cell::default_cell(e.robots);
+  duplo_options.multi_grasp = e.multi_grasp;
 
   const duplo::Layout goal = goal_for_scatter(e.model);
   const int runs = options.runs > 0 ? options.runs : e.default_runs;
@@ -299,12 +299,6 @@ std::string summaries_to_table(const std::vector<ExperimentSummary>& summaries) 
       } else {
         paper = e->paper.note;
       }
-    }
-    if (e && e->multi_grasp) {
-      std::snprintf(line, sizeof line, "%-9s %-6s %6s %s | %-34s\n", s.experiment.c_str(), s.config.c_str(), "-",
-                    "not run: needs multi grasp, which fabplan does not have yet", paper.c_str());
-      out << line;
-      continue;
     }
     std::string steps;
     for (std::size_t n : s.steps) steps += (steps.empty() ? "" : ",") + std::to_string(n);

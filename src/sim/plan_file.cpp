@@ -118,7 +118,11 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
     j["parts"] = ids;
     if (s.kind == duplo::kActionPlace) {
       j["target"] = s.to_goal ? "goal" : "intermediate";
-      j["poses"] = json{{id[static_cast<std::size_t>(s.grip_part)], pose_json(parts, s.grip_part, s.target)}};
+      json poses = json::object();
+      for (std::size_t k = 0; k < s.parts.size(); ++k) {
+        poses[id[static_cast<std::size_t>(s.parts[k])]] = pose_json(parts, s.parts[k], s.poses[k]);
+      }
+      j["poses"] = poses;
     }
     steps.push_back(j);
   }
@@ -150,13 +154,14 @@ std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploP
     const duplo::DuploPart& part = parts.parts[s.grip_part];
     std::string what = duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" +
                        id[static_cast<std::size_t>(s.grip_part)] + "]";
+    if (s.parts.size() > 1) what += " +" + std::to_string(s.parts.size() - 1);
     std::string move;
     if (s.kind == duplo::kActionPick) {
       move = s.from_feeder ? "from feeder " + parts.feeders[static_cast<std::size_t>(part.feeder)].name
                            : "from " + where(at[s.grip_part]);
     } else {
       move = "to   " + where(s.target) + (s.to_goal ? " (goal)" : " (aside)");
-      at[s.grip_part] = s.target;
+      for (std::size_t k = 0; k < s.parts.size(); ++k) at[s.parts[k]] = s.poses[k];
     }
     std::string team;
     for (ManipulatorId m : s.manipulators) team += (team.empty() ? "" : " ") + cell[static_cast<std::size_t>(m)].name;
