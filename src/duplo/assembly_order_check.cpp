@@ -61,13 +61,7 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
   for (PartIndex p : goal_parts_) {
     const Box b = parts.goal_box(p);
     full_goal_.add(b);
-    bool on_plate = false;
-    if (b.level == 0) {
-      for (int j = b.j; j < b.j + b.ez && !on_plate; ++j) {
-        for (int i = b.i; i < b.i + b.ex && !on_plate; ++i) on_plate = parts.plate.has_stud(i, j);
-      }
-    }
-    if (on_plate) {
+    if (plugs_into_plate(parts.plate, b)) {
       below_[p].push_back(kPlatePart);
       held_from_below_[p] = 1;
     }

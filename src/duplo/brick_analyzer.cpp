@@ -28,15 +28,8 @@ void BrickAnalyzer::analyze(const ConstructionPlan& plan, AttributeTable& table,
     placed.push_back(Placed{p, pose, box_of(*part.shape, pose)});
   }
   for (const Placed& upper : placed) {
-    bool on_stud = false;
-    if (upper.box.level == 0) {
-      for (int j = upper.box.j; j < upper.box.j + upper.box.ez && !on_stud; ++j) {
-        for (int i = upper.box.i; i < upper.box.i + upper.box.ex && !on_stud; ++i) {
-          on_stud = parts.plate.has_stud(i, j);
-        }
-      }
-    }
-    if (on_stud) out.push_back(context_->placement(upper.part, upper.pose, kPlatePart, GridPose{}));
+    if (plugs_into_plate(parts.plate, upper.box))
+      out.push_back(context_->placement(upper.part, upper.pose, kPlatePart, GridPose{}));
     for (const Placed& lower : placed) {
       if (lower.box.top() == upper.box.level && lower.box.overlaps_footprint(upper.box)) {
         out.push_back(context_->placement(upper.part, upper.pose, lower.part, lower.pose));

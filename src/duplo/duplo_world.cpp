@@ -180,15 +180,7 @@ bool DuploWorld::any_part_below(const Box& b) const {
   return false;
 }
 
-bool DuploWorld::on_plate_studs(const Box& b) const {
-  if (b.level != 0) return false;
-  for (int j = b.j; j < b.j + b.ez; ++j) {
-    for (int i = b.i; i < b.i + b.ex; ++i) {
-      if (parts_->plate.has_stud(i, j)) return true;
-    }
-  }
-  return false;
-}
+bool DuploWorld::on_plate_studs(const Box& b) const { return plugs_into_plate(parts_->plate, b); }
 
 bool DuploWorld::rest_stays_grounded(PartIndex removed) const {
   // Nothing stands on `removed`, so only its supports can lose their way to the

@@ -22,6 +22,16 @@ Box box_of(const PartShape& shape, const GridPose& pose) {
   return Box{pose.i, pose.j, e.x, e.z, pose.level, shape.height_levels};
 }
 
+bool plugs_into_plate(const Plate& plate, const Box& box) {
+  if (box.level != 0) return false;
+  for (int j = box.j; j < box.j + box.ez; ++j) {
+    for (int i = box.i; i < box.i + box.ex; ++i) {
+      if (plate.has_stud(i, j)) return true;
+    }
+  }
+  return false;
+}
+
 OccupancyGrid::OccupancyGrid(int nx, int nz)
     : OccupancyGrid(-kGridMargin, -kGridMargin, nx + 2 * kGridMargin, nz + 2 * kGridMargin) {}
 

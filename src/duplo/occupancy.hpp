@@ -29,6 +29,9 @@ struct Box {
 };
 
 [[nodiscard]] Box box_of(const PartShape& shape, const GridPose& pose);
+// Whether a part with this box plugs into the plate: its bottom at level 0
+// over at least one of the plate's studs.
+[[nodiscard]] bool plugs_into_plate(const Plate& plate, const Box& box);
 
 class OccupancyGrid {
  public:

@@ -325,6 +325,26 @@ TEST_F(Cli, ScatterAnywhereClearsTheSite) {
   }
 }
 
+// --grasp multi: "a pick may lift a sub-assembly ... later moved into the structure as a whole".
+TEST_F(Cli, MultiGraspMovesASubAssemblyWhole) {
+  const std::string goal = kExamples + "/diamond.ldr";
+  const std::string scene = kExamples + "/diamond-scene.ldr";
+  const Result r = fabplan({"plan", goal, "--scene", scene, "--grasp", "multi", "--config", "paper", "--no-bottom-up",
+                            "--json", "plan.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json plan = read_json("plan.json");
+  std::size_t most = 0;
+  for (const json& s : plan["steps"]) most = std::max(most, s["parts"].size());
+  EXPECT_EQ(most, 4u) << "the finished diamond should move in one pick";
+  EXPECT_EQ(fabplan({"validate", goal, scene, path("plan.json")}).status, kExitSolved);
+  EXPECT_EQ(fabplan({"validate", goal, scene, path("plan.json"), "--single-grasp"}).status, kExitPlanInvalid);
+  if (python_validator_available()) {
+    const Result p = python_validate({goal, scene, path("plan.json")});
+    EXPECT_EQ(p.status, 0) << show(p);
+  }
+  EXPECT_EQ(fabplan({"plan", goal, "--grasp", "double"}).status, kExitBadInput);
+}
+
 // ---------------------------------------------------------------------------
 // 4. Every example with a -scene partner.
 
