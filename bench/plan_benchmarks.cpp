@@ -12,6 +12,7 @@
 #include "duplo/duplo_plan.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
+#include "duplo/structure_generators.hpp"
 #include "search/search_config.hpp"
 
 namespace {
@@ -52,8 +53,33 @@ void plan_case(benchmark::State& state, const std::string& name, const std::stri
   state.counters["steps"] = static_cast<double>(steps);
 }
 
+// The scale series' structures (walls), every part from a feeder, `fast`:
+// time per situation against bricks is what incremental work must keep flat.
+void plan_scale_walls(benchmark::State& state) {
+  static const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  const auto bricks = static_cast<int>(state.range(0));
+  const duplo::Layout plate_only = duplo::make_scene_layout(
+      duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue);
+  const std::string text = duplo::write_ldraw(duplo::generate_structure(duplo::StructureKind::kWalls, bricks), "w");
+  const duplo::Layout goal = duplo::make_goal_layout(duplo::parse_ldraw(text, "w.ldr"), catalogue, plate_only.plate);
+  duplo::DuploOptions options;
+  options.feeders = duplo::feeders_for(goal);
+  const search::SearchConfig& config = *search::find_config("fast");
+  std::uint64_t expanded = 0;
+  for (auto _ : state) {
+    duplo::PlanRun run = duplo::plan_duplo(goal, plate_only, config, search::SearchLimits{}, options);
+    expanded = run.plan.stats.expanded;
+    if (run.plan.status != duplo::PlanStatus::kSolved) state.SkipWithError("no plan");
+    benchmark::DoNotOptimize(run);
+  }
+  state.counters["expanded"] = static_cast<double>(expanded);
+  state.counters["per_situation"] = benchmark::Counter(
+      static_cast<double>(expanded), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
+BENCHMARK(plan_scale_walls)->Arg(25)->Arg(100)->Arg(500)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(plan_case, house_fast, std::string("house"), std::string("fast"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(plan_case, house_paper, std::string("house"), std::string("paper"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(plan_case, diamond_fast, std::string("diamond"), std::string("fast"))->Unit(benchmark::kMicrosecond);

@@ -117,11 +117,20 @@ std::uint8_t AssemblyOrderCheck::removable_axes(PartIndex r, const OccupancyGrid
   return axes;
 }
 
-bool AssemblyOrderCheck::still_completes_with_first(const InsertionOrder& order, PartIndex p) const {
+bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const {
   const Box pb = parts_->goal_box(p);
+  if (after) after->free_axes.clear();
   for (std::size_t k = 0; k < order.parts.size(); ++k) {
     const PartIndex r = order.parts[k];
-    if (r == p) return true;  // the parts after p saw it in place already
+    if (r == p) {  // the parts after p saw it in place already
+      if (after) {
+        after->parts.assign(order.parts.begin(), order.parts.end());
+        after->parts.erase(after->parts.begin() + static_cast<std::ptrdiff_t>(k));
+        after->free_axes.insert(after->free_axes.end(), order.free_axes.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                                order.free_axes.end());
+      }
+      return true;
+    }
     const Box rb = parts_->goal_box(r);
     if (covers(pb, rb)) return false;
     std::uint8_t axes = order.free_axes[k];
@@ -130,6 +139,7 @@ bool AssemblyOrderCheck::still_completes_with_first(const InsertionOrder& order,
         axes &= static_cast<std::uint8_t>(~(1 << axis));
     }
     if (!axes) return false;
+    if (after) after->free_axes.push_back(axes);
   }
   return false;  // p was not missing: nothing known
 }

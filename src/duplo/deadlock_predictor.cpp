@@ -9,16 +9,74 @@ const InsertionOrder* DeadlockPredictor::parent_order() const {
   const DuploWorld& world = *context_->world;
   if (cached_generation_ != world.generation()) {
     cached_generation_ = world.generation();
-    cached_stuck_ = !check_->stuck_parts(world.built_flags(), &cached_order_).empty();
+    if (auto it = derived_.find(world.situation_hash()); it != derived_.end()) {
+      cached_order_ = std::move(it->second);
+      derived_.erase(it);
+      cached_stuck_ = false;
+    } else {
+      cached_stuck_ = !check_->stuck_parts(world.built_flags(), &cached_order_).empty();
+    }
   }
   return cached_stuck_ ? nullptr : &cached_order_;
 }
 
-bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, const Situation&) const {
-  if (action.kind != kActionPlace) return false;
+void DeadlockPredictor::remember(const Situation& child, const InsertionOrder& order) const {
+  // Bounded: a large search forgets the orders of children it never expanded.
+  if (derived_.size() >= 65536) derived_.clear();
+  derived_.insert_or_assign(child.hash(), order);
+}
+
+bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, const Situation& child) const {
+  const DuploWorld& world = *context_->world;
   const PartIndex h = action.args[0];
+  if (action.kind != kActionPlace) {
+    // Lifting a part that is not built leaves what is built, and so the order,
+    // as it was (nothing built hangs on a part that is not).
+    const bool keeps_built = world.state(h) != PartState::kStanding || !world.built(h);
+    if (const InsertionOrder* order = parent_order(); order && keeps_built) remember(child, *order);
+    return false;
+  }
   const GridPose target = PlaceSkill::target_of(action);
-  return context_->world->carried(h).size() > 1 ? dooms_set(h, target) : dooms(h, target);
+  if (world.carried(h).size() > 1) return dooms_set(h, target);
+  if (assess(h, target)) return true;
+  if (child_known_) remember(child, child_order_);
+  return false;
+}
+
+bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const { return assess(p, target); }
+
+bool DeadlockPredictor::assess(PartIndex p, const GridPose& target) const {
+  child_known_ = false;
+  const DuploWorld& world = *context_->world;
+  const DuploPart& part = world.parts().parts[p];
+  const InsertionOrder* order = parent_order();
+  // p becomes built when it lands on the plate or on a built part, as in the goal.
+  bool becomes_built = false;
+  if (part.goal_pose && target == *part.goal_pose) {
+    for (const GoalSupport& s : context_->goal_supports[static_cast<std::size_t>(p)]) {
+      if (s.support == kPlatePart || world.built(s.support)) {
+        becomes_built = true;
+        break;
+      }
+    }
+  }
+  if (!becomes_built) {
+    if (order) {
+      child_order_ = *order;
+      child_known_ = true;
+    }
+    return false;
+  }
+  if (!order) return false;  // already stuck: not pruned further
+  if (check_->after_inserting_first(*order, p, &child_order_)) {
+    child_known_ = true;
+    return false;
+  }
+  built_ = world.built_flags();
+  built_[static_cast<std::size_t>(p)] = 1;
+  if (!check_->stuck_parts(built_, &child_order_).empty()) return true;
+  child_known_ = true;
+  return false;
 }
 
 bool DeadlockPredictor::dooms_set(PartIndex h, const GridPose& target) const {
@@ -35,26 +93,6 @@ bool DeadlockPredictor::dooms_set(PartIndex h, const GridPose& target) const {
     }
   }
   if (!any || !parent_order()) return false;
-  return !check_->can_complete(built_);
-}
-
-bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const {
-  const DuploWorld& world = *context_->world;
-  const DuploPart& part = world.parts().parts[p];
-  if (!part.goal_pose || target != *part.goal_pose) return false;
-  // p becomes built when it lands on the plate or on a built part, as in the goal.
-  bool becomes_built = false;
-  for (const GoalSupport& s : context_->goal_supports[static_cast<std::size_t>(p)]) {
-    if (s.support == kPlatePart || world.built(s.support)) {
-      becomes_built = true;
-      break;
-    }
-  }
-  if (!becomes_built) return false;
-  const InsertionOrder* order = parent_order();
-  if (!order || check_->still_completes_with_first(*order, p)) return false;
-  built_ = world.built_flags();
-  built_[p] = 1;
   return !check_->can_complete(built_);
 }
 

@@ -7,6 +7,8 @@
 // that starts with goal parts in the way) is not pruned further, so the search
 // can still dig its way out.
 
+#include <unordered_map>
+
 #include "core/modules.hpp"
 #include "duplo/assembly_order_check.hpp"
 #include "duplo/duplo_context.hpp"
@@ -27,8 +29,13 @@ class DeadlockPredictor final : public SituationFilter {
 
  private:
   // The loaded situation's insertion order, or nullptr when it is already stuck
-  // (computed once per loaded situation).
+  // (computed once per loaded situation, or taken over from its parent).
   [[nodiscard]] const InsertionOrder* parent_order() const;
+  // dooms(), also telling the insertion order of the situation after the
+  // place when that comes for free (in `child_order_`; `child_known_`).
+  [[nodiscard]] bool assess(PartIndex p, const GridPose& target) const;
+  // The child of the loaded situation gets `order` without a check of its own.
+  void remember(const Situation& child, const InsertionOrder& order) const;
 
   const DuploContext* context_;
   const AssemblyOrderCheck* check_;
@@ -36,6 +43,11 @@ class DeadlockPredictor final : public SituationFilter {
   mutable bool cached_stuck_ = false;
   mutable InsertionOrder cached_order_;
   mutable std::vector<char> built_;
+  mutable bool child_known_ = false;
+  mutable InsertionOrder child_order_;
+  // Orders of generated children by situation hash: a situation expanded
+  // after its parent starts from the order its parent's check derived for it.
+  mutable std::unordered_map<std::uint64_t, InsertionOrder> derived_;
 };
 
 }  // namespace fabplan::duplo

@@ -24,6 +24,7 @@ DuploWorld::DuploWorld(const DuploParts& parts, const AttributeTable& table, con
 
 void DuploWorld::load(const Situation& situation) {
   ++generation_;
+  situation_hash_ = situation.hash();
   const std::size_t n = parts_->parts.size();
   state_.assign(n, PartState::kAbsent);
   pose_.assign(n, GridPose{});

@@ -53,6 +53,8 @@ class DuploWorld final : public SituationModel {
 
   // Changes with every load: lets readers cache per-situation results.
   [[nodiscard]] std::uint64_t generation() const { return generation_; }
+  // The hash of the loaded situation.
+  [[nodiscard]] std::uint64_t situation_hash() const { return situation_hash_; }
 
   // Attributes in which p is the upper part of a placement (its supports).
   void placements_of(PartIndex p, std::vector<AttributeId>& out) const;
@@ -111,6 +113,7 @@ class DuploWorld final : public SituationModel {
   // unreached parts get `state` and a pose relative to the part they are reached from.
   void spread(std::size_t first, PartState state, ManipulatorId holder);
   std::uint64_t generation_ = 0;
+  std::uint64_t situation_hash_ = 0;
   mutable std::vector<int> used_sat_;
   mutable std::uint64_t used_sat_generation_ = 0;
 };

@@ -15,6 +15,8 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
   std::vector<ProcessAction> clearing;
   for (PartIndex p = 1; p < static_cast<PartIndex>(world.part_count()); ++p) {
     if (world.state(p) != PartState::kStanding) continue;
+    // The hints never take a built part out again: skip it before any grid work.
+    if (hints && world.built(p)) continue;
     const PartShape& shape = *world.parts().parts[p].shape;
     const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
     const bool in_the_way = hints && context_->set_aside && context_->set_aside->in_the_way(world, p);
