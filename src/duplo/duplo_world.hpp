@@ -23,13 +23,18 @@ class DuploWorld final : public SituationModel {
   DuploWorld(const DuploParts& parts, const AttributeTable& table, const DuploAttributeTypes& types,
              const Situation& goal);
 
+  // Loads a situation by applying its difference to the loaded one when that
+  // is small (the usual case: the search expands a child or a sibling next),
+  // else from scratch. Both give the same world.
   void load(const Situation& situation) override;
+  // Tests: after every load, compare with a load from scratch (throws on a difference).
+  static inline bool check_incremental = false;
 
   [[nodiscard]] const DuploParts& parts() const { return *parts_; }
   [[nodiscard]] std::size_t part_count() const { return parts_->parts.size(); }
   [[nodiscard]] PartState state(PartIndex p) const { return state_[p]; }
   [[nodiscard]] const GridPose& pose(PartIndex p) const { return pose_[p]; }
-  [[nodiscard]] Box box(PartIndex p) const { return box_of(*parts_->parts[p].shape, pose_[p]); }
+  [[nodiscard]] const Box& box(PartIndex p) const { return box_[p]; }
   [[nodiscard]] ManipulatorId holder(PartIndex p) const { return holder_[p]; }
   [[nodiscard]] int grip_axis(PartIndex p) const { return grip_axis_[p]; }
   [[nodiscard]] AttributeId grasp_attribute(PartIndex p) const { return grasp_attr_[p]; }
@@ -82,7 +87,9 @@ class DuploWorld final : public SituationModel {
   std::vector<char> goal_flags_;  // by attribute id
 
   OccupancyGrid grid_;
-  std::vector<Box> occupied_;  // boxes added to grid_ by the last load
+  std::vector<Box> box_;       // of every part with a pose
+  std::vector<Box> grid_box_;  // p's box as it is in grid_ ...
+  std::vector<char> in_grid_;  // ... when this is set
   std::vector<PartState> state_;
   std::vector<GridPose> pose_;
   std::vector<ManipulatorId> holder_;
@@ -92,26 +99,51 @@ class DuploWorld final : public SituationModel {
   std::vector<char> down_grounded_;  // held up by a chain of supports down to the plate
   std::vector<PartIndex> held_;
   std::vector<std::vector<PartIndex>> by_top_;  // standing parts by top level
-  // Placement attributes by upper part and by lower part (CSR layouts).
-  struct Csr {
-    std::vector<std::uint32_t> first;
-    std::vector<AttributeId> ids;
-    std::vector<std::uint32_t> fill;
-    void build(std::size_t parts, const std::vector<std::pair<PartIndex, AttributeId>>& pairs);
-    [[nodiscard]] std::span<const AttributeId> of(PartIndex p) const {
-      return {ids.data() + first[p], ids.data() + first[p + 1]};
-    }
+  // Placement attributes by upper part (its supports) and by lower part (what stands on it).
+  struct Adjacency {
+    std::vector<std::vector<AttributeId>> lists;
+    [[nodiscard]] std::span<const AttributeId> of(PartIndex p) const { return lists[static_cast<std::size_t>(p)]; }
   };
-  Csr by_upper_;
-  Csr by_lower_;
-  std::vector<std::pair<PartIndex, AttributeId>> pairs_;
+  Adjacency by_upper_;
+  Adjacency by_lower_;
+  // Each part with a pose got it from one neighbour (its parent; the plate
+  // and gripped parts are roots): a removed placement invalidates the subtree
+  // below it and nothing else.
+  std::vector<PartIndex> parent_;
+  std::vector<std::vector<PartIndex>> children_;
+  std::vector<AttributeId> loaded_ids_;
+  std::vector<AttributeId> removed_;
+  std::vector<AttributeId> added_;
+  std::vector<PartIndex> invalid_;
+  std::vector<char> invalid_flag_;
+  std::vector<PartState> old_state_;
+  std::vector<GridPose> old_pose_;
+  std::vector<PartIndex> worklist_;
+  std::vector<PartIndex> next_;
+
+  void load_full(const Situation& situation);
+  // False when the difference is too large to be worth applying.
+  bool load_difference(const Situation& situation);
+  void reset_part(PartIndex p);
+  void attach(PartIndex p, PartIndex from, const GridPose& pose);
+  void invalidate_subtree(PartIndex root);
+  void make_root(PartIndex h);
+  [[nodiscard]] int held_turn(PartIndex h) const;
+  // Moves p's box in the grid and the by-top buckets to its current state and pose.
+  void place_in_grid(PartIndex p);
+  // Built and held-from-below flags of the worklist and whatever stands on a change.
+  void settle_flags();
+  void sort_by_top(std::vector<PartIndex>& parts) const;
+  void rebuild_carried();
+  void verify_against_full(const Situation& situation) const;
   std::vector<PartIndex> queue_;
   std::vector<PartIndex> carried_;  // carried sets, one run per gripped part
   std::vector<std::uint32_t> carried_first_;
   std::vector<std::uint32_t> carried_last_;
   // Breadth first over placements in both directions from queue_[first] on:
-  // unreached parts get `state` and a pose relative to the part they are reached from.
-  void spread(std::size_t first, PartState state, ManipulatorId holder);
+  // parts not yet placed (state kAbsent, or flagged invalid) get `from`'s
+  // state and a pose relative to it.
+  void spread(std::size_t first);
   std::uint64_t generation_ = 0;
   std::uint64_t situation_hash_ = 0;
   mutable std::vector<int> used_sat_;

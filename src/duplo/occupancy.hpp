@@ -52,6 +52,7 @@ class OccupancyGrid {
   // face, must be empty at the box's levels and above.
   [[nodiscard]] bool finger_strips_free(const Box& box, int axis, int strip) const;
   // Whether anything occupies the column at (i, j).
+  bool operator==(const OccupancyGrid&) const = default;
   [[nodiscard]] bool column_used(int i, int j) const {
     if (!in_grid(i, j)) return false;
     const Column& c = columns_[index(i, j)];
@@ -62,6 +63,7 @@ class OccupancyGrid {
   struct Column {
     std::uint64_t lo = 0;  // levels 0..63
     std::uint64_t hi = 0;  // levels 64..127
+    bool operator==(const Column&) const = default;
   };
   [[nodiscard]] bool in_grid(int i, int j) const { return i >= i0_ && j >= j0_ && i < i1_ && j < j1_; }
   [[nodiscard]] std::size_t index(int i, int j) const {
