@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "duplo/colours.hpp"
 
@@ -27,7 +28,10 @@ json pose_json(const DuploParts& parts, PartIndex p, const duplo::GridPose& pose
   for (double v : lp.position) position.push_back(number(v));
   json matrix = json::array();
   for (double v : lp.matrix) matrix.push_back(number(v));
-  return json{{"position", position}, {"matrix", matrix}};
+  json out = json::object();
+  out["position"] = std::move(position);
+  out["matrix"] = std::move(matrix);
+  return out;
 }
 
 const char* axis_name(int axis) { return axis == 0 ? "x" : "z"; }
@@ -68,7 +72,7 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
   for (const Manipulator& m : cell) {
     json j{{"name", m.name}, {"kind", to_string(m.kind)}};
     if (m.mounted_on != kNoManipulator) j["mounted_on"] = cell[static_cast<std::size_t>(m.mounted_on)].name;
-    manipulators.push_back(j);
+    manipulators.push_back(std::move(j));
   }
   json feeders = json::array();
   for (const duplo::Feeder& f : parts.feeders) {
@@ -77,7 +81,10 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
                            {"color", f.colour},
                            {"count", f.count ? json(*f.count) : json(nullptr)}});
   }
-  out["cell"] = json{{"manipulators", manipulators}, {"feeders", feeders}};
+  json cell_json = json::object();
+  cell_json["manipulators"] = std::move(manipulators);
+  cell_json["feeders"] = std::move(feeders);
+  out["cell"] = std::move(cell_json);
   const std::vector<std::string> id = part_ids(parts, plan);
 
   std::vector<char> moved(parts.parts.size(), 0);
@@ -88,7 +95,10 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
     if (!moved[p]) continue;
     const duplo::DuploPart& part = parts.parts[p];
-    json j{{"id", id[static_cast<std::size_t>(p)]}, {"part", part.shape->file}, {"color", part.colour}};
+    json j = json::object();  // (assignments: initializer lists copy every value)
+    j["id"] = id[static_cast<std::size_t>(p)];
+    j["part"] = part.shape->file;
+    j["color"] = part.colour;
     if (part.goal_slot >= 0) {
       const duplo::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
       j["goal_line"] = g.line;
@@ -97,9 +107,9 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
       j["goal_line"] = nullptr;
       j["goal_id"] = nullptr;
     }
-    part_list.push_back(j);
+    part_list.push_back(std::move(j));
   }
-  out["parts"] = part_list;
+  out["parts"] = std::move(part_list);
 
   json steps = json::array();
   for (const DuploStep& s : plan.steps) {
@@ -108,25 +118,28 @@ json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& pl
     j["action"] = s.kind == duplo::kActionPick ? "pick" : "place";
     json names = json::array();
     for (ManipulatorId m : s.manipulators) names.push_back(cell[static_cast<std::size_t>(m)].name);
-    j["manipulators"] = names;
-    j["grip"] = json{{"part", id[static_cast<std::size_t>(s.grip_part)]}, {"axis", axis_name(s.axis)}};
+    j["manipulators"] = std::move(names);
+    json grip = json::object();
+    grip["part"] = id[static_cast<std::size_t>(s.grip_part)];
+    grip["axis"] = axis_name(s.axis);
+    j["grip"] = std::move(grip);
     if (s.from_feeder) {
       j["feeder"] = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
     }
     json ids = json::array();
     for (PartIndex p : s.parts) ids.push_back(id[static_cast<std::size_t>(p)]);
-    j["parts"] = ids;
+    j["parts"] = std::move(ids);
     if (s.kind == duplo::kActionPlace) {
       j["target"] = s.to_goal ? "goal" : "intermediate";
       json poses = json::object();
       for (std::size_t k = 0; k < s.parts.size(); ++k) {
         poses[id[static_cast<std::size_t>(s.parts[k])]] = pose_json(parts, s.parts[k], s.poses[k]);
       }
-      j["poses"] = poses;
+      j["poses"] = std::move(poses);
     }
-    steps.push_back(j);
+    steps.push_back(std::move(j));
   }
-  out["steps"] = steps;
+  out["steps"] = std::move(steps);
 
   const auto& st = plan.stats;
   out["stats"] = json{{"expanded", st.expanded},
