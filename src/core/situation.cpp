@@ -23,31 +23,33 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
   std::sort(add.begin(), add.end());
   add.erase(std::unique(add.begin(), add.end()), add.end());
 
+  // Copy the runs between the changed ids in blocks: a child differs from
+  // its parent in a handful of ids out of hundreds.
   Situation out;
   out.ids_.reserve(ids_.size() + add.size());
   out.hash_ = hash_;
+  auto from = ids_.begin();
   auto r = rem.begin();
   auto a = add.begin();
-  for (AttributeId id : ids_) {
-    while (a != add.end() && *a < id) {
-      out.ids_.push_back(*a);
-      out.hash_ ^= table.hash(*a);
-      ++a;
+  while (r != rem.end() || a != add.end()) {
+    const AttributeId next = a == add.end() ? *r : r == rem.end() ? *a : std::min(*r, *a);
+    const auto at = std::lower_bound(from, ids_.end(), next);
+    out.ids_.insert(out.ids_.end(), from, at);
+    from = at;
+    const bool present = at != ids_.end() && *at == next;
+    const bool removing = r != rem.end() && *r == next;
+    const bool adding = a != add.end() && *a == next;
+    if (removing) ++r;
+    if (adding) ++a;
+    if (present && removing && !adding) {
+      out.hash_ ^= table.hash(next);  // dropped
+      ++from;
+    } else if (!present && adding) {
+      out.ids_.push_back(next);
+      out.hash_ ^= table.hash(next);
     }
-    while (r != rem.end() && *r < id) ++r;
-    const bool drop = r != rem.end() && *r == id;
-    const bool readd = a != add.end() && *a == id;
-    if (readd) ++a;
-    if (drop && !readd) {
-      out.hash_ ^= table.hash(id);
-      continue;
-    }
-    out.ids_.push_back(id);
   }
-  for (; a != add.end(); ++a) {
-    out.ids_.push_back(*a);
-    out.hash_ ^= table.hash(*a);
-  }
+  out.ids_.insert(out.ids_.end(), from, ids_.end());
   return out;
 }
 

@@ -51,6 +51,7 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
   const std::size_t n = parts.parts.size();
   below_.assign(n, {});
   above_.assign(n, {});
+  covered_by_.assign(n, {});
   held_from_below_.assign(n, 0);
   for (PartIndex p = 1; p < static_cast<PartIndex>(n); ++p) {
     if (parts.parts[p].goal_pose) goal_parts_.push_back(p);
@@ -67,6 +68,7 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
     }
     for (PartIndex q : goal_parts_) {
       const Box c = parts.goal_box(q);
+      if (covers(b, c)) covered_by_[p].push_back(q);
       if (c.top() == b.level && c.overlaps_footprint(b)) {
         below_[p].push_back(q);
         above_[q].push_back(p);
@@ -115,6 +117,13 @@ std::uint8_t AssemblyOrderCheck::removable_axes(PartIndex r, const OccupancyGrid
     if (s != kPlatePart && !held_from_below_[s]) return connected_without(r, present) ? axes : 0;
   }
   return axes;
+}
+
+bool AssemblyOrderCheck::covers_a_missing_part(const std::vector<char>& built, PartIndex p) const {
+  for (PartIndex q : covered_by_[static_cast<std::size_t>(p)]) {
+    if (!built[static_cast<std::size_t>(q)]) return true;
+  }
+  return false;
 }
 
 bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const {

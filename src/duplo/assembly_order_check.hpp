@@ -48,6 +48,9 @@ class AssemblyOrderCheck {
   // order for the situation with p built: p taken out, and the parts before
   // it keeping only the jaw axes p leaves free.
   bool after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const;
+  // A quick sufficient test the other way: building p over a goal part that
+  // is still missing leaves that part no way in.
+  [[nodiscard]] bool covers_a_missing_part(const std::vector<char>& built, PartIndex p) const;
 
  private:
   [[nodiscard]] std::uint8_t removable_axes(PartIndex r, const OccupancyGrid& grid,
@@ -60,7 +63,8 @@ class AssemblyOrderCheck {
   OccupancyGrid full_goal_;
   std::vector<std::vector<PartIndex>> below_;  // goal supports (kPlatePart for the plate)
   std::vector<std::vector<PartIndex>> above_;
-  std::vector<char> held_from_below_;  // a chain of supports down to the plate in the goal
+  std::vector<std::vector<PartIndex>> covered_by_;  // goal parts lying under each goal part's cells
+  std::vector<char> held_from_below_;               // a chain of supports down to the plate in the goal
 };
 
 }  // namespace fabplan::duplo

@@ -72,6 +72,7 @@ bool DeadlockPredictor::assess(PartIndex p, const GridPose& target) const {
     child_known_ = true;
     return false;
   }
+  if (check_->covers_a_missing_part(world.built_flags(), p)) return true;
   built_ = world.built_flags();
   built_[static_cast<std::size_t>(p)] = 1;
   if (!check_->stuck_parts(built_, &child_order_).empty()) return true;
