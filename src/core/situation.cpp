@@ -1,6 +1,8 @@
 #include "core/situation.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <tuple>
 
 namespace fabplan {
 
@@ -51,6 +53,34 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
   }
   out.ids_.insert(out.ids_.end(), from, ids_.end());
   return out;
+}
+
+bool id_difference(std::span<const AttributeId> from, std::span<const AttributeId> to, std::size_t limit,
+                   std::vector<AttributeId>& removed, std::vector<AttributeId>& added) {
+  removed.clear();
+  added.clear();
+  auto f = from.begin();
+  auto t = to.begin();
+  while (f != from.end() && t != to.end()) {
+    // Equal runs in blocks of 64 ids (memcmp is vectorised), then id by id.
+    constexpr std::ptrdiff_t kBlock = 64;
+    while (from.end() - f >= kBlock && to.end() - t >= kBlock &&
+           std::memcmp(&*f, &*t, kBlock * sizeof(AttributeId)) == 0) {
+      f += kBlock;
+      t += kBlock;
+    }
+    std::tie(f, t) = std::mismatch(f, from.end(), t, to.end());
+    if (f == from.end() || t == to.end()) break;
+    if (*f < *t) {
+      removed.push_back(*f++);
+    } else {
+      added.push_back(*t++);
+    }
+    if (removed.size() + added.size() > limit) return false;
+  }
+  removed.insert(removed.end(), f, from.end());
+  added.insert(added.end(), t, to.end());
+  return removed.size() + added.size() <= limit;
 }
 
 }  // namespace fabplan

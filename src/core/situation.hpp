@@ -37,4 +37,11 @@ struct SituationHash {
   std::size_t operator()(const Situation& s) const noexcept { return static_cast<std::size_t>(s.hash()); }
 };
 
+// The ids in `from` and not in `to` (removed) and the other way (added), for
+// sorted id lists; stops early and returns false when there are more than
+// `limit` in all. Neighbouring situations share long runs of ids, which are
+// skipped in blocks.
+bool id_difference(std::span<const AttributeId> from, std::span<const AttributeId> to, std::size_t limit,
+                   std::vector<AttributeId>& removed, std::vector<AttributeId>& added);
+
 }  // namespace fabplan

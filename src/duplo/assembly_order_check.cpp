@@ -1,6 +1,8 @@
 #include "duplo/assembly_order_check.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <unordered_map>
 
 #include "duplo/grip_rules.hpp"
 
@@ -53,21 +55,50 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
   above_.assign(n, {});
   covered_by_.assign(n, {});
   held_from_below_.assign(n, 0);
+  goal_boxes_.assign(n, Box{});
   for (PartIndex p = 1; p < static_cast<PartIndex>(n); ++p) {
-    if (parts.parts[p].goal_pose) goal_parts_.push_back(p);
+    if (!parts.parts[p].goal_pose) continue;
+    goal_parts_.push_back(p);
+    goal_boxes_[static_cast<std::size_t>(p)] = parts.goal_box(p);
   }
   std::stable_sort(goal_parts_.begin(), goal_parts_.end(), [&](PartIndex a, PartIndex b) {
     return parts.parts[a].goal_pose->level < parts.parts[b].goal_pose->level;
   });
+  // Parts meet only where they share a stud column: index the columns.
+  std::unordered_map<std::uint64_t, std::vector<PartIndex>> columns;
+  auto column_key = [](int i, int j) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
+  };
   for (PartIndex p : goal_parts_) {
-    const Box b = parts.goal_box(p);
+    const Box& b = goal_box(p);
+    for (int j = b.j; j < b.j + b.ez; ++j) {
+      for (int i = b.i; i < b.i + b.ex; ++i) columns[column_key(i, j)].push_back(p);
+    }
+  }
+  std::vector<PartIndex> seen(n, kPlatePart);
+  for (PartIndex p : goal_parts_) {
+    const Box b = goal_box(p);
     full_goal_.add(b);
     if (plugs_into_plate(parts.plate, b)) {
       below_[p].push_back(kPlatePart);
       held_from_below_[p] = 1;
     }
-    for (PartIndex q : goal_parts_) {
-      const Box c = parts.goal_box(q);
+    std::vector<PartIndex> sharing;
+    for (int j = b.j; j < b.j + b.ez; ++j) {
+      for (int i = b.i; i < b.i + b.ex; ++i) {
+        for (PartIndex q : columns[column_key(i, j)]) {
+          if (q == p || seen[static_cast<std::size_t>(q)] == p) continue;
+          seen[static_cast<std::size_t>(q)] = p;
+          sharing.push_back(q);
+        }
+      }
+    }
+    // In goal order, as before: lower parts are decided first.
+    std::sort(sharing.begin(), sharing.end(), [&](PartIndex x, PartIndex y) {
+      return goal_box(x).level < goal_box(y).level || (goal_box(x).level == goal_box(y).level && x < y);
+    });
+    for (PartIndex q : sharing) {
+      const Box c = goal_box(q);
       if (covers(b, c)) covered_by_[p].push_back(q);
       if (c.top() == b.level && c.overlaps_footprint(b)) {
         below_[p].push_back(q);
@@ -105,7 +136,7 @@ bool AssemblyOrderCheck::connected_without(PartIndex r, const std::vector<char>&
 
 std::uint8_t AssemblyOrderCheck::removable_axes(PartIndex r, const OccupancyGrid& grid,
                                                 const std::vector<char>& present) const {
-  const Box b = parts_->goal_box(r);
+  const Box& b = goal_box(r);
   if (grid.any_at_or_above(b, b.top())) return 0;
   const auto axes = static_cast<std::uint8_t>((fingers_fit(grid, fingers_, b, 0) ? 1 : 0) |
                                               (fingers_fit(grid, fingers_, b, 1) ? 2 : 0));
@@ -127,7 +158,7 @@ bool AssemblyOrderCheck::covers_a_missing_part(const std::vector<char>& built, P
 }
 
 bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const {
-  const Box pb = parts_->goal_box(p);
+  const Box& pb = goal_box(p);
   if (after) after->free_axes.clear();
   for (std::size_t k = 0; k < order.parts.size(); ++k) {
     const PartIndex r = order.parts[k];
@@ -140,7 +171,7 @@ bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, Part
       }
       return true;
     }
-    const Box rb = parts_->goal_box(r);
+    const Box& rb = goal_box(r);
     if (covers(pb, rb)) return false;
     std::uint8_t axes = order.free_axes[k];
     for (int axis = 0; axis < 2; ++axis) {
@@ -172,7 +203,7 @@ std::vector<PartIndex> AssemblyOrderCheck::stuck_parts(const std::vector<char>& 
       const PartIndex r = missing[k];
       const std::uint8_t axes = removable_axes(r, grid, present);
       if (!axes) continue;
-      grid.remove(parts_->goal_box(r));
+      grid.remove(goal_box(r));
       present[r] = 0;
       removed.push_back(r);
       axes_of_removed.push_back(axes);

@@ -57,8 +57,11 @@ class AssemblyOrderCheck {
                                             const std::vector<char>& present) const;
   [[nodiscard]] bool connected_without(PartIndex r, const std::vector<char>& present) const;
 
+  [[nodiscard]] const Box& goal_box(PartIndex p) const { return goal_boxes_[static_cast<std::size_t>(p)]; }
+
   const DuploParts* parts_;
   FingerGeometry fingers_;
+  std::vector<Box> goal_boxes_;        // by part index
   std::vector<PartIndex> goal_parts_;  // in order of goal level, lowest first
   OccupancyGrid full_goal_;
   std::vector<std::vector<PartIndex>> below_;  // goal supports (kPlatePart for the plate)

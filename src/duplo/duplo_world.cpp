@@ -114,13 +114,7 @@ void DuploWorld::load_full(const Situation& situation) {
 }
 
 bool DuploWorld::load_difference(const Situation& situation) {
-  removed_.clear();
-  added_.clear();
-  const auto now = situation.ids();
-  std::set_difference(loaded_ids_.begin(), loaded_ids_.end(), now.begin(), now.end(), std::back_inserter(removed_));
-  if (removed_.size() > kMaxDifference) return false;
-  std::set_difference(now.begin(), now.end(), loaded_ids_.begin(), loaded_ids_.end(), std::back_inserter(added_));
-  if (removed_.size() + added_.size() > kMaxDifference) return false;
+  if (!id_difference(loaded_ids_, situation.ids(), kMaxDifference, removed_, added_)) return false;
 
   invalid_.clear();
   worklist_.clear();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <unordered_map>
 
 #include "core/input_error.hpp"
 #include "duplo/ldraw_pose_math.hpp"
@@ -217,17 +218,24 @@ Box footprint(const Brick& b) {
   return {b.pose.i, b.pose.j, b.pose.i + e.x, b.pose.j + e.z};
 }
 
-bool share_cell(const Box& a, const Box& b) { return a.i0 < b.i1 && b.i0 < a.i1 && a.j0 < b.j1 && b.j0 < a.j1; }
+// Which brick takes each occupied cell (stud cell and level), by a packed key.
+using CellOwners = std::unordered_map<std::uint64_t, std::size_t>;
 
-void check_overlaps(const std::vector<Brick>& bricks) {
-  std::map<std::array<int, 3>, std::size_t> owner;
+std::uint64_t cell_key(int i, int j, int level) {
+  // Cells lie within a few thousand of the plate; the offsets keep the fields positive.
+  return (static_cast<std::uint64_t>(i + (1 << 20)) << 42) | (static_cast<std::uint64_t>(j + (1 << 20)) << 21) |
+         static_cast<std::uint64_t>(level + (1 << 20));
+}
+
+CellOwners check_overlaps(const std::vector<Brick>& bricks) {
+  CellOwners owner;
   for (std::size_t n = 0; n < bricks.size(); ++n) {
     const Brick& b = bricks[n];
     const Box box = footprint(b);
     for (int level = b.pose.level; level < b.pose.level + b.shape->height_levels; ++level) {
       for (int i = box.i0; i < box.i1; ++i) {
         for (int j = box.j0; j < box.j1; ++j) {
-          auto [it, inserted] = owner.try_emplace({i, j, level}, n);
+          auto [it, inserted] = owner.try_emplace(cell_key(i, j, level), n);
           if (!inserted) {
             const Brick& other = bricks[it->second];
             throw InputError(b.file, b.line,
@@ -239,39 +247,46 @@ void check_overlaps(const std::vector<Brick>& bricks) {
       }
     }
   }
+  return owner;
 }
 
 // Every brick must reach the plate through connections. With ground_level_zero, any
 // brick on level 0 stands on the plate (a goal without a plate of its own).
-void check_support(const Layout& layout, bool ground_level_zero) {
+void check_support(const Layout& layout, const CellOwners& owner, bool ground_level_zero) {
   const std::vector<Brick>& bricks = layout.bricks;
   const std::size_t n = bricks.size();
-  std::vector<Box> boxes;
-  boxes.reserve(n);
-  for (const Brick& b : bricks) boxes.push_back(footprint(b));
   std::vector<bool> connected(n, false);
   std::vector<std::size_t> queue;
   for (std::size_t k = 0; k < n; ++k) {
     if (bricks[k].pose.level != 0) continue;
+    const Box box = footprint(bricks[k]);
     bool grounded = ground_level_zero;
-    for (int i = boxes[k].i0; i < boxes[k].i1 && !grounded; ++i) {
-      for (int j = boxes[k].j0; j < boxes[k].j1 && !grounded; ++j) grounded = layout.plate.has_stud(i, j);
+    for (int i = box.i0; i < box.i1 && !grounded; ++i) {
+      for (int j = box.j0; j < box.j1 && !grounded; ++j) grounded = layout.plate.has_stud(i, j);
     }
     if (grounded) {
       connected[k] = true;
       queue.push_back(k);
     }
   }
+  // Neighbours through the cells just above a brick's top and just below its bottom.
+  auto visit = [&](int i, int j, int level, bool above, int face) {
+    const auto it = owner.find(cell_key(i, j, level));
+    if (it == owner.end() || connected[it->second]) return;
+    const Brick& b = bricks[it->second];
+    const int edge = above ? b.pose.level : b.pose.level + b.shape->height_levels;
+    if (edge != face) return;  // the cell belongs to the middle of a taller part
+    connected[it->second] = true;
+    queue.push_back(it->second);
+  };
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const Brick& a = bricks[queue[head]];
+    const Box box = footprint(a);
     const int a_top = a.pose.level + a.shape->height_levels;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (connected[k]) continue;
-      const Brick& b = bricks[k];
-      const int b_top = b.pose.level + b.shape->height_levels;
-      if ((b.pose.level == a_top || a.pose.level == b_top) && share_cell(boxes[queue[head]], boxes[k])) {
-        connected[k] = true;
-        queue.push_back(k);
+    for (int i = box.i0; i < box.i1; ++i) {
+      for (int j = box.j0; j < box.j1; ++j) {
+        visit(i, j, a_top, true, a_top);
+        visit(i, j, a.pose.level - 1, false, a.pose.level);
       }
     }
   }
@@ -353,8 +368,7 @@ Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue
   layout.path = model.path;
   layout.plate = make_plate(*plate_part);
   layout.bricks = bricks_on_plate(parts, layout.plate.position, layout.plate.matrix, layout.plate.nx, layout.plate.nz);
-  check_overlaps(layout.bricks);
-  check_support(layout, false);
+  check_support(layout, check_overlaps(layout.bricks), false);
   return layout;
 }
 
@@ -377,8 +391,7 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
   } else {
     layout.bricks = bricks_without_plate(parts, scene_plate, at);
   }
-  check_overlaps(layout.bricks);
-  check_support(layout, plate_part == nullptr);
+  check_support(layout, check_overlaps(layout.bricks), plate_part == nullptr);
   return layout;
 }
 

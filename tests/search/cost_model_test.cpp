@@ -202,5 +202,38 @@ TEST_F(CostModelTest, BottomUpEstimateOfTheGoalIsZero) {
   EXPECT_EQ(cost(problem_.goal), 0);
 }
 
+TEST_F(CostModelTest, BottomUpFollowsChangingSituationsAsFromScratch) {
+  // The estimate follows the situations it is asked about by their
+  // differences; check_incremental compares each answer with one computed
+  // from scratch. Random walks of small steps, with jumps and repeats.
+  std::vector<AttributeId> all{fix_, note(kA), note(kB), grasp(kA), grasp(kC)};
+  for (PartIndex x = 0; x < 5; ++x) {
+    for (PartIndex y = 0; y < 5; ++y) {
+      if (x != y) all.push_back(on(x, y));
+    }
+  }
+  set_goal({fix_, on(kA, kTable), on(kB, kA), on(kC, kB), on(kD, kC), note(kD)});
+  PaperCost::check_incremental = true;
+  const PaperCost cost(problem_, true);
+  std::mt19937 rng(777u);
+  std::uniform_int_distribution<std::size_t> pick(0, all.size() - 1);
+  std::bernoulli_distribution jump(0.05);
+  std::vector<char> in(all.size(), 0);
+  for (int step = 0; step < 3000; ++step) {
+    if (jump(rng)) {
+      for (auto& f : in) f = static_cast<char>(rng() % 3 == 0);
+    } else {
+      const std::size_t k = pick(rng);
+      in[k] = static_cast<char>(!in[k]);
+    }
+    std::vector<AttributeId> ids;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      if (in[k]) ids.push_back(all[k]);
+    }
+    EXPECT_NO_THROW((void)cost(make(ids))) << "step " << step;
+  }
+  PaperCost::check_incremental = false;
+}
+
 }  // namespace
 }  // namespace fabplan::search

@@ -1,6 +1,7 @@
 // The world model loads a situation by applying its difference to the one
-// loaded before. With DuploWorld::check_incremental every load is compared
-// with a load from scratch; these searches cover picks, places, sub-assemblies,
+// loaded before, and the bottom-up cost estimate follows the situations it
+// is asked about the same way. With the check_incremental switches every load
+// and every estimate is compared with one from scratch; these searches cover picks, places, sub-assemblies,
 // feeders, several grippers and the jumps of A* between distant situations.
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
 #include "duplo/structure_generators.hpp"
+#include "search/cost_model.hpp"
 #include "search/search_config.hpp"
 
 namespace fabplan::duplo {
@@ -20,8 +22,8 @@ const PartCatalogue& catalogue() {
 }
 
 struct CheckedLoads : ::testing::Test {
-  void SetUp() override { DuploWorld::check_incremental = true; }
-  void TearDown() override { DuploWorld::check_incremental = false; }
+  void SetUp() override { DuploWorld::check_incremental = search::PaperCost::check_incremental = true; }
+  void TearDown() override { DuploWorld::check_incremental = search::PaperCost::check_incremental = false; }
 };
 
 Layout house_goal(const Layout& scene) {
