@@ -1,5 +1,5 @@
 # One library per folder; dependencies point one way:
-# core <- search <- cell <- duplo <- sim <- apps.
+# core <- search <- cell <- duplo <- sim <- view <- apps.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -27,3 +27,6 @@ embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/exampl
 
 fabplan_library(fabplan_sim sim)
 target_link_libraries(fabplan_sim PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)
+
+fabplan_library(fabplan_view view)
+target_link_libraries(fabplan_view PUBLIC fabplan_sim fabplan_duplo nlohmann_json::nlohmann_json)

@@ -19,8 +19,27 @@ fabplan_test_suite(search_tests search fabplan_cell fabplan_search)
 fabplan_test_suite(cell_tests cell fabplan_cell)
 fabplan_test_suite(duplo_tests duplo fabplan_duplo fabplan_sim)  # sim: its checker validates every plan
 fabplan_test_suite(sim_tests sim fabplan_sim)
+fabplan_test_suite(view_tests view fabplan_view)
 fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)
 if(TARGET e2e_tests)
   target_compile_definitions(e2e_tests PRIVATE FABPLAN_EXE="$<TARGET_FILE:fabplan>")
   add_dependencies(e2e_tests fabplan)
+endif()
+
+# The viewer (viewer/): its JavaScript unit tests (node's test runner) and the
+# page in headless Chromium. scripts/setup.sh installs node, npm's packages and
+# Chromium; the browser test is skipped (exit 77) only when there is no Chromium.
+find_program(FABPLAN_NODE node)
+if(FABPLAN_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/node_modules")
+  add_test(NAME viewer_unit_tests COMMAND "${FABPLAN_NODE}" --test test/unit/
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}/viewer")
+  add_test(NAME viewer_browser_test
+           COMMAND "${FABPLAN_NODE}" test/browser/viewer_browser_test.mjs "$<TARGET_FILE:fabplan>"
+                   "${CMAKE_CURRENT_BINARY_DIR}/viewer-pages"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}/viewer")
+  set_tests_properties(viewer_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+else()
+  add_test(NAME viewer_unit_tests COMMAND "${CMAKE_COMMAND}" -E echo
+           "node or viewer/node_modules is missing: run scripts/setup.sh")
+  set_tests_properties(viewer_unit_tests PROPERTIES WILL_FAIL TRUE)
 endif()

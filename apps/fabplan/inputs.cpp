@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
 
@@ -40,6 +41,21 @@ duplo::LdrawModel read_model(const std::string& path) {
     throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
   return duplo::read_ldraw_file(path);
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read the file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the offset of the error; turn it into a line for the message.
+    std::ifstream again(path, std::ios::binary);
+    int line = 1;
+    std::size_t offset = 0;
+    for (char c; offset + 1 < e.byte && again.get(c); ++offset) line += c == '\n';
+    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
+  }
 }
 
 Inputs load_inputs(const InputOptions& options) {

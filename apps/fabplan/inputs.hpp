@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
@@ -37,6 +39,8 @@ struct Inputs {
 };
 
 [[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
+// A JSON file (a plan, a timeline); InputError with the line when it is not JSON.
+[[nodiscard]] nlohmann::json read_json_file(const std::string& path);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
 
 }  // namespace fabplan::app

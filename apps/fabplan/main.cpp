@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   add(add_validate_command);
   add(add_modules_command);
   add(add_bench_command);
+  add(add_view_command);
+  add(add_instructions_command);
 
   try {
     app.parse(argc, argv);

@@ -17,6 +17,7 @@
 #include "inputs.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
+#include "view_page.hpp"
 
 namespace fabplan::app {
 namespace {
@@ -25,6 +26,7 @@ struct PlanArgs {
   InputOptions input;
   std::string config = "fast";
   std::string json_path;
+  std::string view_path;
   std::string write_scene;
   std::uint64_t max_states = 0;
   double time_limit_s = 0;
@@ -120,12 +122,23 @@ int run_plan(PlanArgs& a) {
   if (plan.status == duplo::PlanStatus::kNoPlan) text << "No plan: " << plan.reason << "\n";
   if (plan.status == duplo::PlanStatus::kLimitReached) text << "Stopped: " << plan.reason << "\n";
   text << sim::stats_to_text(plan, in.parse_ms);
-  if (!a.json_path.empty()) {
-    write_text_file(a.json_path, sim::plan_to_json(*run.problem, plan, info).dump(1) + "\n");
-    if (a.json_path != "-") text << "Plan file: " << a.json_path << "\n";
+  if (!a.json_path.empty() || !a.view_path.empty()) {
+    const nlohmann::json plan_json = sim::plan_to_json(*run.problem, plan, info);
+    if (!a.json_path.empty()) {
+      write_text_file(a.json_path, plan_json.dump(1) + "\n");
+      if (a.json_path != "-") text << "Plan file: " << a.json_path << "\n";
+    }
+    if (!a.view_path.empty()) {
+      if (!viewer_available()) {
+        std::cerr << "fabplan: " << viewer_missing_message() << "\n";
+        return kExitNoViewer;
+      }
+      write_view_page(in, plan_json, "the plan", nullptr, "", a.view_path);
+    }
   }
   const double process_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   text << "Command time: " << process_ms << " ms.\n";
+  if (!a.view_path.empty()) text << "Viewer page: " << a.view_path << "\n";
   switch (plan.status) {
     case duplo::PlanStatus::kSolved:
       return kExitSolved;
@@ -174,6 +187,7 @@ Command add_plan_command(CLI::App& app) {
       ->delimiter(',');
   sub->add_option("--config", args->config, "search configuration: fast or paper")->capture_default_str();
   sub->add_option("--json", args->json_path, "write the plan file (fabplan.plan/1) here; '-' = standard output");
+  sub->add_option("--view", args->view_path, "also write the viewer page (as fabplan view does) here");
   sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)")
       ->check(kPositive);
   sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)")->check(kPositive);

@@ -1,0 +1,58 @@
+// fabplan instructions: building instructions like a LEGO manual, one SVG
+// picture per placement step and an index page.
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/input_error.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "view/instructions.hpp"
+#include "view_page.hpp"
+
+namespace fabplan::app {
+namespace {
+
+struct InstructionsArgs {
+  PlanFileArgs file;
+  std::string dir;
+};
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path.string(), 0, "cannot write the file");
+  out << text;
+  if (!out) throw InputError(path.string(), 0, "cannot write the file");
+}
+
+int run_instructions(const InstructionsArgs& a) {
+  const nlohmann::json plan = read_json_file(a.file.plan);
+  const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
+  const nlohmann::json model = checked_view_model(in, plan, a.file.plan, nullptr, "");
+  const std::vector<view::InstructionPage> pages = view::make_instructions(model);
+  std::error_code ec;
+  std::filesystem::create_directories(a.dir, ec);
+  if (ec) throw InputError(a.dir, 0, "cannot create the folder: " + ec.message());
+  const std::filesystem::path dir(a.dir);
+  for (const view::InstructionPage& page : pages) write_file(dir / page.file, page.svg);
+  write_file(dir / "index.html", view::make_instructions_index(model, pages));
+  std::cout << "Instructions: " << pages.size() << " pictures, " << (dir / "index.html").string() << "\n";
+  return kExitSolved;
+}
+
+}  // namespace
+
+Command add_instructions_command(CLI::App& app) {
+  auto args = std::make_shared<InstructionsArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "instructions", "write building instructions: one SVG picture per placement step and an index.html");
+  add_plan_file_options(*sub, args->file);
+  sub->add_option("-o,--output", args->dir, "the folder to write (created when missing)")->required();
+  return [args] { return run_instructions(*args); };
+}
+
+}  // namespace fabplan::app

@@ -1,0 +1,132 @@
+// fabplan view: one self-contained HTML page that shows a plan in 3D.
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "commands.hpp"
+#include "core/input_error.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "view/view_model.hpp"
+#include "view_page.hpp"
+
+#if FABPLAN_HAVE_VIEWER
+namespace fabplan::embedded {
+std::string_view viewer_bundle_js();
+}  // namespace fabplan::embedded
+#endif
+
+namespace fabplan::app {
+
+bool viewer_available() { return FABPLAN_HAVE_VIEWER != 0; }
+
+std::string viewer_missing_message() {
+  return "this fabplan was built without the viewer: viewer/dist/viewer.js did not exist when it was built. "
+         "Run scripts/setup.sh (it runs 'npm ci' and 'npm run build' in viewer/), then build fabplan again";
+}
+
+namespace {
+
+std::string_view bundle() {
+#if FABPLAN_HAVE_VIEWER
+  return embedded::viewer_bundle_js();
+#else
+  return {};
+#endif
+}
+
+// A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
+std::string beside(const std::string& name, const std::string& plan_path) {
+  if (name.empty() || name.front() == '@' || std::filesystem::exists(name)) return name;
+  const std::filesystem::path other = std::filesystem::path(plan_path).parent_path() / name;
+  return std::filesystem::exists(other) ? other.string() : name;
+}
+
+struct ViewArgs {
+  PlanFileArgs file;
+  std::string timeline;
+  std::string out;
+};
+
+int run_view(const ViewArgs& a) {
+  if (!viewer_available()) {
+    std::cerr << "fabplan: " << viewer_missing_message() << "\n";
+    return kExitNoViewer;
+  }
+  const nlohmann::json plan = read_json_file(a.file.plan);
+  const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
+  nlohmann::json timeline;
+  if (!a.timeline.empty()) timeline = read_json_file(a.timeline);
+  write_view_page(in, plan, a.file.plan, a.timeline.empty() ? nullptr : &timeline, a.timeline, a.out);
+  std::cout << "Viewer page: " << a.out << "\n";
+  return kExitSolved;
+}
+
+}  // namespace
+
+Inputs load_plan_inputs(const nlohmann::json& plan, const std::string& plan_path, const std::vector<int>& at,
+                        const std::optional<std::string>& parts_file) {
+  if (!plan.is_object() || !plan.contains("goal_file") || !plan["goal_file"].is_string()) {
+    throw InputError(plan_path, 0, "not a plan: goal_file is missing");
+  }
+  InputOptions options;
+  options.goal = beside(plan["goal_file"].get<std::string>(), plan_path);
+  options.parts_file = parts_file;
+  if (at.size() == 2) options.at = std::array<int, 2>{at[0], at[1]};
+  if (plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string()) {
+    options.scene_text = plan["scene_ldraw"].get<std::string>();
+  } else if (plan.contains("scene_file") && plan["scene_file"].is_string()) {
+    options.scene = beside(plan["scene_file"].get<std::string>(), plan_path);
+  } else {
+    throw InputError(plan_path, 0, "not a plan: neither scene_file nor scene_ldraw");
+  }
+  return load_inputs(options);
+}
+
+void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
+  sub.add_option("plan", args.plan, "plan file (fabplan.plan/1)")->required();
+  sub.add_option("--at", args.at, "as given to fabplan plan: stud cell I J of a plate-less goal's corner")
+      ->expected(2)
+      ->delimiter(',');
+  sub.add_option("--parts", args.parts_file, "extra part catalogue rows (TSV), as given to fabplan plan");
+}
+
+nlohmann::json checked_view_model(const Inputs& in, const nlohmann::json& plan, const std::string& plan_source,
+                                  const nlohmann::json* timeline, const std::string& timeline_source) {
+  view::check_plan_for_view(plan, in.scene, in.catalogue, plan_source);
+  if (timeline) view::check_timeline(*timeline, plan, timeline_source);
+  view::ViewInput vi;
+  vi.goal = &in.goal;
+  vi.scene = &in.scene;
+  vi.catalogue = &in.catalogue;
+  vi.plan = &plan;
+  vi.timeline = timeline;
+  return view::make_view_model(vi);
+}
+
+void write_view_page(const Inputs& in, const nlohmann::json& plan, const std::string& plan_source,
+                     const nlohmann::json* timeline, const std::string& timeline_source, const std::string& path) {
+  const nlohmann::json model = checked_view_model(in, plan, plan_source, timeline, timeline_source);
+  const std::string title = "fabplan: " + plan.value("goal_file", std::string("plan"));
+  const std::string page = view::make_view_page(model, bundle(), title);
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path, 0, "cannot write the file");
+  out << page;
+  if (!out) throw InputError(path, 0, "cannot write the file");
+}
+
+Command add_view_command(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "view", "write one self-contained HTML page that shows the plan in 3D (plate, bricks, goal, robots)");
+  add_plan_file_options(*sub, args->file);
+  sub->add_option("--timeline", args->timeline, "timeline file (fabplan.timeline/1) whose robots drive the parts");
+  sub->add_option("-o,--output", args->out, "the page to write (.html)")->required();
+  return [args] { return run_view(*args); };
+}
+
+}  // namespace fabplan::app

@@ -1,0 +1,52 @@
+#pragma once
+// Building instructions like a LEGO manual: one isometric SVG picture per
+// placement step (the bricks placed in that step highlighted, the part of the
+// structure already built in full colour, the goal bricks still to come as faint
+// outlines) and an index page. Drawn from the viewer's model (view_model.hpp),
+// so pictures and page show the same thing.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace fabplan::view {
+
+// One box of stud cells and levels on the plate grid, in the plate's own frame.
+struct GridBox {
+  int i = 0;  // minimum stud cell along plate X
+  int j = 0;  // ... along plate Z
+  int level = 0;
+  int size_i = 1;
+  int size_j = 1;
+  int height = 2;  // levels
+  std::string rgb;
+  enum class Style { kBuilt, kNew, kGhost } style = Style::kBuilt;
+  friend bool operator==(const GridBox&, const GridBox&) = default;
+};
+
+// The box a part takes at an LDraw pose, from the model's plate and shapes.
+[[nodiscard]] GridBox grid_box(const nlohmann::json& model, const std::string& part, const nlohmann::json& pose);
+
+// An isometric picture of boxes (painter's algorithm over unit cells, studs on top faces).
+[[nodiscard]] std::string render_svg(const std::vector<GridBox>& boxes, const std::string& caption);
+
+struct InstructionPage {
+  int place_number = 0;  // 1 for the first placement
+  int step_index = 0;    // the plan step's index
+  std::string file;      // "step-01.svg"
+  std::string caption;   // "1. red 2x4 brick [12]"
+  std::string svg;
+  int new_bricks = 0;
+  int built_bricks = 0;  // in full colour, new ones included
+  int ghost_bricks = 0;
+};
+
+// One page per place step of the model's plan.
+[[nodiscard]] std::vector<InstructionPage> make_instructions(const nlohmann::json& model);
+
+// The index page: the parts list and every picture in order.
+[[nodiscard]] std::string make_instructions_index(const nlohmann::json& model,
+                                                  const std::vector<InstructionPage>& pages);
+
+}  // namespace fabplan::view

@@ -1,0 +1,47 @@
+#pragma once
+// What the viewer page shows, as one JSON document (fabplan.view/1): the plate,
+// the scene's bricks with their poses, the goal (drawn as a ghost), the part
+// shapes and LDraw colours the page needs, the plan and the timeline as given.
+// The page (viewer/src) computes every motion from this.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "duplo/catalogue.hpp"
+#include "duplo/layout.hpp"
+
+namespace fabplan::view {
+
+// Checks that a plan file has what the viewer reads (schema, steps with their
+// parts, a pose for every placed part, known parts and shapes). Throws
+// InputError(source, 0, reason) naming the first problem.
+void check_plan_for_view(const nlohmann::json& plan, const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
+                         const std::string& source);
+
+// Checks a fabplan.timeline/1 document against docs/timeline-format.md and the
+// plan (every plan step has its timed step). Throws InputError(source, 0, reason).
+void check_timeline(const nlohmann::json& timeline, const nlohmann::json& plan, const std::string& source);
+
+struct ViewInput {
+  const duplo::Layout* goal = nullptr;
+  const duplo::Layout* scene = nullptr;
+  const duplo::PartCatalogue* catalogue = nullptr;
+  const nlohmann::json* plan = nullptr;
+  const nlohmann::json* timeline = nullptr;  // optional
+  int plate_colour = 71;                     // LDraw colour of the base plate
+};
+
+[[nodiscard]] nlohmann::json make_view_model(const ViewInput& in);
+
+// The self-contained page: the data as JSON in a script element and the viewer's
+// bundle inlined after it.
+[[nodiscard]] std::string make_view_page(const nlohmann::json& model, std::string_view bundle,
+                                         const std::string& title);
+
+// Escapes text for HTML element content and attribute values.
+[[nodiscard]] std::string html_escape(std::string_view text);
+
+}  // namespace fabplan::view

@@ -1,0 +1,214 @@
+// Playback: where every part and every robot joint is at time t. With a
+// timeline the robots drive the held parts; without one, each step takes one
+// second and held parts move along a lifted path (up, across, down).
+import { Matrix4, Quaternion, Vector3 } from 'three';
+import { ldrawPoseMatrix, ldrawToPlate, matrixFromRows } from './frames.js';
+import { feederPose, partTable, planStates } from './plan_state.js';
+import { forward, makeChain } from './kinematics.js';
+import { duration, sampleTrack, trackAt } from './timeline.js';
+
+const smooth = (u) => u * u * (3 - 2 * u);
+
+function lifted(pose, dy) {
+  return { position: [pose.position[0], pose.position[1] + dy, pose.position[2]], matrix: pose.matrix };
+}
+
+// Interpolates two LDraw-frame rigid matrices: position linearly, rotation by slerp.
+export function blend(a, b, u) {
+  const pa = new Vector3();
+  const pb = new Vector3();
+  const qa = new Quaternion();
+  const qb = new Quaternion();
+  const s = new Vector3();
+  a.decompose(pa, qa, s);
+  b.decompose(pb, qb, s);
+  return new Matrix4().compose(pa.lerp(pb, u), qa.slerp(qb, u), new Vector3(1, 1, 1));
+}
+
+export class Playback {
+  // timeline: as checkTimeline returns it, or null.
+  constructor(view, timeline = null) {
+    this.view = view;
+    this.timeline = timeline;
+    this.parts = partTable(view);
+    this.states = planStates(view);
+    this.steps = view.plan.steps || [];
+    this.plateFrame = timeline ? matrixFromRows(timeline.plate.frame) : new Matrix4();
+    this.toCell = this.plateFrame.clone().multiply(ldrawToPlate());
+    this.chains = timeline ? timeline.robots.map(makeChain) : [];
+    this.travelY = this.#travelHeight();
+    this.times = this.#stepTimes();
+    this.duration = timeline ? duration(timeline) : this.steps.length;
+    if (timeline) this.events = this.#events();
+  }
+
+  // The LDraw Y (negative is up) at which held parts travel: well above everything.
+  #travelHeight() {
+    let top = this.view.plate.position[1];
+    const see = (p) => {
+      top = Math.min(top, p.position[1]);
+    };
+    this.view.scene.forEach(see);
+    this.view.goal.forEach(see);
+    for (const s of this.steps) for (const p of Object.values(s.poses || {})) see(p);
+    return top - 24 * 6;
+  }
+
+  #stepTimes() {
+    if (!this.timeline) return this.steps.map((s, k) => ({ start: k, grip: k + 0.5, end: k + 1, robot: null }));
+    const byIndex = new Map(this.timeline.steps.map((s) => [s.index, s]));
+    return this.steps.map((s) => {
+      const t = byIndex.get(s.index);
+      if (!t) throw new Error(`timeline: no step for plan step ${s.index}`);
+      return { start: t.start, grip: t.grip, end: t.end, robot: t.robot };
+    });
+  }
+
+  // Per part, its picks and places in time order (timeline mode).
+  #events() {
+    const events = new Map();
+    this.steps.forEach((s, k) => {
+      for (const id of s.parts || []) {
+        if (!events.has(id)) events.set(id, []);
+        events.get(id).push({ t: this.times[k].grip, k, action: s.action });
+      }
+    });
+    for (const list of events.values()) list.sort((a, b) => a.t - b.t || a.k - b.k);
+    return events;
+  }
+
+  world(pose) {
+    return this.toCell.clone().multiply(ldrawPoseMatrix(pose));
+  }
+
+  // Number of steps finished at t, and the step running at t (index into plan steps, -1 before the
+  // first; a step that has just ended stays current until the next one starts).
+  completed(t) {
+    let n = 0;
+    for (const s of this.times) if (s.end <= t + 1e-9) ++n;
+    return n;
+  }
+  current(t) {
+    let best = -1;
+    this.times.forEach((s, k) => {
+      if (s.start < t - 1e-9 && (best < 0 || s.start >= this.times[best].start)) best = k;
+    });
+    return best;
+  }
+  // The time at which the first k steps (in order of their ends) are done; 0 for k = 0.
+  timeAfter(k) {
+    if (k <= 0) return 0;
+    const ends = this.times.map((s) => s.end).sort((a, b) => a - b);
+    return ends[Math.min(k, ends.length) - 1];
+  }
+
+  // Robots at t: per chain, the forward kinematics and the jaw opening.
+  robots(t) {
+    return this.chains.map((chain) => {
+      const track = trackAt(this.timeline, chain.name, t);
+      const { q, opening } = track ? sampleTrack(track, t) : { q: chain.joints.map(() => 0), opening: null };
+      return { name: chain.name, q, opening, ...forward(chain, q) };
+    });
+  }
+
+  tcpAt(robot, t) {
+    const chain = this.chains.find((c) => c.name === robot);
+    if (!chain) throw new Error(`timeline: step names unknown robot ${robot}`);
+    const track = trackAt(this.timeline, robot, t);
+    return forward(chain, sampleTrack(track, t).q).tcp;
+  }
+
+  // Cell-frame matrices of every part at time t; null for a part not (yet) there.
+  partMatrices(t) {
+    return this.timeline ? this.#timelineParts(t) : this.#simpleParts(t);
+  }
+
+  #simpleParts(t) {
+    const n = this.steps.length;
+    const k = Math.min(n, Math.max(0, Math.floor(t)));
+    const u = Math.min(1, Math.max(0, t - k));
+    const base = this.states[Math.min(k, n)];
+    const out = new Map();
+    for (const [id, s] of base) out.set(id, s ? this.world(s.held ? lifted(s.pose, this.#liftOf(id, k)) : s.pose) : null);
+    if (k >= n || u === 0) return out;
+    const step = this.steps[k];
+    const before = this.states[k];
+    const after = this.states[k + 1];
+    const grip = step.grip && step.grip.part;
+    if (step.action === 'pick') {
+      const src = before.get(grip) || after.get(grip);
+      const dy = this.travelY - src.pose.position[1];
+      for (const id of step.parts || []) {
+        const s = after.get(id);
+        out.set(id, this.world(lifted(s.pose, dy * smooth(u))));
+      }
+    } else if (step.action === 'place') {
+      const held = before.get(grip);
+      const target = step.poses[grip];
+      if (!held || !target) return out;
+      const g0 = ldrawPoseMatrix(lifted(held.pose, this.#liftOf(grip, k)));
+      const g1 = ldrawPoseMatrix(lifted(target, this.travelY - target.position[1]));
+      const g2 = ldrawPoseMatrix(target);
+      const g = u < 0.7 ? blend(g0, g1, smooth(u / 0.7)) : blend(g1, g2, smooth((u - 0.7) / 0.3));
+      const inv = g0.clone().invert();
+      for (const id of step.parts || []) {
+        const h = before.get(id);
+        if (!h) continue;
+        const rel = inv.clone().multiply(ldrawPoseMatrix(lifted(h.pose, this.#liftOf(grip, k))));
+        out.set(id, this.toCell.clone().multiply(g.clone().multiply(rel)));
+      }
+    }
+    return out;
+  }
+
+  // How far the set that holds `id` was lifted at its pick (before step k).
+  #liftOf(id, k) {
+    for (let j = k - 1; j >= 0; --j) {
+      const s = this.steps[j];
+      if (s.action === 'pick' && (s.parts || []).includes(id)) {
+        const grip = s.grip.part;
+        const src = this.states[j + 1].get(grip);
+        return this.travelY - src.pose.position[1];
+      }
+    }
+    return 0;
+  }
+
+  #timelineParts(t) {
+    const out = new Map();
+    const tcpCache = new Map();
+    const tcp = (robot, time) => {
+      const key = `${robot}@${time}`;
+      if (!tcpCache.has(key)) tcpCache.set(key, this.tcpAt(robot, time));
+      return tcpCache.get(key);
+    };
+    for (const [id, s0] of this.states[0]) {
+      const list = this.events.get(id) || [];
+      let last = -1;
+      for (let e = 0; e < list.length; ++e) if (list[e].t <= t) last = e;
+      if (last < 0) {
+        out.set(id, s0 ? this.world(s0.pose) : null);
+        continue;
+      }
+      const ev = list[last];
+      const step = this.steps[ev.k];
+      if (ev.action === 'place') {
+        out.set(id, this.world(step.poses[id]));
+        continue;
+      }
+      const robot = this.times[ev.k].robot;
+      let offset;
+      const rest = this.states[ev.k].get(id);
+      const next = list[last + 1];
+      if (rest) {
+        offset = tcp(robot, ev.t).clone().invert().multiply(this.world(rest.pose));
+      } else if (next && next.action === 'place') {
+        offset = tcp(robot, next.t).clone().invert().multiply(this.world(this.steps[next.k].poses[id]));
+      } else {
+        offset = tcp(robot, ev.t).clone().invert().multiply(this.world(feederPose(this.view, step.feeder)));
+      }
+      out.set(id, tcp(robot, t).clone().multiply(offset));
+    }
+    return out;
+  }
+}

@@ -1,0 +1,162 @@
+// The viewer page in a real browser (Debian's Chromium, headless): pages made
+// by the built fabplan open from a file URL with the network off, show the
+// plan's bricks and steps, step through the whole plan without a JavaScript
+// error, and their screenshots at the first and last step show the expected
+// brick colours where the page says the bricks are.
+// Usage: node viewer_browser_test.mjs FABPLAN_EXE OUT_DIR
+// Exit 0 = passed, 1 = failed, 77 = skipped (no Chromium).
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { syntheticTimeline } from '../fixtures/synthetic_timeline.js';
+
+const [exe, outArg] = process.argv.slice(2);
+const out = resolve(outArg || 'viewer-test-out');
+const chromiumPath = process.env.FABPLAN_CHROMIUM || '/usr/bin/chromium';
+if (!existsSync(chromiumPath)) {
+  console.log(`SKIP: no Chromium at ${chromiumPath} (scripts/setup.sh installs Debian's chromium; it could not be installed here)`);
+  process.exit(77);
+}
+const { chromium } = await import('playwright-core');
+mkdirSync(out, { recursive: true });
+
+let failures = 0;
+let checks = 0;
+function check(ok, what) {
+  ++checks;
+  if (!ok) {
+    ++failures;
+    console.log(`FAIL: ${what}`);
+  }
+}
+
+function fabplan(...args) {
+  return execFileSync(exe, args, { encoding: 'utf8' });
+}
+
+// Pages to test: the README's main command, a timeline page, feeders on an empty plate.
+const housePlan = join(out, 'house-plan.json');
+const houseHtml = join(out, 'house.html');
+const printed = fabplan('plan', '-q', '--json', housePlan, '--view', houseHtml);
+check(printed.trim().split('\n').at(-1) === `Viewer page: ${houseHtml}`, 'fabplan plan --view ends with the page path');
+const timelineFile = join(out, 'house-timeline.json');
+writeFileSync(timelineFile, JSON.stringify(syntheticTimeline(JSON.parse(readFileSync(housePlan, 'utf8')))));
+const timelineHtml = join(out, 'house-timeline.html');
+fabplan('view', housePlan, '--timeline', timelineFile, '-o', timelineHtml);
+const feederPlan = join(out, 'diamond-feeders-plan.json');
+const feederHtml = join(out, 'diamond-feeders.html');
+fabplan('plan', '@diamond.ldr', '-q', '--feeders', 'auto', '--json', feederPlan);
+fabplan('view', feederPlan, '-o', feederHtml);
+
+// Colours in sRGB 0..255; shading scales a colour, so compare the direction (chromaticity) and brightness.
+const hex = (h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16));
+function nearestColour(pixel, palette) {
+  const norm = (c) => {
+    const n = Math.hypot(...c) || 1;
+    return c.map((v) => v / n);
+  };
+  const p = norm(pixel);
+  let best = null;
+  for (const [code, entry] of Object.entries(palette)) {
+    const q = norm(hex(entry.rgb));
+    const d = Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+    if (!best || d < best.d) best = { code: Number(code), d };
+  }
+  return best;
+}
+
+const browser = await chromium.launch({
+  executablePath: chromiumPath,
+  args: ['--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--no-sandbox'],
+});
+
+async function testPage(file, name, expect) {
+  const started = Date.now();
+  const context = await browser.newContext({ offline: true, viewport: { width: 1280, height: 800 } });
+  const network = [];
+  await context.route(/^(https?|wss?|ftp):/, (route) => {
+    network.push(route.request().url());
+    return route.abort();
+  });
+  const page = await context.newPage();
+  const jsErrors = [];
+  page.on('pageerror', (e) => jsErrors.push(e.message));
+  page.on('console', (m) => {
+    if (m.type() === 'error') jsErrors.push(m.text());
+  });
+  await page.goto(pathToFileURL(file).href);
+  await page.waitForFunction(() => window.fabplanViewer && window.fabplanViewer.state, null, { timeout: 30000 });
+  const data = JSON.parse(readFileSync(file, 'utf8').match(/<script type="application\/json" id="fabplan-data">(.*?)<\/script>/s)[1]);
+  const state = await page.evaluate(() => window.fabplanViewer.state());
+  const steps = data.plan.steps.length;
+  check(state.bricks === expect.bricks, `${name}: shows ${state.bricks} bricks, expected ${expect.bricks}`);
+  check(state.steps === steps && steps === expect.steps, `${name}: shows ${state.steps} steps, expected ${expect.steps}`);
+  check(state.timeline === expect.timeline, `${name}: timeline ${state.timeline}`);
+  check(state.visibleBricks === expect.visibleAtStart, `${name}: ${state.visibleBricks} bricks visible at the start, expected ${expect.visibleAtStart}`);
+  check((await page.locator('#fp-steps li').count()) === steps, `${name}: the step list has every step`);
+
+  // Step through the whole plan, then back one.
+  for (let k = 1; k <= steps; ++k) {
+    const s = await page.evaluate(() => window.fabplanViewer.stepForward());
+    if (s.currentStep !== k || s.completed !== k) check(false, `${name}: after ${k} steps forward the page shows step ${s.currentStep} (${s.completed} done)`);
+    const highlighted = await page.locator('#fp-steps li.current').getAttribute('data-step');
+    if (highlighted !== String(k)) check(false, `${name}: step ${k} is not the highlighted one (${highlighted})`);
+  }
+  const end = await page.evaluate(() => window.fabplanViewer.state());
+  check(end.completed === steps && end.ghosts === 0, `${name}: at the end every goal brick is filled (${end.ghosts} ghosts left)`);
+  const back = await page.evaluate(() => window.fabplanViewer.stepBack());
+  check(back.currentStep === steps - 1, `${name}: a step back shows step ${back.currentStep}`);
+  // Play a little at 8x through the UI controls.
+  await page.selectOption('#fp-speed', '8');
+  await page.click('#fp-play');
+  await page.waitForTimeout(300);
+  await page.click('#fp-play');
+
+  // Screenshots at the first and the last step, with the bricks' colours at their pixels.
+  const palette = await page.evaluate(() => window.fabplanViewer.colours());
+  for (const [label, k] of [['first', 1], ['last', steps]]) {
+    await page.evaluate((n) => window.fabplanViewer.goToStep(n), k);
+    const probes = await page.evaluate(() => window.fabplanViewer.parts().map((id) => window.fabplanViewer.probe(id)));
+    const shot = join(out, `${name}-${label}.png`);
+    const png = await page.screenshot({ path: shot });
+    const seen = probes.filter((p) => p.visible);
+    const pixels = await page.evaluate(
+      async ({ url, points }) => {
+        const img = new Image();
+        img.src = url;
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = img.width;
+        c.height = img.height;
+        const g = c.getContext('2d');
+        g.drawImage(img, 0, 0);
+        return points.map((p) => Array.from(g.getImageData(Math.round(p.x), Math.round(p.y), 1, 1).data.slice(0, 3)));
+      },
+      { url: `data:image/png;base64,${png.toString('base64')}`, points: seen },
+    );
+    const least = label === 'first' ? expect.minVisible : expect.minVisibleEnd;
+    check(seen.length >= least, `${name} ${label} step: ${seen.length} bricks in view, expected at least ${least}`);
+    seen.forEach((p, i) => {
+      const nearest = nearestColour(pixels[i], palette);
+      check(nearest.code === p.color, `${name} ${label} step: brick ${p.id} at (${p.x.toFixed(0)}, ${p.y.toFixed(0)}) is rgb(${pixels[i]}), nearest colour ${nearest.code}, expected ${p.color} ${p.rgb}`);
+    });
+    console.log(`${name}: ${label} step ${k}: ${seen.length} bricks checked by colour in ${shot}`);
+  }
+  check(jsErrors.length === 0, `${name}: JavaScript errors: ${jsErrors.join(' | ')}`);
+  const finalState = await page.evaluate(() => window.fabplanViewer.state());
+  check(finalState.errors.length === 0, `${name}: the page reports errors: ${finalState.errors.join(' | ')}`);
+  check(network.length === 0, `${name}: the page asked the network for ${network.join(', ')}`);
+  await context.close();
+  console.log(`${name}: ${steps} steps, ${state.bricks} bricks, ${(readFileSync(file).length / 1024).toFixed(0)} KiB, ${((Date.now() - started) / 1000).toFixed(1)} s`);
+}
+
+try {
+  await testPage(houseHtml, 'house', { bricks: 26, steps: 52, timeline: false, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
+  await testPage(timelineHtml, 'house-timeline', { bricks: 26, steps: 52, timeline: true, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
+  await testPage(feederHtml, 'diamond-feeders', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 0, minVisible: 1, minVisibleEnd: 3 });
+} finally {
+  await browser.close();
+}
+console.log(`viewer browser test: ${checks - failures} passed, ${failures} failed`);
+process.exit(failures ? 1 : 0);
