@@ -17,7 +17,17 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { ldrawPoseMatrix } from './frames.js';
-import { brickMesh, fingerMesh, ghostMesh, jointMesh, linkMesh, plateGeometry, spanBox } from './meshes.js';
+import {
+  brickMesh,
+  fingerMesh,
+  ghostMesh,
+  gripperMesh,
+  jointMesh,
+  linkMesh,
+  plateGeometry,
+  setGripper,
+  spanBox,
+} from './meshes.js';
 import { Playback } from './motion.js';
 import { filledGoals } from './plan_state.js';
 import { checkTimeline } from './timeline.js';
@@ -110,6 +120,12 @@ function boot() {
     return { links, joints, fingers };
   });
 
+  // Without a timeline, a gripper (two jaws and a wrist) appears at the gripped part.
+  const gripper = gripperMesh();
+  gripper.visible = false;
+  scene.add(gripper);
+  pickable.push(...gripper.children);
+
   // Camera framing the plate (and the robots' bases).
   // With robots, look from the side so that they stand beside the plate, not in front of it.
   const box = new Box3().setFromObject(plate);
@@ -166,6 +182,15 @@ function boot() {
         g.matrix.copy(m);
         g.matrixWorldNeedsUpdate = true;
       }
+    }
+    const grip = playback.gripAt(time);
+    gripper.visible = !!grip;
+    if (grip) {
+      // The part's matrix without its turn (the jaws close along a scene axis), then the jaws' layout.
+      const at = new Vector3().setFromMatrixPosition(grip.matrix);
+      gripper.matrix.copy(playback.toCell).setPosition(at);
+      setGripper(gripper, grip);
+      gripper.matrixWorldNeedsUpdate = true;
     }
     const done = filled[playback.completed(time)];
     ghosts.forEach((g, k) => {
@@ -225,6 +250,12 @@ function boot() {
   draw();
 
   const raycaster = new Raycaster();
+  // The first thing the camera sees along a ray: three.js also hits hidden objects, so skip them.
+  const shown = (o) => {
+    for (let x = o; x; x = x.parent) if (!x.visible) return false;
+    return true;
+  };
+  const firstHit = () => raycaster.intersectObjects(pickable, false).find((h) => shown(h.object));
   window.fabplanViewer = {
     state: () => ({
       bricks: bricks.size,
@@ -280,7 +311,7 @@ function boot() {
         const ndc = new Vector3(...c).applyMatrix4(g.matrix).project(camera);
         if (Math.abs(ndc.x) > 0.98 || Math.abs(ndc.y) > 0.98 || ndc.z > 1) continue;
         raycaster.setFromCamera(new Vector2(ndc.x, ndc.y), camera);
-        const hit = raycaster.intersectObjects(pickable, false)[0];
+        const hit = firstHit();
         if (!hit || hit.object.userData.partId !== id) continue;
         // Keep clear of edges: the neighbouring pixels must show the same brick too.
         const px = 2 / rect.width;
@@ -288,7 +319,7 @@ function boot() {
         let clear = true;
         for (const [dx, dy] of [[px, 0], [-px, 0], [0, py], [0, -py]]) {
           raycaster.setFromCamera(new Vector2(ndc.x + dx, ndc.y + dy), camera);
-          const h = raycaster.intersectObjects(pickable, false)[0];
+          const h = firstHit();
           if (!h || h.object.userData.partId !== id) clear = false;
         }
         if (!clear) continue;

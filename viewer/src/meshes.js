@@ -125,3 +125,40 @@ export function spanBox(mesh, a, b, thickness) {
   const quat = new Quaternion().setFromUnitVectors(up, dir);
   mesh.matrix.compose(mid, quat, new Vector3(thickness, len, thickness));
 }
+
+// A parallel gripper in LDU (LDraw axes, y down), origin at the gripped part's
+// top centre: two jaws beside the part, a bridge above it and a wrist.
+export function gripperMesh() {
+  const group = new Group();
+  const grey = new MeshLambertMaterial({ color: 0x8a8f99 });
+  const dark = new MeshLambertMaterial({ color: 0x454b55 });
+  for (let k = 0; k < 2; ++k) group.add(new Mesh(new BoxGeometry(1, 1, 1), grey));
+  group.add(new Mesh(new BoxGeometry(1, 1, 1), dark));
+  const wrist = new Mesh(new CylinderGeometry(18, 18, 160, 20), dark);
+  group.add(wrist);
+  group.matrixAutoUpdate = false;
+  return group;
+}
+
+// Lays the jaws out for a grip: along LDraw x or z, just outside the part's faces.
+export function setGripper(group, grip) {
+  const [jawA, jawB, bridge, wrist] = group.children;
+  const t = 8;
+  const span = grip.half + t;
+  const depth = 36;
+  const jawHeight = grip.height * 0.8 + 30;
+  for (const [jaw, sign] of [[jawA, 1], [jawB, -1]]) {
+    if (grip.axis === 'x') {
+      jaw.scale.set(t, jawHeight, depth);
+      jaw.position.set(sign * (span - t / 2 + t), jawHeight / 2 - 30, 0);
+    } else {
+      jaw.scale.set(depth, jawHeight, t);
+      jaw.position.set(0, jawHeight / 2 - 30, sign * (span - t / 2 + t));
+    }
+  }
+  const width = 2 * (span + t);
+  if (grip.axis === 'x') bridge.scale.set(width, 16, depth);
+  else bridge.scale.set(depth, 16, width);
+  bridge.position.set(0, -38, 0);
+  wrist.position.set(0, -46 - 80, 0);
+}

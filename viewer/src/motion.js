@@ -102,6 +102,29 @@ export class Playback {
     return ends[Math.min(k, ends.length) - 1];
   }
 
+  // Without a timeline: the gripper at t, drawn at the gripped part (null when it holds nothing
+  // and no pick or place is running). Returns the part, the scene axis the jaws close along and
+  // the part's half width along it in LDU.
+  gripAt(t) {
+    if (this.timeline) return null;
+    const n = this.steps.length;
+    const k = Math.min(n, Math.max(0, Math.floor(t)));
+    let step = null;
+    if (k < n && t > k) step = this.steps[k];
+    else if (k > 0 && this.steps[k - 1].action === 'pick') step = this.steps[k - 1];
+    if (!step || !step.grip) return null;
+    const id = step.grip.part;
+    const part = this.parts.get(id);
+    const shape = part && this.view.shapes[part.part];
+    const matrix = this.partMatrices(t).get(id);
+    if (!shape || !matrix) return null;
+    const state = this.states[Math.min(k + 1, n)].get(id) || this.states[k].get(id);
+    const turned = state && Math.abs(state.pose.matrix[0]) < 0.5;
+    const alongX = step.grip.axis !== 'z';
+    const half = 20 * (alongX !== turned ? shape.studs_x : shape.studs_z);
+    return { id, axis: alongX ? 'x' : 'z', half, height: 24 * shape.height_levels, matrix };
+  }
+
   // Robots at t: per chain, the forward kinematics and the jaw opening.
   robots(t) {
     return this.chains.map((chain) => {

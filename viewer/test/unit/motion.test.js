@@ -100,3 +100,20 @@ test('a timeline without a step of the plan is refused', () => {
   tl.steps.pop();
   assert.throws(() => new Playback(view, tl), /no step for plan step 8/);
 });
+
+test('without a timeline the gripper is at the gripped part from the pick to the place', () => {
+  const view = load('diamond-view.json');
+  const pb = new Playback(view);
+  const [pick, place] = view.plan.steps;
+  assert.equal(pb.gripAt(0), null, 'nothing before the first step');
+  const during = pb.gripAt(0.5);
+  assert.equal(during.id, pick.grip.part);
+  assert.equal(during.axis, pick.grip.axis);
+  assert.ok(sameMatrix(during.matrix, pb.partMatrices(0.5).get(pick.grip.part)));
+  assert.equal(pb.gripAt(1).id, pick.grip.part, 'still holding after the pick');
+  assert.equal(pb.gripAt(1.5).id, place.grip.part);
+  assert.equal(pb.gripAt(2), null, 'let go after the place');
+  const shape = view.shapes[view.plan.parts.find((p) => p.id === pick.grip.part).part];
+  assert.equal(during.half, 20 * (pick.grip.axis === 'x' ? shape.studs_x : shape.studs_z));
+  assert.equal(new Playback(view, checkTimeline(syntheticTimeline(view.plan))).gripAt(0.5), null);
+});
