@@ -185,12 +185,14 @@ std::string render_svg(const std::vector<GridBox>& boxes, const std::string& cap
     const std::string cls = ghost ? "ghost" : g.style == GridBox::Style::kNew ? "new" : "built";
     const std::string line = g.style == GridBox::Style::kNew ? "#E0007A" : ghost ? "#9AA1AB" : "#1D2430";
     const std::string width = g.style == GridBox::Style::kNew ? "3" : "1";
-    const std::string opacity = ghost ? " fill-opacity=\"0.15\" stroke-opacity=\"0.6\"" : "";
+    const std::string opacity = ghost ? " fill-opacity=\"0.12\"" : "";
     // A face: filled without seams, its outline only along the box's boundary.
     auto face = [&](const std::vector<Point>& pts, const std::string& fill, const std::vector<bool>& edges) {
       for (const Point& q : pts) see(q);
-      body << "<polygon class=\"" << cls << "\" points=\"" << polygon(pts) << "\" fill=\"" << fill << "\" stroke=\""
-           << fill << "\" stroke-width=\"0.6\"" << opacity << "/>\n";
+      // Built faces get a hairline of their own colour against seams; translucent ghosts get none.
+      body << "<polygon class=\"" << cls << "\" points=\"" << polygon(pts) << "\" fill=\"" << fill << "\""
+           << (ghost ? std::string(" stroke=\"none\"") : " stroke=\"" + fill + "\" stroke-width=\"0.6\"") << opacity
+           << "/>\n";
       for (std::size_t e = 0; e < pts.size(); ++e) {
         if (!edges[e]) continue;
         const Point& a = pts[e];
