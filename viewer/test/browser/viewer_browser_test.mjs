@@ -48,6 +48,9 @@ const feederPlan = join(out, 'diamond-feeders-plan.json');
 const feederHtml = join(out, 'diamond-feeders.html');
 fabplan('plan', '@diamond.ldr', '-q', '--feeders', 'auto', '--json', feederPlan);
 fabplan('view', feederPlan, '-o', feederHtml);
+// Multi grasp: the diamond built on its yellow brick where it lies, then moved whole.
+const multiHtml = join(out, 'diamond-multi.html');
+fabplan('plan', '@diamond.ldr', '-q', '--grasp', 'multi', '--config', 'paper', '--no-bottom-up', '--view', multiHtml);
 
 // Colours in sRGB 0..255; shading scales a colour, so compare the direction (chromaticity) and brightness.
 const hex = (h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16));
@@ -155,6 +158,7 @@ try {
   await testPage(houseHtml, 'house', { bricks: 26, steps: 52, timeline: false, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
   await testPage(timelineHtml, 'house-timeline', { bricks: 26, steps: 52, timeline: true, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
   await testPage(feederHtml, 'diamond-feeders', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 0, minVisible: 1, minVisibleEnd: 3 });
+  await testPage(multiHtml, 'diamond-multi', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 4, minVisible: 1, minVisibleEnd: 3 });
 } finally {
   await browser.close();
 }
