@@ -1,7 +1,7 @@
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 if(sources)
   add_executable(fabplan_bench ${sources})
-  target_link_libraries(fabplan_bench PRIVATE fabplan_sim fabplan_duplo benchmark::benchmark fabplan_warnings)
+  target_link_libraries(fabplan_bench PRIVATE fabplan_sim fabplan_duplo fabplan_robot benchmark::benchmark fabplan_warnings)
   target_compile_definitions(fabplan_bench PRIVATE FABPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    FABPLAN_EXE="$<TARGET_FILE:fabplan>")
   add_dependencies(fabplan_bench fabplan)

@@ -5,7 +5,8 @@ set -euo pipefail
 
 packages=(build-essential cmake ninja-build pkg-config python3 clang-format clang-tidy
           libeigen3-dev nlohmann-json3-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev
+          liborocos-kdl-dev)
 
 missing=()
 for p in "${packages[@]}"; do

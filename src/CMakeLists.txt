@@ -1,5 +1,5 @@
 # One library per folder; dependencies point one way:
-# core <- search <- cell <- duplo <- sim <- apps.
+# core <- search <- cell <- duplo <- sim <- apps; robot (kinematics, Eigen only) <- cell.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -12,8 +12,11 @@ fabplan_library(fabplan_core core)
 fabplan_library(fabplan_search search)
 target_link_libraries(fabplan_search PUBLIC fabplan_core)
 
+fabplan_library(fabplan_robot robot)
+target_link_libraries(fabplan_robot PUBLIC Eigen3::Eigen)
+
 fabplan_library(fabplan_cell cell)
-target_link_libraries(fabplan_cell PUBLIC fabplan_search fabplan_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_search fabplan_core PRIVATE nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_duplo duplo)
 target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)

@@ -1,0 +1,70 @@
+// Inverse kinematics per solve (target: at most 2 us with all branches) on
+// reachable poses of the KR 6 R900 sixx, and the forward kinematics beside it.
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "robot/kinematics.hpp"
+
+namespace {
+
+using namespace fabplan::robot;
+
+std::vector<Eigen::Isometry3d> random_poses(const RobotModel& m, int n) {
+  std::mt19937 rng(3);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < n; ++k) {
+    Joints q;
+    for (std::size_t j = 0; j < kJoints; ++j) {
+      std::uniform_real_distribution<double> u(m.joints[j].lower, m.joints[j].upper);
+      q[j] = u(rng);
+    }
+    poses.push_back(forward(m, q));
+  }
+  return poses;
+}
+
+// 1024 reachable poses of the KR 6 R900 sixx, served round robin.
+struct Kr6Poses {
+  RobotModel model = *make_robot_model("kr6_r900_sixx");
+  std::vector<Eigen::Isometry3d> poses = random_poses(model, 1024);
+  std::size_t k = 0;
+  const Eigen::Isometry3d& next() { return poses[k++ & 1023]; }
+};
+
+// All eight closed-form branches, limits and the +-2 pi variants applied.
+void BM_IkKr6R900AllBranches(benchmark::State& state) {
+  Kr6Poses p;
+  IkSolutions out;
+  for (auto _ : state) {
+    inverse(p.model, p.next(), out);
+    benchmark::DoNotOptimize(out.count);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_IkKr6R900AllBranches);
+
+// The eight branches alone, before limits.
+void BM_IkKr6R900Branches(benchmark::State& state) {
+  Kr6Poses p;
+  OpwBranches out;
+  for (auto _ : state) {
+    opw_branches(*p.model.opw, p.next(), out);
+    benchmark::DoNotOptimize(out.q[0][0]);
+  }
+}
+BENCHMARK(BM_IkKr6R900Branches);
+
+void BM_FkKr6R900(benchmark::State& state) {
+  const RobotModel m = *make_robot_model("kr6_r900_sixx");
+  Joints q{0.1, -1.2, 1.3, 0.2, 0.9, -0.4};
+  for (auto _ : state) {
+    q[0] += 1e-9;
+    benchmark::DoNotOptimize(forward(m, q));
+  }
+}
+BENCHMARK(BM_FkKr6R900);
+
+}  // namespace

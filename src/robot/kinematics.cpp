@@ -1,0 +1,287 @@
+#include "robot/kinematics.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fabplan::robot {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+Eigen::Matrix3d rpy(const Eigen::Vector3d& v) {
+  return (Eigen::AngleAxisd(v.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(v.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+double wrap(double a) {
+  a = std::remainder(a, 2 * kPi);  // [-pi, pi]
+  return a <= -kPi ? a + 2 * kPi : a;
+}
+
+UrdfJoint joint(const char* name, const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis, double lower_deg,
+                double upper_deg, double velocity_deg) {
+  UrdfJoint j;
+  j.name = name;
+  j.origin_xyz = xyz;
+  j.axis = axis;
+  j.lower = lower_deg * kDeg;
+  j.upper = upper_deg * kDeg;
+  j.max_velocity = velocity_deg * kDeg;
+  return j;
+}
+
+void assume_accelerations(RobotModel& m) {
+  for (int k = 0; k < kJoints; ++k) {
+    m.max_acceleration[static_cast<std::size_t>(k)] = m.joints[static_cast<std::size_t>(k)].max_velocity / 0.25;
+  }
+}
+
+// kuka_experimental kr6r900sixx_macro.xacro / kr6r700sixx_macro.xacro (robot-cell.md 1.1, 1.2).
+RobotModel kr6_sixx(const char* type, double a3_x, double a5_x) {
+  RobotModel m;
+  m.type = type;
+  m.joints = {joint("joint_a1", {0, 0, 0.400}, {0, 0, -1}, -170, 170, 360),
+              joint("joint_a2", {0.025, 0, 0}, {0, 1, 0}, -190, 45, 300),
+              joint("joint_a3", {a3_x, 0, 0}, {0, 1, 0}, -120, 156, 360),
+              joint("joint_a4", {0, 0, 0.035}, {-1, 0, 0}, -185, 185, 381),
+              joint("joint_a5", {a5_x, 0, 0}, {0, 1, 0}, -120, 120, 388),
+              joint("joint_a6", {0.080, 0, 0}, {-1, 0, 0}, -350, 350, 615)};
+  m.flange = Eigen::Isometry3d::Identity();
+  m.flange.linear() = rpy({0, kPi / 2, 0});
+  OpwParameters p;
+  p.a1 = 0.025;
+  p.a2 = -0.035;
+  p.b = 0;
+  p.c1 = 0.400;
+  p.c2 = a3_x;
+  p.c3 = a5_x;
+  p.c4 = 0.080;
+  p.offsets = {0, -kPi / 2, 0, 0, 0, 0};
+  p.signs = {-1, 1, 1, -1, 1, -1};
+  m.opw = p;
+  m.home = {0, -kPi / 2, kPi / 2, 0, 0, 0};
+  assume_accelerations(m);
+  return m;
+}
+
+// UR5 (CB3) standard DH, T_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i) (robot-cell.md 1.7), as a
+// URDF chain: joint i+1 sits at the constant part of link i.
+RobotModel ur5() {
+  const std::array<double, 6> d{0.089159, 0, 0, 0.10915, 0.09465, 0.0823};
+  const std::array<double, 6> a{0, -0.42500, -0.39225, 0, 0, 0};
+  const std::array<double, 6> alpha{kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  static constexpr std::array<const char*, 6> kNames{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                                     "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  RobotModel m;
+  m.type = "ur5";
+  for (std::size_t k = 0; k < 6; ++k) {
+    UrdfJoint j = joint(kNames[k], Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), -360, 360, 180);
+    if (k > 0) {
+      j.origin_xyz = {a[k - 1], 0, d[k - 1]};
+      j.origin_rpy = {alpha[k - 1], 0, 0};
+    }
+    m.joints[k] = j;
+  }
+  m.flange = Eigen::Translation3d(a[5], 0, d[5]) * Eigen::AngleAxisd(alpha[5], Eigen::Vector3d::UnitX());
+  m.home = {0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0};
+  assume_accelerations(m);
+  return m;
+}
+
+// Damped least squares on the full pose from `seed`; true when it converged.
+bool solve_numeric(const RobotModel& model, const Eigen::Isometry3d& goal, Joints& q) {
+  std::array<Eigen::Isometry3d, kJoints> frames;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    joint_frames(model, q, frames);
+    const Eigen::Isometry3d tip = frames[kJoints - 1] * model.flange;
+    Eigen::Matrix<double, 6, 1> error;
+    error.head<3>() = goal.translation() - tip.translation();
+    const Eigen::AngleAxisd turn(goal.linear() * tip.linear().transpose());
+    error.tail<3>() = turn.axis() * turn.angle();
+    if (error.norm() < 1e-11) return true;
+    Eigen::Matrix<double, 6, 6> jacobian;
+    for (std::size_t k = 0; k < kJoints; ++k) {
+      const Eigen::Vector3d z = frames[k].linear() * model.joints[k].axis;
+      jacobian.block<3, 1>(0, static_cast<Eigen::Index>(k)) = z.cross(tip.translation() - frames[k].translation());
+      jacobian.block<3, 1>(3, static_cast<Eigen::Index>(k)) = z;
+    }
+    const double lambda = 1e-6;
+    const Eigen::Matrix<double, 6, 6> jjt =
+        jacobian * jacobian.transpose() + lambda * Eigen::Matrix<double, 6, 6>::Identity();
+    Eigen::Matrix<double, 6, 1> step = jacobian.transpose() * jjt.partialPivLu().solve(error);
+    const double largest = step.cwiseAbs().maxCoeff();
+    if (largest > 0.3) step *= 0.3 / largest;  // stay in the region where the linearisation holds
+    for (std::size_t k = 0; k < kJoints; ++k) q[k] = wrap(q[k] + step[static_cast<Eigen::Index>(k)]);
+  }
+  return false;
+}
+
+void add_variants(const RobotModel& model, const Joints& q, IkSolutions& out) {
+  // Each joint takes q, q + 2 pi or q - 2 pi where its range holds them.
+  std::array<std::array<double, 3>, kJoints> values;
+  std::array<int, kJoints> counts{};
+  for (std::size_t k = 0; k < kJoints; ++k) {
+    for (double v : {q[k], q[k] + 2 * kPi, q[k] - 2 * kPi}) {
+      if (v >= model.joints[k].lower && v <= model.joints[k].upper) {
+        values[k][static_cast<std::size_t>(counts[k]++)] = v;
+      }
+    }
+    if (counts[k] == 0) return;
+  }
+  std::array<int, kJoints> pick{};
+  while (true) {
+    Joints s;
+    for (std::size_t k = 0; k < kJoints; ++k) s[k] = values[k][static_cast<std::size_t>(pick[k])];
+    out.add(s);
+    std::size_t k = 0;
+    while (k < kJoints && ++pick[k] == counts[k]) pick[k++] = 0;
+    if (k == kJoints) return;
+  }
+}
+
+}  // namespace
+
+bool RobotModel::within_limits(const Joints& q) const {
+  for (std::size_t k = 0; k < kJoints; ++k) {
+    if (!(q[k] >= joints[k].lower && q[k] <= joints[k].upper)) return false;
+  }
+  return true;
+}
+
+std::vector<std::string> robot_types() { return {"kr6_r900_sixx", "kr6_r700_sixx", "ur5"}; }
+
+std::optional<RobotModel> make_robot_model(std::string_view type) {
+  if (type == "kr6_r900_sixx") return kr6_sixx("kr6_r900_sixx", 0.455, 0.420);
+  if (type == "kr6_r700_sixx") return kr6_sixx("kr6_r700_sixx", 0.315, 0.365);
+  if (type == "ur5") return ur5();
+  return std::nullopt;
+}
+
+void joint_frames(const RobotModel& model, const Joints& q, std::array<Eigen::Isometry3d, kJoints>& out) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (std::size_t k = 0; k < kJoints; ++k) {
+    const UrdfJoint& j = model.joints[k];
+    t.translate(j.origin_xyz);
+    if (!j.origin_rpy.isZero()) t.rotate(rpy(j.origin_rpy));
+    t.rotate(Eigen::AngleAxisd(q[k], j.axis));
+    out[k] = t;
+  }
+}
+
+Eigen::Isometry3d forward(const RobotModel& model, const Joints& q) {
+  std::array<Eigen::Isometry3d, kJoints> frames;
+  joint_frames(model, q, frames);
+  return frames[kJoints - 1] * model.flange;
+}
+
+void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, OpwBranches& out) {
+  const Eigen::Matrix3d& r = flange_pose.linear();
+  const Eigen::Vector3d c = flange_pose.translation() - p.c4 * r.col(2);  // wrist centre
+
+  const double nx1 = std::sqrt(c.x() * c.x() + c.y() * c.y() - p.b * p.b) - p.a1;
+  const double tmp1 = std::atan2(c.y(), c.x());
+  const double tmp2 = std::atan2(p.b, nx1 + p.a1);
+  const double theta1_i = tmp1 - tmp2;
+  const double theta1_ii = tmp1 + tmp2 - kPi;
+
+  const double tmp3 = c.z() - p.c1;
+  const double s1_2 = nx1 * nx1 + tmp3 * tmp3;
+  const double tmp4 = nx1 + 2.0 * p.a1;
+  const double s2_2 = tmp4 * tmp4 + tmp3 * tmp3;
+  const double kappa_2 = p.a2 * p.a2 + p.c3 * p.c3;
+  const double c2_2 = p.c2 * p.c2;
+  const double s1 = std::sqrt(s1_2);
+  const double s2 = std::sqrt(s2_2);
+
+  const double u1 = (s1_2 + c2_2 - kappa_2) / (2.0 * s1 * p.c2);
+  const double u2 = (s2_2 + c2_2 - kappa_2) / (2.0 * s2 * p.c2);
+  const double k9 = 2.0 * p.c2 * std::sqrt(kappa_2);
+  const double v1 = (s1_2 - c2_2 - kappa_2) / k9;
+  const double v2 = (s2_2 - c2_2 - kappa_2) / k9;
+  const bool reach_i = std::abs(u1) <= 1.0 && std::abs(v1) <= 1.0;
+  const bool reach_ii = std::abs(u2) <= 1.0 && std::abs(v2) <= 1.0;
+  const double acos_u1 = reach_i ? std::acos(u1) : 0.0;
+  const double acos_u2 = reach_ii ? std::acos(u2) : 0.0;
+  const double acos_v1 = reach_i ? std::acos(v1) : 0.0;
+  const double acos_v2 = reach_ii ? std::acos(v2) : 0.0;
+  const double at1 = std::atan2(nx1, tmp3);
+  const double at2 = std::atan2(tmp4, tmp3);
+  const double at3 = std::atan2(p.a2, p.c3);
+
+  const std::array<double, 4> theta1{theta1_i, theta1_i, theta1_ii, theta1_ii};
+  const std::array<double, 4> theta2{-acos_u1 + at1, acos_u1 + at1, -acos_u2 - at2, acos_u2 - at2};
+  const std::array<double, 4> theta3{acos_v1 - at3, -acos_v1 - at3, acos_v2 - at3, -acos_v2 - at3};
+  const std::array<bool, 4> reach{reach_i, reach_i, reach_ii, reach_ii};
+
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double sin1 = std::sin(theta1[k]);
+    const double cos1 = std::cos(theta1[k]);
+    const double s23 = std::sin(theta2[k] + theta3[k]);
+    const double c23 = std::cos(theta2[k] + theta3[k]);
+    const double m = r(0, 2) * s23 * cos1 + r(1, 2) * s23 * sin1 + r(2, 2) * c23;
+    const double theta5 = std::atan2(std::sqrt(std::max(0.0, 1.0 - m * m)), m);
+    const double theta4 =
+        std::atan2(r(1, 2) * cos1 - r(0, 2) * sin1, r(0, 2) * c23 * cos1 + r(1, 2) * c23 * sin1 - r(2, 2) * s23);
+    const double theta6 = std::atan2(r(0, 1) * s23 * cos1 + r(1, 1) * s23 * sin1 + r(2, 1) * c23,
+                                     -r(0, 0) * s23 * cos1 - r(1, 0) * s23 * sin1 - r(2, 0) * c23);
+    const Joints a{theta1[k], theta2[k], theta3[k], theta4, theta5, theta6};
+    const Joints b{theta1[k], theta2[k], theta3[k], theta4 + kPi, -theta5, theta6 - kPi};
+    for (std::size_t flip = 0; flip < 2; ++flip) {
+      const Joints& t = flip == 0 ? a : b;
+      Joints& q = out.q[k + 4 * flip];
+      for (std::size_t j = 0; j < kJoints; ++j) q[j] = wrap((t[j] + p.offsets[j]) * p.signs[j]);
+      out.valid[k + 4 * flip] = reach[k];
+    }
+  }
+}
+
+void inverse(const RobotModel& model, const Eigen::Isometry3d& flange_pose, IkSolutions& out) {
+  out.count = 0;
+  if (model.opw) {
+    OpwBranches branches;
+    opw_branches(*model.opw, flange_pose, branches);
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (branches.valid[k]) add_variants(model, branches.q[k], out);
+    }
+    return;
+  }
+  // Numeric: one seed per base / shoulder / elbow / wrist combination.
+  const Eigen::Vector3d p = flange_pose.translation();
+  const double pan = std::atan2(p.y(), p.x());
+  for (int seed = 0; seed < 32; ++seed) {
+    Joints q{wrap(pan + ((seed & 1) ? kPi : 0.0)), (seed & 2) ? -kPi / 4 : -3 * kPi / 4,
+             (seed & 4) ? -kPi / 2 : kPi / 2,      (seed & 16) ? kPi / 2 : -kPi / 2,
+             (seed & 8) ? kPi / 2 : -kPi / 2,      0};
+    if (!solve_numeric(model, flange_pose, q) || !model.within_limits(q)) continue;
+    bool known = false;
+    for (int s = 0; s < out.count && !known; ++s)
+      known = max_joint_distance(out.q[static_cast<std::size_t>(s)], q) < 1e-6;
+    if (!known) out.add(q);
+  }
+}
+
+double max_joint_distance(const Joints& a, const Joints& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < kJoints; ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+std::optional<Joints> closest(const IkSolutions& solutions, const Joints& near) {
+  std::optional<Joints> best;
+  double best_d = 0;
+  for (int k = 0; k < solutions.count; ++k) {
+    const Joints& s = solutions.q[static_cast<std::size_t>(k)];
+    const double d = max_joint_distance(s, near);
+    if (!best || d < best_d) {
+      best = s;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace fabplan::robot
