@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -45,6 +46,60 @@ class Reader {
     return value.get<int>();
   }
 
+  double fraction(const json& value, const std::string& where) const {
+    if (!value.is_number() || value.get<double>() <= 0 || value.get<double>() > 1) {
+      fail(where, "must be a number in (0, 1], not " + value.dump());
+    }
+    return value.get<double>();
+  }
+
+  Eigen::Vector3d vector3(const json& value, const std::string& where) const {
+    if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+        !value[2].is_number()) {
+      fail(where, "must be a list of 3 numbers, not " + value.dump());
+    }
+    return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+  }
+
+  // { "xyz": [m, m, m], "rpy_deg": [roll, pitch, yaw] } (fixed axes, as in URDF).
+  Eigen::Isometry3d pose(const json& value, const std::string& where) const {
+    if (!value.is_object()) fail(where, "must be an object with \"xyz\" and \"rpy_deg\", not " + value.dump());
+    known_keys(value, where, {"xyz", "rpy_deg"});
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    if (value.contains("xyz")) t.translation() = vector3(value["xyz"], where + ".xyz");
+    if (value.contains("rpy_deg")) {
+      const Eigen::Vector3d r = vector3(value["rpy_deg"], where + ".rpy_deg") * (std::numbers::pi / 180.0);
+      t.linear() =
+          (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
+    }
+    return t;
+  }
+
+  // Six joint angles in degrees, within the robot's limits.
+  robot::Joints joints_deg(const json& value, const std::string& where, const robot::RobotModel& model) const {
+    if (!value.is_array() || value.size() != robot::kJoints)
+      fail(where, "must be a list of 6 angles in degrees, not " + value.dump());
+    robot::Joints q;
+    for (std::size_t k = 0; k < robot::kJoints; ++k) {
+      if (!value[k].is_number()) fail(where, "must be a list of 6 angles in degrees, not " + value.dump());
+      q[k] = value[k].get<double>() * std::numbers::pi / 180.0;
+      const robot::UrdfJoint& j = model.joints[k];
+      if (q[k] < j.lower || q[k] > j.upper) {
+        fail(where, "joint " + std::to_string(k + 1) + " = " + value[k].dump() + " deg is outside the " + model.type +
+                        "'s limits " + degrees(j.lower) + ".." + degrees(j.upper));
+      }
+    }
+    return q;
+  }
+
+  static std::string degrees(double rad) {
+    std::ostringstream s;
+    s << rad * 180.0 / std::numbers::pi;
+    return s.str();
+  }
+
   void known_keys(const json& object, const std::string& where, std::initializer_list<const char*> keys) const {
     for (const auto& [key, value] : object.items()) {
       bool known = false;
@@ -57,7 +112,41 @@ class Reader {
   std::string name_;
 };
 
+std::string known_robot_types() {
+  std::string out;
+  for (const std::string& t : robot::robot_types()) out += (out.empty() ? "" : ", ") + t;
+  return out;
+}
+
+// Robot k of n of the default layout: facing the plate centre from 0.55 m, the
+// first from -x, the second from +x, more spread around it.
+Eigen::Isometry3d default_base(std::size_t k, std::size_t n, const Eigen::Isometry3d& plate) {
+  const double angle = n <= 2 ? std::numbers::pi * static_cast<double>(k)
+                              : 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = plate.translation() - 0.55 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+  base.translation().z() = 0;
+  base.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return base;
+}
+
+robot::Joints default_home(const robot::RobotModel& model) {
+  // KUKA arms wait with the tool pointing down above the work; the UR5 at its own home.
+  if (model.opw) return {0, -std::numbers::pi / 2, std::numbers::pi / 2, 0, std::numbers::pi / 2, 0};
+  return model.home;
+}
+
+Eigen::Isometry3d default_plate() {
+  Eigen::Isometry3d plate = Eigen::Isometry3d::Identity();
+  plate.translation() = Eigen::Vector3d(0.55, 0, 0);
+  return plate;
+}
+
 }  // namespace
+
+Eigen::Isometry3d GripperSpec::tcp() const {
+  return mount * Eigen::Translation3d(0, 0, jaw_height + fingers.length - fingers.grip_depth);
+}
 
 CellDescription parse_cell(const std::string& text, const std::string& name) {
   json doc;
@@ -75,6 +164,20 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
     r.fail("schema", "must be \"fabplan.cell/1\", not " + doc["schema"].dump());
   }
   CellDescription cell;
+  cell.plate = doc.contains("plate") ? r.pose(doc["plate"], "plate") : default_plate();
+  if (doc.contains("overrides")) {
+    const json& o = doc["overrides"];
+    if (!o.is_object()) r.fail("overrides", "must be an object");
+    r.known_keys(o, "overrides", {"lin_speed", "lin_acceleration", "approach", "clearance"});
+    if (o.contains("lin_speed")) cell.motion.lin_speed = r.positive(o["lin_speed"], "overrides.lin_speed");
+    if (o.contains("lin_acceleration")) {
+      cell.motion.lin_acceleration = r.positive(o["lin_acceleration"], "overrides.lin_acceleration");
+    }
+    if (o.contains("approach")) cell.motion.approach = r.positive(o["approach"], "overrides.approach");
+    if (o.contains("clearance")) cell.motion.clearance = r.positive(o["clearance"], "overrides.clearance");
+  }
+  const json homes = doc.contains("homes") ? doc["homes"] : json::object();
+  if (!homes.is_object()) r.fail("homes", "must be an object of named joint poses");
   std::set<std::string> names;
   auto unique = [&](const std::string& n, const std::string& where) {
     if (!names.insert(n).second) r.fail(where, "the name \"" + n + "\" is used twice");
@@ -87,9 +190,28 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
     const json& robot = robots[k];
     if (!robot.is_object()) r.fail(where, "must be an object");
     r.known_keys(robot, where, {"name", "type", "gripper", "base", "home", "speed", "acceleration"});
-    const std::string robot_name = r.text(r.member(robot, where, "name"), where + ".name");
-    unique(robot_name, where + ".name");
-    if (robot.contains("type")) (void)r.text(robot["type"], where + ".type");
+    RobotSpec rs;
+    rs.name = r.text(r.member(robot, where, "name"), where + ".name");
+    unique(rs.name, where + ".name");
+    const std::string type = robot.contains("type") ? r.text(robot["type"], where + ".type") : "kr6_r900_sixx";
+    auto model = robot::make_robot_model(type);
+    if (!model) r.fail(where + ".type", "unknown robot type \"" + type + "\" (known: " + known_robot_types() + ")");
+    rs.model = *model;
+    rs.base =
+        robot.contains("base") ? r.pose(robot["base"], where + ".base") : default_base(k, robots.size(), cell.plate);
+    rs.home = default_home(rs.model);
+    if (robot.contains("home")) {
+      const json& h = robot["home"];
+      if (h.is_string()) {
+        const auto named = homes.find(h.get<std::string>());
+        if (named == homes.end()) r.fail(where + ".home", "no home pose named " + h.dump() + " in \"homes\"");
+        rs.home = r.joints_deg(*named, "homes." + h.get<std::string>(), rs.model);
+      } else {
+        rs.home = r.joints_deg(h, where + ".home", rs.model);
+      }
+    }
+    if (robot.contains("speed")) rs.speed = r.fraction(robot["speed"], where + ".speed");
+    if (robot.contains("acceleration")) rs.acceleration = r.fraction(robot["acceleration"], where + ".acceleration");
     const json& g = r.member(robot, where, "gripper");
     const std::string gw = where + ".gripper";
     if (!g.is_object()) r.fail(gw, "must be an object");
@@ -100,12 +222,30 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
     if (g.contains("type")) spec.type = r.text(g["type"], gw + ".type");
     if (spec.type != "wsg50") r.fail(gw + ".type", "unknown gripper type \"" + spec.type + "\" (known: wsg50)");
     if (g.contains("max_opening_mm")) spec.max_opening_mm = r.positive(g["max_opening_mm"], gw + ".max_opening_mm");
+    if (spec.max_opening_mm > 110) {
+      r.fail(gw + ".max_opening_mm", "the WSG 50-110 opens at most 110 mm, not " + g["max_opening_mm"].dump());
+    }
     if (g.contains("finger_strip_cells")) {
       spec.finger_strip_cells = r.whole(g["finger_strip_cells"], gw + ".finger_strip_cells", 1);
     }
+    if (g.contains("mount")) spec.mount = r.pose(g["mount"], gw + ".mount");
+    if (g.contains("fingers")) {
+      const json& f = g["fingers"];
+      const std::string fw = gw + ".fingers";
+      if (!f.is_object()) r.fail(fw, "must be an object");
+      r.known_keys(f, fw, {"length", "width", "thickness", "grip_depth"});
+      if (f.contains("length")) spec.fingers.length = r.positive(f["length"], fw + ".length");
+      if (f.contains("width")) spec.fingers.width = r.positive(f["width"], fw + ".width");
+      if (f.contains("thickness")) spec.fingers.thickness = r.positive(f["thickness"], fw + ".thickness");
+      if (f.contains("grip_depth")) spec.fingers.grip_depth = r.positive(f["grip_depth"], fw + ".grip_depth");
+      if (spec.fingers.grip_depth >= spec.fingers.length) {
+        r.fail(fw + ".grip_depth", "must be shorter than the fingers (" + f.value("length", json(0.06)).dump() + ")");
+      }
+    }
     const auto robot_id = static_cast<ManipulatorId>(cell.manipulators.size());
-    cell.manipulators.push_back(Manipulator{robot_name, ManipulatorKind::kRobot, kNoManipulator});
+    cell.manipulators.push_back(Manipulator{rs.name, ManipulatorKind::kRobot, kNoManipulator});
     cell.manipulators.push_back(Manipulator{spec.name, ManipulatorKind::kGripper, robot_id});
+    cell.robots.push_back(std::move(rs));
     cell.grippers.push_back(spec);
   }
   if (doc.contains("feeders")) {
@@ -122,10 +262,23 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
       spec.part = r.text(r.member(f, where, "part"), where + ".part");
       spec.colour = r.whole(r.member(f, where, "color"), where + ".color", 0);
       if (f.contains("count") && !f["count"].is_null()) spec.count = r.whole(f["count"], where + ".count", 0);
+      // Default: a row of magazines beside the plate on the -y side.
+      spec.pose = Eigen::Isometry3d::Identity();
+      spec.pose.translation() = cell.plate * Eigen::Vector3d(-0.15 + 0.08 * static_cast<double>(k), -0.26, 0);
+      if (f.contains("pose")) spec.pose = r.pose(f["pose"], where + ".pose");
       cell.feeders.push_back(spec);
     }
   }
   return cell;
+}
+
+CellDescription default_cell_description(int robots) {
+  std::string text = R"({"schema": "fabplan.cell/1", "robots": [)";
+  for (int k = 1; k <= robots; ++k) {
+    text += (k > 1 ? "," : "") + std::string(R"({"name": "robot)") + std::to_string(k) +
+            R"(", "gripper": {"name": "gripper)" + std::to_string(k) + R"("}})";
+  }
+  return parse_cell(text + "]}", "the built-in cell");
 }
 
 CellDescription read_cell_file(const std::string& path) {

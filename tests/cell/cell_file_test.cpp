@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "core/input_error.hpp"
 
 namespace fabplan::cell {
@@ -57,6 +59,71 @@ TEST(CellFile, BadValuesNameTheKeyTheValueAndWhy) {
                          "feeders":[{"name":"f","part":"3011.dat","color":4,"count":-1}]})"),
             "cell.json: feeders[0].count: must be a whole number of at least 0, not -1");
   EXPECT_NE(error_of("{\n\"schema\": \n}").find("cell.json:3: not valid JSON"), std::string::npos);
+}
+
+TEST(CellFile, RobotTypesPosesHomesAndOverrides) {
+  const CellDescription cell = parse_cell(R"({
+    "schema": "fabplan.cell/1",
+    "plate": { "xyz": [0.5, 0.1, 0.02], "rpy_deg": [0, 0, 90] },
+    "homes": { "up": [0, -90, 90, 0, 0, 0] },
+    "overrides": { "lin_speed": 0.1, "approach": 0.04 },
+    "robots": [
+      { "name": "a", "type": "kr6_r700_sixx", "base": { "xyz": [0, 0, 0.1] }, "home": "up", "speed": 0.5,
+        "gripper": { "name": "ga", "mount": { "rpy_deg": [0, 0, 45] }, "fingers": { "length": 0.05 } } },
+      { "name": "b", "type": "ur5", "home": [0, -90, 0, -90, 0, 0], "gripper": { "name": "gb" } }
+    ] })",
+                                          "cell.json");
+  ASSERT_EQ(cell.robots.size(), 2u);
+  EXPECT_EQ(cell.robots[0].model.type, "kr6_r700_sixx");
+  EXPECT_EQ(cell.robots[1].model.type, "ur5");
+  EXPECT_NEAR(cell.robots[0].base.translation().z(), 0.1, 1e-12);
+  EXPECT_NEAR(cell.robots[0].home[4], 0.0, 1e-12);
+  EXPECT_NEAR(cell.robots[1].home[1], -std::numbers::pi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(cell.robots[0].speed, 0.5);
+  EXPECT_DOUBLE_EQ(cell.motion.lin_speed, 0.1);
+  EXPECT_DOUBLE_EQ(cell.motion.approach, 0.04);
+  EXPECT_NEAR(cell.plate.translation().y(), 0.1, 1e-12);
+  EXPECT_NEAR(cell.plate.linear()(1, 0), 1.0, 1e-12);  // turned 90 degrees about z
+  // TCP: jaw face 72.5 mm + 50 mm fingers - 8 mm grip depth along the mount's z.
+  EXPECT_NEAR(cell.grippers[0].tcp().translation().z(), 0.0725 + 0.05 - 0.008, 1e-12);
+  // The second robot, without a base, faces the plate from the other side.
+  EXPECT_NEAR(cell.robots[1].base.translation().x(), 0.5 + 0.55, 1e-12);
+}
+
+TEST(CellFile, DefaultCellIsThePapers) {
+  const CellDescription one = default_cell_description(1);
+  ASSERT_EQ(one.robots.size(), 1u);
+  EXPECT_EQ(one.robots[0].model.type, "kr6_r900_sixx");
+  EXPECT_EQ(one.grippers[0].type, "wsg50");
+  EXPECT_EQ(one.manipulators[0].name, "robot1");
+  EXPECT_EQ(one.manipulators[1].name, "gripper1");
+  EXPECT_NEAR(one.plate.translation().x(), 0.55, 1e-12);
+  const CellDescription two = default_cell_description(2);
+  EXPECT_NEAR(two.robots[1].base.translation().x(), 1.1, 1e-12);
+  EXPECT_NEAR(two.robots[1].base.linear()(0, 0), -1.0, 1e-12);
+}
+
+TEST(CellFile, BadRobotValuesNameTheKeyTheValueAndWhy) {
+  auto robot = [](const std::string& fields) {
+    return error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g"},)" + fields + "}]}");
+  };
+  EXPECT_EQ(robot(R"("type":"kr16")"),
+            "cell.json: robots[0].type: unknown robot type \"kr16\" (known: kr6_r900_sixx, kr6_r700_sixx, ur5)");
+  EXPECT_EQ(robot(R"("base":{"xyz":[1,2]})"), "cell.json: robots[0].base.xyz: must be a list of 3 numbers, not [1,2]");
+  EXPECT_EQ(robot(R"("base":{"xzy":[1,2,3]})"), "cell.json: robots[0].base: unknown key \"xzy\"");
+  EXPECT_EQ(robot(R"("home":[0,-200,90,0,0,0])"),
+            "cell.json: robots[0].home: joint 2 = -200 deg is outside the kr6_r900_sixx's limits -190..45");
+  EXPECT_EQ(robot(R"("home":"park")"), "cell.json: robots[0].home: no home pose named \"park\" in \"homes\"");
+  EXPECT_EQ(robot(R"("speed":1.5)"), "cell.json: robots[0].speed: must be a number in (0, 1], not 1.5");
+  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g",
+                         "fingers":{"length":0.005}}}]})"),
+            "cell.json: robots[0].gripper.fingers.grip_depth: must be shorter than the fingers (0.005)");
+  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","plate":[0,0,0],"robots":[{"name":"a","gripper":{"name":"g"}}]})"),
+            "cell.json: plate: must be an object with \"xyz\" and \"rpy_deg\", not [0,0,0]");
+  EXPECT_EQ(
+      error_of(
+          R"({"schema":"fabplan.cell/1","overrides":{"lin_speed":-1},"robots":[{"name":"a","gripper":{"name":"g"}}]})"),
+      "cell.json: overrides.lin_speed: must be a positive number, not -1");
 }
 
 }  // namespace
