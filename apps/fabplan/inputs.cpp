@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "core/input_error.hpp"
 #include "duplo/builtin_models.hpp"
 #include "duplo/scatter.hpp"
@@ -101,6 +103,60 @@ Inputs load_inputs(const InputOptions& options) {
   }
   in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return in;
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read the file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the offset of the error; turn it into a line for the message.
+    std::ifstream again(path, std::ios::binary);
+    int line = 1;
+    std::size_t offset = 0;
+    for (char c; offset + 1 < e.byte && again.get(c); ++offset) line += c == '\n';
+    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
+                          const std::optional<std::string>& parts_file) {
+  if (!plan.is_object() || plan.value("schema", std::string()) != "fabplan.plan/1") {
+    throw InputError(plan_path, 0, "schema: must be \"fabplan.plan/1\"");
+  }
+  if (plan.value("status", std::string()) != "solved") {
+    throw InputError(plan_path, 0,
+                     "status: the plan is not solved (" + plan.value("status", nlohmann::json()).dump() + ")");
+  }
+  PlanScene out;
+  out.catalogue = duplo::PartCatalogue::builtin();
+  if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(read_text(*parts_file), *parts_file));
+  if (plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string()) {
+    out.scene = duplo::make_scene_layout(
+        duplo::parse_ldraw(plan["scene_ldraw"].get<std::string>(), plan_path + " (scene_ldraw)"), out.catalogue);
+    return out;
+  }
+  if (!plan.contains("scene_file") || !plan["scene_file"].is_string()) {
+    throw InputError(plan_path, 0, "scene_file: the plan names no scene and carries no scene_ldraw");
+  }
+  std::string scene = plan["scene_file"].get<std::string>();
+  std::error_code ec;
+  if (scene[0] != '@' && !std::filesystem::is_regular_file(scene, ec)) {
+    const std::filesystem::path beside = std::filesystem::path(plan_path).parent_path() / scene;
+    if (std::filesystem::is_regular_file(beside, ec)) scene = beside.string();
+  }
+  out.scene = duplo::make_scene_layout(read_model(scene), out.catalogue);
+  return out;
+}
+
+cell::CellDescription plan_cell(const nlohmann::json& plan, const std::string& cell_file) {
+  if (!cell_file.empty()) return cell::read_cell_file(cell_file);
+  int robots = 0;
+  if (plan.contains("cell") && plan["cell"].contains("manipulators")) {
+    for (const auto& m : plan["cell"]["manipulators"]) robots += m.value("kind", std::string()) == "robot";
+  }
+  return cell::default_cell_description(std::max(1, robots));
 }
 
 }  // namespace fabplan::app

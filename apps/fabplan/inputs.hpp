@@ -9,6 +9,9 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
+#include "cell/cell_file.hpp"
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
@@ -38,5 +41,20 @@ struct Inputs {
 
 [[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
+
+// A JSON file; InputError with the line when it does not parse.
+[[nodiscard]] nlohmann::json read_json_file(const std::string& path);
+
+// The scene a plan file starts from (the plan's own scene_ldraw when it carries
+// one; a relative scene_file from the working folder, else from the plan's).
+struct PlanScene {
+  duplo::PartCatalogue catalogue;
+  duplo::Layout scene;
+};
+[[nodiscard]] PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
+                                        const std::optional<std::string>& parts_file);
+
+// The cell a plan runs in: the file, or the default cell with as many robots as the plan's cell has.
+[[nodiscard]] cell::CellDescription plan_cell(const nlohmann::json& plan, const std::string& cell_file);
 
 }  // namespace fabplan::app

@@ -23,23 +23,8 @@ struct ValidateArgs {
   std::optional<std::string> parts_file;
 };
 
-nlohmann::json read_plan(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the offset of the error; turn it into a line for the message.
-    std::ifstream again(path, std::ios::binary);
-    int line = 1;
-    std::size_t offset = 0;
-    for (char c; offset + 1 < e.byte && again.get(c); ++offset) line += c == '\n';
-    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
-  }
-}
-
 int run_validate(const ValidateArgs& a) {
-  const nlohmann::json plan = read_plan(a.plan);
+  const nlohmann::json plan = read_json_file(a.plan);
   InputOptions options;
   options.goal = a.goal;
   options.parts_file = a.parts_file;

@@ -17,7 +17,7 @@
 //                 "gripper": { "name": "left-gripper", "type": "wsg50",
 //                              "max_opening_mm": 110, "finger_strip_cells": 1,
 //                              "mount": { "xyz": [0, 0, 0], "rpy_deg": [0, 0, 0] },
-//                              "fingers": { "length": 0.06, "width": 0.02, "thickness": 0.01 } } } ],
+//                              "fingers": { "length": 0.10, "width": 0.02, "thickness": 0.01 } } } ],
 //   "feeders": [ { "name": "red-2x4", "part": "3011.dat", "color": 4, "count": null } ]
 // }
 
@@ -33,7 +33,7 @@ namespace fabplan::cell {
 
 // Parallel-jaw fingers; the tool centre point lies between the jaws, `grip_depth` above the finger tips.
 struct FingerSpec {
-  double length = 0.06;       // m, from the jaw mounting face to the tip
+  double length = 0.10;       // m, jaw face to tip: long enough to keep the body over standing bricks
   double width = 0.02;        // m, across the jaw axis
   double thickness = 0.01;    // m, along the jaw axis
   double grip_depth = 0.008;  // m, tip below the TCP

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -687,6 +688,99 @@ TEST_F(Cli, CellFileNamesRobotsAndFeeders) {
   EXPECT_EQ(v.status, kExitSolved) << show(v);
   const Result bad = fabplan({"plan", "--cell", kData + "/e2e/malformed_plan.json"});
   EXPECT_EQ(bad.status, kExitBadInput) << show(bad);
+}
+
+// ---- The robot cell: simulate (docs/timeline-format.md) ----
+
+// Forward kinematics the way a viewer does it, from the timeline's URDF joints:
+// cell <- TCP of robot `r` at joint values q.
+Eigen::Isometry3d timeline_tcp(const json& robot, const std::vector<double>& q) {
+  auto frame = [](const json& m) {
+    Eigen::Matrix4d t;
+    for (int k = 0; k < 16; ++k) t(k / 4, k % 4) = m[static_cast<std::size_t>(k)].get<double>();
+    return Eigen::Isometry3d(t);
+  };
+  Eigen::Isometry3d t = frame(robot["base"]);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const json& j = robot["joints"][k];
+    const Eigen::Vector3d xyz(j["origin_xyz"][0].get<double>(), j["origin_xyz"][1].get<double>(),
+                              j["origin_xyz"][2].get<double>());
+    const Eigen::Vector3d rpy(j["origin_rpy"][0].get<double>(), j["origin_rpy"][1].get<double>(),
+                              j["origin_rpy"][2].get<double>());
+    const Eigen::Vector3d axis(j["axis"][0].get<double>(), j["axis"][1].get<double>(), j["axis"][2].get<double>());
+    t = t * Eigen::Translation3d(xyz) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()) *
+        Eigen::AngleAxisd(q[k], axis);
+  }
+  return t * frame(robot["flange"]) * frame(robot["tcp"]);
+}
+
+// The joint values of a track at time t (samples are kept at motion boundaries, so grip times are samples).
+std::vector<double> track_at(const json& track, double t) {
+  const json& times = track["t"];
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (std::abs(times[k].get<double>() - t) < std::abs(times[best].get<double>() - t)) best = k;
+  }
+  return track["q"][best].get<std::vector<double>>();
+}
+
+TEST_F(Cli, SimulateHouseWritesATimelineWhoseJointsReachThePlacedBricks) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  const Result r = fabplan({"simulate", path("plan.json"), "--json", "timeline.json"});
+  const json tl = read_json("timeline.json");
+  ASSERT_EQ(r.status, tl["issues"].empty() ? kExitSolved : kExitPlanInvalid) << show(r);
+  EXPECT_NE(r.out.find("Cycle time: "), std::string::npos) << show(r);
+  EXPECT_EQ(tl["schema"], "fabplan.timeline/1");
+  ASSERT_EQ(tl["robots"].size(), 1u);
+  EXPECT_EQ(tl["robots"][0]["type"], "kr6_r900_sixx");
+  EXPECT_EQ(tl["robots"][0]["gripper"]["type"], "wsg50");
+  ASSERT_EQ(tl["steps"].size(), 52u);
+  // Samples: increasing times, at most 0.04 s apart while moving, the whole plan covered.
+  const json& track = tl["tracks"][0];
+  ASSERT_EQ(track["t"].size(), track["q"].size());
+  ASSERT_EQ(track["t"].size(), track["opening"].size());
+  for (std::size_t k = 1; k < track["t"].size(); ++k)
+    ASSERT_GT(track["t"][k].get<double>(), track["t"][k - 1].get<double>());
+  const double cycle = tl["cycle_time"].get<double>();
+  EXPECT_NEAR(track["t"].back().get<double>(), cycle, 1e-9);
+  EXPECT_DOUBLE_EQ(tl["makespan"].get<double>(), cycle);      // one robot
+  EXPECT_GT(cycle, tl["steps"].back()["end"].get<double>());  // the way home after the last step
+  // At each place's grip time the TCP is where the plan puts the brick (x, y of its centre),
+  // with the plate frame of the timeline: LDraw (x, y, z) LDU -> 0.0004 (x, z, -y).
+  const json plan = read_json("plan.json");
+  Eigen::Matrix4d pf;
+  for (int k = 0; k < 16; ++k) pf(k / 4, k % 4) = tl["plate"]["frame"][static_cast<std::size_t>(k)].get<double>();
+  const Eigen::Isometry3d cell_from_plate(pf);
+  int places = 0;
+  for (std::size_t k = 0; k < plan["steps"].size(); ++k) {
+    const json& step = plan["steps"][k];
+    if (step["action"] != "place") continue;
+    const json& pos = step["poses"][step["grip"]["part"].get<std::string>()]["position"];
+    const Eigen::Vector3d brick =
+        0.0004 * Eigen::Vector3d(pos[0].get<double>(), pos[2].get<double>(), -pos[1].get<double>());
+    const Eigen::Vector3d tcp =
+        cell_from_plate.inverse() *
+        timeline_tcp(tl["robots"][0], track_at(track, tl["steps"][k]["grip"].get<double>())).translation();
+    EXPECT_NEAR(tcp.x(), brick.x(), 1e-4) << "step " << k + 1;
+    EXPECT_NEAR(tcp.y(), brick.y(), 1e-4) << "step " << k + 1;
+    EXPECT_LT(tcp.z(), brick.z()) << "step " << k + 1 << ": the TCP is between the jaws, below the brick's top";
+    EXPECT_GT(tcp.z(), brick.z() - 0.0192) << "step " << k + 1;
+    ++places;
+  }
+  EXPECT_EQ(places, 26);
+}
+
+TEST_F(Cli, SimulateBadInputExitsTwenty) {
+  EXPECT_EQ(fabplan({"simulate", path("missing.json")}).status, kExitBadInput);
+  ASSERT_EQ(fabplan({"plan", "-q", "--robots", "2", "--json", "plan.json"}).status, kExitSolved);
+  {
+    std::ofstream cell(path("cell.json"));
+    cell << R"({"schema": "fabplan.cell/1", "robots": [{"name": "left", "gripper": {"name": "lg"}}]})";
+  }
+  const Result r = fabplan({"simulate", path("plan.json"), "--cell", path("cell.json")});
+  EXPECT_EQ(r.status, kExitBadInput) << show(r);
+  EXPECT_NE(r.err.find("is a robot or gripper of the cell"), std::string::npos) << show(r);
 }
 
 }  // namespace

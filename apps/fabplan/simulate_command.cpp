@@ -1,0 +1,78 @@
+// fabplan simulate: execute a plan in the robot cell and write the timeline
+// (docs/timeline-format.md): reach, joint limits and speeds, collisions of the
+// gripper and held parts with standing parts, the cycle time, and with
+// several robots the makespan of the parallel schedule.
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/input_error.hpp"
+#include "exit_codes.hpp"
+#include "inputs.hpp"
+#include "sim/simulation.hpp"
+
+namespace fabplan::app {
+namespace {
+
+struct SimulateArgs {
+  std::string plan;
+  std::string cell_file;
+  std::string json_path;
+  std::string plan_out;
+  std::optional<std::string> parts_file;
+};
+
+void write_json(const std::string& path, const nlohmann::json& doc) {
+  if (path == "-") {
+    std::cout << doc.dump() << "\n";
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path, 0, "cannot write the file");
+  out << doc.dump() << "\n";
+}
+
+int run_simulate(const SimulateArgs& a) {
+  nlohmann::json plan = read_json_file(a.plan);
+  const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
+  const cell::CellDescription cell = plan_cell(plan, a.cell_file);
+  const sim::Simulation simulation = sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell);
+  std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
+  const cell::Execution& e = simulation.execution;
+  text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
+       << " robot(s)" << (a.cell_file.empty() ? " (built-in cell)" : " (cell " + a.cell_file + ")") << "\n";
+  for (const cell::Issue& i : e.issues) text << "  step " << i.step << ": " << i.what << "\n";
+  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.cycle_time << " s (steps one after the other).\n";
+  if (cell.robots.size() > 1) {
+    text << "Makespan: " << e.makespan << " s with " << cell.robots.size() << " robots in parallel ("
+         << std::setprecision(3) << e.makespan / e.cycle_time << " of the cycle time).\n";
+  }
+  text << "Issues: " << e.issues.size() << ".\n";
+  if (!a.json_path.empty()) write_json(a.json_path, sim::timeline_to_json(simulation, cell, a.plan, a.cell_file));
+  if (!a.plan_out.empty()) {
+    sim::add_schedule(plan, simulation);
+    write_json(a.plan_out, plan);
+  }
+  return e.issues.empty() ? kExitSolved : kExitPlanInvalid;
+}
+
+}  // namespace
+
+Command add_simulate_command(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "simulate",
+      "execute a plan in the robot cell: timeline, cycle time, reach and collision checks (exit 1 on issues)");
+  sub->add_option("plan", args->plan, "plan file (fabplan.plan/1)")->required();
+  sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1); default: the paper's cell");
+  sub->add_option("--json", args->json_path, "write the timeline (fabplan.timeline/1) here, '-' for standard output");
+  sub->add_option("--plan-out", args->plan_out, "write the plan with the schedule (start_s, end_s per step) here");
+  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
+  return [args] { return run_simulate(*args); };
+}
+
+}  // namespace fabplan::app

@@ -1,0 +1,84 @@
+#pragma once
+// Simulated execution of a plan in a cell, domain-neutral: each step is a job
+// for one robot (grasp or release at a tool pose, with the held parts as boxes),
+// turned into motions — a synchronous point-to-point move to a pose above the
+// contact pose, a straight move down, the jaws closing or opening, a straight
+// move up — timed with trapezoids, checked for reach, joint limits and joint
+// speeds along the straight moves, and for collisions of fingers, gripper body
+// and held parts with what is standing. Jobs are then scheduled: one after the
+// other (the cycle time), and with several robots in parallel where their
+// zones of the plate do not overlap (the makespan).
+//
+// All poses here are in the plate frame P (the frame of the plan's poses,
+// z up, metres); `cell_from_plate` places it in the cell.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "cell/cell_file.hpp"
+#include "robot/kinematics.hpp"
+
+namespace fabplan::cell {
+
+// An oriented box: pose of its centre, half extents along its axes.
+struct Box {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+};
+[[nodiscard]] bool overlap(const Box& a, const Box& b);
+
+struct Job {
+  int index = 0;          // the plan's step index
+  std::string action;     // "pick" (jaws close at the contact pose) or "place" (they open)
+  std::size_t robot = 0;  // index into CellDescription::robots
+  std::vector<std::string> parts;
+  std::vector<Eigen::Isometry3d> tcp_candidates;  // contact poses, equivalent for the task, in preference order
+  double grip_width = 0;                          // m, jaw opening on the part
+  // The moving parts relative to the TCP (held after a pick, before a place), per contact candidate.
+  std::vector<std::vector<Box>> held;
+  std::vector<Box> standing;  // everything else standing during the step, in P (the plate included)
+};
+
+struct StepTiming {
+  int index = 0;
+  std::string action;
+  std::size_t robot = 0;
+  std::vector<std::string> parts;
+  double start = 0, grip = 0, end = 0;
+};
+
+struct Track {
+  std::size_t robot = 0;
+  std::vector<double> t;
+  std::vector<robot::Joints> q;
+  std::vector<double> opening;
+};
+
+struct Issue {
+  int step = 0;  // plan index, 0 for the whole run
+  std::string what;
+};
+
+struct Execution {
+  std::vector<StepTiming> sequential;  // steps one after the other
+  std::vector<StepTiming> parallel;    // several robots at once (== sequential with one robot)
+  std::vector<Track> tracks;           // sampled along the parallel schedule
+  double cycle_time = 0;
+  double makespan = 0;
+  std::vector<Issue> issues;  // unreachable poses, joint speeds, collisions
+};
+
+struct ExecutionOptions {
+  double sample_period = 0.04;  // s between timeline samples
+  double check_period = 0.01;   // s between collision and joint checks
+  double pre_open = 0.012;      // m the jaws open beyond the part before closing on it
+};
+
+[[nodiscard]] Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+                                const std::vector<Job>& jobs, const ExecutionOptions& options = {});
+
+// Finger, body and held-part boxes of a gripper at a TCP pose with a jaw opening (for tests and the checks).
+void gripper_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out);
+
+}  // namespace fabplan::cell

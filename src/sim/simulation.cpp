@@ -1,0 +1,281 @@
+#include "sim/simulation.hpp"
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "core/input_error.hpp"
+
+namespace fabplan::sim {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kMetresPerLdu = 0.0004;
+constexpr double kLevel = 0.0096;       // m per DUPLO level
+constexpr double kHalfStud = 0.008;     // m, half the 16 mm pitch
+constexpr double kPlay = 0.0001;        // m a brick is smaller than its cells on each side
+constexpr double kContactGap = 0.0005;  // m standing boxes shrink by, so that touching is no collision
+
+// LDraw (y down) to the plate frame (z up): (x, y, z) -> (x, z, -y).
+Eigen::Matrix3d ldraw_to_plate() {
+  Eigen::Matrix3d m;
+  m << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  return m;
+}
+
+struct PartState {
+  const duplo::PartShape* shape = nullptr;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // P <- part origin (top centre of the body)
+  bool standing = true;
+};
+
+cell::Box body_box(const PartState& p, double shrink) {
+  const double h = p.shape->height_levels * kLevel;
+  cell::Box b;
+  b.pose = p.pose * Eigen::Translation3d(0, 0, -h / 2);
+  b.half = Eigen::Vector3d(p.shape->studs_x * kHalfStud - kPlay - shrink, p.shape->studs_z * kHalfStud - kPlay - shrink,
+                           h / 2 - shrink);
+  return b;
+}
+
+Eigen::Isometry3d read_ldraw_pose(const json& pose, const std::string& where, const std::string& name) {
+  const json& pos = pose.at("position");
+  const json& mat = pose.at("matrix");
+  if (!pos.is_array() || pos.size() != 3 || !mat.is_array() || mat.size() != 9) {
+    throw InputError(name, 0, where + ": a pose needs a position of 3 and a matrix of 9 numbers");
+  }
+  std::array<double, 3> p{};
+  std::array<double, 9> m{};
+  for (std::size_t k = 0; k < 3; ++k) p[k] = pos[k].get<double>();
+  for (std::size_t k = 0; k < 9; ++k) m[k] = mat[k].get<double>();
+  return plate_frame_pose(p, m);
+}
+
+json matrix_json(const Eigen::Isometry3d& t) {
+  json out = json::array();
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) out.push_back(t.matrix()(i, j));
+  }
+  return out;
+}
+
+json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// The two contact poses of the jaws on `gripped` (the jaw axis either way round) and the held
+// parts relative to each.
+void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts, const std::string& gripped,
+                  const std::string& axis, double grip_depth) {
+  const PartState& g = parts.at(gripped);
+  const Eigen::Vector3d extent = g.pose.linear().cwiseAbs() * body_box(g, 0).half;
+  const bool along_x = axis == "x";
+  job.grip_width = 2 * (along_x ? extent.x() : extent.y());
+  const double h = g.shape->height_levels * kLevel;
+  const double below_top = std::max(0.002, std::min(h / 2, h - grip_depth - 0.001));
+  for (double turn : {0.0, 1.0}) {
+    const double yaw = (along_x ? 0.0 : std::numbers::pi / 2) + turn * std::numbers::pi;
+    const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0);
+    const Eigen::Vector3d z(0, 0, -1);
+    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+    tcp.linear().col(0) = x;
+    tcp.linear().col(1) = z.cross(x);
+    tcp.linear().col(2) = z;
+    tcp.translation() = g.pose.translation() - Eigen::Vector3d(0, 0, below_top);
+    job.tcp_candidates.push_back(tcp);
+    std::vector<cell::Box> held;
+    for (const std::string& id : job.parts) {
+      const cell::Box b = body_box(parts.at(id), 0);
+      held.push_back(cell::Box{tcp.inverse() * b.pose, b.half});
+    }
+    job.held.push_back(std::move(held));
+  }
+}
+
+}  // namespace
+
+Eigen::Isometry3d plate_frame_pose(const std::array<double, 3>& position, const std::array<double, 9>& matrix) {
+  const Eigen::Matrix3d m = ldraw_to_plate();
+  Eigen::Matrix3d r;
+  r << matrix[0], matrix[1], matrix[2], matrix[3], matrix[4], matrix[5], matrix[6], matrix[7], matrix[8];
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = m * r * m.transpose();
+  t.translation() = kMetresPerLdu * (m * Eigen::Vector3d(position[0], position[1], position[2]));
+  return t;
+}
+
+Simulation simulate_plan(const json& plan, const std::string& name, const duplo::Layout& scene,
+                         const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell) {
+  Simulation sim;
+  const Eigen::Isometry3d plate = plate_frame_pose(scene.plate.position, scene.plate.matrix);
+  sim.cell_from_plate = cell.plate * plate.inverse();
+  const Eigen::Isometry3d plate_from_cell = sim.cell_from_plate.inverse();
+
+  std::map<std::string, PartState> parts;
+  for (const duplo::Brick& b : scene.bricks) {
+    const duplo::LdrawPose pose = duplo::to_ldraw_pose(scene.plate, *b.shape, b.pose);
+    parts[b.id] = PartState{b.shape, plate_frame_pose(pose.position, pose.matrix), true};
+  }
+  std::map<std::string, const duplo::PartShape*> shapes;
+  if (plan.contains("parts") && plan["parts"].is_array()) {
+    for (const json& p : plan["parts"]) {
+      if (const duplo::PartShape* s = catalogue.find(p.value("part", std::string()))) shapes[p.value("id", "")] = s;
+    }
+  }
+  std::map<std::string, std::size_t> robot_of;
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    robot_of[cell.robots[r].name] = r;
+    robot_of[cell.grippers[r].name] = r;
+  }
+  cell::Box plate_box;
+  plate_box.pose = plate * Eigen::Translation3d(0, 0, -0.005);
+  plate_box.half = Eigen::Vector3d(scene.plate.nx * kHalfStud - kContactGap, scene.plate.nz * kHalfStud - kContactGap,
+                                   0.005 - kContactGap);
+
+  const json& steps = plan.at("steps");
+  std::map<std::string, std::size_t> pick_of;  // gripped part -> job of its pick
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const json& step = steps[k];
+    const std::string where = "steps[" + std::to_string(k) + "]";
+    cell::Job job;
+    job.index = step.value("index", static_cast<int>(k) + 1);
+    job.action = step.value("action", std::string());
+    if (job.action != "pick" && job.action != "place") {
+      throw InputError(name, 0,
+                       where + ".action: must be \"pick\" or \"place\", not " + step.value("action", json()).dump());
+    }
+    bool assigned = false;
+    for (const json& m : step.at("manipulators")) {
+      const auto it = robot_of.find(m.get<std::string>());
+      if (it != robot_of.end()) {
+        job.robot = it->second;
+        assigned = true;
+        break;
+      }
+    }
+    if (!assigned) {
+      throw InputError(name, 0,
+                       where + ".manipulators: none of " + step.at("manipulators").dump() +
+                           " is a robot or gripper of the cell (use --cell or --robots)");
+    }
+    const std::string gripped = step.at("grip").at("part").get<std::string>();
+    const std::string axis = step.at("grip").value("axis", "x");
+    job.parts = step.at("parts").get<std::vector<std::string>>();
+    if (job.action == "pick" && step.contains("feeder")) {
+      // The feeder presents the part unturned at its pose (bottom centre).
+      const std::string feeder = step["feeder"].get<std::string>();
+      Eigen::Isometry3d at = plate_from_cell;
+      std::size_t index = 0;
+      for (; index < cell.feeders.size() && cell.feeders[index].name != feeder; ++index) {
+      }
+      if (index < cell.feeders.size()) {
+        at = plate_from_cell * cell.feeders[index].pose;
+      } else {
+        at = plate * Eigen::Translation3d(-0.15 + 0.08 * static_cast<double>(pick_of.size() % 4), -0.26, 0);
+      }
+      const auto shape = shapes.find(gripped);
+      if (shape == shapes.end()) throw InputError(name, 0, where + ": part " + gripped + " is not in the plan's parts");
+      at.translate(Eigen::Vector3d(0, 0, shape->second->height_levels * kLevel));
+      parts[gripped] = PartState{shape->second, at, true};
+    }
+    for (const std::string& id : job.parts) {
+      if (!parts.count(id)) throw InputError(name, 0, where + ".parts: no part " + id + " in the scene");
+    }
+    if (!parts.count(gripped)) throw InputError(name, 0, where + ".grip.part: no part " + gripped + " in the scene");
+    if (job.action == "place") {
+      if (!pick_of.count(gripped))
+        throw InputError(name, 0, where + ": places part " + gripped + " that no pick holds");
+      // The contact poses where the parts land (the step's axis tells how the jaws stand; a
+      // square part's matrix does not show a quarter turn).
+      std::map<std::string, PartState> landed;
+      for (const std::string& id : job.parts) {
+        landed[id] = parts[id];
+        landed[id].pose = read_ldraw_pose(step.at("poses").at(id), where + ".poses." + id, name);
+      }
+      add_contacts(job, landed, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
+    } else {
+      add_contacts(job, parts, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
+      pick_of[gripped] = sim.jobs.size();
+    }
+    for (const std::string& id : job.parts) parts[id].standing = false;
+    job.standing.push_back(plate_box);
+    for (const auto& [id, p] : parts) {
+      if (p.standing) job.standing.push_back(body_box(p, kContactGap));
+    }
+    if (job.action == "place") {
+      for (const std::string& id : job.parts) {
+        parts[id].pose = read_ldraw_pose(step.at("poses").at(id), where + ".poses." + id, name);
+        parts[id].standing = true;
+      }
+    }
+    sim.jobs.push_back(std::move(job));
+  }
+  sim.execution = cell::execute(cell, sim.cell_from_plate, sim.jobs);
+  return sim;
+}
+
+json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, const std::string& plan_file,
+                      const std::string& cell_file) {
+  json out;
+  out["schema"] = "fabplan.timeline/1";
+  out["plan_file"] = plan_file;
+  out["cell_file"] = cell_file.empty() ? json() : json(cell_file);
+  out["plate"] = {{"frame", matrix_json(sim.cell_from_plate)}};
+  json robots = json::array();
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    const cell::RobotSpec& spec = cell.robots[r];
+    json joints = json::array();
+    for (const robot::UrdfJoint& j : spec.model.joints) {
+      joints.push_back({{"name", j.name},
+                        {"origin_xyz", vector_json(j.origin_xyz)},
+                        {"origin_rpy", vector_json(j.origin_rpy)},
+                        {"axis", vector_json(j.axis)},
+                        {"lower", j.lower},
+                        {"upper", j.upper}});
+    }
+    robots.push_back({{"name", spec.name},
+                      {"type", spec.model.type},
+                      {"base", matrix_json(spec.base)},
+                      {"joints", joints},
+                      {"flange", matrix_json(spec.model.flange)},
+                      {"tcp", matrix_json(cell.grippers[r].tcp())},
+                      {"gripper",
+                       {{"name", cell.grippers[r].name},
+                        {"type", cell.grippers[r].type},
+                        {"max_opening", cell.grippers[r].max_opening_mm / 1000.0}}}});
+  }
+  out["robots"] = robots;
+  json tracks = json::array();
+  for (const cell::Track& t : sim.execution.tracks) {
+    json q = json::array();
+    for (const robot::Joints& j : t.q) q.push_back(j);
+    tracks.push_back({{"robot", cell.robots[t.robot].name}, {"t", t.t}, {"q", q}, {"opening", t.opening}});
+  }
+  out["tracks"] = tracks;
+  json steps = json::array();
+  for (const cell::StepTiming& s : sim.execution.parallel) {
+    steps.push_back({{"index", s.index},
+                     {"action", s.action},
+                     {"robot", cell.robots[s.robot].name},
+                     {"parts", s.parts},
+                     {"start", s.start},
+                     {"grip", s.grip},
+                     {"end", s.end}});
+  }
+  out["steps"] = steps;
+  out["cycle_time"] = sim.execution.cycle_time;
+  out["makespan"] = sim.execution.makespan;
+  json issues = json::array();
+  for (const cell::Issue& i : sim.execution.issues) issues.push_back({{"step", i.step}, {"what", i.what}});
+  out["issues"] = issues;
+  return out;
+}
+
+void add_schedule(json& plan, const Simulation& sim) {
+  json& steps = plan.at("steps");
+  for (std::size_t k = 0; k < steps.size() && k < sim.execution.parallel.size(); ++k) {
+    steps[k]["start_s"] = sim.execution.parallel[k].start;
+    steps[k]["end_s"] = sim.execution.parallel[k].end;
+  }
+}
+
+}  // namespace fabplan::sim

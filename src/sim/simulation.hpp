@@ -1,0 +1,40 @@
+#pragma once
+// A fabplan.plan/1 file executed in a robot cell: its steps become jobs for
+// cell::execute (tool poses from the DUPLO grid, held parts and standing parts
+// as boxes), and the result is written as a fabplan.timeline/1 file
+// (docs/timeline-format.md).
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "cell/cell_file.hpp"
+#include "cell/execution.hpp"
+#include "duplo/catalogue.hpp"
+#include "duplo/layout.hpp"
+
+namespace fabplan::sim {
+
+// The plate frame P of a plan (LDraw frame of its poses, z up, metres) from an LDraw pose.
+[[nodiscard]] Eigen::Isometry3d plate_frame_pose(const std::array<double, 3>& position,
+                                                 const std::array<double, 9>& matrix);
+
+struct Simulation {
+  Eigen::Isometry3d cell_from_plate = Eigen::Isometry3d::Identity();
+  std::vector<cell::Job> jobs;
+  cell::Execution execution;
+};
+
+// Throws InputError(plan_name, 0, "steps[3].manipulators: no robot named robot2 in the cell") for steps the
+// cell cannot run.
+[[nodiscard]] Simulation simulate_plan(const nlohmann::json& plan, const std::string& plan_name,
+                                       const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
+                                       const cell::CellDescription& cell);
+
+[[nodiscard]] nlohmann::json timeline_to_json(const Simulation& simulation, const cell::CellDescription& cell,
+                                              const std::string& plan_file, const std::string& cell_file);
+
+// The plan with "start_s" and "end_s" on every step from the parallel schedule.
+void add_schedule(nlohmann::json& plan, const Simulation& simulation);
+
+}  // namespace fabplan::sim
