@@ -6,7 +6,12 @@
 #include <random>
 #include <vector>
 
+#include "cell/cell_file.hpp"
+#include "cell/robot_gripper_module.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "duplo/ldraw.hpp"
 #include "robot/kinematics.hpp"
+#include "search/search_config.hpp"
 
 namespace {
 
@@ -66,5 +71,36 @@ void BM_FkKr6R900(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FkKr6R900);
+
+}  // namespace
+
+// Planning the house (fast configuration) with and without reachability in the
+// manipulator module (default cell; each run starts with an empty pose cache).
+namespace {
+
+void BM_PlanHouseReach(benchmark::State& state) {
+  using namespace fabplan;
+  const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+  const duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
+  const duplo::Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
+  const int robots = static_cast<int>(state.range(1));
+  const cell::CellDescription robot_cell = cell::default_cell_description(robots);
+  duplo::DuploOptions options;
+  options.cell = cell::default_cell(robots);
+  if (state.range(0) != 0) options.robot_cell = &robot_cell;
+  for (auto _ : state) {
+    duplo::PlanRun run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+    if (run.plan.status != duplo::PlanStatus::kSolved) state.SkipWithError("no plan");
+    benchmark::DoNotOptimize(run);
+  }
+}
+BENCHMARK(BM_PlanHouseReach)
+    ->ArgNames({"reach", "robots"})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

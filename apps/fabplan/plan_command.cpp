@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "core/input_error.hpp"
 #include "duplo/duplo_plan.hpp"
+#include "duplo/tool_poses.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "search/search_config.hpp"
@@ -33,6 +34,8 @@ struct PlanArgs {
   bool no_deadlock_prediction = false;
   bool no_bottom_up = false;
   bool quiet = false;
+  bool reach = false;     // reachability with the default cell
+  bool no_reach = false;  // no reachability with a cell file
   std::string feeders;
   std::string cell_file;
   std::vector<int> at;
@@ -106,6 +109,11 @@ int run_plan(PlanArgs& a) {
   if (a.feeders == "auto") {
     for (duplo::Feeder& f : duplo::feeders_for(in.goal)) options.feeders.push_back(std::move(f));
   }
+  // Reachability: on with a cell file (its kinematics), with --reach for the built-in cell.
+  const bool reach = a.cell_file.empty() ? a.reach : !a.no_reach;
+  const cell::CellDescription robot_cell =
+      cell_description ? *cell_description : cell::default_cell_description(a.robots);
+  if (reach) options.robot_cell = &robot_cell;
   duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
   const duplo::DuploPlan& plan = run.plan;
 
@@ -119,6 +127,12 @@ int run_plan(PlanArgs& a) {
   if (!a.quiet) text << sim::plan_to_text(*run.problem, plan);
   if (plan.status == duplo::PlanStatus::kNoPlan) text << "No plan: " << plan.reason << "\n";
   if (plan.status == duplo::PlanStatus::kLimitReached) text << "Stopped: " << plan.reason << "\n";
+  if (const cell::Reachability* r = run.problem->reachability()) {
+    const std::vector<std::string> unreachable = duplo::unreachable_parts(run.problem->parts(), *r, robot_cell);
+    for (const std::string& u : unreachable) text << "Reach: " << u << "\n";
+    text << "Reachability: " << unreachable.size() << " unreachable part pose(s) for some robot; " << r->cache_size()
+         << " pose(s) solved and cached.\n";
+  }
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty()) {
     write_text_file(a.json_path, sim::plan_to_json(*run.problem, plan, info).dump(1) + "\n");
@@ -193,6 +207,10 @@ Command add_plan_command(CLI::App& app) {
                   "auto: a magazine per shape and colour of the goal supplies what the scene lacks "
                   "(without --scene: everything, onto an empty plate)");
   sub->add_flag("-q,--quiet", args->quiet, "print only the statistics, not the steps");
+  sub->add_flag("--reach", args->reach,
+                "assign only robots that reach the action (inverse kinematics of the built-in cell; "
+                "always on with --cell)");
+  sub->add_flag("--no-reach", args->no_reach, "with --cell: ignore the robots' reach");
   return [args] { return run_plan(*args); };
 }
 

@@ -19,6 +19,23 @@ RobotGripperModule::RobotGripperModule(std::vector<Manipulator> manipulators) : 
     }
     grippers_.push_back(static_cast<ManipulatorId>(k));
   }
+  int robots = 0;
+  for (const Manipulator& m : manipulators_) robot_index_.push_back(m.kind == ManipulatorKind::kRobot ? robots++ : -1);
+}
+
+RobotGripperModule::RobotGripperModule(std::vector<Manipulator> manipulators, const Reachability* reach,
+                                       const ActionGeometry* geometry)
+    : RobotGripperModule(std::move(manipulators)) {
+  reach_ = reach;
+  geometry_ = geometry;
+}
+
+bool RobotGripperModule::reaches(ManipulatorId gripper, const ContactPoses& poses) const {
+  const ManipulatorId robot = manipulators_[static_cast<std::size_t>(gripper)].mounted_on;
+  if (robot == kNoManipulator) return true;
+  const int index = robot_index_[static_cast<std::size_t>(robot)];
+  if (index < 0 || static_cast<std::size_t>(index) >= reach_->robots()) return true;
+  return reach_->reaches(static_cast<std::size_t>(index), poses);
 }
 
 ManipulatorSet RobotGripperModule::team_of(ManipulatorId gripper) const {
@@ -29,16 +46,19 @@ ManipulatorSet RobotGripperModule::team_of(ManipulatorId gripper) const {
   return set;
 }
 
-void RobotGripperModule::assign(const ProcessAction& action, const Situation&, ManipulatorMask busy,
+void RobotGripperModule::assign(const ProcessAction& action, const Situation& situation, ManipulatorMask busy,
                                 std::vector<ManipulatorSet>& out) const {
+  ContactPoses poses;
+  const bool check = reach_ && geometry_ && geometry_->contact_poses(action, situation, poses);
   if (action.holder != kNoManipulator) {
-    out.push_back(team_of(action.holder));
+    if (!check || reaches(action.holder, poses)) out.push_back(team_of(action.holder));
     return;
   }
   // Grasping needs a free gripper; moving alone (no parts to hold) any robot's gripper team.
   for (ManipulatorId g : grippers_) {
     const bool free = !(busy >> g & 1);
-    if (free || !(action.behaviours & kBehaviourGrasp)) out.push_back(team_of(g));
+    if (!free && (action.behaviours & kBehaviourGrasp)) continue;
+    if (!check || reaches(g, poses)) out.push_back(team_of(g));
   }
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // Manipulator module for cells of robots that each carry one gripper: an
 // action that grasps gets every robot whose gripper is free; an action that
-// releases gets the robot whose gripper holds the parts. (Reachability comes
-// later behind the same interface.)
+// releases gets the robot whose gripper holds the parts. With reachability,
+// only robots that reach the action's contact poses (cell/reachability.hpp).
 
 #include <cstdint>
 #include <vector>
 
+#include "cell/reachability.hpp"
 #include "core/attribute.hpp"
 #include "core/modules.hpp"
 
@@ -17,6 +18,8 @@ class RobotGripperModule final : public ManipulatorModule {
   // Throws std::invalid_argument for more than kMaxManipulators manipulators
   // or a gripper mounted on something that is not a robot of the cell.
   explicit RobotGripperModule(std::vector<Manipulator> manipulators);
+  // With reachability: robot k of `reach` is the k-th robot among the manipulators.
+  RobotGripperModule(std::vector<Manipulator> manipulators, const Reachability* reach, const ActionGeometry* geometry);
   [[nodiscard]] std::string_view name() const override { return "cell.robot-gripper"; }
   void assign(const ProcessAction& action, const Situation& situation, ManipulatorMask busy,
               std::vector<ManipulatorSet>& out) const override;
@@ -25,9 +28,13 @@ class RobotGripperModule final : public ManipulatorModule {
 
  private:
   [[nodiscard]] ManipulatorSet team_of(ManipulatorId gripper) const;
+  [[nodiscard]] bool reaches(ManipulatorId gripper, const ContactPoses& poses) const;
 
   std::vector<Manipulator> manipulators_;
   std::vector<ManipulatorId> grippers_;
+  std::vector<int> robot_index_;  // manipulator id -> index among the robots, -1 for others
+  const Reachability* reach_ = nullptr;
+  const ActionGeometry* geometry_ = nullptr;
 };
 
 // The paper's cell with n robots: robot1..n, each with gripper1..n mounted.

@@ -1,5 +1,7 @@
 #include "duplo/duplo_problem.hpp"
 
+#include "duplo/tool_poses.hpp"
+
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -65,7 +67,13 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   deadlock_ = std::make_unique<DeadlockPredictor>(context_, *order_check_);
   pickup_ = std::make_unique<PickupSkill>(context_, options_.deadlock_veto ? deadlock_.get() : nullptr);
   place_ = std::make_unique<PlaceSkill>(context_);
-  manipulators_ = std::make_unique<cell::RobotGripperModule>(options_.cell);
+  if (options_.robot_cell) {
+    const Eigen::Isometry3d plate = plate_frame_pose(parts_.plate.position, parts_.plate.matrix);
+    reach_ = std::make_unique<cell::Reachability>(*options_.robot_cell, options_.robot_cell->plate * plate.inverse());
+    geometry_ =
+        std::make_unique<DuploActionGeometry>(context_, options_.robot_cell->grippers.front().fingers.grip_depth);
+  }
+  manipulators_ = std::make_unique<cell::RobotGripperModule>(options_.cell, reach_.get(), geometry_.get());
 
   problem_.attributes = &table_;
   problem_.part_count = parts_.parts.size();

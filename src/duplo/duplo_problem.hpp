@@ -28,6 +28,8 @@ struct DuploOptions {
   bool set_aside = true;        // held parts that cannot go to their goal may wait aside
   std::vector<Feeder> feeders;  // goal bricks the scene cannot fill are taken from these
   std::vector<Manipulator> cell = cell::default_cell(1);
+  // With the cell's kinematics (its robots in the order of `cell`), actions go only to robots that reach them.
+  const cell::CellDescription* robot_cell = nullptr;
 };
 
 class DuploProblem {
@@ -40,6 +42,8 @@ class DuploProblem {
   [[nodiscard]] const DuploParts& parts() const { return parts_; }
   [[nodiscard]] const DuploContext& context() const { return context_; }
   [[nodiscard]] const AssemblyOrderCheck& order_check() const { return *order_check_; }
+  // Set when the options carry a robot cell.
+  [[nodiscard]] const cell::Reachability* reachability() const { return reach_.get(); }
 
   // Why no plan can exist, found before searching (missing parts, goal parts
   // that no order can insert); nothing when the search should run.
@@ -64,6 +68,8 @@ class DuploProblem {
   std::unique_ptr<PickupSkill> pickup_;
   std::unique_ptr<PlaceSkill> place_;
   std::unique_ptr<DeadlockPredictor> deadlock_;
+  std::unique_ptr<cell::Reachability> reach_;
+  std::unique_ptr<cell::ActionGeometry> geometry_;
   std::unique_ptr<cell::RobotGripperModule> manipulators_;
   std::optional<std::string> infeasible_;
 };

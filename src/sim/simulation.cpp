@@ -2,27 +2,19 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
 #include "core/input_error.hpp"
+#include "duplo/tool_poses.hpp"
 
 namespace fabplan::sim {
 namespace {
 
 using nlohmann::json;
 
-constexpr double kMetresPerLdu = 0.0004;
-constexpr double kLevel = 0.0096;       // m per DUPLO level
+constexpr double kLevel = duplo::kMetresPerLevel;
 constexpr double kHalfStud = 0.008;     // m, half the 16 mm pitch
 constexpr double kPlay = 0.0001;        // m a brick is smaller than its cells on each side
 constexpr double kContactGap = 0.0005;  // m standing boxes shrink by, so that touching is no collision
-
-// LDraw (y down) to the plate frame (z up): (x, y, z) -> (x, z, -y).
-Eigen::Matrix3d ldraw_to_plate() {
-  Eigen::Matrix3d m;
-  m << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-  return m;
-}
 
 struct PartState {
   const duplo::PartShape* shape = nullptr;
@@ -49,7 +41,7 @@ Eigen::Isometry3d read_ldraw_pose(const json& pose, const std::string& where, co
   std::array<double, 9> m{};
   for (std::size_t k = 0; k < 3; ++k) p[k] = pos[k].get<double>();
   for (std::size_t k = 0; k < 9; ++k) m[k] = mat[k].get<double>();
-  return plate_frame_pose(p, m);
+  return duplo::plate_frame_pose(p, m);
 }
 
 json matrix_json(const Eigen::Isometry3d& t) {
@@ -70,17 +62,9 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
   const Eigen::Vector3d extent = g.pose.linear().cwiseAbs() * body_box(g, 0).half;
   const bool along_x = axis == "x";
   job.grip_width = 2 * (along_x ? extent.x() : extent.y());
-  const double h = g.shape->height_levels * kLevel;
-  const double below_top = std::max(0.002, std::min(h / 2, h - grip_depth - 0.001));
-  for (double turn : {0.0, 1.0}) {
-    const double yaw = (along_x ? 0.0 : std::numbers::pi / 2) + turn * std::numbers::pi;
-    const Eigen::Vector3d x(std::cos(yaw), std::sin(yaw), 0);
-    const Eigen::Vector3d z(0, 0, -1);
-    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-    tcp.linear().col(0) = x;
-    tcp.linear().col(1) = z.cross(x);
-    tcp.linear().col(2) = z;
-    tcp.translation() = g.pose.translation() - Eigen::Vector3d(0, 0, below_top);
+  const cell::ContactPoses contacts = duplo::contact_poses(*g.shape, g.pose, along_x, grip_depth);
+  for (int c = 0; c < contacts.count; ++c) {
+    const Eigen::Isometry3d& tcp = contacts.pose[static_cast<std::size_t>(c)];
     job.tcp_candidates.push_back(tcp);
     std::vector<cell::Box> held;
     for (const std::string& id : job.parts) {
@@ -93,27 +77,17 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
 
 }  // namespace
 
-Eigen::Isometry3d plate_frame_pose(const std::array<double, 3>& position, const std::array<double, 9>& matrix) {
-  const Eigen::Matrix3d m = ldraw_to_plate();
-  Eigen::Matrix3d r;
-  r << matrix[0], matrix[1], matrix[2], matrix[3], matrix[4], matrix[5], matrix[6], matrix[7], matrix[8];
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = m * r * m.transpose();
-  t.translation() = kMetresPerLdu * (m * Eigen::Vector3d(position[0], position[1], position[2]));
-  return t;
-}
-
 Simulation simulate_plan(const json& plan, const std::string& name, const duplo::Layout& scene,
                          const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell) {
   Simulation sim;
-  const Eigen::Isometry3d plate = plate_frame_pose(scene.plate.position, scene.plate.matrix);
+  const Eigen::Isometry3d plate = duplo::plate_frame_pose(scene.plate.position, scene.plate.matrix);
   sim.cell_from_plate = cell.plate * plate.inverse();
   const Eigen::Isometry3d plate_from_cell = sim.cell_from_plate.inverse();
 
   std::map<std::string, PartState> parts;
   for (const duplo::Brick& b : scene.bricks) {
     const duplo::LdrawPose pose = duplo::to_ldraw_pose(scene.plate, *b.shape, b.pose);
-    parts[b.id] = PartState{b.shape, plate_frame_pose(pose.position, pose.matrix), true};
+    parts[b.id] = PartState{b.shape, duplo::plate_frame_pose(pose.position, pose.matrix), true};
   }
   std::map<std::string, const duplo::PartShape*> shapes;
   if (plan.contains("parts") && plan["parts"].is_array()) {

@@ -15,10 +15,6 @@
 
 namespace fabplan::sim {
 
-// The plate frame P of a plan (LDraw frame of its poses, z up, metres) from an LDraw pose.
-[[nodiscard]] Eigen::Isometry3d plate_frame_pose(const std::array<double, 3>& position,
-                                                 const std::array<double, 9>& matrix);
-
 struct Simulation {
   Eigen::Isometry3d cell_from_plate = Eigen::Isometry3d::Identity();
   std::vector<cell::Job> jobs;

@@ -783,4 +783,21 @@ TEST_F(Cli, SimulateBadInputExitsTwenty) {
   EXPECT_NE(r.err.find("is a robot or gripper of the cell"), std::string::npos) << show(r);
 }
 
+// A plate partly out of reach: the plan says which bricks which robot cannot reach.
+TEST_F(Cli, PlanWithAPlateOutOfReachNamesTheUnreachableBricks) {
+  {
+    std::ofstream cell(path("far.json"));
+    cell << R"({"schema": "fabplan.cell/1", "plate": {"xyz": [0.78, 0, 0]},
+                "robots": [{"name": "robot1", "base": {"xyz": [0, 0, 0]}, "gripper": {"name": "gripper1"}}]})";
+  }
+  const Result r = fabplan({"plan", "-q", "--cell", path("far.json")});
+  EXPECT_NE(r.out.find("Reach: robot1 cannot reach red 2x4 brick (scene line 28) at cell 21,0 level 0"),
+            std::string::npos)
+      << show(r);
+  EXPECT_EQ(r.status, kExitNoPlan) << show(r);
+  const Result reach = fabplan({"plan", "-q", "--reach", "--json", "plan.json"});
+  ASSERT_EQ(reach.status, kExitSolved) << show(reach);
+  EXPECT_NE(reach.out.find("Reachability: 0 unreachable part pose(s)"), std::string::npos) << show(reach);
+}
+
 }  // namespace
