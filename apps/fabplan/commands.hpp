@@ -13,5 +13,6 @@ Command add_validate_command(CLI::App& app);
 Command add_modules_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
 
 }  // namespace fabplan::app

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(add_modules_command);
   add(add_bench_command);
   add(add_simulate_command);
+  add(add_export_command);
 
   try {
     app.parse(argc, argv);

@@ -26,6 +26,7 @@ struct StepMotion {
   Joints end{};
   double end_opening = 0;
   int candidate = -1;  // chosen contact pose, -1 when the step could not run
+  Waypoints waypoints;
   Eigen::AlignedBox2d zone;
 };
 
@@ -156,6 +157,7 @@ class Runner {
     m.end = lin.front().q;
     m.end_opening = after;
     m.zone = zone_of(job, held, contact, std::max(before, after));
+    m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws};
     return true;
   }
 
@@ -367,6 +369,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     StepMotion m = runner.plan_step(job, q[job.robot], opening[job.robot]);
     q[job.robot] = m.end;
     opening[job.robot] = m.end_opening;
+    out.waypoints.push_back(m.waypoints);
     motions.push_back(std::move(m));
   }
   std::vector<StepMotion> homes;

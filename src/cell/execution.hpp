@@ -60,13 +60,25 @@ struct Issue {
   std::string what;
 };
 
+// The taught poses of a step, for program export: the joint values above the
+// contact pose and at it, and the TCP poses (plate frame) of the straight move.
+struct Waypoints {
+  bool reached = false;
+  robot::Joints above_q{};
+  robot::Joints contact_q{};
+  Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d contact = Eigen::Isometry3d::Identity();
+  double jaw_seconds = 0;  // the gripper's close or open time
+};
+
 struct Execution {
   std::vector<StepTiming> sequential;  // steps one after the other
   std::vector<StepTiming> parallel;    // several robots at once (== sequential with one robot)
   std::vector<Track> tracks;           // sampled along the parallel schedule
   double cycle_time = 0;
   double makespan = 0;
-  std::vector<Issue> issues;  // unreachable poses, joint speeds, collisions
+  std::vector<Issue> issues;         // unreachable poses, joint speeds, collisions
+  std::vector<Waypoints> waypoints;  // per job
 };
 
 struct ExecutionOptions {

@@ -800,4 +800,18 @@ TEST_F(Cli, PlanWithAPlateOutOfReachNamesTheUnreachableBricks) {
   EXPECT_NE(reach.out.find("Reachability: 0 unreachable part pose(s)"), std::string::npos) << show(reach);
 }
 
+TEST_F(Cli, ExportWritesKrlForTheKukaAndRefusesUrScript) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  const Result r = fabplan({"export", path("plan.json"), "--krl", path("krl")});
+  EXPECT_TRUE(r.status == kExitSolved || r.status == kExitPlanInvalid) << show(r);
+  const std::string src = read_file(dir_ / "krl" / "robot1.src");
+  const std::string dat = read_file(dir_ / "krl" / "robot1.dat");
+  EXPECT_NE(src.find("DEF robot1()"), std::string::npos);
+  EXPECT_NE(dat.find("DEFDAT robot1"), std::string::npos);
+  EXPECT_EQ(std::count(src.begin(), src.end(), '\n') > 52 * 5, true);
+  const Result ur = fabplan({"export", path("plan.json"), "--urscript", path("plan.script")});
+  EXPECT_EQ(ur.status, kExitBadInput) << show(ur);
+  EXPECT_NE(ur.err.find("--urscript for UR arms"), std::string::npos) << show(ur);
+}
+
 }  // namespace

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <regex>
+#include <sstream>
 
 #include "cell/execution.hpp"
+#include "cell/program_export.hpp"
 
 namespace fabplan::cell {
 namespace {
@@ -88,6 +91,96 @@ TEST(Execution, OutOfReachAndCollisionsAreReported) {
   const Execution hit = execute(cell, cell.plate, jobs);
   ASSERT_EQ(hit.issues.size(), 1u);
   EXPECT_NE(hit.issues[0].what.find("hits a standing part"), std::string::npos) << hit.issues[0].what;
+}
+
+// The numbers inside the first {...} or [...] after `key` in `text`.
+std::vector<double> numbers_after(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos) << key;
+  const std::size_t open = text.find_first_of("{[", at);
+  const std::size_t close = text.find_first_of("}]", open);
+  std::vector<double> out;
+  const std::string inside = text.substr(open + 1, close - open - 1);
+  // Whole numbers only (not the 1 of "A1").
+  const std::regex number(R"((?:^|[\s,])(-?\d+(?:\.\d+)?)(?=[\s,]|$))");
+  for (auto it = std::sregex_iterator(inside.begin(), inside.end(), number); it != std::sregex_iterator(); ++it) {
+    out.push_back(std::stod((*it)[1].str()));
+  }
+  return out;
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(ProgramExport, KrlStructureAndTaughtJointsReproduceTheSimulation) {
+  const CellDescription cell = default_cell_description(1);
+  const auto jobs = pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096});
+  const Execution e = execute(cell, cell.plate, jobs);
+  const RobotProgram p = krl_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  EXPECT_EQ(p.name, "robot1");
+  EXPECT_EQ(p.source.rfind("&ACCESS RVP\n&REL 1\nDEF robot1()\n", 0), 0u);
+  EXPECT_TRUE(p.source.ends_with("END\n"));
+  EXPECT_EQ(p.data.rfind("&ACCESS RVP\n&REL 1\nDEFDAT robot1\n", 0), 0u);
+  EXPECT_TRUE(p.data.ends_with("ENDDAT\n"));
+  EXPECT_EQ(count(p.source, "\n  PTP "), 2 + 2);  // home, a move above each step, home
+  EXPECT_EQ(count(p.source, "\n  LIN "), 2 * 2);
+  EXPECT_EQ(count(p.source, "WSG_GRASP = TRUE"), 1);
+  EXPECT_EQ(count(p.source, "WSG_RELEASE = TRUE"), 1);
+  EXPECT_NE(p.data.find("SIGNAL WSG_GRASP $OUT[1]"), std::string::npos);
+  EXPECT_NE(p.source.find("$TOOL = {X 0.000, Y 0.000, Z 164.500, A 0.000, B 0.000, C 0.000}"), std::string::npos);
+  EXPECT_NE(p.source.find("$BASE = {X 550.000, Y 0.000, Z 0.000"), std::string::npos);
+  const Eigen::Isometry3d plate_in_base = cell.robots[0].base.inverse() * cell.plate;
+  for (int n = 1; n <= 2; ++n) {
+    const std::string a = "XA" + std::to_string(n);
+    EXPECT_NE(p.source.find("PTP " + a + "\n"), std::string::npos);
+    // The taught joint values (degrees) put the TCP where the simulation had it above the contact.
+    const std::vector<double> deg = numbers_after(p.data, "DECL E6AXIS " + a + "=");
+    ASSERT_EQ(deg.size(), 12u);
+    robot::Joints q;
+    for (std::size_t k = 0; k < 6; ++k) q[k] = deg[k] * std::numbers::pi / 180.0;
+    const Eigen::Isometry3d tcp =
+        plate_in_base.inverse() * robot::forward(cell.robots[0].model, q) * cell.grippers[0].tcp();
+    const Waypoints& w = e.waypoints[static_cast<std::size_t>(n - 1)];
+    EXPECT_LT((tcp.translation() - w.above.translation()).norm(), 1e-5) << a;
+    EXPECT_LT((tcp.linear() - w.above.linear()).norm(), 1e-5) << a;
+    // The LIN target in BASE: mm and A/B/C of the tool pointing down (C 180).
+    const std::vector<double> contact = numbers_after(p.data, "DECL POS XC" + std::to_string(n) + "=");
+    ASSERT_EQ(contact.size(), 6u);
+    EXPECT_NEAR(contact[0], w.contact.translation().x() * 1000, 1e-3);
+    EXPECT_NEAR(contact[1], w.contact.translation().y() * 1000, 1e-3);
+    EXPECT_NEAR(contact[2], w.contact.translation().z() * 1000, 1e-3);
+    EXPECT_NEAR(std::abs(contact[5]), 180.0, 1e-3);
+  }
+  // Not a UR arm.
+  EXPECT_THROW((void)urscript_program(cell, 0, cell.plate, jobs, e, "plan.json"), std::invalid_argument);
+}
+
+TEST(ProgramExport, UrScriptJointVectorsReproduceTheSimulation) {
+  CellDescription cell = parse_cell(R"({"schema": "fabplan.cell/1", "plate": {"xyz": [0.45, 0, 0]},
+      "robots": [{"name": "ur", "type": "ur5", "base": {"xyz": [0, 0, 0]}, "gripper": {"name": "g"}}]})",
+                                    "cell.json");
+  const auto jobs = pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096});
+  const Execution e = execute(cell, cell.plate, jobs);
+  ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
+  const RobotProgram p = urscript_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  EXPECT_EQ(p.source.rfind("def ur():\n", 0), 0u);
+  EXPECT_TRUE(p.source.ends_with("end\nur()\n"));
+  EXPECT_EQ(count(p.source, "  movej("), 4);
+  EXPECT_EQ(count(p.source, "  movel(p["), 4);
+  EXPECT_EQ(count(p.source, "set_digital_out(0, True)"), 1);
+  EXPECT_NE(p.source.find("set_tcp(p[0.000000, 0.000000, 0.164500"), std::string::npos);
+  // The second movej goes above step 1's contact.
+  const std::size_t first = p.source.find("  movej(");
+  const std::vector<double> q = numbers_after(p.source.substr(p.source.find("  movej(", first + 1)), "movej(");
+  ASSERT_EQ(q.size(), 6u);
+  const robot::Joints joints{q[0], q[1], q[2], q[3], q[4], q[5]};
+  const Eigen::Isometry3d tcp =
+      cell.plate.inverse() * robot::forward(cell.robots[0].model, joints) * cell.grippers[0].tcp();
+  EXPECT_LT((tcp.translation() - e.waypoints[0].above.translation()).norm(), 1e-5);
+  EXPECT_THROW((void)krl_program(cell, 0, cell.plate, jobs, e, "plan.json"), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+#pragma once
+// Robot programs from a simulated plan: one program per robot with its steps
+// in schedule order, the taught poses of the simulation (joint values for the
+// point-to-point moves, tool poses for the straight ones), the tool and base
+// frames, and the gripper as named digital outputs.
+//
+//  - KUKA KRL (KSS 8.x): NAME.src (DEF NAME() ... END) and NAME.dat
+//    (DEFDAT NAME ... ENDDAT with E6AXIS / POS declarations); $TOOL is the
+//    TCP in the flange frame, $BASE the plate frame P in $ROBROOT; PTP to joint
+//    poses, LIN to poses in BASE; mm and degrees, A/B/C = Z/Y/X Euler angles.
+//  - URScript: def NAME(): ... end with set_tcp, movej to joint vectors (rad),
+//    movel to poses in the base frame (m, rotation vector), set_digital_out.
+//
+// Gripper outputs: 1 (KRL $OUT[1], UR digital out 0) closes the WSG 50 on the
+// part, 2 ($OUT[2], UR out 1) opens it.
+
+#include <string>
+
+#include "cell/cell_file.hpp"
+#include "cell/execution.hpp"
+
+namespace fabplan::cell {
+
+struct RobotProgram {
+  std::string name;    // program name (the robot's name, made a valid identifier)
+  std::string source;  // .src or .script
+  std::string data;    // .dat (KRL only)
+};
+
+// Throws std::invalid_argument when the robot is not a KUKA arm.
+[[nodiscard]] RobotProgram krl_program(const CellDescription& cell, std::size_t robot,
+                                       const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                                       const Execution& execution, const std::string& plan_file);
+// Throws std::invalid_argument when the robot is not a UR arm.
+[[nodiscard]] RobotProgram urscript_program(const CellDescription& cell, std::size_t robot,
+                                            const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                                            const Execution& execution, const std::string& plan_file);
+
+// Z-Y-X Euler angles in degrees (KUKA A, B, C) of a rotation.
+[[nodiscard]] Eigen::Vector3d kuka_abc_deg(const Eigen::Matrix3d& r);
+
+}  // namespace fabplan::cell
