@@ -24,6 +24,8 @@ struct SimulateArgs {
   std::string json_path;
   std::string plan_out;
   std::optional<std::string> parts_file;
+  int robots = 0;
+  bool reassign = false;
 };
 
 void write_json(const std::string& path, const nlohmann::json& doc) {
@@ -39,8 +41,10 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 int run_simulate(const SimulateArgs& a) {
   nlohmann::json plan = read_json_file(a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
-  const cell::CellDescription cell = plan_cell(plan, a.cell_file);
-  const sim::Simulation simulation = sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell);
+  const cell::CellDescription cell =
+      a.robots > 0 ? cell::default_cell_description(a.robots) : plan_cell(plan, a.cell_file);
+  const sim::Simulation simulation =
+      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || a.robots > 0);
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const cell::Execution& e = simulation.execution;
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
@@ -54,7 +58,7 @@ int run_simulate(const SimulateArgs& a) {
   text << "Issues: " << e.issues.size() << ".\n";
   if (!a.json_path.empty()) write_json(a.json_path, sim::timeline_to_json(simulation, cell, a.plan, a.cell_file));
   if (!a.plan_out.empty()) {
-    sim::add_schedule(plan, simulation);
+    sim::add_schedule(plan, simulation, cell);
     write_json(a.plan_out, plan);
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;
@@ -68,10 +72,18 @@ Command add_simulate_command(CLI::App& app) {
       "simulate",
       "execute a plan in the robot cell: timeline, cycle time, reach and collision checks (exit 1 on issues)");
   sub->add_option("plan", args->plan, "plan file (fabplan.plan/1)")->required();
-  sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1); default: the paper's cell");
+  auto* cell_option =
+      sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1); default: the paper's cell");
   sub->add_option("--json", args->json_path, "write the timeline (fabplan.timeline/1) here, '-' for standard output");
   sub->add_option("--plan-out", args->plan_out, "write the plan with the schedule (start_s, end_s per step) here");
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
+  auto* robots = sub->add_option("--robots", args->robots,
+                                 "run in the built-in cell with this many robots, each pick and its place going to "
+                                 "the robot that can finish it first")
+                     ->check(CLI::Range(1, 8));
+  robots->excludes(cell_option);
+  sub->add_flag("--reassign", args->reassign,
+                "give each pick (and its place) to the free robot of the cell that can finish it first");
   return [args] { return run_simulate(*args); };
 }
 

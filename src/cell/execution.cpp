@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "robot/motion.hpp"
 
@@ -28,6 +29,7 @@ struct StepMotion {
   int candidate = -1;  // chosen contact pose, -1 when the step could not run
   Waypoints waypoints;
   Eigen::AlignedBox2d zone;
+  double zone_until = 0;  // from the start of the step: when the robot has left its zone (before parking)
 };
 
 std::string where(const Eigen::Vector3d& p) {
@@ -70,7 +72,8 @@ class Runner {
 
   // The motions of a job from q0: the first contact candidate that is reachable and free of
   // collisions, else the first reachable one with its collision reported.
-  [[nodiscard]] StepMotion plan_step(const Job& job, const Joints& q0, double opening0) {
+  // With `park`, the step ends back at the robot's home, clear of the plate for the other robots.
+  [[nodiscard]] StepMotion plan_step(const Job& job, const Joints& q0, double opening0, bool park) {
     StepMotion m;
     m.end = q0;
     m.end_opening = opening0;
@@ -82,7 +85,7 @@ class Runner {
       // clips what stands, travel higher.
       for (double lift : {0.0, 0.04, 0.08, 0.12}) {
         StepMotion tried = m;
-        if (!build(job, c, q0, opening0, lift, tried)) break;
+        if (!build(job, c, q0, opening0, lift, park, tried)) break;
         const auto hit = first_collision(job, job.held[c], tried.samples);
         if (!hit) return tried;
         if (!colliding) {
@@ -106,7 +109,7 @@ class Runner {
   }
 
   // The motions of a job through contact candidate c, travelling `lift` higher than needed.
-  bool build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift, StepMotion& m) {
+  bool build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift, bool park, StepMotion& m) {
     const std::size_t r = job.robot;
     const bool pick = job.action == "pick";
     const double open = job.grip_width + options_.pre_open;
@@ -153,8 +156,14 @@ class Runner {
       m.samples.push_back(s);
     }
     t += down.duration();
-    m.duration = t;
     m.end = lin.front().q;
+    m.zone_until = t;
+    if (park) {
+      append_ptp(robot::PtpMotion(m.end, cell_.robots[r].home, velocity_[r], acceleration_[r]), after, after, t,
+                 m.samples);
+      m.end = cell_.robots[r].home;
+    }
+    m.duration = t;
     m.end_opening = after;
     m.zone = zone_of(job, held, contact, std::max(before, after));
     m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws};
@@ -365,44 +374,84 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   for (std::size_t r = 0; r < robots; ++r) q[r] = cell.robots[r].home;
   std::vector<StepMotion> motions;
   motions.reserve(jobs.size());
-  for (const Job& job : jobs) {
-    StepMotion m = runner.plan_step(job, q[job.robot], opening[job.robot]);
-    q[job.robot] = m.end;
-    opening[job.robot] = m.end_opening;
-    out.waypoints.push_back(m.waypoints);
-    motions.push_back(std::move(m));
+  out.robot_of.resize(jobs.size());
+
+  // In parallel: a step starts when its robot is free and every earlier step of
+  // another robot whose zone of the plate overlaps its own has ended (this also
+  // keeps a brick after what it stands on). With reassignment, a pick (and the
+  // place of what it lifts) goes to the free robot that would finish it first.
+  std::vector<double> free(robots, 0.0);
+  std::vector<char> holding(robots, 0);
+  auto earliest = [&](std::size_t k, std::size_t r, const StepMotion& m) {
+    double start = free[r];
+    for (std::size_t u = 0; u < k; ++u) {
+      if (out.robot_of[u] == r || motions[u].candidate < 0 || m.candidate < 0) continue;
+      if (motions[u].zone.intersects(m.zone)) start = std::max(start, out.parallel[u].start + motions[u].zone_until);
+    }
+    return start;
+  };
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    Job job = jobs[k];
+    std::vector<std::size_t> choices;
+    if (job.pick_job >= 0) {
+      choices.push_back(out.robot_of[static_cast<std::size_t>(job.pick_job)]);
+    } else if (options.reassign && job.action == "pick") {
+      for (std::size_t r = 0; r < robots; ++r) {
+        if (!holding[r]) choices.push_back(r);
+      }
+    }
+    if (choices.empty()) choices.push_back(job.robot);
+    std::optional<StepMotion> best;
+    std::vector<Issue> best_issues;
+    double best_start = 0;
+    std::size_t best_robot = 0;
+    for (std::size_t r : choices) {
+      const std::size_t mark = out.issues.size();
+      job.robot = r;
+      // With several robots, a robot that has let go of its parts leaves the plate to the others.
+      StepMotion m = runner.plan_step(job, q[r], opening[r], robots > 1 && job.action == "place");
+      std::vector<Issue> issues(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
+      out.issues.resize(mark);
+      const double start = earliest(k, r, m);
+      // Reached before not reached, then clean before colliding, then the earliest end.
+      auto rank = [](const StepMotion& s, const std::vector<Issue>& i, double begin) {
+        return std::tuple(s.candidate < 0, !i.empty(), begin + s.duration);
+      };
+      if (!best || rank(m, issues, start) < rank(*best, best_issues, best_start)) {
+        best = std::move(m);
+        best_issues = std::move(issues);
+        best_start = start;
+        best_robot = r;
+      }
+    }
+    out.issues.insert(out.issues.end(), best_issues.begin(), best_issues.end());
+    const std::size_t r = best_robot;
+    out.robot_of[k] = r;
+    q[r] = best->end;
+    opening[r] = best->end_opening;
+    holding[r] = job.action == "pick" ? 1 : 0;
+    out.parallel.push_back(
+        {job.index, job.action, r, job.parts, best_start, best_start + best->grip, best_start + best->duration});
+    free[r] = best_start + best->duration;
+    out.waypoints.push_back(best->waypoints);
+    motions.push_back(std::move(*best));
   }
   std::vector<StepMotion> homes;
   for (std::size_t r = 0; r < robots; ++r) homes.push_back(runner.home(r, q[r], opening[r]));
+  out.makespan = 0;
+  for (std::size_t r = 0; r < robots; ++r) out.makespan = std::max(out.makespan, free[r] + homes[r].duration);
 
   // One after the other.
   double t = 0;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& j = jobs[k];
-    out.sequential.push_back({j.index, j.action, j.robot, j.parts, t, t + motions[k].grip, t + motions[k].duration});
+    out.sequential.push_back(
+        {j.index, j.action, out.robot_of[k], j.parts, t, t + motions[k].grip, t + motions[k].duration});
     t += motions[k].duration;
   }
   double home_time = 0;
   for (const StepMotion& h : homes) home_time = std::max(home_time, h.duration);
   out.cycle_time = t + home_time;
-
-  // In parallel: a step starts when its robot is free and every earlier step of
-  // another robot whose zone of the plate overlaps its own has ended (this also
-  // keeps a brick after what it stands on).
-  std::vector<double> free(robots, 0.0);
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const Job& j = jobs[k];
-    double start = free[j.robot];
-    for (std::size_t u = 0; u < k; ++u) {
-      if (jobs[u].robot == j.robot || motions[u].candidate < 0 || motions[k].candidate < 0) continue;
-      if (motions[u].zone.intersects(motions[k].zone)) start = std::max(start, out.parallel[u].end);
-    }
-    out.parallel.push_back(
-        {j.index, j.action, j.robot, j.parts, start, start + motions[k].grip, start + motions[k].duration});
-    free[j.robot] = start + motions[k].duration;
-  }
-  out.makespan = 0;
-  for (std::size_t r = 0; r < robots; ++r) out.makespan = std::max(out.makespan, free[r] + homes[r].duration);
 
   // Tracks along the parallel schedule, each robot waiting in place between its steps.
   for (std::size_t r = 0; r < robots; ++r) {
@@ -412,7 +461,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     track.q.push_back(cell.robots[r].home);
     track.opening.push_back(kStartOpening);
     for (std::size_t k = 0; k < jobs.size(); ++k) {
-      if (jobs[k].robot != r) continue;
+      if (out.robot_of[k] != r) continue;
       hold_until(track, out.parallel[k].start);
       append_track(track, motions[k], out.parallel[k].start, options.sample_period);
     }

@@ -37,6 +37,7 @@ struct Job {
   double grip_width = 0;                          // m, jaw opening on the part
   // The moving parts relative to the TCP (held after a pick, before a place), per contact candidate.
   std::vector<std::vector<Box>> held;
+  int pick_job = -1;          // for a place: the position in the job list of the pick that lifted the parts
   std::vector<Box> standing;  // everything else standing during the step, in P (the plate included)
 };
 
@@ -77,14 +78,16 @@ struct Execution {
   std::vector<Track> tracks;           // sampled along the parallel schedule
   double cycle_time = 0;
   double makespan = 0;
-  std::vector<Issue> issues;         // unreachable poses, joint speeds, collisions
-  std::vector<Waypoints> waypoints;  // per job
+  std::vector<Issue> issues;          // unreachable poses, joint speeds, collisions
+  std::vector<Waypoints> waypoints;   // per job
+  std::vector<std::size_t> robot_of;  // per job: the robot that runs it (Job::robot unless reassigned)
 };
 
 struct ExecutionOptions {
   double sample_period = 0.04;  // s between timeline samples
   double check_period = 0.01;   // s between collision and joint checks
   double pre_open = 0.012;      // m the jaws open beyond the part before closing on it
+  bool reassign = false;        // give each pick (and its place) to the free robot that finishes it first
 };
 
 [[nodiscard]] Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,

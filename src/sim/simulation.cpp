@@ -78,7 +78,7 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
 }  // namespace
 
 Simulation simulate_plan(const json& plan, const std::string& name, const duplo::Layout& scene,
-                         const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell) {
+                         const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell, bool reassign) {
   Simulation sim;
   const Eigen::Isometry3d plate = duplo::plate_frame_pose(scene.plate.position, scene.plate.matrix);
   sim.cell_from_plate = cell.plate * plate.inverse();
@@ -166,6 +166,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
         landed[id].pose = read_ldraw_pose(step.at("poses").at(id), where + ".poses." + id, name);
       }
       add_contacts(job, landed, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
+      job.pick_job = static_cast<int>(pick_of[gripped]);
     } else {
       add_contacts(job, parts, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
       pick_of[gripped] = sim.jobs.size();
@@ -183,7 +184,9 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     }
     sim.jobs.push_back(std::move(job));
   }
-  sim.execution = cell::execute(cell, sim.cell_from_plate, sim.jobs);
+  cell::ExecutionOptions options;
+  options.reassign = reassign;
+  sim.execution = cell::execute(cell, sim.cell_from_plate, sim.jobs, options);
   return sim;
 }
 
@@ -244,9 +247,17 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   return out;
 }
 
-void add_schedule(json& plan, const Simulation& sim) {
+void add_schedule(json& plan, const Simulation& sim, const cell::CellDescription& cell) {
   json& steps = plan.at("steps");
+  json manipulators = json::array();
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    manipulators.push_back({{"name", cell.robots[r].name}, {"kind", "robot"}});
+    manipulators.push_back({{"name", cell.grippers[r].name}, {"kind", "gripper"}, {"mounted_on", cell.robots[r].name}});
+  }
+  plan["cell"]["manipulators"] = manipulators;
   for (std::size_t k = 0; k < steps.size() && k < sim.execution.parallel.size(); ++k) {
+    const std::size_t r = sim.execution.robot_of[k];
+    steps[k]["manipulators"] = json::array({cell.robots[r].name, cell.grippers[r].name});
     steps[k]["start_s"] = sim.execution.parallel[k].start;
     steps[k]["end_s"] = sim.execution.parallel[k].end;
   }

@@ -25,12 +25,13 @@ struct Simulation {
 // cell cannot run.
 [[nodiscard]] Simulation simulate_plan(const nlohmann::json& plan, const std::string& plan_name,
                                        const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
-                                       const cell::CellDescription& cell);
+                                       const cell::CellDescription& cell, bool reassign = false);
 
 [[nodiscard]] nlohmann::json timeline_to_json(const Simulation& simulation, const cell::CellDescription& cell,
                                               const std::string& plan_file, const std::string& cell_file);
 
-// The plan with "start_s" and "end_s" on every step from the parallel schedule.
-void add_schedule(nlohmann::json& plan, const Simulation& simulation);
+// The plan with "start_s" and "end_s" on every step from the parallel schedule, and the
+// manipulators that run it (the cell's, reassigned steps included).
+void add_schedule(nlohmann::json& plan, const Simulation& simulation, const cell::CellDescription& cell);
 
 }  // namespace fabplan::sim

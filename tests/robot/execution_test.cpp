@@ -183,5 +183,37 @@ TEST(ProgramExport, UrScriptJointVectorsReproduceTheSimulation) {
   EXPECT_THROW((void)krl_program(cell, 0, cell.plate, jobs, e, "plan.json"), std::invalid_argument);
 }
 
+TEST(Execution, TwoRobotsWorkAtOnceButNotInTheSameZone) {
+  const CellDescription cell = default_cell_description(2);
+  // Two pick-and-place pairs far apart, then a third placed where the first went.
+  auto jobs = pick_and_place({-0.15, -0.15, 0.0096}, {-0.1, -0.1, 0.0096});
+  auto second = pick_and_place({0.15, 0.15, 0.0096}, {0.1, 0.1, 0.0096});
+  auto third = pick_and_place({0.15, -0.15, 0.0096}, {-0.1, -0.1, 0.0288});
+  for (auto* pair : {&second, &third}) {
+    for (Job& j : *pair) j.index += static_cast<int>(jobs.size());
+    (*pair)[1].pick_job = static_cast<int>(jobs.size());
+    jobs.insert(jobs.end(), pair->begin(), pair->end());
+  }
+  jobs[1].pick_job = 0;
+  ExecutionOptions options;
+  options.reassign = true;
+  const Execution e = execute(cell, cell.plate, jobs, options);
+  ASSERT_EQ(e.parallel.size(), 6u);
+  EXPECT_NE(e.robot_of[0], e.robot_of[2]);            // the second pair goes to the other robot
+  EXPECT_EQ(e.robot_of[0], e.robot_of[1]);            // a place runs on the robot that picked
+  EXPECT_LT(e.parallel[2].start, e.parallel[1].end);  // ... at the same time as the first pair
+  // The third place lands on the first brick: it starts only after that place has left the zone.
+  EXPECT_GE(e.parallel[5].start, e.parallel[1].grip);
+  EXPECT_LT(e.makespan, e.cycle_time);
+  // Steps of one robot never overlap.
+  for (std::size_t a = 0; a < 6; ++a) {
+    for (std::size_t b = a + 1; b < 6; ++b) {
+      if (e.robot_of[a] == e.robot_of[b]) {
+        EXPECT_LE(e.parallel[a].end, e.parallel[b].start + 1e-12);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fabplan::cell
