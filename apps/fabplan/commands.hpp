@@ -14,5 +14,7 @@ Command add_modules_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 Command add_instructions_command(CLI::App& app);
+Command add_simulate_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
 
 }  // namespace fabplan::app

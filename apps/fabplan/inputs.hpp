@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "cell/cell_file.hpp"
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
@@ -42,5 +43,17 @@ struct Inputs {
 // A JSON file (a plan, a timeline); InputError with the line when it is not JSON.
 [[nodiscard]] nlohmann::json read_json_file(const std::string& path);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
+
+// The scene a plan file starts from (the plan's own scene_ldraw when it carries
+// one; a relative scene_file from the working folder, else from the plan's).
+struct PlanScene {
+  duplo::PartCatalogue catalogue;
+  duplo::Layout scene;
+};
+[[nodiscard]] PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
+                                        const std::optional<std::string>& parts_file);
+
+// The cell a plan runs in: the file, or the default cell with as many robots as the plan's cell has.
+[[nodiscard]] cell::CellDescription plan_cell(const nlohmann::json& plan, const std::string& cell_file);
 
 }  // namespace fabplan::app

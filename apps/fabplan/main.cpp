@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   add(add_bench_command);
   add(add_view_command);
   add(add_instructions_command);
+  add(add_simulate_command);
+  add(add_export_command);
 
   try {
     app.parse(argc, argv);

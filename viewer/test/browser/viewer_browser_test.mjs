@@ -48,6 +48,16 @@ const feederPlan = join(out, 'diamond-feeders-plan.json');
 const feederHtml = join(out, 'diamond-feeders.html');
 fabplan('plan', '@diamond.ldr', '-q', '--feeders', 'auto', '--json', feederPlan);
 fabplan('view', feederPlan, '-o', feederHtml);
+// The house as fabplan simulate executes it in the default cell (exit 1 only
+// reports collisions the simulation found; the timeline is written either way).
+const simulatedFile = join(out, 'house-simulated.json');
+try {
+  fabplan('simulate', housePlan, '--json', simulatedFile);
+} catch (e) {
+  check(e.status === 1, 'fabplan simulate exits 0 or 1 (issues found)');
+}
+const simulatedHtml = join(out, 'house-simulated.html');
+fabplan('view', housePlan, '--timeline', simulatedFile, '-o', simulatedHtml);
 // Multi grasp: the diamond built on its yellow brick where it lies, then moved whole.
 const multiHtml = join(out, 'diamond-multi.html');
 fabplan('plan', '@diamond.ldr', '-q', '--grasp', 'multi', '--config', 'paper', '--no-bottom-up', '--view', multiHtml);
@@ -157,6 +167,7 @@ async function testPage(file, name, expect) {
 try {
   await testPage(houseHtml, 'house', { bricks: 26, steps: 52, timeline: false, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
   await testPage(timelineHtml, 'house-timeline', { bricks: 26, steps: 52, timeline: true, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
+  await testPage(simulatedHtml, 'house-simulated', { bricks: 26, steps: 52, timeline: true, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
   await testPage(feederHtml, 'diamond-feeders', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 0, minVisible: 1, minVisibleEnd: 3 });
   await testPage(multiHtml, 'diamond-multi', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 4, minVisible: 1, minVisibleEnd: 3 });
 } finally {

@@ -1,0 +1,219 @@
+// The cell's execution: box overlap, gripper boxes, and a small job run in the default cell.
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <regex>
+#include <sstream>
+
+#include "cell/execution.hpp"
+#include "cell/program_export.hpp"
+
+namespace fabplan::cell {
+namespace {
+
+Box box_at(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, double yaw = 0) {
+  Box b;
+  b.pose = Eigen::Translation3d(centre) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+  b.half = half;
+  return b;
+}
+
+TEST(BoxOverlap, SeparatedTouchingAndTurned) {
+  const Eigen::Vector3d h(0.01, 0.01, 0.01);
+  EXPECT_TRUE(overlap(box_at({0, 0, 0}, h), box_at({0.019, 0, 0}, h)));
+  EXPECT_FALSE(overlap(box_at({0, 0, 0}, h), box_at({0.021, 0, 0}, h)));
+  // Turned 45 degrees, a box reaches 0.0141 along x: a gap of 0.023 between centres separates, 0.022 does not.
+  EXPECT_TRUE(overlap(box_at({0, 0, 0}, h), box_at({0.0235, 0, 0}, h, std::numbers::pi / 4)));
+  EXPECT_FALSE(overlap(box_at({0, 0, 0}, h), box_at({0.0245, 0, 0}, h, std::numbers::pi / 4)));
+  // Corner to corner diagonally: separated along an axis that is neither box's face normal.
+  EXPECT_FALSE(overlap(box_at({0, 0, 0}, h), box_at({0.0205, 0.0205, 0}, h)));
+}
+
+TEST(GripperBoxes, FingersBesideTheJawsBodyAbove) {
+  const CellDescription cell = default_cell_description(1);
+  std::vector<Box> boxes;
+  gripper_boxes(cell.grippers[0], Eigen::Isometry3d::Identity(), 0.04, boxes);
+  ASSERT_EQ(boxes.size(), 3u);
+  EXPECT_NEAR(boxes[0].pose.translation().x(), -0.025, 1e-12);  // inner face at -opening/2
+  EXPECT_NEAR(boxes[1].pose.translation().x(), 0.025, 1e-12);
+  EXPECT_LT(boxes[2].pose.translation().z(), -0.09);  // the body is behind the fingers (towards the flange)
+  // A brick held between the jaws touches neither finger.
+  const Box brick = box_at({0, 0, 0}, {0.0159, 0.0159, 0.0096});
+  EXPECT_FALSE(overlap(brick, boxes[0]));
+  EXPECT_FALSE(overlap(brick, boxes[1]));
+}
+
+// One pick and one place in front of the robot: reachable, timed, the second
+// robot-free; a standing tower in the way is reported.
+std::vector<Job> pick_and_place(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  std::vector<Job> jobs(2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    Job& j = jobs[k];
+    j.index = static_cast<int>(k) + 1;
+    j.action = k == 0 ? "pick" : "place";
+    j.parts = {"7"};
+    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+    tcp.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // tool z down, jaws along x
+    tcp.translation() = (k == 0 ? from : to);
+    j.tcp_candidates = {tcp};
+    j.grip_width = 0.0318;
+    j.held = {{box_at({0, 0, 0}, {0.0159, 0.0159, 0.0096})}};
+    j.standing = {box_at({0, 0, -0.0055}, {0.19, 0.19, 0.005})};  // the plate
+  }
+  return jobs;
+}
+
+TEST(Execution, PickAndPlaceInTheDefaultCell) {
+  const CellDescription cell = default_cell_description(1);
+  const Execution e = execute(cell, cell.plate, pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096}));
+  EXPECT_TRUE(e.issues.empty()) << e.issues.front().what;
+  ASSERT_EQ(e.sequential.size(), 2u);
+  EXPECT_GT(e.sequential[0].grip, e.sequential[0].start);
+  EXPECT_LT(e.sequential[0].grip, e.sequential[0].end);
+  EXPECT_DOUBLE_EQ(e.sequential[1].start, e.sequential[0].end);
+  EXPECT_GT(e.cycle_time, e.sequential[1].end);  // and home
+  EXPECT_DOUBLE_EQ(e.makespan, e.cycle_time);
+  ASSERT_EQ(e.tracks.size(), 1u);
+  for (std::size_t k = 1; k < e.tracks[0].t.size(); ++k)
+    EXPECT_LE(e.tracks[0].t[k] - e.tracks[0].t[k - 1], 0.04 + 1e-9);
+}
+
+TEST(Execution, OutOfReachAndCollisionsAreReported) {
+  const CellDescription cell = default_cell_description(1);
+  const Execution far = execute(cell, cell.plate, pick_and_place({0.1, 0.1, 0.0096}, {0.9, 0, 0.0096}));
+  ASSERT_EQ(far.issues.size(), 1u);
+  EXPECT_EQ(far.issues[0].step, 2);
+  EXPECT_NE(far.issues[0].what.find("cannot reach"), std::string::npos) << far.issues[0].what;
+  // A wall of bricks right beside the place, taller than the fingers are long.
+  auto jobs = pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096});
+  jobs[1].standing.push_back(box_at({-0.1 + 0.045, -0.05, 0.1}, {0.01, 0.05, 0.1}));
+  const Execution hit = execute(cell, cell.plate, jobs);
+  ASSERT_EQ(hit.issues.size(), 1u);
+  EXPECT_NE(hit.issues[0].what.find("hits a standing part"), std::string::npos) << hit.issues[0].what;
+}
+
+// The numbers inside the first {...} or [...] after `key` in `text`.
+std::vector<double> numbers_after(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos) << key;
+  const std::size_t open = text.find_first_of("{[", at);
+  const std::size_t close = text.find_first_of("}]", open);
+  std::vector<double> out;
+  const std::string inside = text.substr(open + 1, close - open - 1);
+  // Whole numbers only (not the 1 of "A1").
+  const std::regex number(R"((?:^|[\s,])(-?\d+(?:\.\d+)?)(?=[\s,]|$))");
+  for (auto it = std::sregex_iterator(inside.begin(), inside.end(), number); it != std::sregex_iterator(); ++it) {
+    out.push_back(std::stod((*it)[1].str()));
+  }
+  return out;
+}
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(ProgramExport, KrlStructureAndTaughtJointsReproduceTheSimulation) {
+  const CellDescription cell = default_cell_description(1);
+  const auto jobs = pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096});
+  const Execution e = execute(cell, cell.plate, jobs);
+  const RobotProgram p = krl_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  EXPECT_EQ(p.name, "robot1");
+  EXPECT_EQ(p.source.rfind("&ACCESS RVP\n&REL 1\nDEF robot1()\n", 0), 0u);
+  EXPECT_TRUE(p.source.ends_with("END\n"));
+  EXPECT_EQ(p.data.rfind("&ACCESS RVP\n&REL 1\nDEFDAT robot1\n", 0), 0u);
+  EXPECT_TRUE(p.data.ends_with("ENDDAT\n"));
+  EXPECT_EQ(count(p.source, "\n  PTP "), 2 + 2);  // home, a move above each step, home
+  EXPECT_EQ(count(p.source, "\n  LIN "), 2 * 2);
+  EXPECT_EQ(count(p.source, "WSG_GRASP = TRUE"), 1);
+  EXPECT_EQ(count(p.source, "WSG_RELEASE = TRUE"), 1);
+  EXPECT_NE(p.data.find("SIGNAL WSG_GRASP $OUT[1]"), std::string::npos);
+  EXPECT_NE(p.source.find("$TOOL = {X 0.000, Y 0.000, Z 164.500, A 0.000, B 0.000, C 0.000}"), std::string::npos);
+  EXPECT_NE(p.source.find("$BASE = {X 550.000, Y 0.000, Z 0.000"), std::string::npos);
+  const Eigen::Isometry3d plate_in_base = cell.robots[0].base.inverse() * cell.plate;
+  for (int n = 1; n <= 2; ++n) {
+    const std::string a = "XA" + std::to_string(n);
+    EXPECT_NE(p.source.find("PTP " + a + "\n"), std::string::npos);
+    // The taught joint values (degrees) put the TCP where the simulation had it above the contact.
+    const std::vector<double> deg = numbers_after(p.data, "DECL E6AXIS " + a + "=");
+    ASSERT_EQ(deg.size(), 12u);
+    robot::Joints q;
+    for (std::size_t k = 0; k < 6; ++k) q[k] = deg[k] * std::numbers::pi / 180.0;
+    const Eigen::Isometry3d tcp =
+        plate_in_base.inverse() * robot::forward(cell.robots[0].model, q) * cell.grippers[0].tcp();
+    const Waypoints& w = e.waypoints[static_cast<std::size_t>(n - 1)];
+    EXPECT_LT((tcp.translation() - w.above.translation()).norm(), 1e-5) << a;
+    EXPECT_LT((tcp.linear() - w.above.linear()).norm(), 1e-5) << a;
+    // The LIN target in BASE: mm and A/B/C of the tool pointing down (C 180).
+    const std::vector<double> contact = numbers_after(p.data, "DECL POS XC" + std::to_string(n) + "=");
+    ASSERT_EQ(contact.size(), 6u);
+    EXPECT_NEAR(contact[0], w.contact.translation().x() * 1000, 1e-3);
+    EXPECT_NEAR(contact[1], w.contact.translation().y() * 1000, 1e-3);
+    EXPECT_NEAR(contact[2], w.contact.translation().z() * 1000, 1e-3);
+    EXPECT_NEAR(std::abs(contact[5]), 180.0, 1e-3);
+  }
+  // Not a UR arm.
+  EXPECT_THROW((void)urscript_program(cell, 0, cell.plate, jobs, e, "plan.json"), std::invalid_argument);
+}
+
+TEST(ProgramExport, UrScriptJointVectorsReproduceTheSimulation) {
+  CellDescription cell = parse_cell(R"({"schema": "fabplan.cell/1", "plate": {"xyz": [0.45, 0, 0]},
+      "robots": [{"name": "ur", "type": "ur5", "base": {"xyz": [0, 0, 0]}, "gripper": {"name": "g"}}]})",
+                                    "cell.json");
+  const auto jobs = pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096});
+  const Execution e = execute(cell, cell.plate, jobs);
+  ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
+  const RobotProgram p = urscript_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  EXPECT_EQ(p.source.rfind("def ur():\n", 0), 0u);
+  EXPECT_TRUE(p.source.ends_with("end\nur()\n"));
+  EXPECT_EQ(count(p.source, "  movej("), 4);
+  EXPECT_EQ(count(p.source, "  movel(p["), 4);
+  EXPECT_EQ(count(p.source, "set_digital_out(0, True)"), 1);
+  EXPECT_NE(p.source.find("set_tcp(p[0.000000, 0.000000, 0.164500"), std::string::npos);
+  // The second movej goes above step 1's contact.
+  const std::size_t first = p.source.find("  movej(");
+  const std::vector<double> q = numbers_after(p.source.substr(p.source.find("  movej(", first + 1)), "movej(");
+  ASSERT_EQ(q.size(), 6u);
+  const robot::Joints joints{q[0], q[1], q[2], q[3], q[4], q[5]};
+  const Eigen::Isometry3d tcp =
+      cell.plate.inverse() * robot::forward(cell.robots[0].model, joints) * cell.grippers[0].tcp();
+  EXPECT_LT((tcp.translation() - e.waypoints[0].above.translation()).norm(), 1e-5);
+  EXPECT_THROW((void)krl_program(cell, 0, cell.plate, jobs, e, "plan.json"), std::invalid_argument);
+}
+
+TEST(Execution, TwoRobotsWorkAtOnceButNotInTheSameZone) {
+  const CellDescription cell = default_cell_description(2);
+  // Two pick-and-place pairs far apart, then a third placed where the first went.
+  auto jobs = pick_and_place({-0.15, -0.15, 0.0096}, {-0.1, -0.1, 0.0096});
+  auto second = pick_and_place({0.15, 0.15, 0.0096}, {0.1, 0.1, 0.0096});
+  auto third = pick_and_place({0.15, -0.15, 0.0096}, {-0.1, -0.1, 0.0288});
+  for (auto* pair : {&second, &third}) {
+    for (Job& j : *pair) j.index += static_cast<int>(jobs.size());
+    (*pair)[1].pick_job = static_cast<int>(jobs.size());
+    jobs.insert(jobs.end(), pair->begin(), pair->end());
+  }
+  jobs[1].pick_job = 0;
+  ExecutionOptions options;
+  options.reassign = true;
+  const Execution e = execute(cell, cell.plate, jobs, options);
+  ASSERT_EQ(e.parallel.size(), 6u);
+  EXPECT_NE(e.robot_of[0], e.robot_of[2]);            // the second pair goes to the other robot
+  EXPECT_EQ(e.robot_of[0], e.robot_of[1]);            // a place runs on the robot that picked
+  EXPECT_LT(e.parallel[2].start, e.parallel[1].end);  // ... at the same time as the first pair
+  // The third place lands on the first brick: it starts only after that place has left the zone.
+  EXPECT_GE(e.parallel[5].start, e.parallel[1].grip);
+  EXPECT_LT(e.makespan, e.cycle_time);
+  // Steps of one robot never overlap.
+  for (std::size_t a = 0; a < 6; ++a) {
+    for (std::size_t b = a + 1; b < 6; ++b) {
+      if (e.robot_of[a] == e.robot_of[b]) {
+        EXPECT_LE(e.parallel[a].end, e.parallel[b].start + 1e-12);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fabplan::cell
