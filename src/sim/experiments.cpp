@@ -198,6 +198,16 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
   ScaleSeries series;
   const duplo::Layout plate_only = duplo::make_scene_layout(
       duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue());
+  // One untimed run first: the first plan of a process pays for cold caches
+  // and page faults, which would flatter the fitted growth exponent.
+  if (!sizes.empty()) {
+    const std::string text = duplo::write_ldraw(duplo::generate_structure(duplo::StructureKind::kWalls, sizes[0]), "w");
+    const duplo::Layout goal =
+        duplo::make_goal_layout(duplo::parse_ldraw(text, "warm-up.ldr"), catalogue(), plate_only.plate);
+    duplo::DuploOptions options;
+    options.feeders = duplo::feeders_for(goal);
+    (void)duplo::plan_duplo(goal, plate_only, *config, limits, options);
+  }
   for (duplo::StructureKind kind : duplo::all_structure_kinds()) {
     for (int bricks : sizes) {
       const std::string text = duplo::write_ldraw(duplo::generate_structure(kind, bricks), "scale");
