@@ -121,6 +121,12 @@ Inputs load_inputs(const InputOptions& options) {
   return in;
 }
 
+std::string file_named_in_plan(const std::string& name, const std::string& plan_path) {
+  if (name.empty() || name.front() == '@' || std::filesystem::exists(name)) return name;
+  const std::filesystem::path other = std::filesystem::path(plan_path).parent_path() / name;
+  return std::filesystem::exists(other) ? other.string() : name;
+}
+
 PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
                           const std::optional<std::string>& parts_file) {
   if (!plan.is_object() || plan.value("schema", std::string()) != "fabplan.plan/1") {
@@ -141,12 +147,7 @@ PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_pa
   if (!plan.contains("scene_file") || !plan["scene_file"].is_string()) {
     throw InputError(plan_path, 0, "scene_file: the plan names no scene and carries no scene_ldraw");
   }
-  std::string scene = plan["scene_file"].get<std::string>();
-  std::error_code ec;
-  if (scene[0] != '@' && !std::filesystem::is_regular_file(scene, ec)) {
-    const std::filesystem::path beside = std::filesystem::path(plan_path).parent_path() / scene;
-    if (std::filesystem::is_regular_file(beside, ec)) scene = beside.string();
-  }
+  const std::string scene = file_named_in_plan(plan["scene_file"].get<std::string>(), plan_path);
   out.scene = duplo::make_scene_layout(read_model(scene), out.catalogue);
   return out;
 }

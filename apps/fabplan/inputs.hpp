@@ -43,6 +43,8 @@ struct Inputs {
 // A JSON file (a plan, a timeline); InputError with the line when it is not JSON.
 [[nodiscard]] nlohmann::json read_json_file(const std::string& path);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
+// A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
+[[nodiscard]] std::string file_named_in_plan(const std::string& name, const std::string& plan_path);
 
 // The scene a plan file starts from (the plan's own scene_ldraw when it carries
 // one; a relative scene_file from the working folder, else from the plan's).

@@ -39,13 +39,6 @@ std::string_view bundle() {
 #endif
 }
 
-// A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
-std::string beside(const std::string& name, const std::string& plan_path) {
-  if (name.empty() || name.front() == '@' || std::filesystem::exists(name)) return name;
-  const std::filesystem::path other = std::filesystem::path(plan_path).parent_path() / name;
-  return std::filesystem::exists(other) ? other.string() : name;
-}
-
 struct ViewArgs {
   PlanFileArgs file;
   std::string timeline;
@@ -74,13 +67,13 @@ Inputs load_plan_inputs(const nlohmann::json& plan, const std::string& plan_path
     throw InputError(plan_path, 0, "not a plan: goal_file is missing");
   }
   InputOptions options;
-  options.goal = beside(plan["goal_file"].get<std::string>(), plan_path);
+  options.goal = file_named_in_plan(plan["goal_file"].get<std::string>(), plan_path);
   options.parts_file = parts_file;
   if (at.size() == 2) options.at = std::array<int, 2>{at[0], at[1]};
   if (plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string()) {
     options.scene_text = plan["scene_ldraw"].get<std::string>();
   } else if (plan.contains("scene_file") && plan["scene_file"].is_string()) {
-    options.scene = beside(plan["scene_file"].get<std::string>(), plan_path);
+    options.scene = file_named_in_plan(plan["scene_file"].get<std::string>(), plan_path);
   } else {
     throw InputError(plan_path, 0, "not a plan: neither scene_file nor scene_ldraw");
   }

@@ -41,12 +41,9 @@ class AssemblyOrderCheck {
   // the goal from some situation; does it still, with `p` inserted first? True
   // when no part before p in the order is covered or loses both finger strips
   // because of p. False means "ask can_complete", not "stuck".
-  [[nodiscard]] bool still_completes_with_first(const InsertionOrder& order, PartIndex p) const {
-    return after_inserting_first(order, p, nullptr);
-  }
-  // The same test; when it holds and `after` is given, `after` receives the
-  // order for the situation with p built: p taken out, and the parts before
-  // it keeping only the jaw axes p leaves free.
+  // When it holds and `after` is given, `after` receives the order for the
+  // situation with p built: p taken out, and the parts before it keeping only
+  // the jaw axes p leaves free.
   bool after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const;
   // A quick sufficient test the other way: building p over a goal part that
   // is still missing leaves that part no way in.

@@ -38,14 +38,12 @@ bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, c
   }
   const GridPose target = PlaceSkill::target_of(action);
   if (world.carried(h).size() > 1) return dooms_set(h, target);
-  if (assess(h, target)) return true;
+  if (dooms(h, target)) return true;
   if (child_known_) remember(child, child_order_);
   return false;
 }
 
-bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const { return assess(p, target); }
-
-bool DeadlockPredictor::assess(PartIndex p, const GridPose& target) const {
+bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const {
   child_known_ = false;
   const DuploWorld& world = *context_->world;
   const DuploPart& part = world.parts().parts[p];

@@ -22,7 +22,9 @@ class DeadlockPredictor final : public SituationFilter {
   [[nodiscard]] std::string_view name() const override { return "duplo.deadlock-prediction"; }
   [[nodiscard]] bool rejects(const Situation& parent, const ProcessAction& action,
                              const Situation& child) const override;
-  // Whether putting p down at `target` in the loaded situation would be rejected.
+  // Whether putting p down at `target` in the loaded situation would be
+  // rejected; also tells the insertion order of the situation after the place
+  // when that comes for free (in `child_order_`, when `child_known_`).
   [[nodiscard]] bool dooms(PartIndex p, const GridPose& target) const;
   // The same for a carried sub-assembly put down with gripped part h at `target`.
   [[nodiscard]] bool dooms_set(PartIndex h, const GridPose& target) const;
@@ -31,9 +33,6 @@ class DeadlockPredictor final : public SituationFilter {
   // The loaded situation's insertion order, or nullptr when it is already stuck
   // (computed once per loaded situation, or taken over from its parent).
   [[nodiscard]] const InsertionOrder* parent_order() const;
-  // dooms(), also telling the insertion order of the situation after the
-  // place when that comes for free (in `child_order_`; `child_known_`).
-  [[nodiscard]] bool assess(PartIndex p, const GridPose& target) const;
   // The child of the loaded situation gets `order` without a check of its own.
   void remember(const Situation& child, const InsertionOrder& order) const;
 

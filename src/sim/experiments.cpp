@@ -198,32 +198,30 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
   ScaleSeries series;
   const duplo::Layout plate_only = duplo::make_scene_layout(
       duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue());
-  // One untimed run first: the first plan of a process pays for cold caches
-  // and page faults, which would flatter the fitted growth exponent.
-  if (!sizes.empty()) {
-    const std::string text = duplo::write_ldraw(duplo::generate_structure(duplo::StructureKind::kWalls, sizes[0]), "w");
-    const duplo::Layout goal =
-        duplo::make_goal_layout(duplo::parse_ldraw(text, "warm-up.ldr"), catalogue(), plate_only.plate);
+  auto goal_of = [&](duplo::StructureKind kind, int bricks) {
+    const std::string text = duplo::write_ldraw(duplo::generate_structure(kind, bricks), "scale");
+    return duplo::make_goal_layout(duplo::parse_ldraw(text, "scale.ldr"), catalogue(), plate_only.plate);
+  };
+  auto plan = [&](const duplo::Layout& goal) {
     duplo::DuploOptions options;
     options.feeders = duplo::feeders_for(goal);
-    (void)duplo::plan_duplo(goal, plate_only, *config, limits, options);
-  }
+    return duplo::plan_duplo(goal, plate_only, *config, limits, options);
+  };
+  // One untimed run first: the first plan of a process pays for cold caches
+  // and page faults, which would flatter the fitted growth exponent.
+  if (!sizes.empty()) (void)plan(goal_of(duplo::StructureKind::kWalls, sizes[0]));
   for (duplo::StructureKind kind : duplo::all_structure_kinds()) {
     for (int bricks : sizes) {
-      const std::string text = duplo::write_ldraw(duplo::generate_structure(kind, bricks), "scale");
-      const duplo::Layout goal =
-          duplo::make_goal_layout(duplo::parse_ldraw(text, "scale.ldr"), catalogue(), plate_only.plate);
-      duplo::DuploOptions options;
-      options.feeders = duplo::feeders_for(goal);
-      const duplo::PlanRun run = duplo::plan_duplo(goal, plate_only, *config, limits, options);
+      const duplo::Layout goal = goal_of(kind, bricks);
+      const duplo::PlanRun run = plan(goal);
       ScalePoint point{
           duplo::to_string(kind),  bricks,           duplo::to_string(run.plan.status), run.plan.steps.size(),
           run.plan.stats.expanded, run.plan.total_ms};
       if (run.plan.status == duplo::PlanStatus::kSolved) {
-        const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0});
+        const nlohmann::json plan_file = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0});
         CheckOptions check;
         check.single_grasp = true;
-        const CheckResult verdict = check_plan(goal, plate_only, plan, catalogue(), check);
+        const CheckResult verdict = check_plan(goal, plate_only, plan_file, catalogue(), check);
         if (!verdict.valid) {
           point.status = "invalid_plan";
           ++series.invalid;
