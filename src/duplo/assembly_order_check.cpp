@@ -157,6 +157,11 @@ bool AssemblyOrderCheck::covers_a_missing_part(const std::vector<char>& built, P
   return false;
 }
 
+bool AssemblyOrderCheck::in_housing(const Box& blocker, const Box& box, int axis) const {
+  const Box h = housing_region(fingers_, box, axis);
+  return blocker.top() > h.level && blocker.overlaps_footprint(h);
+}
+
 bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const {
   const Box& pb = goal_box(p);
   if (after) after->free_axes.clear();
@@ -175,7 +180,7 @@ bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, Part
     if (covers(pb, rb)) return false;
     std::uint8_t axes = order.free_axes[k];
     for (int axis = 0; axis < 2; ++axis) {
-      if ((axes >> axis & 1) && in_strip(pb, rb, axis, fingers_.strip_cells))
+      if ((axes >> axis & 1) && (in_strip(pb, rb, axis, fingers_.strip_cells) || in_housing(pb, rb, axis)))
         axes &= static_cast<std::uint8_t>(~(1 << axis));
     }
     if (!axes) return false;

@@ -147,7 +147,16 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
       parts_.slot_part[s] = p;
       break;
     }
+  }
+  // A feeder hands out its parts in order, each to its own slot: lowest slots first, so that
+  // the order it imposes builds from the bottom up.
+  std::vector<std::size_t> by_level(goal.bricks.size());
+  for (std::size_t s = 0; s < by_level.size(); ++s) by_level[s] = s;
+  std::stable_sort(by_level.begin(), by_level.end(),
+                   [&](std::size_t a, std::size_t b) { return goal.bricks[a].pose.level < goal.bricks[b].pose.level; });
+  for (std::size_t s : by_level) {
     if (parts_.slot_part[s] < 0 && !take_from_feeder(s, used)) {
+      const Brick& g = goal.bricks[s];
       ++missing[colour_name(g.colour) + " " + describe_shape(*g.shape)];
     }
   }

@@ -1,7 +1,9 @@
 #pragma once
-// The parallel gripper as the DUPLO rules see it: how far the jaws open and
-// how wide a free strip each finger needs beside the gripped face.
-// Default: Schunk WSG 50-110 (110 mm stroke) with fingers one stud cell wide.
+// The parallel gripper as the DUPLO rules see it: how far the jaws open, how
+// wide a free strip each finger needs beside the gripped face, and the housing
+// over the fingers, which must pass above what stands around the grip.
+// Default: Schunk WSG 50-110 (110 mm stroke, housing 146 x 50 mm) with 100 mm
+// fingers one stud cell wide, gripping 8 mm above their tips.
 
 namespace fabplan::duplo {
 
@@ -9,8 +11,11 @@ inline constexpr double kMillimetresPerLdu = 0.4;
 inline constexpr int kLduPerStud = 40;
 
 struct FingerGeometry {
-  double max_opening_mm = 110.0;  // WSG 50-110 stroke
-  int strip_cells = 1;            // free stud cells each finger needs beside the face
+  double max_opening_mm = 110.0;     // WSG 50-110 stroke
+  int strip_cells = 1;               // free stud cells each finger needs beside the face
+  double body_along_mm = 146.0;      // housing length along the jaw axis, centred on the grip
+  double body_across_mm = 50.0;      // ... and across it
+  double body_above_grip_mm = 92.0;  // the housing's underside above the grip point
 
   // Whether the jaws can close on a part `cells` studs long along the jaw axis.
   [[nodiscard]] bool can_span(int cells) const { return cells * kLduPerStud * kMillimetresPerLdu <= max_opening_mm; }

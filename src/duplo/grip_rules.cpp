@@ -1,10 +1,37 @@
 #include "duplo/grip_rules.hpp"
 
+#include <cmath>
+
 namespace fabplan::duplo {
+
+Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
+  constexpr double kCellMm = kLduPerStud * kMillimetresPerLdu;
+  constexpr double kLevelMm = 24 * kMillimetresPerLdu;
+  // The tool grips half the part's height below its top, at the footprint's centre (tool_poses.cpp).
+  const double grip_mm = (box.top() - box.height / 2.0) * kLevelMm;
+  const double half_i = (axis == 0 ? fingers.body_along_mm : fingers.body_across_mm) / 2 / kCellMm;
+  const double half_j = (axis == 0 ? fingers.body_across_mm : fingers.body_along_mm) / 2 / kCellMm;
+  const double ci = box.i + box.ex / 2.0;
+  const double cj = box.j + box.ez / 2.0;
+  Box h;
+  h.i = static_cast<int>(std::floor(ci - half_i));
+  h.j = static_cast<int>(std::floor(cj - half_j));
+  h.ex = static_cast<int>(std::ceil(ci + half_i)) - h.i;
+  h.ez = static_cast<int>(std::ceil(cj + half_j)) - h.j;
+  h.level = static_cast<int>(std::floor((grip_mm + fingers.body_above_grip_mm) / kLevelMm));
+  h.height = kMaxLevels - h.level;
+  return h;
+}
+
+bool housing_clear(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis) {
+  const Box h = housing_region(fingers, box, axis);
+  return !grid.rect_any_at_or_above(h.i, h.j, h.ex, h.ez, h.level);
+}
 
 bool fingers_fit(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis) {
   const int span = axis == 0 ? box.ex : box.ez;
-  return fingers.can_span(span) && grid.finger_strips_free(box, axis, fingers.strip_cells);
+  return fingers.can_span(span) && grid.finger_strips_free(box, axis, fingers.strip_cells) &&
+         housing_clear(grid, fingers, box, axis);
 }
 
 namespace {

@@ -15,6 +15,11 @@ namespace fabplan::duplo {
 [[nodiscard]] inline int scene_axis(int local_axis, int rot) { return (local_axis + rot) % 2; }
 
 // The jaws fit and both finger strips are free for this box and scene axis.
+// Where the gripper's housing is over the fingers gripping `box` along `axis`: cells, and the
+// lowest level it reaches down to. Whether it passes above everything standing around there
+// (a planning rule of ours, stricter than the plan's validity rules).
+[[nodiscard]] Box housing_region(const FingerGeometry& fingers, const Box& box, int axis);
+[[nodiscard]] bool housing_clear(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis);
 [[nodiscard]] bool fingers_fit(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis);
 
 // The scene axis to close the jaws along when picking standing part p with

@@ -51,6 +51,8 @@ class OccupancyGrid {
   // cells beside the two faces perpendicular to that axis, along the whole
   // face, must be empty at the box's levels and above.
   [[nodiscard]] bool finger_strips_free(const Box& box, int axis, int strip) const;
+  // Any cell occupied in the rectangle [i0, i0+ex) x [j0, j0+ez) at `level` or higher.
+  [[nodiscard]] bool rect_any_at_or_above(int i0, int j0, int ex, int ez, int level) const;
   // Whether anything occupies the column at (i, j).
   bool operator==(const OccupancyGrid&) const = default;
   [[nodiscard]] bool column_used(int i, int j) const {
@@ -69,7 +71,6 @@ class OccupancyGrid {
   [[nodiscard]] std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(i - i0_) + static_cast<std::size_t>(j - j0_) * width_;
   }
-  [[nodiscard]] bool rect_any_at_or_above(int i0, int j0, int ex, int ez, int level) const;
 
   int i0_ = 0;  // window [i0_, i1_) x [j0_, j1_)
   int j0_ = 0;

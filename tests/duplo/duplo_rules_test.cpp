@@ -61,6 +61,24 @@ TEST(GripRules, FingerStripsMustBeFree) {
   EXPECT_EQ(pick_axis(g.world(), g.fingers(), 1, 0), std::optional<int>(1));
 }
 
+TEST(GripRules, HousingMustPassOverTheNeighbours) {
+  // A 2x2 brick on the plate gripped along X: the WSG 50 housing (146 mm along the jaws)
+  // reaches 4.6 cells to each side, its underside 101.6 mm up (level 10).
+  const Box brick{10, 10, 2, 2, 0, 2};
+  const FingerGeometry fingers;
+  OccupancyGrid grid(24, 24);
+  grid.add(Box{15, 10, 1, 1, 0, 10});  // a column beside it along X, up to level 9: below the housing
+  EXPECT_TRUE(housing_clear(grid, fingers, brick, 0));
+  EXPECT_TRUE(fingers_fit(grid, fingers, brick, 0));
+  grid.add(Box{15, 10, 1, 1, 10, 1});  // one level more: the housing would hit it
+  EXPECT_FALSE(housing_clear(grid, fingers, brick, 0));
+  EXPECT_FALSE(fingers_fit(grid, fingers, brick, 0));
+  EXPECT_TRUE(grid.finger_strips_free(brick, 0, 1));    // the fingers alone would fit
+  EXPECT_TRUE(housing_clear(grid, fingers, brick, 1));  // across, the housing is 50 mm wide
+  grid.add(Box{16, 10, 1, 1, 0, 40});                   // beyond its reach along X: no matter
+  EXPECT_TRUE(housing_clear(grid, fingers, brick, 1));
+}
+
 TEST(GripRules, JawsCannotSpanALongBrick) {
   // 2x10 is 160 mm long: the WSG 50 opens 110 mm, so only jaws across it work.
   Fixture f({{"2291.dat", 4, GridPose{5, 5, 0, 0}}}, {});
