@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -12,6 +13,13 @@ namespace fabplan::cell {
 namespace {
 
 using robot::Joints;
+
+constexpr double kStartOpening = 0.05;  // m, the jaws at the start
+const std::vector<Box> kNothing;
+constexpr double kClearance = 0.01;    // m that two robots keep between their shapes
+constexpr double kRetry = 0.05;        // s between the start times tried for a step that would clash
+constexpr std::size_t kLookahead = 4;  // units of the plan weighed at once for the parallel schedule
+constexpr double kGiveUp = 30;         // s of waiting after which a clash is reported instead
 
 struct Sample {
   double t = 0;  // from the start of the step
@@ -28,8 +36,8 @@ struct StepMotion {
   double end_opening = 0;
   int candidate = -1;  // chosen contact pose, -1 when the step could not run
   Waypoints waypoints;
-  Eigen::AlignedBox2d zone;
-  double zone_until = 0;  // from the start of the step: when the robot has left its zone (before parking)
+  double descend = 0;                      // from the start of the step: the straight move down begins
+  std::vector<Eigen::AlignedBox3d> bound;  // per sample, with several robots: around the robot's shape
 };
 
 std::string where(const Eigen::Vector3d& p) {
@@ -74,6 +82,42 @@ class Runner {
   // collisions, else the first reachable one with its collision reported.
   // With `park`, the step ends back at the robot's home, clear of the plate for the other robots.
   [[nodiscard]] StepMotion plan_step(const Job& job, const Joints& q0, double opening0, bool park) {
+    StepMotion m = choose_step(job, q0, opening0, park);
+    if (m.candidate >= 0) occupy(job, m);
+    return m;
+  }
+
+  [[nodiscard]] StepMotion home(std::size_t r, const Joints& q0, double opening) const {
+    StepMotion m;
+    const robot::PtpMotion ptp(q0, cell_.robots[r].home, velocity_[r], acceleration_[r]);
+    double t = 0;
+    append_ptp(ptp, opening, opening, t, m.samples);
+    m.duration = t;
+    m.end = cell_.robots[r].home;
+    m.end_opening = opening;
+    return m;
+  }
+
+  // The robot's shape at sample k of a step's motion, with the parts while it holds them.
+  void shape_at(const Job& job, std::size_t r, const StepMotion& m, std::size_t k, RobotShape& out) const {
+    const Sample& s = m.samples[k];
+    const bool held = m.candidate >= 0 && (job.action == "pick" ? s.t >= m.grip : s.t < m.grip);
+    robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], s.q, s.opening,
+                held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
+  }
+  // The robot's shape where a step leaves it, holding what a pick lifted.
+  void shape_after(const Job& job, std::size_t r, const StepMotion& m, RobotShape& out) const {
+    const bool held = m.candidate >= 0 && job.action == "pick";
+    robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], m.end, m.end_opening,
+                held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
+  }
+  void shape_resting(std::size_t r, const Joints& q, double opening, RobotShape& out) const {
+    robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], q, opening, kNothing, out);
+  }
+  [[nodiscard]] const Joints& home_of(std::size_t r) const { return cell_.robots[r].home; }
+
+ private:
+  [[nodiscard]] StepMotion choose_step(const Job& job, const Joints& q0, double opening0, bool park) {
     StepMotion m;
     m.end = q0;
     m.end_opening = opening0;
@@ -86,7 +130,7 @@ class Runner {
       for (double lift : {0.0, 0.04, 0.08, 0.12}) {
         StepMotion tried = m;
         if (!build(job, c, q0, opening0, lift, park, tried)) break;
-        const auto hit = first_collision(job, job.held[c], tried.samples);
+        const auto hit = first_collision(job, job.held[c], tried.samples, job.standing, true);
         if (!hit) return tried;
         if (!colliding) {
           colliding = std::move(tried);
@@ -131,6 +175,7 @@ class Runner {
     const robot::PtpMotion ptp(q0, *q_above, velocity_[r], acceleration_[r]);
     double t = 0;
     append_ptp(ptp, opening0, before, t, m.samples);
+    m.descend = t;
     // 2. straight down.
     for (Sample s : lin) {
       s.t += t;
@@ -157,7 +202,6 @@ class Runner {
     }
     t += down.duration();
     m.end = lin.front().q;
-    m.zone_until = t;
     if (park) {
       append_ptp(robot::PtpMotion(m.end, cell_.robots[r].home, velocity_[r], acceleration_[r]), after, after, t,
                  m.samples);
@@ -165,23 +209,10 @@ class Runner {
     }
     m.duration = t;
     m.end_opening = after;
-    m.zone = zone_of(job, held, contact, std::max(before, after));
     m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws};
     return true;
   }
 
-  [[nodiscard]] StepMotion home(std::size_t r, const Joints& q0, double opening) const {
-    StepMotion m;
-    const robot::PtpMotion ptp(q0, cell_.robots[r].home, velocity_[r], acceleration_[r]);
-    double t = 0;
-    append_ptp(ptp, opening, opening, t, m.samples);
-    m.duration = t;
-    m.end = cell_.robots[r].home;
-    m.end_opening = opening;
-    return m;
-  }
-
- private:
   // The pose above a contact pose: at least `approach` higher, and with the fingers and held parts
   // `clearance` above everything standing, so that the point-to-point moves between such poses
   // pass over the work.
@@ -243,34 +274,32 @@ class Runner {
     t += duration;
   }
 
-  [[nodiscard]] Eigen::AlignedBox2d zone_of(const Job& job, const std::vector<Box>& held,
-                                            const Eigen::Isometry3d& contact, double opening) const {
-    std::vector<Box> boxes;
-    gripper_boxes(cell_.grippers[job.robot], contact, opening, boxes);
-    for (const Box& b : held) boxes.push_back(Box{contact * b.pose, b.half});
-    Eigen::AlignedBox2d zone;
-    for (const Box& b : boxes) {
-      const Eigen::Vector2d e = (b.pose.linear().cwiseAbs() * b.half).head<2>();
-      zone.extend(b.pose.translation().head<2>() - e);
-      zone.extend(b.pose.translation().head<2>() + e);
+  // With several robots, the bounds of the robot's shape along the motion.
+  void occupy(const Job& job, StepMotion& m) const {
+    m.bound.clear();
+    if (cell_.robots.size() < 2) return;
+    RobotShape shape;
+    for (std::size_t k = 0; k < m.samples.size(); ++k) {
+      shape_at(job, job.robot, m, k, shape);
+      m.bound.push_back(shape.bound);
     }
-    return zone;
   }
 
   // What the first sample that leaves the joint limits or hits a standing part does, if any.
   [[nodiscard]] std::optional<std::string> first_collision(const Job& job, const std::vector<Box>& held,
-                                                           const std::vector<Sample>& samples) const {
+                                                           const std::vector<Sample>& samples,
+                                                           const std::vector<Box>& obstacles, bool limits) const {
     const std::size_t r = job.robot;
     std::vector<Box> moving;
     for (const Sample& s : samples) {
-      if (!cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
+      if (limits && !cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
       const Eigen::Isometry3d tcp = tcp_of(r, s.q);
       moving.clear();
       gripper_boxes(cell_.grippers[r], tcp, s.opening, moving);
       const std::size_t gripper_count = moving.size();
       for (const Box& b : held) moving.push_back(Box{tcp * b.pose, b.half});
       for (std::size_t k = 0; k < moving.size(); ++k) {
-        for (const Box& standing : job.standing) {
+        for (const Box& standing : obstacles) {
           if (!overlap(moving[k], standing)) continue;
           std::ostringstream why;
           why.precision(2);
@@ -291,8 +320,6 @@ class Runner {
   std::vector<Joints> velocity_;
   std::vector<Joints> acceleration_;
 };
-
-constexpr double kStartOpening = 0.05;  // m, the jaws at the start
 
 void append_track(Track& track, const StepMotion& m, double start, double period) {
   // Keep motion boundaries, and enough samples in between that none is more than `period` from the last.
@@ -324,45 +351,113 @@ void hold_until(Track& track, double t) {
 
 }  // namespace
 
-bool overlap(const Box& a, const Box& b) {
-  // Separating axis test of two oriented boxes (Gottschalk et al. 1996).
-  const Eigen::Matrix3d& ra = a.pose.linear();
-  const Eigen::Matrix3d& rb = b.pose.linear();
-  const Eigen::Matrix3d rot = ra.transpose() * rb;
-  const Eigen::Matrix3d abs_rot = rot.cwiseAbs().array() + 1e-9;
-  const Eigen::Vector3d t = ra.transpose() * (b.pose.translation() - a.pose.translation());
-  for (int i = 0; i < 3; ++i) {
-    if (std::abs(t[i]) > a.half[i] + abs_rot.row(i).dot(b.half)) return false;
-  }
-  for (int j = 0; j < 3; ++j) {
-    if (std::abs(t.dot(rot.col(j))) > abs_rot.col(j).dot(a.half) + b.half[j]) return false;
-  }
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double ra_ij = a.half[i1] * abs_rot(i2, j) + a.half[i2] * abs_rot(i1, j);
-      const double rb_ij = b.half[j1] * abs_rot(i, j2) + b.half[j2] * abs_rot(i, j1);
-      if (std::abs(t[i2] * rot(i1, j) - t[i1] * rot(i2, j)) > ra_ij + rb_ij) return false;
+// Where every robot is at any time of the parallel schedule built so far (resting at the end
+// pose of its latest step until its next one), and whether a new step keeps clear of the others.
+class Clearance {
+ public:
+  Clearance(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
+            const std::vector<StepMotion>& motions)
+      : runner_(runner), jobs_(jobs), motions_(motions), steps_(cell.robots.size()) {
+    for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+      RobotShape shape;
+      runner_.shape_resting(r, cell.robots[r].home, kStartOpening, shape);
+      start_bound_.push_back(shape.bound);
     }
   }
-  return true;
-}
 
-void gripper_boxes(const GripperSpec& g, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out) {
-  // TCP frame: x along the jaws, z out of the flange (down onto the work).
-  const FingerSpec& f = g.fingers;
-  const double finger_z = f.grip_depth - f.length / 2;
-  for (double side : {-1.0, 1.0}) {
-    Box finger;
-    finger.pose = tcp * Eigen::Translation3d(side * (opening / 2 + f.thickness / 2), 0, finger_z);
-    finger.half = Eigen::Vector3d(f.thickness / 2, f.width / 2, f.length / 2);
-    out.push_back(finger);
+  // Job `job` (its motion already in `motions`) runs on robot r from `start`.
+  void add(std::size_t job, std::size_t r, double start) {
+    RobotShape shape;
+    runner_.shape_after(jobs_[job], r, motions_[job], shape);
+    steps_[r].push_back({start, job, shape.bound});
   }
-  Box body;
-  body.pose = tcp * Eigen::Translation3d(0, 0, f.grip_depth - f.length - g.jaw_height / 2);
-  body.half = Eigen::Vector3d(g.body.x() / 2, g.body.y() / 2, g.jaw_height / 2);
-  out.push_back(body);
-}
+
+  // The first time into the motion (or after it, where the robot then rests) at which robot r
+  // running `m` from `start` would come closer than kClearance to another robot.
+  [[nodiscard]] std::optional<double> clash(std::size_t r, const StepMotion& m, const std::vector<RobotShape>& shapes,
+                                            const RobotShape& after, double start) const {
+    RobotShape other;
+    for (std::size_t k = 0; k < m.samples.size(); ++k) {
+      const double t = start + m.samples[k].t;
+      for (std::size_t o = 0; o < steps_.size(); ++o) {
+        if (o != r && near(shapes[k].bound, bound_at(o, t)) && touch(shapes[k], shape_at(o, t, other), kClearance))
+          return m.samples[k].t;
+      }
+    }
+    // Resting after the motion, against what the others were scheduled to do meanwhile.
+    const double end = start + m.duration;
+    for (std::size_t o = 0; o < steps_.size(); ++o) {
+      if (o == r) continue;
+      for (const Step& s : steps_[o]) {
+        const StepMotion& om = motions_[s.job];
+        if (s.start + om.duration <= end) continue;
+        for (std::size_t k = 0; k < om.samples.size(); ++k) {
+          if (s.start + om.samples[k].t < end || !near(after.bound, om.bound[k])) continue;
+          runner_.shape_at(jobs_[s.job], o, om, k, other);
+          if (touch(after, other, kClearance)) return s.start + om.samples[k].t - start;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  struct Step {
+    double start = 0;
+    std::size_t job = 0;
+    Eigen::AlignedBox3d rest_bound;  // around the robot where the step leaves it
+  };
+
+  static bool near(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+    const Eigen::Vector3d m = Eigen::Vector3d::Constant(kClearance);
+    return Eigen::AlignedBox3d(a.min() - m, a.max() + m).intersects(b);
+  }
+
+  // Robot o's latest step begun by time t, if any, and the sample of its motion at t (size() once it is over).
+  [[nodiscard]] std::optional<std::pair<const Step*, std::size_t>> at(std::size_t o, double t) const {
+    const auto& mine = steps_[o];
+    const auto it =
+        std::upper_bound(mine.begin(), mine.end(), t, [](double time, const Step& s) { return time < s.start; });
+    if (it == mine.begin()) return std::nullopt;
+    const Step& s = *std::prev(it);
+    const auto& samples = motions_[s.job].samples;
+    const double tau = t - s.start;
+    if (tau >= motions_[s.job].duration) return std::pair(&s, samples.size());
+    const auto k =
+        std::upper_bound(samples.begin(), samples.end(), tau, [](double time, const Sample& x) { return time < x.t; });
+    return std::pair(&s, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, k - samples.begin() - 1)));
+  }
+
+  [[nodiscard]] Eigen::AlignedBox3d bound_at(std::size_t o, double t) const {
+    const auto a = at(o, t);
+    if (!a) return start_bound_[o];
+    const StepMotion& m = motions_[a->first->job];
+    return a->second < m.samples.size() ? m.bound[a->second] : a->first->rest_bound;
+  }
+
+  const RobotShape& shape_at(std::size_t o, double t, RobotShape& out) const {
+    const auto a = at(o, t);
+    if (!a) {
+      runner_.shape_resting(o, home_of(o), kStartOpening, out);
+    } else {
+      const std::size_t job = a->first->job;
+      const StepMotion& m = motions_[job];
+      if (a->second < m.samples.size()) {
+        runner_.shape_at(jobs_[job], o, m, a->second, out);
+      } else {
+        runner_.shape_after(jobs_[job], o, m, out);
+      }
+    }
+    return out;
+  }
+  [[nodiscard]] const Joints& home_of(std::size_t o) const { return runner_.home_of(o); }
+
+  const Runner& runner_;
+  const std::vector<Job>& jobs_;
+  const std::vector<StepMotion>& motions_;  // per job
+  std::vector<std::vector<Step>> steps_;    // per robot, in time order
+  std::vector<Eigen::AlignedBox3d> start_bound_;
+};
 
 Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                   const ExecutionOptions& options) {
@@ -373,69 +468,207 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   std::vector<double> opening(robots, kStartOpening);
   for (std::size_t r = 0; r < robots; ++r) q[r] = cell.robots[r].home;
   std::vector<StepMotion> motions;
-  motions.reserve(jobs.size());
   out.robot_of.resize(jobs.size());
 
-  // In parallel: a step starts when its robot is free and every earlier step of
-  // another robot whose zone of the plate overlaps its own has ended (this also
-  // keeps a brick after what it stands on). With reassignment, a pick (and the
-  // place of what it lifts) goes to the free robot that would finish it first.
+  // In parallel. Steps go into the schedule one unit at a time (a pick with the place of what it
+  // lifts, or a step alone): of the next kLookahead units in plan order, the one that ends first,
+  // among those whose steps need nothing of the earlier ones still waiting — no zone of theirs
+  // meets its zones, no part they hold — and whose motions clear what then really stands.
+  // A step starts when its robot is free, once the contacts of the scheduled steps whose zones
+  // meet its own are done (so a brick goes in after what it stands on), at the first time, tried
+  // in kRetry steps, from which its robot keeps kClearance from the others along its motion and after.
+  motions.resize(jobs.size());
+  out.parallel.resize(jobs.size());
+  out.waypoints.resize(jobs.size());
+  Clearance clearance(runner, cell, jobs, motions);
+  // The units.
+  struct Unit {
+    std::size_t first = 0, count = 1;
+  };
+  std::vector<Unit> units;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const bool paired = k + 1 < jobs.size() && jobs[k + 1].pick_job == static_cast<int>(k);
+    units.push_back({k, paired ? 2u : 1u});
+    k += paired ? 1 : 0;
+  }
+  // Two steps commute unless one's tool, on its way down to the contact and at it, meets the
+  // other's parts, or their parts stand one above the other.
+  std::vector<std::vector<Eigen::AlignedBox3d>> sweep(jobs.size());  // tool boxes at contact, up to the sky
+  std::vector<std::vector<Eigen::AlignedBox3d>> parts(jobs.size());  // the parts it lifts or sets down
+  std::vector<std::vector<Box>> parts_at_contact(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& job = jobs[k];
+    for (std::size_t c = 0; c < job.tcp_candidates.size(); ++c) {
+      std::vector<Box> tool;
+      gripper_boxes(cell.grippers[job.robot], job.tcp_candidates[c], job.grip_width + options.pre_open, tool);
+      for (const Box& b : job.held[c]) tool.push_back(Box{job.tcp_candidates[c] * b.pose, b.half});
+      for (const Box& b : tool) {
+        Eigen::AlignedBox3d e = bounds(b);
+        e.max().z() = std::numeric_limits<double>::infinity();
+        sweep[k].push_back(e);
+      }
+    }
+    if (job.tcp_candidates.empty()) continue;
+    for (const Box& b : job.held[0]) {
+      parts_at_contact[k].push_back(Box{job.tcp_candidates[0] * b.pose, b.half});
+      parts[k].push_back(bounds(parts_at_contact[k].back()));
+    }
+  }
+  auto meet = [](const std::vector<Eigen::AlignedBox3d>& a, const std::vector<Eigen::AlignedBox3d>& b, bool column) {
+    for (const auto& x : a) {
+      for (const auto& y : b) {
+        if (column ? Eigen::AlignedBox2d(x.min().head<2>(), x.max().head<2>())
+                         .intersects(Eigen::AlignedBox2d(y.min().head<2>(), y.max().head<2>()))
+                   : x.intersects(y))
+          return true;
+      }
+    }
+    return false;
+  };
+  auto conflict = [&](std::size_t a, std::size_t b) {
+    return meet(sweep[a], parts[b], false) || meet(sweep[b], parts[a], false) || meet(parts[a], parts[b], true);
+  };
+  auto depends = [&](const Unit& later, const Unit& earlier) {
+    for (std::size_t b = later.first; b < later.first + later.count; ++b) {
+      for (std::size_t a = earlier.first; a < earlier.first + earlier.count; ++a) {
+        if (jobs[b].pick_job == static_cast<int>(a) || conflict(a, b)) return true;
+      }
+    }
+    return false;
+  };
   std::vector<double> free(robots, 0.0);
   std::vector<char> holding(robots, 0);
-  auto earliest = [&](std::size_t k, std::size_t r, const StepMotion& m) {
-    double start = free[r];
-    for (std::size_t u = 0; u < k; ++u) {
-      if (out.robot_of[u] == r || motions[u].candidate < 0 || m.candidate < 0) continue;
-      if (motions[u].zone.intersects(m.zone)) start = std::max(start, out.parallel[u].start + motions[u].zone_until);
-    }
-    return start;
+  std::vector<char> done(jobs.size(), 0);
+  struct Attempt {
+    StepMotion motion;
+    std::vector<Issue> issues;
+    std::vector<RobotShape> shapes;  // per sample, with several robots
+    RobotShape after;
+    double start = 0;
   };
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    Job job = jobs[k];
-    std::vector<std::size_t> choices;
-    if (job.pick_job >= 0) {
-      choices.push_back(out.robot_of[static_cast<std::size_t>(job.pick_job)]);
-    } else if (options.reassign && job.action == "pick") {
-      for (std::size_t r = 0; r < robots; ++r) {
-        if (!holding[r]) choices.push_back(r);
-      }
+  auto attempt = [&](std::size_t k, std::size_t r, const Joints& q0, double opening0, const std::vector<Box>& extra) {
+    Job on = jobs[k];
+    on.robot = r;
+    on.standing.insert(on.standing.end(), extra.begin(), extra.end());
+    const std::size_t mark = out.issues.size();
+    // With several robots, a robot that has let go of its parts, or that holds them for a later
+    // step, leaves the plate to the others.
+    const bool holds_on = on.action == "pick" && !(k + 1 < jobs.size() && jobs[k + 1].pick_job == static_cast<int>(k));
+    Attempt a{runner.plan_step(on, q0, opening0, robots > 1 && (on.action == "place" || holds_on)), {}, {}, {}, 0};
+    a.issues.assign(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
+    out.issues.resize(mark);
+    if (robots > 1 && a.motion.candidate >= 0) {
+      a.shapes.resize(a.motion.samples.size());
+      for (std::size_t s = 0; s < a.shapes.size(); ++s) runner.shape_at(on, r, a.motion, s, a.shapes[s]);
+      runner.shape_after(on, r, a.motion, a.after);
     }
-    if (choices.empty()) choices.push_back(job.robot);
-    std::optional<StepMotion> best;
-    std::vector<Issue> best_issues;
-    double best_start = 0;
-    std::size_t best_robot = 0;
-    for (std::size_t r : choices) {
-      const std::size_t mark = out.issues.size();
-      job.robot = r;
-      // With several robots, a robot that has let go of its parts leaves the plate to the others.
-      StepMotion m = runner.plan_step(job, q[r], opening[r], robots > 1 && job.action == "place");
-      std::vector<Issue> issues(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
-      out.issues.resize(mark);
-      const double start = earliest(k, r, m);
-      // Reached before not reached, then clean before colliding, then the earliest end.
-      auto rank = [](const StepMotion& s, const std::vector<Issue>& i, double begin) {
-        return std::tuple(s.candidate < 0, !i.empty(), begin + s.duration);
-      };
-      if (!best || rank(m, issues, start) < rank(*best, best_issues, best_start)) {
-        best = std::move(m);
-        best_issues = std::move(issues);
-        best_start = start;
-        best_robot = r;
-      }
+    return a;
+  };
+  // The earliest start from `from` that keeps the contact order and the clearance.
+  auto earliest = [&](std::size_t k, std::size_t r, Attempt& a, double from) {
+    const StepMotion& m = a.motion;
+    if (m.candidate < 0 || robots < 2) return from;
+    for (std::size_t u = 0; u < jobs.size(); ++u) {
+      if (done[u] && out.robot_of[u] != r && motions[u].candidate >= 0 && conflict(u, k))
+        from = std::max(from, out.parallel[u].grip - m.descend);
     }
-    out.issues.insert(out.issues.end(), best_issues.begin(), best_issues.end());
-    const std::size_t r = best_robot;
+    for (double start = from; start <= from + kGiveUp; start += kRetry) {
+      if (!clearance.clash(r, m, a.shapes, a.after, start)) return start;
+    }
+    std::ostringstream why;
+    why << cell.robots[r].name << " would wait more than " << kGiveUp << " s for the other robots to clear its way";
+    a.issues.push_back({jobs[k].index, why.str()});
+    return from;
+  };
+  auto commit = [&](std::size_t k, std::size_t r, Attempt& a) {
+    const Job& job = jobs[k];
+    out.issues.insert(out.issues.end(), a.issues.begin(), a.issues.end());
     out.robot_of[k] = r;
-    q[r] = best->end;
-    opening[r] = best->end_opening;
+    q[r] = a.motion.end;
+    opening[r] = a.motion.end_opening;
     holding[r] = job.action == "pick" ? 1 : 0;
-    out.parallel.push_back(
-        {job.index, job.action, r, job.parts, best_start, best_start + best->grip, best_start + best->duration});
-    free[r] = best_start + best->duration;
-    out.waypoints.push_back(best->waypoints);
-    motions.push_back(std::move(*best));
+    out.parallel[k] = {
+        job.index, job.action, r, job.parts, a.start, a.start + a.motion.grip, a.start + a.motion.duration};
+    free[r] = a.start + a.motion.duration;
+    out.waypoints[k] = a.motion.waypoints;
+    motions[k] = std::move(a.motion);
+    done[k] = 1;
+    out.order.push_back(k);
+    clearance.add(k, r, a.start);
+  };
+
+  // What stands when a unit runs out of plan order, beyond what the plan had standing: parts set
+  // down by later steps already scheduled, parts not yet lifted by earlier steps still waiting.
+  auto out_of_order = [&](const Unit& u) {
+    std::vector<Box> extra;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      const bool later_done = k > u.first && done[k] && jobs[k].action == "place";
+      const bool earlier_waiting = k < u.first && !done[k] && jobs[k].action == "pick";
+      if (!later_done && !earlier_waiting) continue;
+      if (later_done && motions[k].candidate >= 0) {
+        const auto c = static_cast<std::size_t>(motions[k].candidate);
+        for (const Box& b : jobs[k].held[c]) extra.push_back(Box{jobs[k].tcp_candidates[c] * b.pose, b.half});
+      } else if (earlier_waiting) {
+        extra.insert(extra.end(), parts_at_contact[k].begin(), parts_at_contact[k].end());
+      }
+    }
+    return extra;
+  };
+  struct Option {
+    std::size_t unit = 0, robot = 0;
+    Attempt first;
+    std::optional<Attempt> second;
+  };
+  std::vector<std::size_t> pending(units.size());
+  for (std::size_t u = 0; u < units.size(); ++u) pending[u] = u;
+  const std::size_t lookahead = robots > 1 ? kLookahead : 1;
+  while (!pending.empty()) {
+    std::optional<Option> best;
+    // Reached before not reached, then clean before colliding, then the earliest end.
+    auto rank = [](const Option& o) {
+      const Attempt& end = o.second ? *o.second : o.first;
+      return std::tuple(o.first.motion.candidate < 0 || (o.second && o.second->motion.candidate < 0),
+                        !o.first.issues.empty() || (o.second && !o.second->issues.empty()),
+                        end.start + end.motion.duration);
+    };
+    for (std::size_t i = 0; i < std::min(lookahead, pending.size()); ++i) {
+      const Unit& unit = units[pending[i]];
+      bool ready = true;
+      for (std::size_t j = 0; j < i && ready; ++j) ready = !depends(unit, units[pending[j]]);
+      if (!ready) continue;
+      const Job& job = jobs[unit.first];
+      std::vector<std::size_t> choices;
+      if (job.pick_job >= 0) {
+        choices.push_back(out.robot_of[static_cast<std::size_t>(job.pick_job)]);
+      } else if (options.reassign && job.action == "pick") {
+        for (std::size_t r = 0; r < robots; ++r) {
+          if (!holding[r]) choices.push_back(r);
+        }
+      } else if (job.action == "place" || !holding[job.robot]) {
+        choices.push_back(job.robot);
+      }
+      if (choices.empty() && i > 0) continue;
+      if (choices.empty()) choices.push_back(job.robot);
+      const std::vector<Box> extra = out_of_order(unit);
+      for (std::size_t r : choices) {
+        Option o{pending[i], r, attempt(unit.first, r, q[r], opening[r], extra), std::nullopt};
+        if (unit.count == 2)
+          o.second = attempt(unit.first + 1, r, o.first.motion.end, o.first.motion.end_opening, extra);
+        // Out of the plan's order only where the motions stay clean.
+        if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
+        o.first.start = earliest(unit.first, r, o.first, free[r]);
+        if (o.second) o.second->start = earliest(unit.first + 1, r, *o.second, o.first.start + o.first.motion.duration);
+        if (!best || rank(o) < rank(*best)) best = std::move(o);
+      }
+    }
+    const Unit& unit = units[best->unit];
+    commit(unit.first, best->robot, best->first);
+    if (best->second) commit(unit.first + 1, best->robot, *best->second);
+    pending.erase(std::find(pending.begin(), pending.end(), best->unit));
   }
+  // Execution order: by start time. Steps that do not commute keep their order.
+  std::stable_sort(out.order.begin(), out.order.end(),
+                   [&](std::size_t a, std::size_t b) { return out.parallel[a].start < out.parallel[b].start; });
   std::vector<StepMotion> homes;
   for (std::size_t r = 0; r < robots; ++r) homes.push_back(runner.home(r, q[r], opening[r]));
   out.makespan = 0;
@@ -460,7 +693,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     track.t.push_back(0);
     track.q.push_back(cell.robots[r].home);
     track.opening.push_back(kStartOpening);
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
+    for (std::size_t k : out.order) {
       if (out.robot_of[k] != r) continue;
       hold_until(track, out.parallel[k].start);
       append_track(track, motions[k], out.parallel[k].start, options.sample_period);

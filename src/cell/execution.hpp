@@ -6,8 +6,10 @@
 // move up — timed with trapezoids, checked for reach, joint limits and joint
 // speeds along the straight moves, and for collisions of fingers, gripper body
 // and held parts with what is standing. Jobs are then scheduled: one after the
-// other (the cycle time), and with several robots in parallel where their
-// zones of the plate do not overlap (the makespan).
+// other (the cycle time), and with several robots in parallel (the makespan):
+// the robots' shapes (links, gripper, held parts) keep a clearance from each
+// other along every motion, steps that do not commute keep the plan's order,
+// and steps that do may run ahead of it.
 //
 // All poses here are in the plate frame P (the frame of the plan's poses,
 // z up, metres); `cell_from_plate` places it in the cell.
@@ -17,16 +19,10 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
+#include "cell/collision_boxes.hpp"
 #include "robot/kinematics.hpp"
 
 namespace fabplan::cell {
-
-// An oriented box: pose of its centre, half extents along its axes.
-struct Box {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
-};
-[[nodiscard]] bool overlap(const Box& a, const Box& b);
 
 struct Job {
   int index = 0;          // the plan's step index
@@ -81,6 +77,7 @@ struct Execution {
   std::vector<Issue> issues;          // unreachable poses, joint speeds, collisions
   std::vector<Waypoints> waypoints;   // per job
   std::vector<std::size_t> robot_of;  // per job: the robot that runs it (Job::robot unless reassigned)
+  std::vector<std::size_t> order;     // the jobs in the order the parallel schedule starts them
 };
 
 struct ExecutionOptions {
@@ -92,8 +89,5 @@ struct ExecutionOptions {
 
 [[nodiscard]] Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
                                 const std::vector<Job>& jobs, const ExecutionOptions& options = {});
-
-// Finger, body and held-part boxes of a gripper at a TCP pose with a jaw opening (for tests and the checks).
-void gripper_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out);
 
 }  // namespace fabplan::cell

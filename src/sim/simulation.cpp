@@ -308,6 +308,16 @@ void add_schedule(json& plan, const Simulation& sim, const cell::CellDescription
     steps[k]["start_s"] = sim.execution.parallel[k].start;
     steps[k]["end_s"] = sim.execution.parallel[k].end;
   }
+  // Steps are in execution order (plan-format.md): the schedule's, which may take up steps that
+  // commute ahead of the plan's order; the indices count again from 1.
+  if (sim.execution.order.size() == steps.size()) {
+    json ordered = json::array();
+    for (std::size_t k : sim.execution.order) {
+      ordered.push_back(std::move(steps[k]));
+      ordered.back()["index"] = ordered.size();
+    }
+    steps = std::move(ordered);
+  }
 }
 
 }  // namespace fabplan::sim

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -749,7 +750,9 @@ TEST_F(Cli, SimulateHouseWritesATimelineWhoseJointsReachThePlacedBricks) {
   ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
   const Result r = fabplan({"simulate", path("plan.json"), "--json", "timeline.json"});
   const json tl = read_json("timeline.json");
-  ASSERT_EQ(r.status, tl["issues"].empty() ? kExitSolved : kExitPlanInvalid) << show(r);
+  // Every step reached, no joint limit or speed exceeded, nothing hit (the housing passes over the walls).
+  EXPECT_TRUE(tl["issues"].empty()) << tl["issues"].dump(1);
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
   EXPECT_NE(r.out.find("Cycle time: "), std::string::npos) << show(r);
   EXPECT_EQ(tl["schema"], "fabplan.timeline/1");
   ASSERT_EQ(tl["robots"].size(), 1u);
@@ -800,6 +803,33 @@ TEST_F(Cli, SimulateHouseWritesATimelineWhoseJointsReachThePlacedBricks) {
     ++places;
   }
   EXPECT_EQ(places, 26);
+}
+
+// Two robots in parallel: the schedule may take up commuting steps ahead of the plan's order;
+// the plan it writes, in execution order, is still valid for both checkers.
+TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  const Result r = fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json"});
+  EXPECT_NE(r.out.find("Makespan: "), std::string::npos) << show(r);
+  const json plan = read_json("plan2.json");
+  ASSERT_EQ(plan["steps"].size(), 52u);
+  double last_start = 0;
+  std::set<std::string> robots;
+  for (std::size_t k = 0; k < plan["steps"].size(); ++k) {
+    const json& step = plan["steps"][k];
+    EXPECT_EQ(step["index"], k + 1);
+    EXPECT_GE(step["start_s"].get<double>(), last_start);
+    last_start = step["start_s"].get<double>();
+    robots.insert(step["manipulators"][0].get<std::string>());
+  }
+  EXPECT_EQ(robots.size(), 2u);
+  const Result v = fabplan({"validate", "@house.ldr", "@house-scene.ldr", path("plan2.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  if (python_validator_available()) {
+    const Result p = python_validate(
+        {kExamples + "/house.ldr", kExamples + "/house-scene.ldr", path("plan2.json"), "--single-grasp"});
+    EXPECT_EQ(p.status, 0) << show(p);
+  }
 }
 
 TEST_F(Cli, SimulateBadInputExitsTwenty) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <regex>
 #include <sstream>
@@ -213,6 +214,55 @@ TEST(Execution, TwoRobotsWorkAtOnceButNotInTheSameZone) {
       }
     }
   }
+}
+
+// The robots' shapes (links, gripper) at time t of the parallel schedule, from the tracks.
+RobotShape shape_on_track(const CellDescription& cell, const Track& track, double t) {
+  std::size_t k = 0;
+  while (k + 1 < track.t.size() && track.t[k + 1] <= t) ++k;
+  robot::Joints q = track.q[k];
+  if (k + 1 < track.t.size()) {
+    const double f = (t - track.t[k]) / (track.t[k + 1] - track.t[k]);
+    for (std::size_t j = 0; j < 6; ++j) q[j] += f * (track.q[k + 1][j] - q[j]);
+  }
+  RobotShape shape;
+  robot_shape(cell.robots[track.robot], cell.grippers[track.robot],
+              cell.plate.inverse() * cell.robots[track.robot].base, q, track.opening[k], {}, shape);
+  return shape;
+}
+
+TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
+  const CellDescription cell = default_cell_description(2);
+  // Six pairs, picks on both sides, all placed in a row across the middle: the robots'
+  // arms would cross if both went for the middle at once.
+  std::vector<Job> jobs;
+  for (int n = 0; n < 6; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    auto pair = pick_and_place({side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
+    for (Job& j : pair) j.index += static_cast<int>(jobs.size());
+    pair[1].pick_job = static_cast<int>(jobs.size());
+    jobs.insert(jobs.end(), pair.begin(), pair.end());
+  }
+  ExecutionOptions options;
+  options.reassign = true;
+  const Execution e = execute(cell, cell.plate, jobs, options);
+  ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
+  ASSERT_EQ(e.order.size(), jobs.size());
+  EXPECT_LT(e.makespan, 0.9 * e.cycle_time);
+  EXPECT_NE(std::count(e.robot_of.begin(), e.robot_of.end(), 0u), 0);
+  EXPECT_NE(std::count(e.robot_of.begin(), e.robot_of.end(), 1u), 0);
+  // Checked again here from the sampled tracks: the two shapes never overlap.
+  ASSERT_EQ(e.tracks.size(), 2u);
+  for (double t = 0; t <= e.makespan; t += 0.01) {
+    const RobotShape a = shape_on_track(cell, e.tracks[0], t);
+    const RobotShape b = shape_on_track(cell, e.tracks[1], t);
+    ASSERT_FALSE(touch(a, b, 0.0)) << "the robots touch at " << t << " s";
+  }
+  // In execution order the start times rise, and a place follows its pick.
+  for (std::size_t k = 1; k < e.order.size(); ++k) {
+    EXPECT_LE(e.parallel[e.order[k - 1]].start, e.parallel[e.order[k]].start);
+  }
+  for (std::size_t k = 1; k < jobs.size(); k += 2) EXPECT_GE(e.parallel[k].start, e.parallel[k - 1].end - 1e-9);
 }
 
 }  // namespace
