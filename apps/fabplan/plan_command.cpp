@@ -61,7 +61,8 @@ void apply_cell(const cell::CellDescription& cell, const std::string& path, cons
   options.cell = cell.manipulators;
   const cell::GripperSpec& first = cell.grippers.front();
   for (const cell::GripperSpec& g : cell.grippers) {
-    if (g.max_opening_mm != first.max_opening_mm || g.finger_strip_cells != first.finger_strip_cells) {
+    if (g.max_opening_mm != first.max_opening_mm || g.finger_strip_cells != first.finger_strip_cells ||
+        g.fingers.length != first.fingers.length || g.fingers.grip_depth != first.fingers.grip_depth) {
       throw InputError(path, 0,
                        "gripper " + g.name +
                            ": all grippers of a cell must have the same finger geometry "
@@ -71,6 +72,9 @@ void apply_cell(const cell::CellDescription& cell, const std::string& path, cons
   }
   options.fingers.max_opening_mm = first.max_opening_mm;
   options.fingers.strip_cells = first.finger_strip_cells;
+  options.fingers.body_along_mm = first.body.x() * 1000;
+  options.fingers.body_across_mm = first.body.y() * 1000;
+  options.fingers.body_above_grip_mm = (first.fingers.length - first.fingers.grip_depth) * 1000;
   for (std::size_t k = 0; k < cell.feeders.size(); ++k) {
     const cell::FeederSpec& f = cell.feeders[k];
     const duplo::PartShape* shape = catalogue.find(f.part);

@@ -16,6 +16,7 @@ using robot::Joints;
 
 constexpr double kStartOpening = 0.05;  // m, the jaws at the start
 const std::vector<Box> kNothing;
+constexpr double kAround = 0.12;       // m around a contact whose standing parts set the height above it
 constexpr double kClearance = 0.01;    // m that two robots keep between their shapes
 constexpr double kRetry = 0.05;        // s between the start times tried for a step that would clash
 constexpr std::size_t kLookahead = 4;  // units of the plan weighed at once for the parallel schedule
@@ -225,9 +226,14 @@ class Runner {
       const double low = in_plate.pose.translation().z() - (in_plate.pose.linear().cwiseAbs() * b.half).z();
       depth = std::max(depth, contact.translation().z() - low);
     }
+    // What stands around the contact, within reach of the housing; the moves there from
+    // farther away are checked and travel higher where they clip something.
     double top = 0;
+    const Eigen::Vector2d at = contact.translation().head<2>();
     for (const Box& b : job.standing) {
-      top = std::max(top, b.pose.translation().z() + (b.pose.linear().cwiseAbs() * b.half).z());
+      const Eigen::AlignedBox3d e = bounds(b);
+      const Eigen::AlignedBox2d footprint(e.min().head<2>(), e.max().head<2>());
+      if (footprint.exteriorDistance(at) <= kAround) top = std::max(top, e.max().z());
     }
     Eigen::Isometry3d above = contact;
     above.translation().z() =

@@ -178,10 +178,18 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
 
 bool DuploProblem::take_from_feeder(std::size_t slot, std::vector<int>& used) {
   const Brick& g = parts_.goal_bricks[slot];
+  // Of the feeders with this part, the one that has handed out the fewest: feeders of the same
+  // part (one beside each robot, say) take turns.
+  std::optional<std::size_t> chosen;
   for (std::size_t f = 0; f < parts_.feeders.size(); ++f) {
     const Feeder& feeder = parts_.feeders[f];
     if (feeder.colour != g.colour || feeder.shape->canonical != g.shape->canonical) continue;
     if (feeder.count && used[f] >= *feeder.count) continue;
+    if (!chosen || used[f] < used[*chosen]) chosen = f;
+  }
+  if (chosen) {
+    const std::size_t f = *chosen;
+    const Feeder& feeder = parts_.feeders[f];
     ++used[f];
     DuploPart part;
     part.shape = feeder.shape;

@@ -832,6 +832,19 @@ TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
   }
 }
 
+// Each robot with magazines of its own beside the plate: the two share the work and never clash.
+TEST_F(Cli, SimulateTwoRobotsWithFeedersOfTheirOwn) {
+  const std::string cell = kSource + "/examples/cells/two-robots-own-feeders.json";
+  ASSERT_EQ(fabplan({"plan", "-q", "--cell", cell, "--json", "plan.json"}).status, kExitSolved);
+  const Result r = fabplan({"simulate", path("plan.json"), "--cell", cell, "--reassign", "--plan-out", "plan2.json",
+                            "--json", "timeline.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json tl = read_json("timeline.json");
+  EXPECT_LT(tl["cycle_time_s"].get<double>(), 0.7 * tl["sequential_time_s"].get<double>());
+  const Result v = fabplan({"validate", "@house.ldr", "-", path("plan2.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+}
+
 TEST_F(Cli, SimulateBadInputExitsTwenty) {
   EXPECT_EQ(fabplan({"simulate", path("missing.json")}).status, kExitBadInput);
   ASSERT_EQ(fabplan({"plan", "-q", "--robots", "2", "--json", "plan.json"}).status, kExitSolved);
