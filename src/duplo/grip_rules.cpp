@@ -1,8 +1,18 @@
 #include "duplo/grip_rules.hpp"
 
-#include <cmath>
-
 namespace fabplan::duplo {
+
+namespace {
+// Floor and ceiling without a call into the maths library.
+int floor_int(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i ? 1 : 0);
+}
+int ceil_int(double x) {
+  const int i = static_cast<int>(x);
+  return i + (x > i ? 1 : 0);
+}
+}  // namespace
 
 Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
   constexpr double kCellMm = kLduPerStud * kMillimetresPerLdu;
@@ -14,11 +24,11 @@ Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
   const double ci = box.i + box.ex / 2.0;
   const double cj = box.j + box.ez / 2.0;
   Box h;
-  h.i = static_cast<int>(std::floor(ci - half_i));
-  h.j = static_cast<int>(std::floor(cj - half_j));
-  h.ex = static_cast<int>(std::ceil(ci + half_i)) - h.i;
-  h.ez = static_cast<int>(std::ceil(cj + half_j)) - h.j;
-  h.level = static_cast<int>(std::floor((grip_mm + fingers.body_above_grip_mm) / kLevelMm));
+  h.i = floor_int(ci - half_i);
+  h.j = floor_int(cj - half_j);
+  h.ex = ceil_int(ci + half_i) - h.i;
+  h.ez = ceil_int(cj + half_j) - h.j;
+  h.level = floor_int((grip_mm + fingers.body_above_grip_mm) / kLevelMm);
   h.height = kMaxLevels - h.level;
   return h;
 }

@@ -44,9 +44,24 @@ bool OccupancyGrid::contains(const Box& b) const {
   return in_grid(b.i, b.j) && in_grid(b.i + b.ex - 1, b.j + b.ez - 1) && b.level >= 0 && b.top() <= kMaxLevels;
 }
 
-void OccupancyGrid::clear() { std::fill(columns_.begin(), columns_.end(), Column{}); }
+void OccupancyGrid::clear() {
+  std::fill(columns_.begin(), columns_.end(), Column{});
+  level_cells_.fill(0);
+  used_ = Column{};
+}
+
+void OccupancyGrid::count_levels(const Box& b, int sign) {
+  for (int l = std::max(b.level, 0); l < std::min(b.top(), kMaxLevels); ++l) {
+    int& n = level_cells_[static_cast<std::size_t>(l)];
+    n += sign * b.ex * b.ez;
+    std::uint64_t& word = l < 64 ? used_.lo : used_.hi;
+    const std::uint64_t bit = std::uint64_t{1} << (l % 64);
+    word = n > 0 ? (word | bit) : (word & ~bit);
+  }
+}
 
 void OccupancyGrid::add(const Box& b) {
+  count_levels(b, +1);
   const std::uint64_t lo = word_bits(b.level, b.top(), 0);
   const std::uint64_t hi = word_bits(b.level, b.top(), 1);
   for (int j = b.j; j < b.j + b.ez; ++j) {
@@ -59,6 +74,7 @@ void OccupancyGrid::add(const Box& b) {
 }
 
 void OccupancyGrid::remove(const Box& b) {
+  count_levels(b, -1);
   const std::uint64_t lo = ~word_bits(b.level, b.top(), 0);
   const std::uint64_t hi = ~word_bits(b.level, b.top(), 1);
   for (int j = b.j; j < b.j + b.ez; ++j) {
@@ -73,6 +89,7 @@ void OccupancyGrid::remove(const Box& b) {
 bool OccupancyGrid::rect_any_at_or_above(int i0, int j0, int ex, int ez, int level) const {
   const std::uint64_t lo = word_bits(level, kMaxLevels, 0);
   const std::uint64_t hi = word_bits(level, kMaxLevels, 1);
+  if (((used_.lo & lo) | (used_.hi & hi)) == 0) return false;  // nothing that high anywhere
   // Cells outside the grid hold nothing: clip the rectangle.
   const int ia = std::max(i0, i0_);
   const int ib = std::min(i0 + ex, i1_);

@@ -3,6 +3,7 @@
 // and a margin around it (parts may hang over the edge). The questions the
 // rules ask ("anything at or above this level here?") are a few mask tests.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -71,6 +72,7 @@ class OccupancyGrid {
   [[nodiscard]] std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(i - i0_) + static_cast<std::size_t>(j - j0_) * width_;
   }
+  void count_levels(const Box& box, int sign);
 
   int i0_ = 0;  // window [i0_, i1_) x [j0_, j1_)
   int j0_ = 0;
@@ -78,6 +80,8 @@ class OccupancyGrid {
   int j1_ = 0;
   std::size_t width_ = 0;
   std::vector<Column> columns_;
+  std::array<int, kMaxLevels> level_cells_{};  // occupied cells per level, for a quick "nothing that high"
+  Column used_;                                // the levels with any cell occupied
 };
 
 }  // namespace fabplan::duplo
