@@ -274,9 +274,9 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
 
 CellDescription default_cell_description(int robots) {
   std::string text = R"({"schema": "fabplan.cell/1", "robots": [)";
-  // Several robots wait beside the plate, out of each other's way: the tool down 0.25 m in
-  // front of the base, half a metre up, inside the plate's edge 0.36 m away.
-  const std::string home = robots > 1 ? R"(, "home": [0, -116, 122, 0, 83, 0])" : "";
+  // Several robots wait at the plate's edge, out of each other's way: the tool down 0.33 m in
+  // front of the base (the plate begins at 0.36 m), 0.25 m up.
+  const std::string home = robots > 1 ? R"(, "home": [0, -80, 142, 0, 28, 0])" : "";
   for (int k = 1; k <= robots; ++k) {
     text += (k > 1 ? "," : "") + std::string(R"({"name": "robot)") + std::to_string(k) +
             R"(", "gripper": {"name": "gripper)" + std::to_string(k) + R"("})" + home + "}";
