@@ -210,7 +210,7 @@ class Runner {
     }
     m.duration = t;
     m.end_opening = after;
-    m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws};
+    m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws, park};
     return true;
   }
 

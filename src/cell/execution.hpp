@@ -66,6 +66,7 @@ struct Waypoints {
   Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d contact = Eigen::Isometry3d::Identity();
   double jaw_seconds = 0;  // the gripper's close or open time
+  bool parks = false;      // the step ends with a move home (several robots: out of the others' way)
 };
 
 struct Execution {

@@ -54,12 +54,21 @@ std::string ur_joints(const robot::Joints& q) {
 }
 
 // The robot's steps in the order of the parallel schedule (== plan order per robot).
-std::vector<std::size_t> steps_of(std::size_t robot, const std::vector<Job>& jobs) {
+// The robot's steps in the order the simulated schedule runs them.
+std::vector<std::size_t> steps_of(std::size_t robot, const std::vector<Job>& jobs, const Execution& execution) {
   std::vector<std::size_t> out;
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    if (jobs[k].robot == robot) out.push_back(k);
+  for (std::size_t k : execution.order) {
+    if (k < jobs.size() && execution.robot_of[k] == robot) out.push_back(k);
   }
   return out;
+}
+
+// Where the schedule has the step start: other robots' programs must be kept in step with it.
+std::string schedule_note(const Execution& execution, std::size_t k) {
+  if (execution.tracks.size() < 2) return "";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << ", at " << execution.parallel[k].start << " s in the schedule";
+  return s.str();
 }
 
 std::string step_comment(const Job& job) {
@@ -108,10 +117,10 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
       << "  $ACC.CP = " << cell.motion.lin_acceleration << "  ; m/s^2\n"
       << "  PTP XHOME\n";
   int n = 0;
-  for (std::size_t k : steps_of(robot, jobs)) {
+  for (std::size_t k : steps_of(robot, jobs, execution)) {
     const Job& job = jobs[k];
     const Waypoints& w = execution.waypoints[k];
-    src << "  ; " << step_comment(job) << "\n";
+    src << "  ; " << step_comment(job) << schedule_note(execution, k) << "\n";
     if (!w.reached) {
       src << "  ; not reachable in the simulation: skipped\n";
       continue;
@@ -127,6 +136,7 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
         << "\n"
         << std::setprecision(2) << "  WAIT SEC " << w.jaw_seconds << "\n"
         << "  LIN XU" << n << "\n";
+    if (w.parks) src << "  PTP XHOME  ; leave the plate to the other robots\n";
   }
   src << "  PTP XHOME\nEND\n";
   dat << "ENDDAT\n";
@@ -155,10 +165,10 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
     << "  # digital out 0: WSG 50 close on the part; digital out 1: open\n"
     << "  set_tcp(" << ur_pose(cell.grippers[robot].tcp()) << ")\n"
     << "  movej(" << ur_joints(spec.home) << ", a=" << amax << ", v=" << vmax << ")\n";
-  for (std::size_t k : steps_of(robot, jobs)) {
+  for (std::size_t k : steps_of(robot, jobs, execution)) {
     const Job& job = jobs[k];
     const Waypoints& w = execution.waypoints[k];
-    s << "  # " << step_comment(job) << "\n";
+    s << "  # " << step_comment(job) << schedule_note(execution, k) << "\n";
     if (!w.reached) {
       s << "  # not reachable in the simulation: skipped\n";
       continue;
@@ -172,6 +182,8 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       << "  sleep(" << w.jaw_seconds << ")\n"
       << "  movel(" << ur_pose(base_from_plate * w.above) << ", a=" << cell.motion.lin_acceleration
       << ", v=" << cell.motion.lin_speed << ")\n";
+    if (w.parks)
+      s << "  movej(" << ur_joints(spec.home) << ", a=" << amax << ", v=" << vmax << ")  # leave the plate\n";
   }
   s << "  movej(" << ur_joints(spec.home) << ", a=" << amax << ", v=" << vmax << ")\nend\n" << out.name << "()\n";
   out.source = s.str();

@@ -265,5 +265,39 @@ TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
   for (std::size_t k = 1; k < jobs.size(); k += 2) EXPECT_GE(e.parallel[k].start, e.parallel[k - 1].end - 1e-9);
 }
 
+TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<Job> jobs;
+  for (int n = 0; n < 4; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    auto pair = pick_and_place({side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
+    for (Job& j : pair) j.index += static_cast<int>(jobs.size());
+    pair[1].pick_job = static_cast<int>(jobs.size());
+    jobs.insert(jobs.end(), pair.begin(), pair.end());
+  }
+  ExecutionOptions options;
+  options.reassign = true;
+  const Execution e = execute(cell, cell.plate, jobs, options);
+  ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
+  for (std::size_t r = 0; r < 2; ++r) {
+    const RobotProgram p = krl_program(cell, r, cell.plate, jobs, e, "plan.json");
+    std::vector<int> expected;  // this robot's step indices in schedule order
+    int places = 0;
+    for (std::size_t k : e.order) {
+      if (e.robot_of[k] != r) continue;
+      expected.push_back(jobs[k].index);
+      places += jobs[k].action == "place" ? 1 : 0;
+    }
+    std::vector<int> seen;
+    const std::regex comment(R"(; step (\d+): )");
+    for (auto it = std::sregex_iterator(p.source.begin(), p.source.end(), comment); it != std::sregex_iterator(); ++it)
+      seen.push_back(std::stoi((*it)[1].str()));
+    EXPECT_FALSE(expected.empty()) << "robot " << r << " got no step";
+    EXPECT_EQ(seen, expected) << "robot " << r;
+    EXPECT_EQ(count(p.source, "PTP XHOME  ; leave the plate"), places) << "robot " << r;
+    EXPECT_EQ(count(p.source, " s in the schedule"), static_cast<int>(expected.size()));
+  }
+}
+
 }  // namespace
 }  // namespace fabplan::cell
