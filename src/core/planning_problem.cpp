@@ -17,13 +17,9 @@ bool is_goal(const Situation& situation, const Situation& goal, const AttributeT
   return g == g_end;
 }
 
-ManipulatorMask occupied_manipulators(const Situation& situation, const AttributeTable& table) {
-  ManipulatorMask busy = 0;
-  for (AttributeId id : situation.ids()) {
-    const std::int16_t m = table.traits(id).occupies;
-    if (m >= 0 && static_cast<std::size_t>(m) < kMaxManipulators) busy |= ManipulatorMask{1} << m;
-  }
-  return busy;
+ManipulatorMask occupied_manipulators(const Situation& situation, const AttributeTable&) {
+  static_assert(kMaxManipulators == 64, "Situation::occupied() holds 64 manipulators");
+  return situation.occupied();
 }
 
 }  // namespace fabplan

@@ -9,7 +9,15 @@ namespace fabplan {
 Situation::Situation(std::vector<AttributeId> ids, const AttributeTable& table) : ids_(std::move(ids)) {
   std::sort(ids_.begin(), ids_.end());
   ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
-  for (AttributeId id : ids_) hash_ ^= table.hash(id);
+  for (AttributeId id : ids_) {
+    hash_ ^= table.hash(id);
+    add_occupied(id, table);
+  }
+}
+
+void Situation::add_occupied(AttributeId id, const AttributeTable& table) {
+  const std::int16_t m = table.traits(id).occupies;
+  if (m >= 0 && m < 64) occupied_ |= std::uint64_t{1} << m;
 }
 
 bool Situation::contains(AttributeId id) const { return std::binary_search(ids_.begin(), ids_.end(), id); }
@@ -30,6 +38,8 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
   Situation out;
   out.ids_.reserve(ids_.size() + add.size());
   out.hash_ = hash_;
+  out.occupied_ = occupied_;
+  bool freed = false;  // an attribute that occupied a manipulator went
   auto from = ids_.begin();
   auto r = rem.begin();
   auto a = add.begin();
@@ -45,13 +55,19 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
     if (adding) ++a;
     if (present && removing && !adding) {
       out.hash_ ^= table.hash(next);  // dropped
+      freed = freed || table.traits(next).occupies >= 0;
       ++from;
     } else if (!present && adding) {
       out.ids_.push_back(next);
       out.hash_ ^= table.hash(next);
+      out.add_occupied(next, table);
     }
   }
   out.ids_.insert(out.ids_.end(), from, ids_.end());
+  if (freed) {  // another attribute may still occupy the same manipulator: count again
+    out.occupied_ = 0;
+    for (AttributeId id : out.ids_) out.add_occupied(id, table);
+  }
   return out;
 }
 
@@ -81,6 +97,11 @@ bool id_difference(std::span<const AttributeId> from, std::span<const AttributeI
   removed.insert(removed.end(), f, from.end());
   added.insert(added.end(), t, to.end());
   return removed.size() + added.size() <= limit;
+}
+
+void copy_ids(std::span<const AttributeId> from, std::vector<AttributeId>& to) {
+  if (from.size() > to.capacity()) to.reserve(2 * from.size());
+  to.assign(from.begin(), from.end());
 }
 
 }  // namespace fabplan

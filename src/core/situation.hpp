@@ -20,6 +20,8 @@ class Situation {
   [[nodiscard]] std::span<const AttributeId> ids() const { return ids_; }
   [[nodiscard]] std::size_t size() const { return ids_.size(); }
   [[nodiscard]] std::uint64_t hash() const { return hash_; }
+  // Bit m set: an attribute occupies manipulator m (traits.occupies), kept up to date like the hash.
+  [[nodiscard]] std::uint64_t occupied() const { return occupied_; }
 
   // The situation after removing and then adding attributes. Removing an absent
   // attribute or adding a present one is a no-op for that attribute.
@@ -29,13 +31,20 @@ class Situation {
   friend bool operator==(const Situation& a, const Situation& b) { return a.hash_ == b.hash_ && a.ids_ == b.ids_; }
 
  private:
+  void add_occupied(AttributeId id, const AttributeTable& table);
+
   std::vector<AttributeId> ids_;
   std::uint64_t hash_ = 0;
+  std::uint64_t occupied_ = 0;
 };
 
 struct SituationHash {
   std::size_t operator()(const Situation& s) const noexcept { return static_cast<std::size_t>(s.hash()); }
 };
+
+// `to` = `from`, growing `to` geometrically: a copy kept of the situation last
+// seen (a world or an estimate following the search) grows with the situations.
+void copy_ids(std::span<const AttributeId> from, std::vector<AttributeId>& to);
 
 // The ids in `from` and not in `to` (removed) and the other way (added), for
 // sorted id lists; stops early and returns false when there are more than

@@ -37,10 +37,11 @@ struct DuploPart {
 
 struct DuploParts {
   Plate plate;
-  std::vector<DuploPart> parts;      // [0] is the plate
-  std::vector<Brick> goal_bricks;    // the goal layout's bricks, in goal file order
-  std::vector<PartIndex> slot_part;  // goal slot -> part filling it
-  std::vector<Feeder> feeders;       // the cell's feeders; their parts are indexed after the scene's
+  std::vector<DuploPart> parts;                      // [0] is the plate
+  std::vector<Brick> goal_bricks;                    // the goal layout's bricks, in goal file order
+  std::vector<PartIndex> slot_part;                  // goal slot -> part filling it
+  std::vector<Feeder> feeders;                       // the cell's feeders; their parts are indexed after the scene's
+  std::vector<std::vector<PartIndex>> feeder_parts;  // per feeder: its parts, in the order it hands them out
 
   [[nodiscard]] bool is_goal_part(PartIndex p) const { return p == kPlatePart || parts[p].goal_slot >= 0; }
   [[nodiscard]] Box goal_box(PartIndex p) const { return box_of(*parts[p].shape, *parts[p].goal_pose); }

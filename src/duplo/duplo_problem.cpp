@@ -136,6 +136,7 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
   }
   std::map<std::string, int> missing;
   parts_.feeders = options_.feeders;
+  parts_.feeder_parts.assign(parts_.feeders.size(), {});
   std::vector<int> used(parts_.feeders.size(), 0);
   for (std::size_t s = 0; s < goal.bricks.size(); ++s) {
     if (parts_.slot_part[s] >= 0) continue;
@@ -197,6 +198,7 @@ bool DuploProblem::take_from_feeder(std::size_t slot, std::vector<int>& used) {
     part.feeder = static_cast<int>(f);
     part.goal_slot = static_cast<int>(slot);
     parts_.slot_part[slot] = static_cast<PartIndex>(parts_.parts.size());
+    parts_.feeder_parts[f].push_back(parts_.slot_part[slot]);
     parts_.parts.push_back(part);
     return true;
   }

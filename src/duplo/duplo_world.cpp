@@ -43,7 +43,7 @@ void DuploWorld::load(const Situation& situation) {
   ++generation_;
   situation_hash_ = situation.hash();
   if (loaded_ids_.empty() || !load_difference(situation)) load_full(situation);
-  loaded_ids_.assign(situation.ids().begin(), situation.ids().end());
+  copy_ids(situation.ids(), loaded_ids_);
   if (check_incremental) verify_against_full(situation);
 }
 

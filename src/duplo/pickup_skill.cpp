@@ -1,5 +1,6 @@
 #include "duplo/pickup_skill.hpp"
 
+#include <algorithm>
 #include <optional>
 
 #include "duplo/grip_rules.hpp"
@@ -63,12 +64,16 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
 void PickupSkill::propose_feeder_picks(bool hints, std::vector<ProcessAction>& out) const {
   const DuploWorld& world = *context_->world;
   const DuploParts& parts = *context_->parts;
-  // A feeder's parts are interchangeable: offer only the first still in it.
-  std::vector<char> offered(parts.feeders.size(), 0);
-  for (PartIndex p = 1; p < static_cast<PartIndex>(world.part_count()); ++p) {
-    const int f = parts.parts[static_cast<std::size_t>(p)].feeder;
-    if (f < 0 || offered[static_cast<std::size_t>(f)] || world.state(p) != PartState::kAbsent) continue;
-    offered[static_cast<std::size_t>(f)] = 1;
+  // A feeder's parts are interchangeable: offer only the first still in it. Only the first is
+  // ever taken, so those taken are the first of its list: find the rest's start by halving.
+  first_in_feeders_.clear();
+  for (const std::vector<PartIndex>& in_feeder : parts.feeder_parts) {
+    const auto first = std::partition_point(in_feeder.begin(), in_feeder.end(),
+                                            [&](PartIndex p) { return world.state(p) != PartState::kAbsent; });
+    if (first != in_feeder.end()) first_in_feeders_.push_back(*first);
+  }
+  std::sort(first_in_feeders_.begin(), first_in_feeders_.end());  // in part order, as the actions always came
+  for (PartIndex p : first_in_feeders_) {
     const PartShape& shape = *parts.parts[static_cast<std::size_t>(p)].shape;
     const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
     const auto& goal = parts.parts[static_cast<std::size_t>(p)].goal_pose;

@@ -34,7 +34,8 @@ class PickupSkill final : public SkillModule {
 
   const DuploContext* context_;
   const DeadlockPredictor* veto_;
-  mutable std::vector<PartIndex> lifted_;  // scratch
+  mutable std::vector<PartIndex> lifted_;            // scratch
+  mutable std::vector<PartIndex> first_in_feeders_;  // scratch
 };
 
 }  // namespace fabplan::duplo

@@ -111,7 +111,9 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     Node& current = nodes[top.node];
     if (current.closed || top.f != current.g + w * current.h) continue;  // stale entry
 
-    if (is_goal(current.situation, problem.goal, *problem.attributes)) {
+    // The estimate is 0 at every goal situation (all goal attributes hold, anchored as in the
+    // goal, nothing to remove): only then is the whole id list worth comparing.
+    if (current.h == 0 && is_goal(current.situation, problem.goal, *problem.attributes)) {
       result.plan_cost = current.g;
       for (NodeIndex n = top.node; nodes[n].parent != kRoot; n = nodes[n].parent) {
         result.steps.push_back(PlanStep{nodes[n].action, nodes[n].manipulators});

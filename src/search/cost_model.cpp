@@ -159,7 +159,7 @@ int PaperCost::incremental_bottom_up(const Situation& situation) const {
     done_ = 0;
     to_remove_ = 0;
     removed_.clear();
-    added_.assign(ids.begin(), ids.end());
+    copy_ids(ids, added_);
   }
   // Shares first, with the anchoring as it was; then the changes to the
   // forests, whose anchoring changes move the shares of the parts concerned.
@@ -169,7 +169,7 @@ int PaperCost::incremental_bottom_up(const Situation& situation) const {
   for (AttributeId id : added_) link(id, true);
   goal_forest_.settle([&](PartIndex p, bool now) { done_ += now ? goal_dependent_[p] : -goal_dependent_[p]; });
   all_forest_.settle([&](PartIndex p, bool now) { to_remove_ += now ? removable_[p] : -removable_[p]; });
-  current_.assign(ids.begin(), ids.end());
+  copy_ids(ids, current_);
   current_valid_ = true;
   return static_cast<int>(problem_->goal.size()) - done_ + to_remove_;
 }

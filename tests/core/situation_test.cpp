@@ -166,5 +166,30 @@ TEST_F(SituationTest, IsGoalRejectsCountedExtras) {
   EXPECT_FALSE(is_goal(make({4}), make({}), table_));
 }
 
+TEST_F(SituationTest, OccupiedManipulatorsFollowEveryChange) {
+  // Two attributes occupy manipulator 3 (a gripper holding two parts), one occupies 5.
+  auto occupying = [&](PartIndex part, std::int16_t m) {
+    AttributeKey key;
+    key.type = type_;
+    key.part_a = part;
+    key.part_b = 100 + m;
+    AttributeTraits traits;
+    traits.structural = false;
+    traits.occupies = m;
+    return table_.intern(key, traits);
+  };
+  const AttributeId held_a = occupying(1, 3), held_b = occupying(2, 3), held_c = occupying(3, 5);
+  const Situation s = make({ids_[0], ids_[1], held_a});
+  EXPECT_EQ(s.occupied(), std::uint64_t{1} << 3);
+  const Situation both = s.changed({}, std::vector<AttributeId>{held_b, held_c}, table_);
+  EXPECT_EQ(both.occupied(), (std::uint64_t{1} << 3) | (std::uint64_t{1} << 5));
+  // Letting go of one of the two parts keeps manipulator 3 busy; of both frees it.
+  const Situation one = both.changed(std::vector<AttributeId>{held_a}, {}, table_);
+  EXPECT_EQ(one.occupied(), (std::uint64_t{1} << 3) | (std::uint64_t{1} << 5));
+  const Situation none = one.changed(std::vector<AttributeId>{held_b, held_c}, {}, table_);
+  EXPECT_EQ(none.occupied(), 0u);
+  EXPECT_EQ(none.occupied(), make(std::vector<AttributeId>(none.ids().begin(), none.ids().end())).occupied());
+}
+
 }  // namespace
 }  // namespace fabplan
