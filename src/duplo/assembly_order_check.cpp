@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
+#include <limits>
 
 #include "duplo/grip_rules.hpp"
 
@@ -64,17 +64,27 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
   std::stable_sort(goal_parts_.begin(), goal_parts_.end(), [&](PartIndex a, PartIndex b) {
     return parts.parts[a].goal_pose->level < parts.parts[b].goal_pose->level;
   });
-  // Parts meet only where they share a stud column: index the columns.
-  std::unordered_map<std::uint64_t, std::vector<PartIndex>> columns;
-  auto column_key = [](int i, int j) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
-  };
+  // Parts meet only where they share a stud column: index the columns (compressed rows over
+  // the goal's cells, each column's parts in goal order).
+  int ci0 = std::numeric_limits<int>::max(), cj0 = ci0, ci1 = std::numeric_limits<int>::min(), cj1 = ci1;
   for (PartIndex p : goal_parts_) {
     const Box& b = goal_box(p);
-    for (int j = b.j; j < b.j + b.ez; ++j) {
-      for (int i = b.i; i < b.i + b.ex; ++i) columns[column_key(i, j)].push_back(p);
-    }
+    ci0 = std::min(ci0, b.i), cj0 = std::min(cj0, b.j);
+    ci1 = std::max(ci1, b.i + b.ex), cj1 = std::max(cj1, b.j + b.ez);
   }
+  const int width = std::max(0, ci1 - ci0);
+  auto column = [&](int i, int j) { return static_cast<std::size_t>((j - cj0) * width + (i - ci0)); };
+  std::vector<std::uint32_t> column_start(static_cast<std::size_t>(width * std::max(0, cj1 - cj0)) + 1, 0);
+  auto for_cells = [](const Box& b, auto&& f) {
+    for (int j = b.j; j < b.j + b.ez; ++j) {
+      for (int i = b.i; i < b.i + b.ex; ++i) f(i, j);
+    }
+  };
+  for (PartIndex p : goal_parts_) for_cells(goal_box(p), [&](int i, int j) { ++column_start[column(i, j) + 1]; });
+  for (std::size_t c = 1; c < column_start.size(); ++c) column_start[c] += column_start[c - 1];
+  std::vector<PartIndex> column_parts(column_start.back());
+  std::vector<std::uint32_t> fill(column_start.begin(), column_start.end() - 1);
+  for (PartIndex p : goal_parts_) for_cells(goal_box(p), [&](int i, int j) { column_parts[fill[column(i, j)]++] = p; });
   std::vector<PartIndex> seen(n, kPlatePart);
   for (PartIndex p : goal_parts_) {
     const Box b = goal_box(p);
@@ -86,7 +96,9 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
     std::vector<PartIndex> sharing;
     for (int j = b.j; j < b.j + b.ez; ++j) {
       for (int i = b.i; i < b.i + b.ex; ++i) {
-        for (PartIndex q : columns[column_key(i, j)]) {
+        const std::size_t c = column(i, j);
+        for (std::uint32_t k = column_start[c]; k < column_start[c + 1]; ++k) {
+          const PartIndex q = column_parts[k];
           if (q == p || seen[static_cast<std::size_t>(q)] == p) continue;
           seen[static_cast<std::size_t>(q)] = p;
           sharing.push_back(q);

@@ -14,16 +14,18 @@ const InsertionOrder* DeadlockPredictor::parent_order() const {
       derived_.erase(it);
       cached_stuck_ = false;
     } else {
-      cached_stuck_ = !check_->stuck_parts(world.built_flags(), &cached_order_).empty();
+      auto fresh = std::make_shared<InsertionOrder>();
+      cached_stuck_ = !check_->stuck_parts(world.built_flags(), fresh.get()).empty();
+      cached_order_ = std::move(fresh);
     }
   }
-  return cached_stuck_ ? nullptr : &cached_order_;
+  return cached_stuck_ ? nullptr : cached_order_.get();
 }
 
-void DeadlockPredictor::remember(const Situation& child, const InsertionOrder& order) const {
+void DeadlockPredictor::remember(const Situation& child, std::shared_ptr<const InsertionOrder> order) const {
   // Bounded: a large search forgets the orders of children it never expanded.
   if (derived_.size() >= 65536) derived_.clear();
-  derived_.insert_or_assign(child.hash(), order);
+  derived_.insert_or_assign(child.hash(), std::move(order));
 }
 
 bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, const Situation& child) const {
@@ -33,18 +35,22 @@ bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, c
     // Lifting a part that is not built leaves what is built, and so the order,
     // as it was (nothing built hangs on a part that is not).
     const bool keeps_built = world.state(h) != PartState::kStanding || !world.built(h);
-    if (const InsertionOrder* order = parent_order(); order && keeps_built) remember(child, *order);
+    if (parent_order() && keeps_built) remember(child, cached_order_);
     return false;
   }
   const GridPose target = PlaceSkill::target_of(action);
   if (world.carried(h).size() > 1) return dooms_set(h, target);
   if (dooms(h, target)) return true;
-  if (child_known_) remember(child, child_order_);
+  if (child_known_) {
+    remember(child, child_keeps_parent_order_ ? cached_order_
+                                              : std::make_shared<const InsertionOrder>(std::move(child_order_)));
+  }
   return false;
 }
 
 bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const {
   child_known_ = false;
+  child_keeps_parent_order_ = false;
   const DuploWorld& world = *context_->world;
   const DuploPart& part = world.parts().parts[p];
   const InsertionOrder* order = parent_order();
@@ -59,10 +65,7 @@ bool DeadlockPredictor::dooms(PartIndex p, const GridPose& target) const {
     }
   }
   if (!becomes_built) {
-    if (order) {
-      child_order_ = *order;
-      child_known_ = true;
-    }
+    child_known_ = child_keeps_parent_order_ = order != nullptr;
     return false;
   }
   if (!order) return false;  // already stuck: not pruned further

@@ -7,6 +7,7 @@
 // that starts with goal parts in the way) is not pruned further, so the search
 // can still dig its way out.
 
+#include <memory>
 #include <unordered_map>
 
 #include "core/modules.hpp"
@@ -33,20 +34,22 @@ class DeadlockPredictor final : public SituationFilter {
   // The loaded situation's insertion order, or nullptr when it is already stuck
   // (computed once per loaded situation, or taken over from its parent).
   [[nodiscard]] const InsertionOrder* parent_order() const;
-  // The child of the loaded situation gets `order` without a check of its own.
-  void remember(const Situation& child, const InsertionOrder& order) const;
+  // The child of the loaded situation gets `order` without a check of its own
+  // (shared: a pick's children keep their parent's order as it is).
+  void remember(const Situation& child, std::shared_ptr<const InsertionOrder> order) const;
 
   const DuploContext* context_;
   const AssemblyOrderCheck* check_;
   mutable std::uint64_t cached_generation_ = 0;
   mutable bool cached_stuck_ = false;
-  mutable InsertionOrder cached_order_;
+  mutable std::shared_ptr<const InsertionOrder> cached_order_;
   mutable std::vector<char> built_;
   mutable bool child_known_ = false;
+  mutable bool child_keeps_parent_order_ = false;  // when known: the parent's order, else child_order_
   mutable InsertionOrder child_order_;
   // Orders of generated children by situation hash: a situation expanded
   // after its parent starts from the order its parent's check derived for it.
-  mutable std::unordered_map<std::uint64_t, InsertionOrder> derived_;
+  mutable std::unordered_map<std::uint64_t, std::shared_ptr<const InsertionOrder>> derived_;
 };
 
 }  // namespace fabplan::duplo
