@@ -355,8 +355,6 @@ void hold_until(Track& track, double t) {
   }
 }
 
-}  // namespace
-
 // Where every robot is at any time of the parallel schedule built so far (resting at the end
 // pose of its latest step until its next one), and whether a new step keeps clear of the others.
 class Clearance {
@@ -464,6 +462,8 @@ class Clearance {
   std::vector<std::vector<Step>> steps_;    // per robot, in time order
   std::vector<Eigen::AlignedBox3d> start_bound_;
 };
+
+}  // namespace
 
 Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                   const ExecutionOptions& options) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <limits>
 
 #include "duplo/grip_rules.hpp"
 
@@ -66,15 +65,15 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
   });
   // Parts meet only where they share a stud column: index the columns (compressed rows over
   // the goal's cells, each column's parts in goal order).
-  int ci0 = std::numeric_limits<int>::max(), cj0 = ci0, ci1 = std::numeric_limits<int>::min(), cj1 = ci1;
-  for (PartIndex p : goal_parts_) {
-    const Box& b = goal_box(p);
-    ci0 = std::min(ci0, b.i), cj0 = std::min(cj0, b.j);
-    ci1 = std::max(ci1, b.i + b.ex), cj1 = std::max(cj1, b.j + b.ez);
+  int ci0 = 0, cj0 = 0, ci1 = 0, cj1 = 0;  // the goal's cells [ci0, ci1) x [cj0, cj1); none without goal parts
+  for (std::size_t k = 0; k < goal_parts_.size(); ++k) {
+    const Box& b = goal_box(goal_parts_[k]);
+    ci0 = k == 0 ? b.i : std::min(ci0, b.i), cj0 = k == 0 ? b.j : std::min(cj0, b.j);
+    ci1 = k == 0 ? b.i + b.ex : std::max(ci1, b.i + b.ex), cj1 = k == 0 ? b.j + b.ez : std::max(cj1, b.j + b.ez);
   }
-  const int width = std::max(0, ci1 - ci0);
+  const int width = ci1 - ci0;
   auto column = [&](int i, int j) { return static_cast<std::size_t>((j - cj0) * width + (i - ci0)); };
-  std::vector<std::uint32_t> column_start(static_cast<std::size_t>(width * std::max(0, cj1 - cj0)) + 1, 0);
+  std::vector<std::uint32_t> column_start(static_cast<std::size_t>(width * (cj1 - cj0)) + 1, 0);
   auto for_cells = [](const Box& b, auto&& f) {
     for (int j = b.j; j < b.j + b.ez; ++j) {
       for (int i = b.i; i < b.i + b.ex; ++i) f(i, j);
