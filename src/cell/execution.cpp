@@ -392,9 +392,12 @@ class Clearance {
     const double end = start + m.duration;
     for (std::size_t o = 0; o < steps_.size(); ++o) {
       if (o == r) continue;
-      for (const Step& s : steps_[o]) {
+      // A robot's steps follow one another: skip those over by then.
+      const auto running = std::partition_point(
+          steps_[o].begin(), steps_[o].end(), [&](const Step& s) { return s.start + motions_[s.job].duration <= end; });
+      for (auto it = running; it != steps_[o].end(); ++it) {
+        const Step& s = *it;
         const StepMotion& om = motions_[s.job];
-        if (s.start + om.duration <= end) continue;
         for (std::size_t k = 0; k < om.samples.size(); ++k) {
           if (s.start + om.samples[k].t < end || !near(after.bound, om.bound[k])) continue;
           runner_.shape_at(jobs_[s.job], o, om, k, other);
@@ -442,7 +445,7 @@ class Clearance {
   const RobotShape& shape_at(std::size_t o, double t, RobotShape& out) const {
     const auto a = at(o, t);
     if (!a) {
-      runner_.shape_resting(o, home_of(o), kStartOpening, out);
+      runner_.shape_resting(o, runner_.home_of(o), kStartOpening, out);
     } else {
       const std::size_t job = a->first->job;
       const StepMotion& m = motions_[job];
@@ -454,8 +457,6 @@ class Clearance {
     }
     return out;
   }
-  [[nodiscard]] const Joints& home_of(std::size_t o) const { return runner_.home_of(o); }
-
   const Runner& runner_;
   const std::vector<Job>& jobs_;
   const std::vector<StepMotion>& motions_;  // per job
@@ -478,11 +479,11 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
 
   // In parallel. Steps go into the schedule one unit at a time (a pick with the place of what it
   // lifts, or a step alone): of the next kLookahead units in plan order, the one that ends first,
-  // among those whose steps need nothing of the earlier ones still waiting — no zone of theirs
-  // meets its zones, no part they hold — and whose motions clear what then really stands.
-  // A step starts when its robot is free, once the contacts of the scheduled steps whose zones
-  // meet its own are done (so a brick goes in after what it stands on), at the first time, tried
-  // in kRetry steps, from which its robot keeps kClearance from the others along its motion and after.
+  // among those that commute with the earlier ones still waiting (see `conflict`) and whose
+  // motions clear what then really stands. A step starts when its robot is free, once the
+  // contacts of the scheduled steps it does not commute with are done (so a brick goes in after
+  // what it stands on), at the first time, tried in kRetry steps, from which its robot keeps
+  // kClearance from the others along its motion and after.
   motions.resize(jobs.size());
   out.parallel.resize(jobs.size());
   out.waypoints.resize(jobs.size());
@@ -491,9 +492,12 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   struct Unit {
     std::size_t first = 0, count = 1;
   };
+  auto place_follows = [&](std::size_t k) {
+    return k + 1 < jobs.size() && jobs[k + 1].pick_job == static_cast<int>(k);
+  };
   std::vector<Unit> units;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const bool paired = k + 1 < jobs.size() && jobs[k + 1].pick_job == static_cast<int>(k);
+    const bool paired = place_follows(k);
     units.push_back({k, paired ? 2u : 1u});
     k += paired ? 1 : 0;
   }
@@ -502,12 +506,16 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   std::vector<std::vector<Eigen::AlignedBox3d>> sweep(jobs.size());  // tool boxes at contact, up to the sky
   std::vector<std::vector<Eigen::AlignedBox3d>> parts(jobs.size());  // the parts it lifts or sets down
   std::vector<std::vector<Box>> parts_at_contact(jobs.size());
+  // Job k's parts (in P) where contact candidate c has them.
+  auto at_contact = [&](std::size_t k, std::size_t c, std::vector<Box>& out_boxes) {
+    for (const Box& b : jobs[k].held[c]) out_boxes.push_back(Box{jobs[k].tcp_candidates[c] * b.pose, b.half});
+  };
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& job = jobs[k];
     for (std::size_t c = 0; c < job.tcp_candidates.size(); ++c) {
       std::vector<Box> tool;
       gripper_boxes(cell.grippers[job.robot], job.tcp_candidates[c], job.grip_width + options.pre_open, tool);
-      for (const Box& b : job.held[c]) tool.push_back(Box{job.tcp_candidates[c] * b.pose, b.half});
+      at_contact(k, c, tool);
       for (const Box& b : tool) {
         Eigen::AlignedBox3d e = bounds(b);
         e.max().z() = std::numeric_limits<double>::infinity();
@@ -515,10 +523,8 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
       }
     }
     if (job.tcp_candidates.empty()) continue;
-    for (const Box& b : job.held[0]) {
-      parts_at_contact[k].push_back(Box{job.tcp_candidates[0] * b.pose, b.half});
-      parts[k].push_back(bounds(parts_at_contact[k].back()));
-    }
+    at_contact(k, 0, parts_at_contact[k]);
+    for (const Box& b : parts_at_contact[k]) parts[k].push_back(bounds(b));
   }
   auto meet = [](const std::vector<Eigen::AlignedBox3d>& a, const std::vector<Eigen::AlignedBox3d>& b, bool column) {
     for (const auto& x : a) {
@@ -559,7 +565,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     const std::size_t mark = out.issues.size();
     // With several robots, a robot that has let go of its parts, or that holds them for a later
     // step, leaves the plate to the others.
-    const bool holds_on = on.action == "pick" && !(k + 1 < jobs.size() && jobs[k + 1].pick_job == static_cast<int>(k));
+    const bool holds_on = on.action == "pick" && !place_follows(k);
     Attempt a{runner.plan_step(on, q0, opening0, robots > 1 && (on.action == "place" || holds_on)), {}, {}, {}, 0};
     a.issues.assign(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
     out.issues.resize(mark);
@@ -612,8 +618,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
       const bool earlier_waiting = k < u.first && !done[k] && jobs[k].action == "pick";
       if (!later_done && !earlier_waiting) continue;
       if (later_done && motions[k].candidate >= 0) {
-        const auto c = static_cast<std::size_t>(motions[k].candidate);
-        for (const Box& b : jobs[k].held[c]) extra.push_back(Box{jobs[k].tcp_candidates[c] * b.pose, b.half});
+        at_contact(k, static_cast<std::size_t>(motions[k].candidate), extra);
       } else if (earlier_waiting) {
         extra.insert(extra.end(), parts_at_contact[k].begin(), parts_at_contact[k].end());
       }

@@ -216,6 +216,14 @@ TEST(Execution, TwoRobotsWorkAtOnceButNotInTheSameZone) {
   }
 }
 
+// Appends a pick at `from` and the place of the same part at `to`, numbered after the jobs before them.
+void append_pair(std::vector<Job>& jobs, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  auto pair = pick_and_place(from, to);
+  for (Job& j : pair) j.index += static_cast<int>(jobs.size());
+  pair[1].pick_job = static_cast<int>(jobs.size());
+  jobs.insert(jobs.end(), pair.begin(), pair.end());
+}
+
 // The robots' shapes (links, gripper) at time t of the parallel schedule, from the tracks.
 RobotShape shape_on_track(const CellDescription& cell, const Track& track, double t) {
   std::size_t k = 0;
@@ -238,10 +246,7 @@ TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
   std::vector<Job> jobs;
   for (int n = 0; n < 6; ++n) {
     const double side = n % 2 == 0 ? -1 : 1;
-    auto pair = pick_and_place({side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
-    for (Job& j : pair) j.index += static_cast<int>(jobs.size());
-    pair[1].pick_job = static_cast<int>(jobs.size());
-    jobs.insert(jobs.end(), pair.begin(), pair.end());
+    append_pair(jobs, {side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
   }
   ExecutionOptions options;
   options.reassign = true;
@@ -270,10 +275,7 @@ TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
   std::vector<Job> jobs;
   for (int n = 0; n < 4; ++n) {
     const double side = n % 2 == 0 ? -1 : 1;
-    auto pair = pick_and_place({side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
-    for (Job& j : pair) j.index += static_cast<int>(jobs.size());
-    pair[1].pick_job = static_cast<int>(jobs.size());
-    jobs.insert(jobs.end(), pair.begin(), pair.end());
+    append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
   }
   ExecutionOptions options;
   options.reassign = true;
