@@ -72,15 +72,19 @@ std::optional<int> pick_axis(const DuploWorld& world, const FingerGeometry& fing
   return axis;
 }
 
+bool place_cells_fit(const DuploWorld& world, const Box& box) {
+  const OccupancyGrid& grid = world.grid();
+  if (!grid.contains(box)) return false;
+  if (grid.any_at_or_above(box, box.level)) return false;         // taken, or no way down
+  return world.on_plate_studs(box) || world.any_part_below(box);  // something to plug onto
+}
+
 std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p, int local_axis,
                               const GridPose& pose) {
   const PartShape& shape = *world.parts().parts[p].shape;
   const Box box = box_of(shape, pose);
-  const OccupancyGrid& grid = world.grid();
-  if (!grid.contains(box)) return std::nullopt;
-  if (grid.any_at_or_above(box, box.level)) return std::nullopt;                      // taken, or no way down
-  if (!world.on_plate_studs(box) && !world.any_part_below(box)) return std::nullopt;  // nothing to plug onto
-  return free_axis(grid, fingers, shape, box, local_axis, pose.rot);
+  if (!place_cells_fit(world, box)) return std::nullopt;
+  return free_axis(world.grid(), fingers, shape, box, local_axis, pose.rot);
 }
 
 std::optional<int> lift_axis(DuploWorld& world, const FingerGeometry& fingers, PartIndex p, int local_axis,

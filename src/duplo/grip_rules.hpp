@@ -29,6 +29,10 @@ namespace fabplan::duplo {
 [[nodiscard]] std::optional<int> pick_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p,
                                            int local_axis);
 
+// The first half of place_axis, the same for every grasp: the cells of `box`
+// are free with nothing above, and it plugs onto the plate or a part.
+[[nodiscard]] bool place_cells_fit(const DuploWorld& world, const Box& box);
+
 // The scene axis to place held part p at `pose` with its grasp, or nothing when
 // the cells are taken or covered, nothing holds it up, or the fingers do not fit.
 [[nodiscard]] std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p,

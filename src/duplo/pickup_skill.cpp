@@ -22,6 +22,9 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
     const bool in_the_way = hints && context_->set_aside && context_->set_aside->in_the_way(world, p);
     const bool maybe_in_the_way = hints && context_->set_aside && context_->set_aside->maybe_in_the_way(world, p);
+    // A hint picks a part only for its goal or to move it out of the way: most parts wait
+    // for their supports, which is quicker to see than whether the fingers get at them.
+    if (hints && !maybe_in_the_way && !goal_cells_may_fit(p)) continue;
     std::optional<ProcessAction> aside;
     bool proposed = false;
     for (int local = 0; local < grasps; ++local) {
@@ -91,6 +94,15 @@ void PickupSkill::propose_feeder_picks(bool hints, std::vector<ProcessAction>& o
       if (hints) break;  // one grasp that reaches the goal is enough
     }
   }
+}
+
+bool PickupSkill::goal_cells_may_fit(PartIndex p) const {
+  const DuploWorld& world = *context_->world;
+  const DuploPart& part = context_->parts->parts[static_cast<std::size_t>(p)];
+  if (!part.goal_pose || *part.goal_pose == world.pose(p)) return false;  // nowhere to go, or already there
+  const Box goal = box_of(*part.shape, *part.goal_pose);
+  // Where p itself stands in those cells or under them, only lifting it out tells.
+  return world.box(p).overlaps_footprint(goal) || place_cells_fit(world, goal);
 }
 
 bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) const {

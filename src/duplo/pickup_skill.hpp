@@ -29,6 +29,9 @@ class PickupSkill final : public SkillModule {
   // footprint are cleared first. Nothing else can change the world while the only gripper holds it,
   // and putting any other part down elsewhere only has to be undone later.
   [[nodiscard]] bool can_go_to_goal_after_lifting(PartIndex p, int local_axis) const;
+  // False when standing part p's goal cells are taken or have nothing to plug onto (so it
+  // cannot go there now, whatever the grasp); the cheap first half of the test above.
+  [[nodiscard]] bool goal_cells_may_fit(PartIndex p) const;
   // Picks from feeders: no grid checks, the part is presented clear of everything.
   void propose_feeder_picks(bool hints, std::vector<ProcessAction>& out) const;
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
-#include <unordered_set>
 
 #include "search/cost_model.hpp"
+#include "search/situation_index.hpp"
 #include "search/successor_generator.hpp"
 
 namespace fabplan::search {
@@ -42,19 +42,9 @@ struct OpenOrder {
   }
 };
 
-// Situations are stored once, in the node vector; the index looks them up by node.
-struct NodeHash {
-  const std::vector<Node>* nodes;
-  std::size_t operator()(NodeIndex n) const noexcept { return (*nodes)[n].situation.hash(); }
-};
-struct NodeEqual {
-  const std::vector<Node>* nodes;
-  bool operator()(NodeIndex a, NodeIndex b) const noexcept { return (*nodes)[a].situation == (*nodes)[b].situation; }
-};
-
 std::size_t node_bytes(const Node& n) {
-  // Node itself, its situation's ids, and an index slot with hash-table overhead.
-  return sizeof(Node) + n.situation.size() * sizeof(AttributeId) + 3 * sizeof(void*) + sizeof(OpenEntry);
+  // Node itself, its situation's ids, and its entry in the open list.
+  return sizeof(Node) + n.situation.size() * sizeof(AttributeId) + sizeof(OpenEntry);
 }
 
 }  // namespace
@@ -81,7 +71,8 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
 
   std::vector<Node> nodes;
   nodes.reserve(64);
-  std::unordered_set<NodeIndex, NodeHash, NodeEqual> index(64, NodeHash{&nodes}, NodeEqual{&nodes});
+  // Situations are stored once, in the node vector; the index finds them by hash.
+  SituationIndex index;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
   std::uint64_t seq = 0;
   std::size_t memory = 0;
@@ -93,14 +84,14 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   stats.best_estimate = root.h;
   memory += node_bytes(root);
   nodes.push_back(std::move(root));
-  index.insert(0);
+  index.insert(nodes[0].situation.hash(), 0, [](NodeIndex) { return false; });
   open.push(OpenEntry{w * nodes[0].h, nodes[0].h, seq++, 0});
 
   std::vector<Successor> successors;
   auto finish = [&](SearchStatus status, StopReason stop) {
     result.status = status;
     result.stop = stop;
-    stats.peak_memory_bytes = memory;
+    stats.peak_memory_bytes = memory + index.memory_bytes();
     stats.search_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return result;
   };
@@ -142,9 +133,11 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
       // Look the situation up without copying it: a candidate node at the end.
       nodes.push_back(Node{std::move(s.situation), parent_index, s.action, s.manipulators, g, h, false});
       const auto candidate = static_cast<NodeIndex>(nodes.size() - 1);
-      auto [it, inserted] = index.insert(candidate);
+      const Situation& situation = nodes.back().situation;
+      const auto [found, inserted] =
+          index.insert(situation.hash(), candidate, [&](NodeIndex n) { return nodes[n].situation == situation; });
       if (!inserted) {
-        Node& known = nodes[*it];
+        Node& known = nodes[found];
         if (g < known.g) {
           known.g = g;
           known.parent = parent_index;
@@ -154,7 +147,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
             known.closed = false;
             ++stats.reopened;
           }
-          open.push(OpenEntry{g + w * known.h, known.h, seq++, *it});
+          open.push(OpenEntry{g + w * known.h, known.h, seq++, found});
         } else {
           ++stats.duplicates;
         }
@@ -165,7 +158,8 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
       stats.best_estimate = std::min(stats.best_estimate, h);
       open.push(OpenEntry{g + w * h, h, seq++, candidate});
     }
-    if (memory > limits.max_memory_bytes) return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
+    if (memory + index.memory_bytes() > limits.max_memory_bytes)
+      return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
   }
   return finish(SearchStatus::kNoPlan, StopReason::kNone);
 }

@@ -1,0 +1,17 @@
+#include "search/situation_index.hpp"
+
+namespace fabplan::search {
+
+void SituationIndex::grow() {
+  std::vector<Slot> old(slots_.size() * 2);
+  old.swap(slots_);
+  --shift_;
+  for (const Slot& s : old) {
+    if (s.node == kEmpty) continue;
+    std::size_t k = slot_of(s.hash);
+    while (slots_[k].node != kEmpty) k = (k + 1) & (slots_.size() - 1);
+    slots_[k] = s;
+  }
+}
+
+}  // namespace fabplan::search
