@@ -40,8 +40,9 @@ AttributeId AttributeTable::intern(const AttributeKey& key, AttributeTraits trai
   auto [it, inserted] = index_.try_emplace(key, static_cast<AttributeId>(entries_.size()));
   if (inserted) {
     if (entries_.size() >= kMissing) throw std::length_error("attribute table full");
-    // A second mix keeps the Zobrist value independent of the bucket hash.
-    entries_.push_back(Entry{key, traits, mix(hash_key(key) ^ 0x5bd1e9955bd1e995ull)});
+    // Further mixes keep the Zobrist values independent of the bucket hash and of each other.
+    const std::uint64_t h = hash_key(key);
+    entries_.push_back(Entry{key, traits, mix(h ^ 0x5bd1e9955bd1e995ull), mix(mix(h ^ 0xc2b2ae3d27d4eb4full))});
   }
   return it->second;
 }

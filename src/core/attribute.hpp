@@ -53,6 +53,8 @@ class AttributeTable {
   [[nodiscard]] const AttributeKey& key(AttributeId id) const { return entries_[id].key; }
   [[nodiscard]] const AttributeTraits& traits(AttributeId id) const { return entries_[id].traits; }
   [[nodiscard]] std::uint64_t hash(AttributeId id) const { return entries_[id].hash; }
+  // A second Zobrist value, independent of the first: the two make a 128-bit fingerprint.
+  [[nodiscard]] std::uint64_t check_hash(AttributeId id) const { return entries_[id].check; }
   [[nodiscard]] std::size_t size() const { return entries_.size(); }
 
  private:
@@ -63,6 +65,7 @@ class AttributeTable {
     AttributeKey key;
     AttributeTraits traits;
     std::uint64_t hash;  // Zobrist value: a situation's hash is the XOR of its attributes'
+    std::uint64_t check;
   };
   std::vector<std::string> type_names_;
   std::vector<Entry> entries_;

@@ -11,6 +11,7 @@ Situation::Situation(std::vector<AttributeId> ids, const AttributeTable& table) 
   ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
   for (AttributeId id : ids_) {
     hash_ ^= table.hash(id);
+    check_ ^= table.check_hash(id);
     add_occupied(id, table);
   }
 }
@@ -38,6 +39,7 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
   Situation out;
   out.ids_.reserve(ids_.size() + add.size());
   out.hash_ = hash_;
+  out.check_ = check_;
   out.occupied_ = occupied_;
   bool freed = false;  // an attribute that occupied a manipulator went
   auto from = ids_.begin();
@@ -55,11 +57,13 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
     if (adding) ++a;
     if (present && removing && !adding) {
       out.hash_ ^= table.hash(next);  // dropped
+      out.check_ ^= table.check_hash(next);
       freed = freed || table.traits(next).occupies >= 0;
       ++from;
     } else if (!present && adding) {
       out.ids_.push_back(next);
       out.hash_ ^= table.hash(next);
+      out.check_ ^= table.check_hash(next);
       out.add_occupied(next, table);
     }
   }

@@ -1,6 +1,6 @@
 #pragma once
 // A situation: the set of established attributes. Stored as a sorted vector of
-// attribute ids with a 64-bit Zobrist hash kept up to date on every change.
+// attribute ids with two 64-bit Zobrist hashes kept up to date on every change.
 
 #include <cstdint>
 #include <span>
@@ -20,6 +20,9 @@ class Situation {
   [[nodiscard]] std::span<const AttributeId> ids() const { return ids_; }
   [[nodiscard]] std::size_t size() const { return ids_.size(); }
   [[nodiscard]] std::uint64_t hash() const { return hash_; }
+  // The XOR of the attributes' second Zobrist values: with hash(), a 128-bit fingerprint that
+  // tells situations apart without their ids (a false match is a 2^-128 chance per pair).
+  [[nodiscard]] std::uint64_t check_hash() const { return check_; }
   // Bit m set: an attribute occupies manipulator m (traits.occupies), kept up to date like the hash.
   [[nodiscard]] std::uint64_t occupied() const { return occupied_; }
 
@@ -35,6 +38,7 @@ class Situation {
 
   std::vector<AttributeId> ids_;
   std::uint64_t hash_ = 0;
+  std::uint64_t check_ = 0;
   std::uint64_t occupied_ = 0;
 };
 

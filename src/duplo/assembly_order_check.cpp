@@ -84,7 +84,10 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
   std::vector<PartIndex> column_parts(column_start.back());
   std::vector<std::uint32_t> fill(column_start.begin(), column_start.end() - 1);
   for (PartIndex p : goal_parts_) for_cells(goal_box(p), [&](int i, int j) { column_parts[fill[column(i, j)]++] = p; });
-  std::vector<PartIndex> seen(n, kPlatePart);
+  // A column's parts are in goal order, so those before p lie under it: all of them are
+  // covered by p, and the last one is a support when its top meets p's bottom.
+  std::vector<PartIndex> seen_under(n, kPlatePart);
+  std::vector<PartIndex> seen_support(n, kPlatePart);
   for (PartIndex p : goal_parts_) {
     const Box b = goal_box(p);
     full_goal_.add(b);
@@ -92,31 +95,23 @@ AssemblyOrderCheck::AssemblyOrderCheck(const DuploParts& parts, const FingerGeom
       below_[p].push_back(kPlatePart);
       held_from_below_[p] = 1;
     }
-    std::vector<PartIndex> sharing;
-    for (int j = b.j; j < b.j + b.ez; ++j) {
-      for (int i = b.i; i < b.i + b.ex; ++i) {
-        const std::size_t c = column(i, j);
-        for (std::uint32_t k = column_start[c]; k < column_start[c + 1]; ++k) {
-          const PartIndex q = column_parts[k];
-          if (q == p || seen[static_cast<std::size_t>(q)] == p) continue;
-          seen[static_cast<std::size_t>(q)] = p;
-          sharing.push_back(q);
-        }
+    for_cells(b, [&](int i, int j) {
+      const std::size_t c = column(i, j);
+      std::uint32_t k = column_start[c];
+      for (; column_parts[k] != p; ++k) {
+        const PartIndex q = column_parts[k];
+        if (seen_under[static_cast<std::size_t>(q)] == p) continue;
+        seen_under[static_cast<std::size_t>(q)] = p;
+        covered_by_[p].push_back(q);
       }
-    }
-    // In goal order, as before: lower parts are decided first.
-    std::sort(sharing.begin(), sharing.end(), [&](PartIndex x, PartIndex y) {
-      return goal_box(x).level < goal_box(y).level || (goal_box(x).level == goal_box(y).level && x < y);
+      if (k == column_start[c]) return;
+      const PartIndex q = column_parts[k - 1];
+      if (goal_box(q).top() != b.level || seen_support[static_cast<std::size_t>(q)] == p) return;
+      seen_support[static_cast<std::size_t>(q)] = p;
+      below_[p].push_back(q);
+      above_[q].push_back(p);
+      if (held_from_below_[q]) held_from_below_[p] = 1;  // q is lower, so already decided
     });
-    for (PartIndex q : sharing) {
-      const Box c = goal_box(q);
-      if (covers(b, c)) covered_by_[p].push_back(q);
-      if (c.top() == b.level && c.overlaps_footprint(b)) {
-        below_[p].push_back(q);
-        above_[q].push_back(p);
-        if (held_from_below_[q]) held_from_below_[p] = 1;  // q is lower, so already decided
-      }
-    }
   }
 }
 

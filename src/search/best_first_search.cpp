@@ -18,7 +18,10 @@ using NodeIndex = std::uint32_t;
 constexpr NodeIndex kRoot = 0xffffffffu;
 
 struct Node {
+  // Its ids are dropped once the node is expanded (closed): a closed node is told apart by
+  // its two hashes alone, and the memory of expanded situations goes to new ones.
   Situation situation;
+  std::uint64_t check_hash = 0;  // the situation's, kept when its ids go
   NodeIndex parent = kRoot;
   ProcessAction action;
   ManipulatorSet manipulators;
@@ -42,9 +45,10 @@ struct OpenOrder {
   }
 };
 
+std::size_t ids_bytes(const Node& n) { return n.situation.size() * sizeof(AttributeId); }
 std::size_t node_bytes(const Node& n) {
   // Node itself, its situation's ids, and its entry in the open list.
-  return sizeof(Node) + n.situation.size() * sizeof(AttributeId) + sizeof(OpenEntry);
+  return sizeof(Node) + ids_bytes(n) + sizeof(OpenEntry);
 }
 
 }  // namespace
@@ -75,7 +79,8 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   SituationIndex index;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
   std::uint64_t seq = 0;
-  std::size_t memory = 0;
+  std::size_t memory = 0;  // now held: expanded situations give their ids back
+  std::size_t peak_memory = 0;
 
   Node root;
   root.situation = problem.initial;
@@ -91,7 +96,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   auto finish = [&](SearchStatus status, StopReason stop) {
     result.status = status;
     result.stop = stop;
-    stats.peak_memory_bytes = memory + index.memory_bytes();
+    stats.peak_memory_bytes = std::max(peak_memory, memory + index.memory_bytes());
     stats.search_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return result;
   };
@@ -123,7 +128,10 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     const NodeIndex parent_index = top.node;
     const double parent_g = current.g;
     const int parent_h = current.h;
-    stats.pruned += generator.expand(nodes[parent_index].situation, successors);
+    stats.pruned += generator.expand(current.situation, successors);
+    memory -= ids_bytes(current);
+    current.check_hash = current.situation.check_hash();
+    current.situation = Situation{};
 
     for (Successor& s : successors) {
       ++stats.generated;
@@ -131,11 +139,12 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
       const double weight = config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
       const double g = parent_g + weight;
       // Look the situation up without copying it: a candidate node at the end.
-      nodes.push_back(Node{std::move(s.situation), parent_index, s.action, s.manipulators, g, h, false});
+      nodes.push_back(Node{std::move(s.situation), 0, parent_index, s.action, s.manipulators, g, h, false});
       const auto candidate = static_cast<NodeIndex>(nodes.size() - 1);
-      const Situation& situation = nodes.back().situation;
-      const auto [found, inserted] =
-          index.insert(situation.hash(), candidate, [&](NodeIndex n) { return nodes[n].situation == situation; });
+      Situation& situation = nodes.back().situation;
+      const auto [found, inserted] = index.insert(situation.hash(), candidate, [&](NodeIndex n) {
+        return nodes[n].closed ? nodes[n].check_hash == situation.check_hash() : nodes[n].situation == situation;
+      });
       if (!inserted) {
         Node& known = nodes[found];
         if (g < known.g) {
@@ -143,8 +152,10 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
           known.parent = parent_index;
           known.action = s.action;
           known.manipulators = s.manipulators;
-          if (known.closed) {
+          if (known.closed) {  // to be expanded again: it needs its ids back
             known.closed = false;
+            known.situation = std::move(situation);
+            memory += ids_bytes(known);
             ++stats.reopened;
           }
           open.push(OpenEntry{g + w * known.h, known.h, seq++, found});
@@ -158,8 +169,8 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
       stats.best_estimate = std::min(stats.best_estimate, h);
       open.push(OpenEntry{g + w * h, h, seq++, candidate});
     }
-    if (memory + index.memory_bytes() > limits.max_memory_bytes)
-      return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
+    peak_memory = std::max(peak_memory, memory + index.memory_bytes());
+    if (peak_memory > limits.max_memory_bytes) return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
   }
   return finish(SearchStatus::kNoPlan, StopReason::kNone);
 }

@@ -1,6 +1,7 @@
 #include "sim/experiments.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -195,6 +196,7 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
                              const search::SearchLimits& limits) {
   const search::SearchConfig* config = search::find_config(config_name);
   if (!config) throw std::invalid_argument("unknown configuration " + config_name);
+  constexpr std::size_t kScaleRepeats = 3;
   ScaleSeries series;
   const duplo::Layout plate_only = duplo::make_scene_layout(
       duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue());
@@ -213,10 +215,20 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
   for (duplo::StructureKind kind : duplo::all_structure_kinds()) {
     for (int bricks : sizes) {
       const duplo::Layout goal = goal_of(kind, bricks);
-      const duplo::PlanRun run = plan(goal);
-      ScalePoint point{
-          duplo::to_string(kind),  bricks,           duplo::to_string(run.plan.status), run.plan.steps.size(),
-          run.plan.stats.expanded, run.plan.total_ms};
+      // The median of three plans: a single one may pay for the heap's growth or a neighbour's load.
+      std::array<double, kScaleRepeats> times{};
+      duplo::PlanRun run;
+      for (double& t : times) {
+        run = plan(goal);
+        t = run.plan.total_ms;
+      }
+      std::sort(times.begin(), times.end());
+      ScalePoint point{duplo::to_string(kind),
+                       bricks,
+                       duplo::to_string(run.plan.status),
+                       run.plan.steps.size(),
+                       run.plan.stats.expanded,
+                       times[kScaleRepeats / 2]};
       if (run.plan.status == duplo::PlanStatus::kSolved) {
         const nlohmann::json plan_file = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0});
         CheckOptions check;
