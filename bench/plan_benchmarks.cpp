@@ -37,9 +37,11 @@ const Case& load(const std::string& name) {
   return it->second;
 }
 
-void plan_case(benchmark::State& state, const std::string& name, const std::string& config_name) {
+void plan_case(benchmark::State& state, const std::string& name, const std::string& config_name,
+               bool deadlock_prediction = true) {
   const Case& c = load(name);
-  const search::SearchConfig& config = *search::find_config(config_name);
+  search::SearchConfig config = *search::find_config(config_name);
+  config.deadlock_prediction = config.deadlock_prediction && deadlock_prediction;
   std::uint64_t expanded = 0;
   std::size_t steps = 0;
   for (auto _ : state) {
@@ -82,6 +84,9 @@ void plan_scale_walls(benchmark::State& state) {
 BENCHMARK(plan_scale_walls)->Arg(25)->Arg(100)->Arg(500)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(plan_case, house_fast, std::string("house"), std::string("fast"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(plan_case, house_paper, std::string("house"), std::string("paper"))->Unit(benchmark::kMicrosecond);
+// Experiment #6: no deadlock prediction, some 9,500 situations (per situation: time / expanded).
+BENCHMARK_CAPTURE(plan_case, house_6_fast, std::string("house"), std::string("fast"), false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(plan_case, diamond_fast, std::string("diamond"), std::string("fast"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(plan_case, diamond_paper, std::string("diamond"), std::string("paper"))
     ->Unit(benchmark::kMicrosecond);

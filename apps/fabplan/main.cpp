@@ -6,11 +6,13 @@
 #include <new>
 
 #include "commands.hpp"
+#include "core/heap_tuning.hpp"
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 
 int main(int argc, char** argv) {
   using namespace fabplan::app;
+  fabplan::keep_freed_memory_for_reuse();
   CLI::App app{"fabplan: turns a construction plan (LDraw model) into a checked robot assembly plan"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "fabplan 0.1.0");

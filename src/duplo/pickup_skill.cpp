@@ -20,8 +20,9 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     if (hints && world.built(p)) continue;
     const PartShape& shape = *world.parts().parts[p].shape;
     const int grasps = shape.symmetry_period() == 1 ? 1 : 2;
-    const bool in_the_way = hints && context_->set_aside && context_->set_aside->in_the_way(world, p);
+    // On the goal's footprint is within its finger room: ask the narrower question only then.
     const bool maybe_in_the_way = hints && context_->set_aside && context_->set_aside->maybe_in_the_way(world, p);
+    const bool in_the_way = maybe_in_the_way && context_->set_aside->in_the_way(world, p);
     // A hint picks a part only for its goal or to move it out of the way: most parts wait
     // for their supports, which is quicker to see than whether the fingers get at them.
     if (hints && !maybe_in_the_way && !goal_cells_may_fit(p)) continue;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <queue>
 
+#include "search/block_vector.hpp"
 #include "search/cost_model.hpp"
 #include "search/situation_index.hpp"
 #include "search/successor_generator.hpp"
@@ -73,8 +74,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   SuccessorGenerator generator(problem, config.deadlock_prediction);
   const double w = config.heuristic_weight;
 
-  std::vector<Node> nodes;
-  nodes.reserve(64);
+  BlockVector<Node> nodes;  // nodes never move: growing copies none of them
   // Situations are stored once, in the node vector; the index finds them by hash.
   SituationIndex index;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
