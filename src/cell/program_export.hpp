@@ -12,7 +12,14 @@
 //    movel to poses in the base frame (m, rotation vector), set_digital_out.
 //
 // Gripper outputs: 1 (KRL $OUT[1], UR digital out 0) closes the WSG 50 on the
-// part, 2 ($OUT[2], UR out 1) opens it.
+// part, 2 ($OUT[2], UR out 1) opens it; KRL stops the advance run first
+// (WAIT SEC 0), so the jaws move at the contact pose, not while moving there.
+//
+// With several robots the programs keep in step with the schedule over wired
+// I/O (schedule_handshake.hpp): KRL counts its finished steps on FP_DONE
+// ($OUT[17] to $OUT[32]) and reads partner s's count on FP_PARTNERs ($IN[17 + 16 (s-1)]
+// on, partners in cell order); UR counts on configurable outputs 0-7 and reads
+// its one partner on configurable inputs 0-7. Counts are Gray-coded.
 
 #include <string>
 
@@ -27,11 +34,12 @@ struct RobotProgram {
   std::string data;    // .dat (KRL only)
 };
 
-// Throws std::invalid_argument when the robot is not a KUKA arm.
+// Throws std::invalid_argument when the robot is not a KUKA arm (or has more steps than 16 bits count).
 [[nodiscard]] RobotProgram krl_program(const CellDescription& cell, std::size_t robot,
                                        const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                                        const Execution& execution, const std::string& plan_file);
-// Throws std::invalid_argument when the robot is not a UR arm.
+// Throws std::invalid_argument when the robot is not a UR arm, or, with several robots, when
+// there are more than two or it has more steps than 8 bits count.
 [[nodiscard]] RobotProgram urscript_program(const CellDescription& cell, std::size_t robot,
                                             const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                                             const Execution& execution, const std::string& plan_file);

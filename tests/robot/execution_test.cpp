@@ -9,6 +9,7 @@
 
 #include "cell/execution.hpp"
 #include "cell/program_export.hpp"
+#include "cell/schedule_handshake.hpp"
 
 namespace fabplan::cell {
 namespace {
@@ -298,6 +299,126 @@ TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
     EXPECT_EQ(seen, expected) << "robot " << r;
     EXPECT_EQ(count(p.source, "PTP XHOME  ; leave the plate"), places) << "robot " << r;
     EXPECT_EQ(count(p.source, " s in the schedule"), static_cast<int>(expected.size()));
+  }
+}
+
+// The programs of TwoRobotProgramsFollowTheSchedule's jobs, run with the handshake at any
+// timing: every robot waits as the handshake says, each step takes from 0.3 to 3 times its
+// simulated duration. No robot may wait forever, and steps that follow one another in the
+// schedule must do so.
+TEST(ScheduleHandshake, KeepsTheScheduleOrderWhateverTheTiming) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<Job> jobs;
+  for (int n = 0; n < 6; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    append_pair(jobs, {side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
+  }
+  ExecutionOptions options;
+  options.reassign = true;
+  const Execution e = execute(cell, cell.plate, jobs, options);
+  ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
+  const std::size_t robots = 2;
+  std::vector<std::vector<std::size_t>> steps(robots);
+  std::vector<std::vector<std::vector<PartnerWait>>> waits(robots);
+  int wait_count = 0;
+  for (std::size_t r = 0; r < robots; ++r) {
+    steps[r] = robot_steps(r, jobs, e);
+    waits[r] = partner_waits(r, robots, jobs, e);
+    ASSERT_EQ(waits[r].size(), steps[r].size());
+    for (const auto& w : waits[r]) wait_count += static_cast<int>(w.size());
+  }
+  EXPECT_GT(wait_count, 0);  // the robots do depend on each other here
+  std::uint64_t x = 7;
+  for (int run = 0; run < 50; ++run) {
+    std::vector<double> start(jobs.size(), -1), end(jobs.size(), -1);
+    std::vector<std::size_t> next(robots, 0);
+    std::vector<double> free(robots, 0);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (std::size_t r = 0; r < robots; ++r) {
+        if (next[r] == steps[r].size()) continue;
+        double t = free[r];
+        bool ready = true;
+        for (const PartnerWait& w : waits[r][next[r]]) {
+          if (next[w.partner] < static_cast<std::size_t>(w.finished)) ready = false;  // not finished yet
+          if (ready) t = std::max(t, end[steps[w.partner][static_cast<std::size_t>(w.finished) - 1]]);
+        }
+        if (!ready) continue;
+        const std::size_t k = steps[r][next[r]];
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        const double factor = 0.3 + 2.7 * static_cast<double>(x >> 11) / 9007199254740992.0;
+        start[k] = t;
+        end[k] = t + factor * (e.parallel[k].end - e.parallel[k].start);
+        free[r] = end[k];
+        ++next[r];
+        moved = true;
+      }
+    }
+    for (std::size_t r = 0; r < robots; ++r) {
+      ASSERT_EQ(next[r], steps[r].size()) << "robot " << r << " waits forever";
+    }
+    for (std::size_t a = 0; a < jobs.size(); ++a) {
+      for (std::size_t b = 0; b < jobs.size(); ++b) {
+        if (e.parallel[a].end <= e.parallel[b].start + 1e-9) {
+          EXPECT_LE(end[a], start[b]) << a << " before " << b;
+        }
+      }
+    }
+  }
+}
+
+TEST(ScheduleHandshake, ProgramsCountTheirStepsAndWaitForThePartners) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<Job> jobs;
+  for (int n = 0; n < 4; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
+  }
+  ExecutionOptions options;
+  options.reassign = true;
+  const Execution e = execute(cell, cell.plate, jobs, options);
+  for (std::size_t r = 0; r < 2; ++r) {
+    const RobotProgram p = krl_program(cell, r, cell.plate, jobs, e, "plan.json");
+    const auto steps = robot_steps(r, jobs, e);
+    int waits = 0;
+    for (const auto& w : partner_waits(r, 2, jobs, e)) waits += static_cast<int>(w.size());
+    EXPECT_NE(p.data.find("SIGNAL FP_DONE $OUT[17] TO $OUT[32]"), std::string::npos);
+    EXPECT_NE(p.data.find("SIGNAL FP_PARTNER1 $IN[17] TO $IN[32]"), std::string::npos);
+    EXPECT_EQ(count(p.source, "\n  FP_DONE = "), static_cast<int>(steps.size()) + 1);  // 0, then after each step
+    EXPECT_NE(p.source.find("  FP_DONE = " + std::to_string(gray_code(static_cast<unsigned>(steps.size())))),
+              std::string::npos);
+    EXPECT_EQ(count(p.source, "\n  WHILE FP_COUNT(FP_PARTNER1) < "), waits);
+    EXPECT_EQ(count(p.source, "\nDEFFCT INT FP_COUNT("), 1);
+    EXPECT_TRUE(p.source.ends_with("ENDFCT\n"));
+  }
+  // One robot: nothing to keep in step with.
+  const CellDescription one = default_cell_description(1);
+  const auto single = pick_and_place({0.1, 0.1, 0.0096}, {-0.1, -0.05, 0.0096});
+  const RobotProgram alone = krl_program(one, 0, one.plate, single, execute(one, one.plate, single), "plan.json");
+  EXPECT_EQ(alone.source.find("FP_"), std::string::npos);
+  EXPECT_EQ(alone.data.find("FP_"), std::string::npos);
+}
+
+TEST(ScheduleHandshake, UrProgramsChangeOneOutputPerStep) {
+  CellDescription cell = parse_cell(R"({"schema": "fabplan.cell/1", "plate": {"xyz": [0, 0, 0]},
+      "robots": [{"name": "left", "type": "ur5", "base": {"xyz": [-0.45, 0, 0]}, "gripper": {"name": "g1"}},
+                 {"name": "right", "type": "ur5", "base": {"xyz": [0.45, 0, 0], "rpy_deg": [0, 0, 180]},
+                  "gripper": {"name": "g2"}}]})",
+                                    "cell.json");
+  std::vector<Job> jobs;
+  append_pair(jobs, {-0.1, 0.1, 0.0096}, {-0.05, -0.05, 0.0096});
+  append_pair(jobs, {0.1, 0.1, 0.0096}, {0.05, -0.05, 0.0096});
+  jobs[2].robot = jobs[3].robot = 1;
+  const Execution e = execute(cell, cell.plate, jobs);
+  for (std::size_t r = 0; r < 2; ++r) {
+    const RobotProgram p = urscript_program(cell, r, cell.plate, jobs, e, "plan.json");
+    const auto steps = robot_steps(r, jobs, e);
+    int waits = 0;
+    for (const auto& w : partner_waits(r, 2, jobs, e)) waits += static_cast<int>(w.size());
+    EXPECT_EQ(count(p.source, "  def fp_partner_count():\n"), 1);
+    // All eight cleared at the start, then one per step.
+    EXPECT_EQ(count(p.source, "set_configurable_digital_out("), 8 + static_cast<int>(steps.size()));
+    EXPECT_EQ(count(p.source, "  while fp_partner_count() < "), waits);
   }
 }
 
