@@ -240,18 +240,28 @@ RobotShape shape_on_track(const CellDescription& cell, const Track& track, doubl
   return shape;
 }
 
-TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
-  const CellDescription cell = default_cell_description(2);
-  // Six pairs, picks on both sides, all placed in a row across the middle: the robots'
-  // arms would cross if both went for the middle at once.
+// Six pairs, picks on both sides, all placed in a row across the middle: the robots'
+// arms would cross if both went for the middle at once.
+std::vector<Job> pairs_across_the_middle() {
   std::vector<Job> jobs;
   for (int n = 0; n < 6; ++n) {
     const double side = n % 2 == 0 ? -1 : 1;
     append_pair(jobs, {side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
   }
+  return jobs;
+}
+
+// The parallel schedule with each pick (and its place) given to the robot that finishes it first.
+Execution execute_reassigned(const CellDescription& cell, const std::vector<Job>& jobs) {
   ExecutionOptions options;
   options.reassign = true;
-  const Execution e = execute(cell, cell.plate, jobs, options);
+  return execute(cell, cell.plate, jobs, options);
+}
+
+TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
+  const CellDescription cell = default_cell_description(2);
+  const std::vector<Job> jobs = pairs_across_the_middle();
+  const Execution e = execute_reassigned(cell, jobs);
   ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
   ASSERT_EQ(e.order.size(), jobs.size());
   EXPECT_LT(e.makespan, 0.9 * e.cycle_time);
@@ -278,9 +288,7 @@ TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
     const double side = n % 2 == 0 ? -1 : 1;
     append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
   }
-  ExecutionOptions options;
-  options.reassign = true;
-  const Execution e = execute(cell, cell.plate, jobs, options);
+  const Execution e = execute_reassigned(cell, jobs);
   ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
   for (std::size_t r = 0; r < 2; ++r) {
     const RobotProgram p = krl_program(cell, r, cell.plate, jobs, e, "plan.json");
@@ -302,20 +310,14 @@ TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
   }
 }
 
-// The programs of TwoRobotProgramsFollowTheSchedule's jobs, run with the handshake at any
+// The programs of pairs_across_the_middle, run with the handshake at any
 // timing: every robot waits as the handshake says, each step takes from 0.3 to 3 times its
 // simulated duration. No robot may wait forever, and steps that follow one another in the
 // schedule must do so.
 TEST(ScheduleHandshake, KeepsTheScheduleOrderWhateverTheTiming) {
   const CellDescription cell = default_cell_description(2);
-  std::vector<Job> jobs;
-  for (int n = 0; n < 6; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
-  }
-  ExecutionOptions options;
-  options.reassign = true;
-  const Execution e = execute(cell, cell.plate, jobs, options);
+  const std::vector<Job> jobs = pairs_across_the_middle();
+  const Execution e = execute_reassigned(cell, jobs);
   ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
   const std::size_t robots = 2;
   std::vector<std::vector<std::size_t>> steps(robots);
@@ -374,9 +376,7 @@ TEST(ScheduleHandshake, ProgramsCountTheirStepsAndWaitForThePartners) {
     const double side = n % 2 == 0 ? -1 : 1;
     append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
   }
-  ExecutionOptions options;
-  options.reassign = true;
-  const Execution e = execute(cell, cell.plate, jobs, options);
+  const Execution e = execute_reassigned(cell, jobs);
   for (std::size_t r = 0; r < 2; ++r) {
     const RobotProgram p = krl_program(cell, r, cell.plate, jobs, e, "plan.json");
     const auto steps = robot_steps(r, jobs, e);
