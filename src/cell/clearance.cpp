@@ -1,0 +1,101 @@
+#include "cell/clearance.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+namespace fabplan::cell::detail {
+namespace {
+
+constexpr double kClearance = 0.01;  // m that two robots keep between their shapes
+
+}  // namespace
+
+Clearance::Clearance(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
+                     const std::vector<StepMotion>& motions)
+    : runner_(runner), jobs_(jobs), motions_(motions), steps_(cell.robots.size()) {
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    RobotShape shape;
+    runner_.shape_resting(r, cell.robots[r].home, kStartOpening, shape);
+    start_bound_.push_back(shape.bound);
+  }
+}
+
+void Clearance::add(std::size_t job, std::size_t r, double start) {
+  RobotShape shape;
+  runner_.shape_after(jobs_[job], r, motions_[job], shape);
+  steps_[r].push_back({start, job, shape.bound});
+}
+
+std::optional<double> Clearance::clash(std::size_t r, const StepMotion& m, const std::vector<RobotShape>& shapes,
+                                       const RobotShape& after, double start) const {
+  RobotShape other;
+  for (std::size_t k = 0; k < m.samples.size(); ++k) {
+    const double t = start + m.samples[k].t;
+    for (std::size_t o = 0; o < steps_.size(); ++o) {
+      if (o != r && near(shapes[k].bound, bound_at(o, t)) && touch(shapes[k], shape_at(o, t, other), kClearance))
+        return m.samples[k].t;
+    }
+  }
+  // Resting after the motion, against what the others were scheduled to do meanwhile.
+  const double end = start + m.duration;
+  for (std::size_t o = 0; o < steps_.size(); ++o) {
+    if (o == r) continue;
+    // A robot's steps follow one another: skip those over by then.
+    const auto running = std::partition_point(steps_[o].begin(), steps_[o].end(),
+                                              [&](const Step& s) { return s.start + motions_[s.job].duration <= end; });
+    for (auto it = running; it != steps_[o].end(); ++it) {
+      const Step& s = *it;
+      const StepMotion& om = motions_[s.job];
+      for (std::size_t k = 0; k < om.samples.size(); ++k) {
+        if (s.start + om.samples[k].t < end || !near(after.bound, om.bound[k])) continue;
+        runner_.shape_at(jobs_[s.job], o, om, k, other);
+        if (touch(after, other, kClearance)) return s.start + om.samples[k].t - start;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+bool Clearance::near(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const Eigen::Vector3d m = Eigen::Vector3d::Constant(kClearance);
+  return Eigen::AlignedBox3d(a.min() - m, a.max() + m).intersects(b);
+}
+
+std::optional<std::pair<const Clearance::Step*, std::size_t>> Clearance::at(std::size_t o, double t) const {
+  const auto& mine = steps_[o];
+  const auto it =
+      std::upper_bound(mine.begin(), mine.end(), t, [](double time, const Step& s) { return time < s.start; });
+  if (it == mine.begin()) return std::nullopt;
+  const Step& s = *std::prev(it);
+  const auto& samples = motions_[s.job].samples;
+  const double tau = t - s.start;
+  if (tau >= motions_[s.job].duration) return std::pair(&s, samples.size());
+  const auto k =
+      std::upper_bound(samples.begin(), samples.end(), tau, [](double time, const Sample& x) { return time < x.t; });
+  return std::pair(&s, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, k - samples.begin() - 1)));
+}
+
+Eigen::AlignedBox3d Clearance::bound_at(std::size_t o, double t) const {
+  const auto a = at(o, t);
+  if (!a) return start_bound_[o];
+  const StepMotion& m = motions_[a->first->job];
+  return a->second < m.samples.size() ? m.bound[a->second] : a->first->rest_bound;
+}
+
+const RobotShape& Clearance::shape_at(std::size_t o, double t, RobotShape& out) const {
+  const auto a = at(o, t);
+  if (!a) {
+    runner_.shape_resting(o, runner_.home_of(o), kStartOpening, out);
+  } else {
+    const std::size_t job = a->first->job;
+    const StepMotion& m = motions_[job];
+    if (a->second < m.samples.size()) {
+      runner_.shape_at(jobs_[job], o, m, a->second, out);
+    } else {
+      runner_.shape_after(jobs_[job], o, m, out);
+    }
+  }
+  return out;
+}
+
+}  // namespace fabplan::cell::detail

@@ -1,0 +1,56 @@
+#pragma once
+// Internal to the execution of a plan (cell/execution.cpp): where the robots are during the
+// parallel schedule, and whether a new step keeps clear of them.
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "cell/cell_file.hpp"
+#include "cell/collision_boxes.hpp"
+#include "cell/execution.hpp"
+#include "cell/step_motion.hpp"
+
+namespace fabplan::cell::detail {
+
+// Where every robot is at any time of the parallel schedule built so far (resting at the end
+// pose of its latest step until its next one), and whether a new step keeps clear of the others.
+class Clearance {
+ public:
+  Clearance(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
+            const std::vector<StepMotion>& motions);
+
+  // Job `job` (its motion already in `motions`) runs on robot r from `start`.
+  void add(std::size_t job, std::size_t r, double start);
+
+  // The first time into the motion (or after it, where the robot then rests) at which robot r
+  // running `m` from `start` would come closer than kClearance to another robot.
+  [[nodiscard]] std::optional<double> clash(std::size_t r, const StepMotion& m, const std::vector<RobotShape>& shapes,
+                                            const RobotShape& after, double start) const;
+
+ private:
+  struct Step {
+    double start = 0;
+    std::size_t job = 0;
+    Eigen::AlignedBox3d rest_bound;  // around the robot where the step leaves it
+  };
+
+  static bool near(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b);
+
+  // Robot o's latest step begun by time t, if any, and the sample of its motion at t (size() once it is over).
+  [[nodiscard]] std::optional<std::pair<const Step*, std::size_t>> at(std::size_t o, double t) const;
+
+  [[nodiscard]] Eigen::AlignedBox3d bound_at(std::size_t o, double t) const;
+
+  const RobotShape& shape_at(std::size_t o, double t, RobotShape& out) const;
+
+  const Runner& runner_;
+  const std::vector<Job>& jobs_;
+  const std::vector<StepMotion>& motions_;  // per job
+  std::vector<std::vector<Step>> steps_;    // per robot, in time order
+  std::vector<Eigen::AlignedBox3d> start_bound_;
+};
+
+}  // namespace fabplan::cell::detail

@@ -1,0 +1,310 @@
+#include "cell/step_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace fabplan::cell::detail {
+namespace {
+
+const std::vector<Box> kNothing;
+constexpr double kAround = 0.12;  // m around a contact whose standing parts set the height above it
+
+std::string where(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m in the plate frame";
+  return s.str();
+}
+
+}  // namespace
+
+Runner::Runner(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const ExecutionOptions& options,
+               std::vector<Issue>& issues)
+    : cell_(cell), options_(options), issues_(issues) {
+  for (const RobotSpec& r : cell.robots) {
+    plate_from_base_.push_back(cell_from_plate.inverse() * r.base);
+    Joints v;
+    Joints a;
+    for (std::size_t k = 0; k < robot::kJoints; ++k) {
+      v[k] = r.model.joints[k].max_velocity * r.speed;
+      a[k] = r.model.max_acceleration[k] * r.acceleration;
+    }
+    velocity_.push_back(v);
+    acceleration_.push_back(a);
+  }
+}
+
+Eigen::Isometry3d Runner::flange_for(std::size_t r, const Eigen::Isometry3d& tcp) const {
+  return plate_from_base_[r].inverse() * tcp * cell_.grippers[r].tcp().inverse();
+}
+
+Eigen::Isometry3d Runner::tcp_of(std::size_t r, const Joints& q) const {
+  return plate_from_base_[r] * robot::forward(cell_.robots[r].model, q) * cell_.grippers[r].tcp();
+}
+
+std::optional<Joints> Runner::solve(std::size_t r, const Eigen::Isometry3d& tcp, const Joints& near) const {
+  robot::IkSolutions s;
+  robot::inverse(cell_.robots[r].model, flange_for(r, tcp), s);
+  return robot::closest(s, near);
+}
+
+StepMotion Runner::plan_step(const Job& job, const Joints& q0, double opening0, bool park) {
+  StepMotion m = choose_step(job, q0, opening0, park);
+  if (m.candidate >= 0) occupy(job, m);
+  return m;
+}
+
+StepMotion Runner::home(std::size_t r, const Joints& q0, double opening) const {
+  StepMotion m;
+  const robot::PtpMotion ptp(q0, cell_.robots[r].home, velocity_[r], acceleration_[r]);
+  double t = 0;
+  append_ptp(ptp, opening, opening, t, m.samples);
+  m.duration = t;
+  m.end = cell_.robots[r].home;
+  m.end_opening = opening;
+  return m;
+}
+
+void Runner::shape_at(const Job& job, std::size_t r, const StepMotion& m, std::size_t k, RobotShape& out) const {
+  const Sample& s = m.samples[k];
+  const bool held = m.candidate >= 0 && (job.action == "pick" ? s.t >= m.grip : s.t < m.grip);
+  robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], s.q, s.opening,
+              held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
+}
+
+void Runner::shape_after(const Job& job, std::size_t r, const StepMotion& m, RobotShape& out) const {
+  const bool held = m.candidate >= 0 && job.action == "pick";
+  robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], m.end, m.end_opening,
+              held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
+}
+
+void Runner::shape_resting(std::size_t r, const Joints& q, double opening, RobotShape& out) const {
+  robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], q, opening, kNothing, out);
+}
+
+StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0, bool park) {
+  StepMotion m;
+  m.end = q0;
+  m.end_opening = opening0;
+  const std::size_t r = job.robot;
+  std::optional<StepMotion> colliding;
+  std::string collision;
+  for (std::size_t c = 0; c < job.tcp_candidates.size(); ++c) {
+    // A point-to-point move bows out of the straight line between its ends: when it
+    // clips what stands, travel higher.
+    for (double lift : {0.0, 0.04, 0.08, 0.12}) {
+      StepMotion tried = m;
+      if (!build(job, c, q0, opening0, lift, park, tried)) break;
+      const auto hit = first_collision(job, job.held[c], tried.samples, job.standing, true);
+      if (!hit) return tried;
+      if (!colliding) {
+        colliding = std::move(tried);
+        collision = *hit;
+      }
+    }
+  }
+  if (colliding) {
+    issues_.push_back({job.index, collision});
+    return *colliding;
+  }
+  std::ostringstream why;
+  why << cell_.robots[r].name << " cannot reach the " << job.action << " of part "
+      << (job.parts.empty() ? std::string("?") : job.parts.front()) << " at "
+      << where(job.tcp_candidates.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero())
+                                          : Eigen::Vector3d(job.tcp_candidates.front().translation()))
+      << " (no inverse kinematics solution within the joint limits above it or on the way down)";
+  issues_.push_back({job.index, why.str()});
+  return m;
+}
+
+bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift, bool park,
+                   StepMotion& m) {
+  const std::size_t r = job.robot;
+  const bool pick = job.action == "pick";
+  const double open = job.grip_width + options_.pre_open;
+  const Eigen::Isometry3d& contact = job.tcp_candidates[c];
+  const std::vector<Box>& held = job.held[c];
+  Eigen::Isometry3d above = above_of(job, held, contact);
+  above.translation().z() += lift;
+  const auto q_above = solve(r, above, q0);
+  if (!q_above) return false;
+  // The straight move down, solved along the way from the pose above.
+  const robot::LinMotion down(above, contact, cell_.motion.lin_speed, cell_.motion.lin_acceleration);
+  std::vector<Sample> lin;
+  if (!follow_line(job, down, *q_above, lin)) return false;
+  m.samples.clear();
+  m.candidate = static_cast<int>(c);
+  const double before = pick ? open : job.grip_width;
+  const double after = pick ? job.grip_width : open;
+  // 1. point to point above the contact pose, the jaws pre-positioning meanwhile.
+  const robot::PtpMotion ptp(q0, *q_above, velocity_[r], acceleration_[r]);
+  double t = 0;
+  append_ptp(ptp, opening0, before, t, m.samples);
+  m.descend = t;
+  // 2. straight down.
+  for (Sample s : lin) {
+    s.t += t;
+    s.opening = before;
+    m.samples.push_back(s);
+  }
+  t += down.duration();
+  // 3. the jaws close on the parts (pick) or let them go (place).
+  const GripperSpec& g = cell_.grippers[r];
+  const double jaws = robot::gripper_duration(after - before, g.speed, g.acceleration, pick ? g.settle : 0.05);
+  const int steps = std::max(1, static_cast<int>(std::ceil(jaws / options_.check_period)));
+  for (int k = 1; k <= steps; ++k) {
+    const double f = static_cast<double>(k) / steps;
+    m.samples.push_back(Sample{t + f * jaws, lin.back().q, before + f * (after - before), k == steps});
+  }
+  t += jaws;
+  m.grip = pick ? t : t - jaws;
+  // 4. straight up the same way.
+  for (auto it = lin.rbegin(); it != lin.rend(); ++it) {
+    Sample s = *it;
+    s.t = t + down.duration() - it->t;
+    s.opening = after;
+    m.samples.push_back(s);
+  }
+  t += down.duration();
+  m.end = lin.front().q;
+  if (park) {
+    append_ptp(robot::PtpMotion(m.end, cell_.robots[r].home, velocity_[r], acceleration_[r]), after, after, t,
+               m.samples);
+    m.end = cell_.robots[r].home;
+  }
+  m.duration = t;
+  m.end_opening = after;
+  m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws, park};
+  return true;
+}
+
+Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
+                                   const Eigen::Isometry3d& contact) const {
+  const GripperSpec& g = cell_.grippers[job.robot];
+  double depth = g.fingers.grip_depth;  // how far the moving things reach below the TCP
+  for (const Box& b : held) {
+    const Box in_plate{contact * b.pose, b.half};
+    const double low = in_plate.pose.translation().z() - (in_plate.pose.linear().cwiseAbs() * b.half).z();
+    depth = std::max(depth, contact.translation().z() - low);
+  }
+  // What stands around the contact, within reach of the housing; the moves there from
+  // farther away are checked and travel higher where they clip something.
+  double top = 0;
+  const Eigen::Vector2d at = contact.translation().head<2>();
+  for (const Box& b : job.standing) {
+    const Eigen::AlignedBox3d e = bounds(b);
+    const Eigen::AlignedBox2d footprint(e.min().head<2>(), e.max().head<2>());
+    if (footprint.exteriorDistance(at) <= kAround) top = std::max(top, e.max().z());
+  }
+  Eigen::Isometry3d above = contact;
+  above.translation().z() =
+      std::max(contact.translation().z() + cell_.motion.approach, top + cell_.motion.clearance + depth);
+  return above;
+}
+
+bool Runner::follow_line(const Job& job, const robot::LinMotion& line, const Joints& start, std::vector<Sample>& out) {
+  const std::size_t r = job.robot;
+  const double duration = line.duration();
+  const int n = std::max(1, static_cast<int>(std::ceil(duration / options_.check_period)));
+  Joints q = start;
+  out.push_back(Sample{0, q, 0, true});
+  for (int k = 1; k <= n; ++k) {
+    const double t = duration * k / n;
+    const auto next = solve(r, line.at(t), q);
+    if (!next) return false;
+    const double dt = duration / n;
+    for (std::size_t j = 0; j < robot::kJoints; ++j) {
+      const double speed = std::abs((*next)[j] - q[j]) / dt;
+      if (speed > cell_.robots[r].model.joints[j].max_velocity) {
+        if (robot::max_joint_distance(*next, q) > 0.5) return false;  // another branch: not one straight move
+        std::ostringstream s;
+        s << cell_.robots[r].name << " joint " << j + 1 << " would turn at " << speed << " rad/s on the straight "
+          << job.action << " move, above its limit " << cell_.robots[r].model.joints[j].max_velocity;
+        issues_.push_back({job.index, s.str()});
+      }
+    }
+    q = *next;
+    out.push_back(Sample{t, q, 0, k == n});
+  }
+  return true;
+}
+
+void Runner::append_ptp(const robot::PtpMotion& ptp, double from_opening, double to_opening, double& t,
+                        std::vector<Sample>& out) const {
+  const double duration = ptp.duration();
+  const int n = std::max(1, static_cast<int>(std::ceil(duration / options_.check_period)));
+  for (int k = 0; k <= n; ++k) {
+    const double s = duration * k / n;
+    const double f = duration > 0 ? s / duration : 1.0;
+    out.push_back(Sample{t + s, ptp.at(s), from_opening + f * (to_opening - from_opening), k == 0 || k == n});
+  }
+  t += duration;
+}
+
+void Runner::occupy(const Job& job, StepMotion& m) const {
+  m.bound.clear();
+  if (cell_.robots.size() < 2) return;
+  RobotShape shape;
+  for (std::size_t k = 0; k < m.samples.size(); ++k) {
+    shape_at(job, job.robot, m, k, shape);
+    m.bound.push_back(shape.bound);
+  }
+}
+
+std::optional<std::string> Runner::first_collision(const Job& job, const std::vector<Box>& held,
+                                                   const std::vector<Sample>& samples,
+                                                   const std::vector<Box>& obstacles, bool limits) const {
+  const std::size_t r = job.robot;
+  std::vector<Box> moving;
+  for (const Sample& s : samples) {
+    if (limits && !cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
+    const Eigen::Isometry3d tcp = tcp_of(r, s.q);
+    moving.clear();
+    gripper_boxes(cell_.grippers[r], tcp, s.opening, moving);
+    const std::size_t gripper_count = moving.size();
+    for (const Box& b : held) moving.push_back(Box{tcp * b.pose, b.half});
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      for (const Box& standing : obstacles) {
+        if (!overlap(moving[k], standing)) continue;
+        std::ostringstream why;
+        why.precision(2);
+        why << std::fixed << "at " << s.t << " s into the step, "
+            << (k < gripper_count ? (k < 2 ? "a finger" : "the gripper body") : "a held part") << " of "
+            << cell_.robots[r].name << " hits a standing part at " << where(standing.pose.translation());
+        return why.str();
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void append_track(Track& track, const StepMotion& m, double start, double period) {
+  // Keep motion boundaries, and enough samples in between that none is more than `period` from the last.
+  for (std::size_t k = 0; k < m.samples.size(); ++k) {
+    const Sample& s = m.samples[k];
+    const double t = start + s.t;
+    const bool last = k + 1 == m.samples.size();
+    const bool needed =
+        s.boundary || last || track.t.empty() || start + m.samples[k + 1].t - track.t.back() > period + 1e-9;
+    if (!needed) continue;
+    if (!track.t.empty() && t <= track.t.back()) {
+      track.q.back() = s.q;
+      track.opening.back() = s.opening;
+      continue;
+    }
+    track.t.push_back(t);
+    track.q.push_back(s.q);
+    track.opening.push_back(s.opening);
+  }
+}
+
+void hold_until(Track& track, double t) {
+  if (!track.t.empty() && t > track.t.back()) {
+    track.t.push_back(t);
+    track.q.push_back(track.q.back());
+    track.opening.push_back(track.opening.back());
+  }
+}
+
+}  // namespace fabplan::cell::detail
