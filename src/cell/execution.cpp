@@ -25,7 +25,7 @@ using robot::Joints;
 
 constexpr double kRetry = 0.05;        // s between the start times tried for a step that would clash
 constexpr std::size_t kLookahead = 4;  // units of the plan weighed at once for the parallel schedule
-constexpr double kGiveUp = 30;         // s of waiting after which a clash is reported instead
+constexpr double kGiveUp = 30;  // s of waiting (or till the others are done) after which a clash is reported instead
 
 }  // namespace
 
@@ -129,7 +129,10 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     // With several robots, a robot that has let go of its parts, or that holds them for a later
     // step, leaves the plate to the others.
     const bool holds_on = on.action == "pick" && !place_follows(k);
-    Attempt a{runner.plan_step(on, q0, opening0, robots > 1 && (on.action == "place" || holds_on)), {}, {}, {}, 0};
+    std::optional<Joints> park;
+    if (robots > 1 && on.action == "place") park = runner.home_of(r);
+    if (robots > 1 && holds_on) park = runner.aside_of(r);
+    Attempt a{runner.plan_step(on, q0, opening0, park), {}, {}, {}, 0};
     a.issues.assign(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
     out.issues.resize(mark);
     if (robots > 1 && a.motion.candidate >= 0) {
@@ -143,15 +146,18 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   auto earliest = [&](std::size_t k, std::size_t r, Attempt& a, double from) {
     const StepMotion& m = a.motion;
     if (m.candidate < 0 || robots < 2) return from;
+    double others_end = 0;  // once the others have done all they are scheduled to do, only their rest poses remain
     for (std::size_t u = 0; u < jobs.size(); ++u) {
-      if (done[u] && out.robot_of[u] != r && motions[u].candidate >= 0 && conflict(u, k))
-        from = std::max(from, out.parallel[u].grip - m.descend);
+      if (!done[u] || out.robot_of[u] == r) continue;
+      others_end = std::max(others_end, out.parallel[u].end);
+      if (motions[u].candidate >= 0 && conflict(u, k)) from = std::max(from, out.parallel[u].grip - m.descend);
     }
-    for (double start = from; start <= from + kGiveUp; start += kRetry) {
+    for (double start = from; start <= std::max(from + kGiveUp, others_end + kRetry); start += kRetry) {
       if (!clearance.clash(r, m, a.shapes, a.after, start)) return start;
     }
     std::ostringstream why;
-    why << cell.robots[r].name << " would wait more than " << kGiveUp << " s for the other robots to clear its way";
+    why << cell.robots[r].name << " would wait more than " << kGiveUp
+        << " s for the other robots to clear its way, and they stay in it";
     a.issues.push_back({jobs[k].index, why.str()});
     return from;
   };
@@ -232,6 +238,8 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
         if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
         o.first.start = earliest(unit.first, r, o.first, free[r]);
         if (o.second) o.second->start = earliest(unit.first + 1, r, *o.second, o.first.start + o.first.motion.duration);
+        // ... and only where the other robots let it through.
+        if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
         if (!best || rank(o) < rank(*best)) best = std::move(o);
       }
     }

@@ -66,7 +66,8 @@ struct Waypoints {
   Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d contact = Eigen::Isometry3d::Identity();
   double jaw_seconds = 0;  // the gripper's close or open time
-  bool parks = false;      // the step ends with a move home (several robots: out of the others' way)
+  bool parks = false;      // the step ends with a move out of the others' way (several robots) ...
+  robot::Joints park_q{};  // ... to here: the robot's home, or aside while it holds parts for later
 };
 
 struct Execution {

@@ -187,7 +187,12 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
         << "\n"
         << std::setprecision(2) << "  WAIT SEC " << w.jaw_seconds << "\n"
         << "  LIN XU" << n << "\n";
-    if (w.parks) src << "  PTP XHOME  ; leave the plate to the other robots\n";
+    if (w.parks && w.park_q == spec.home) {
+      src << "  PTP XHOME  ; leave the plate to the other robots\n";
+    } else if (w.parks) {
+      dat << "  DECL E6AXIS XP" << n << "=" << e6axis(w.park_q) << "  ; aside, holding the part(s) for a later step\n";
+      src << "  PTP XP" << n << "  ; wait aside, out of the other robots' way\n";
+    }
     signal_done();
   }
   src << "  PTP XHOME\nEND\n";
@@ -295,8 +300,10 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       << "  sleep(" << w.jaw_seconds << ")\n"
       << "  movel(" << ur_pose(base_from_plate * w.above) << ", a=" << cell.motion.lin_acceleration
       << ", v=" << cell.motion.lin_speed << ")\n";
-    if (w.parks)
-      s << "  movej(" << ur_joints(spec.home) << ", a=" << amax << ", v=" << vmax << ")  # leave the plate\n";
+    if (w.parks) {
+      s << "  movej(" << ur_joints(w.park_q) << ", a=" << amax << ", v=" << vmax << ")  # "
+        << (w.park_q == spec.home ? "leave the plate" : "wait aside, holding the part(s) for a later step") << "\n";
+    }
     signal_done();
   }
   s << "  movej(" << ur_joints(spec.home) << ", a=" << amax << ", v=" << vmax << ")\nend\n" << out.name << "()\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace fabplan::cell::detail {
@@ -49,10 +50,20 @@ std::optional<Joints> Runner::solve(std::size_t r, const Eigen::Isometry3d& tcp,
   return robot::closest(s, near);
 }
 
-StepMotion Runner::plan_step(const Job& job, const Joints& q0, double opening0, bool park) {
+StepMotion Runner::plan_step(const Job& job, const Joints& q0, double opening0, const std::optional<Joints>& park) {
   StepMotion m = choose_step(job, q0, opening0, park);
   if (m.candidate >= 0) occupy(job, m);
   return m;
+}
+
+Joints Runner::aside_of(std::size_t r) const {
+  const robot::RobotModel& model = cell_.robots[r].model;
+  for (double turn : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
+    Joints q = cell_.robots[r].home;
+    q[0] += turn;
+    if (model.within_limits(q)) return q;
+  }
+  return cell_.robots[r].home;
 }
 
 StepMotion Runner::home(std::size_t r, const Joints& q0, double opening) const {
@@ -83,7 +94,7 @@ void Runner::shape_resting(std::size_t r, const Joints& q, double opening, Robot
   robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], q, opening, kNothing, out);
 }
 
-StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0, bool park) {
+StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0, const std::optional<Joints>& park) {
   StepMotion m;
   m.end = q0;
   m.end_opening = opening0;
@@ -118,8 +129,8 @@ StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0
   return m;
 }
 
-bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift, bool park,
-                   StepMotion& m) {
+bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift,
+                   const std::optional<Joints>& park, StepMotion& m) {
   const std::size_t r = job.robot;
   const bool pick = job.action == "pick";
   const double open = job.grip_width + options_.pre_open;
@@ -169,13 +180,13 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
   t += down.duration();
   m.end = lin.front().q;
   if (park) {
-    append_ptp(robot::PtpMotion(m.end, cell_.robots[r].home, velocity_[r], acceleration_[r]), after, after, t,
-               m.samples);
-    m.end = cell_.robots[r].home;
+    append_ptp(robot::PtpMotion(m.end, *park, velocity_[r], acceleration_[r]), after, after, t, m.samples);
+    m.end = *park;
   }
   m.duration = t;
   m.end_opening = after;
-  m.waypoints = Waypoints{true, *q_above, lin.back().q, above, contact, jaws, park};
+  m.waypoints =
+      Waypoints{true, *q_above, lin.back().q, above, contact, jaws, park.has_value(), park.value_or(Joints{})};
   return true;
 }
 

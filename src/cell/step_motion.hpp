@@ -52,8 +52,9 @@ class Runner {
 
   // The motions of a job from q0: the first contact candidate that is reachable and free of
   // collisions, else the first reachable one with its collision reported.
-  // With `park`, the step ends back at the robot's home, clear of the plate for the other robots.
-  [[nodiscard]] StepMotion plan_step(const Job& job, const Joints& q0, double opening0, bool park);
+  // With `park`, the step ends there (home, or aside_of), clear of the plate for the other robots.
+  [[nodiscard]] StepMotion plan_step(const Job& job, const Joints& q0, double opening0,
+                                     const std::optional<Joints>& park);
 
   [[nodiscard]] StepMotion home(std::size_t r, const Joints& q0, double opening) const;
 
@@ -63,12 +64,19 @@ class Runner {
   void shape_after(const Job& job, std::size_t r, const StepMotion& m, RobotShape& out) const;
   void shape_resting(std::size_t r, const Joints& q, double opening, RobotShape& out) const;
   [[nodiscard]] const Joints& home_of(std::size_t r) const { return cell_.robots[r].home; }
+  // Where robot r waits while it holds parts for a later step: its home turned a quarter turn
+  // about the first axis, away over its side (the home itself when the limits forbid both turns).
+  // Its home is at the plate's edge in the built-in cell, where a held brick would hang over the
+  // other robots' work for as long as it waits.
+  [[nodiscard]] Joints aside_of(std::size_t r) const;
 
  private:
-  [[nodiscard]] StepMotion choose_step(const Job& job, const Joints& q0, double opening0, bool park);
+  [[nodiscard]] StepMotion choose_step(const Job& job, const Joints& q0, double opening0,
+                                       const std::optional<Joints>& park);
 
   // The motions of a job through contact candidate c, travelling `lift` higher than needed.
-  bool build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift, bool park, StepMotion& m);
+  bool build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift,
+             const std::optional<Joints>& park, StepMotion& m);
 
   // The pose above a contact pose: at least `approach` higher, and with the fingers and held parts
   // `clearance` above everything standing, so that the point-to-point moves between such poses

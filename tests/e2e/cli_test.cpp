@@ -810,6 +810,7 @@ TEST_F(Cli, SimulateHouseWritesATimelineWhoseJointsReachThePlacedBricks) {
 TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
   ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
   const Result r = fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);  // no collision, no step out of reach
   EXPECT_NE(r.out.find("Makespan: "), std::string::npos) << show(r);
   const json plan = read_json("plan2.json");
   ASSERT_EQ(plan["steps"].size(), 52u);
@@ -830,6 +831,15 @@ TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
         {kExamples + "/house.ldr", kExamples + "/house-scene.ldr", path("plan2.json"), "--single-grasp"});
     EXPECT_EQ(p.status, 0) << show(p);
   }
+}
+
+// A plan made for two robots (one holds its first brick while the other builds): the waiting
+// robot keeps out of the way, so the simulation runs clean.
+TEST_F(Cli, SimulateAPlanMadeForTwoRobotsRunsClean) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--robots", "2", "--json", "plan.json"}).status, kExitSolved);
+  const Result r = fabplan({"simulate", path("plan.json"), "--robots", "2"});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("Issues: 0."), std::string::npos) << show(r);
 }
 
 // Each robot with magazines of its own beside the plate: the two share the work and never clash.

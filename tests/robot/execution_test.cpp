@@ -422,5 +422,30 @@ TEST(ScheduleHandshake, UrProgramsChangeOneOutputPerStep) {
   }
 }
 
+// A robot that holds its part while the other builds waits aside (its home turned a quarter turn
+// about A1), not at its home on the plate's edge; the exported program goes there too.
+TEST(Execution, ARobotHoldingForALaterStepWaitsAside) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<Job> jobs;
+  // robot2 picks now and places last, on the brick robot1 places last; robot1 picks near robot2's side.
+  append_pair(jobs, {0.15, 0.16, 0.0096}, {-0.08, 0.06, 0.0288});
+  for (int n = 0; n < 3; ++n) append_pair(jobs, {0.12, -0.1 + 0.08 * n, 0.0096}, {-0.08, -0.1 + 0.08 * n, 0.0096});
+  std::rotate(jobs.begin() + 1, jobs.begin() + 2, jobs.end());  // the first place goes to the end
+  jobs.back().pick_job = 0;
+  for (std::size_t k = 1; k + 1 < jobs.size(); k += 2) jobs[k + 1].pick_job = static_cast<int>(k);
+  for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].index = static_cast<int>(k) + 1;
+  jobs.front().robot = jobs.back().robot = 1;
+  const Execution e = execute(cell, cell.plate, jobs);
+  for (const Issue& i : e.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
+  const Waypoints& held = e.waypoints.front();
+  ASSERT_TRUE(held.parks);
+  EXPECT_NEAR(std::abs(held.park_q[0] - cell.robots[1].home[0]), std::numbers::pi / 2, 1e-12);
+  for (std::size_t j = 1; j < 6; ++j) EXPECT_EQ(held.park_q[j], cell.robots[1].home[j]);
+  EXPECT_EQ(e.waypoints.back().park_q, cell.robots[1].home);  // after letting go: home
+  const RobotProgram p = krl_program(cell, 1, cell.plate, jobs, e, "plan.json");
+  EXPECT_NE(p.source.find("\n  PTP XP1  ; wait aside"), std::string::npos) << p.source;
+  EXPECT_NE(p.data.find("DECL E6AXIS XP1="), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fabplan::cell
