@@ -18,7 +18,17 @@ Situation::Situation(std::vector<AttributeId> ids, const AttributeTable& table) 
 
 void Situation::add_occupied(AttributeId id, const AttributeTable& table) {
   const std::int16_t m = table.traits(id).occupies;
-  if (m >= 0 && m < 64) occupied_ |= std::uint64_t{1} << m;
+  if (m < 0 || m >= 64) return;
+  occupied_ |= std::uint64_t{1} << m;
+  if (m < kCounted) ++occupants_[static_cast<std::size_t>(m)];
+}
+
+bool Situation::remove_occupied(AttributeId id, const AttributeTable& table) {
+  const std::int16_t m = table.traits(id).occupies;
+  if (m < 0 || m >= 64) return true;
+  if (m >= kCounted) return false;
+  if (--occupants_[static_cast<std::size_t>(m)] == 0) occupied_ &= ~(std::uint64_t{1} << m);
+  return true;
 }
 
 bool Situation::contains(AttributeId id) const { return std::binary_search(ids_.begin(), ids_.end(), id); }
@@ -41,7 +51,8 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
   out.hash_ = hash_;
   out.check_ = check_;
   out.occupied_ = occupied_;
-  bool freed = false;  // an attribute that occupied a manipulator went
+  out.occupants_ = occupants_;
+  bool recount = false;  // an attribute that occupied an uncounted manipulator went
   auto from = ids_.begin();
   auto r = rem.begin();
   auto a = add.begin();
@@ -58,7 +69,7 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
     if (present && removing && !adding) {
       out.hash_ ^= table.hash(next);  // dropped
       out.check_ ^= table.check_hash(next);
-      freed = freed || table.traits(next).occupies >= 0;
+      if (!out.remove_occupied(next, table)) recount = true;
       ++from;
     } else if (!present && adding) {
       out.ids_.push_back(next);
@@ -68,8 +79,9 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
     }
   }
   out.ids_.insert(out.ids_.end(), from, ids_.end());
-  if (freed) {  // another attribute may still occupy the same manipulator: count again
+  if (recount) {  // another attribute may still occupy the same manipulator: count again
     out.occupied_ = 0;
+    out.occupants_ = {};
     for (AttributeId id : out.ids_) out.add_occupied(id, table);
   }
   return out;

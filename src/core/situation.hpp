@@ -2,6 +2,7 @@
 // A situation: the set of established attributes. Stored as a sorted vector of
 // attribute ids with two 64-bit Zobrist hashes kept up to date on every change.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -35,11 +36,17 @@ class Situation {
 
  private:
   void add_occupied(AttributeId id, const AttributeTable& table);
+  // False when the count of manipulator `m`'s occupants is not kept (m >= kCounted): recount.
+  bool remove_occupied(AttributeId id, const AttributeTable& table);
 
   std::vector<AttributeId> ids_;
   std::uint64_t hash_ = 0;
   std::uint64_t check_ = 0;
   std::uint64_t occupied_ = 0;
+  // How many attributes occupy each of the first manipulators, so that one going need not
+  // recount the whole situation (the others are recounted when one goes).
+  static constexpr int kCounted = 8;
+  std::array<std::uint16_t, kCounted> occupants_{};
 };
 
 struct SituationHash {

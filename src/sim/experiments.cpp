@@ -216,9 +216,11 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
     for (int bricks : sizes) {
       const duplo::Layout goal = goal_of(kind, bricks);
       // The median of three plans: a single one may pay for the heap's growth or a neighbour's load.
+      // Each run's memory goes back before the next plan, which can then reuse it.
       std::array<double, kScaleRepeats> times{};
       duplo::PlanRun run;
       for (double& t : times) {
+        run = duplo::PlanRun{};
         run = plan(goal);
         t = run.plan.total_ms;
       }

@@ -189,6 +189,13 @@ TEST_F(SituationTest, OccupiedManipulatorsFollowEveryChange) {
   const Situation none = one.changed(std::vector<AttributeId>{held_b, held_c}, {}, table_);
   EXPECT_EQ(none.occupied(), 0u);
   EXPECT_EQ(none.occupied(), make(std::vector<AttributeId>(none.ids().begin(), none.ids().end())).occupied());
+  // Manipulators beyond the first eight are recounted when an occupant goes: the same answers.
+  const AttributeId far_a = occupying(4, 40), far_b = occupying(5, 40);
+  const Situation far = none.changed({}, std::vector<AttributeId>{far_a, far_b, held_a}, table_);
+  EXPECT_EQ(far.occupied(), (std::uint64_t{1} << 40) | (std::uint64_t{1} << 3));
+  const Situation far_one = far.changed(std::vector<AttributeId>{far_a, held_a}, {}, table_);
+  EXPECT_EQ(far_one.occupied(), std::uint64_t{1} << 40);
+  EXPECT_EQ(far_one.changed(std::vector<AttributeId>{far_b}, {}, table_).occupied(), 0u);
 }
 
 }  // namespace
