@@ -13,9 +13,7 @@ Reachability::Reachability(const CellDescription& cell, const Eigen::Isometry3d&
 }
 
 bool Reachability::solvable(const Robot& r, const Eigen::Isometry3d& tcp) const {
-  robot::IkSolutions s;
-  robot::inverse(r.spec->model, r.base_from_plate * tcp * r.tcp_inverse, s);
-  return s.count > 0;
+  return robot::reachable(r.spec->model, r.base_from_plate * tcp * r.tcp_inverse);
 }
 
 bool Reachability::reaches(std::size_t robot, const Eigen::Isometry3d& contact) const {

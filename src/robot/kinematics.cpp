@@ -178,7 +178,15 @@ Eigen::Isometry3d forward(const RobotModel& model, const Joints& q) {
   return frames[kJoints - 1] * model.flange;
 }
 
-void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, OpwBranches& out) {
+namespace {
+
+// The four arm solutions (theta1 x shoulder) of the OPW closed form, and where each reaches.
+struct OpwArm {
+  std::array<double, 4> theta1{}, theta2{}, theta3{};
+  std::array<bool, 4> reach{};
+};
+
+OpwArm opw_arm(const OpwParameters& p, const Eigen::Isometry3d& flange_pose) {
   const Eigen::Matrix3d& r = flange_pose.linear();
   const Eigen::Vector3d c = flange_pose.translation() - p.c4 * r.col(2);  // wrist centre
 
@@ -212,31 +220,75 @@ void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, 
   const double at2 = std::atan2(tmp4, tmp3);
   const double at3 = std::atan2(p.a2, p.c3);
 
-  const std::array<double, 4> theta1{theta1_i, theta1_i, theta1_ii, theta1_ii};
-  const std::array<double, 4> theta2{-acos_u1 + at1, acos_u1 + at1, -acos_u2 - at2, acos_u2 - at2};
-  const std::array<double, 4> theta3{acos_v1 - at3, -acos_v1 - at3, acos_v2 - at3, -acos_v2 - at3};
-  const std::array<bool, 4> reach{reach_i, reach_i, reach_ii, reach_ii};
+  OpwArm arm;
+  arm.theta1 = {theta1_i, theta1_i, theta1_ii, theta1_ii};
+  arm.theta2 = {-acos_u1 + at1, acos_u1 + at1, -acos_u2 - at2, acos_u2 - at2};
+  arm.theta3 = {acos_v1 - at3, -acos_v1 - at3, acos_v2 - at3, -acos_v2 - at3};
+  arm.reach = {reach_i, reach_i, reach_ii, reach_ii};
+  return arm;
+}
 
+// The two wrist solutions (flip 0 and 1) of arm solution k, in robot joint values wrapped to (-pi, pi].
+void opw_wrist(const OpwParameters& p, const Eigen::Matrix3d& r, const OpwArm& arm, std::size_t k,
+               std::array<Joints, 2>& out) {
+  const double sin1 = std::sin(arm.theta1[k]);
+  const double cos1 = std::cos(arm.theta1[k]);
+  const double s23 = std::sin(arm.theta2[k] + arm.theta3[k]);
+  const double c23 = std::cos(arm.theta2[k] + arm.theta3[k]);
+  const double m = r(0, 2) * s23 * cos1 + r(1, 2) * s23 * sin1 + r(2, 2) * c23;
+  const double theta5 = std::atan2(std::sqrt(std::max(0.0, 1.0 - m * m)), m);
+  const double theta4 =
+      std::atan2(r(1, 2) * cos1 - r(0, 2) * sin1, r(0, 2) * c23 * cos1 + r(1, 2) * c23 * sin1 - r(2, 2) * s23);
+  const double theta6 = std::atan2(r(0, 1) * s23 * cos1 + r(1, 1) * s23 * sin1 + r(2, 1) * c23,
+                                   -r(0, 0) * s23 * cos1 - r(1, 0) * s23 * sin1 - r(2, 0) * c23);
+  const Joints a{arm.theta1[k], arm.theta2[k], arm.theta3[k], theta4, theta5, theta6};
+  const Joints b{arm.theta1[k], arm.theta2[k], arm.theta3[k], theta4 + kPi, -theta5, theta6 - kPi};
+  for (std::size_t flip = 0; flip < 2; ++flip) {
+    const Joints& t = flip == 0 ? a : b;
+    for (std::size_t j = 0; j < kJoints; ++j) out[flip][j] = wrap((t[j] + p.offsets[j]) * p.signs[j]);
+  }
+}
+
+// Whether q, or q with some joints 2 pi further either way, is within the limits.
+bool some_variant_within_limits(const RobotModel& model, const Joints& q) {
+  for (std::size_t k = 0; k < kJoints; ++k) {
+    bool fits = false;
+    for (double v : {q[k], q[k] + 2 * kPi, q[k] - 2 * kPi})
+      fits = fits || (v >= model.joints[k].lower && v <= model.joints[k].upper);
+    if (!fits) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, OpwBranches& out) {
+  const OpwArm arm = opw_arm(p, flange_pose);
+  std::array<Joints, 2> wrist;
   for (std::size_t k = 0; k < 4; ++k) {
-    const double sin1 = std::sin(theta1[k]);
-    const double cos1 = std::cos(theta1[k]);
-    const double s23 = std::sin(theta2[k] + theta3[k]);
-    const double c23 = std::cos(theta2[k] + theta3[k]);
-    const double m = r(0, 2) * s23 * cos1 + r(1, 2) * s23 * sin1 + r(2, 2) * c23;
-    const double theta5 = std::atan2(std::sqrt(std::max(0.0, 1.0 - m * m)), m);
-    const double theta4 =
-        std::atan2(r(1, 2) * cos1 - r(0, 2) * sin1, r(0, 2) * c23 * cos1 + r(1, 2) * c23 * sin1 - r(2, 2) * s23);
-    const double theta6 = std::atan2(r(0, 1) * s23 * cos1 + r(1, 1) * s23 * sin1 + r(2, 1) * c23,
-                                     -r(0, 0) * s23 * cos1 - r(1, 0) * s23 * sin1 - r(2, 0) * c23);
-    const Joints a{theta1[k], theta2[k], theta3[k], theta4, theta5, theta6};
-    const Joints b{theta1[k], theta2[k], theta3[k], theta4 + kPi, -theta5, theta6 - kPi};
+    opw_wrist(p, flange_pose.linear(), arm, k, wrist);
     for (std::size_t flip = 0; flip < 2; ++flip) {
-      const Joints& t = flip == 0 ? a : b;
-      Joints& q = out.q[k + 4 * flip];
-      for (std::size_t j = 0; j < kJoints; ++j) q[j] = wrap((t[j] + p.offsets[j]) * p.signs[j]);
-      out.valid[k + 4 * flip] = reach[k];
+      out.q[k + 4 * flip] = wrist[flip];
+      out.valid[k + 4 * flip] = arm.reach[k];
     }
   }
+}
+
+bool reachable(const RobotModel& model, const Eigen::Isometry3d& flange_pose) {
+  if (!model.opw) {
+    IkSolutions s;
+    inverse(model, flange_pose, s);
+    return s.count > 0;
+  }
+  // Branch by branch, done at the first that holds: most poses are reached by the first.
+  const OpwArm arm = opw_arm(*model.opw, flange_pose);
+  std::array<Joints, 2> wrist;
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!arm.reach[k]) continue;
+    opw_wrist(*model.opw, flange_pose.linear(), arm, k, wrist);
+    if (some_variant_within_limits(model, wrist[0]) || some_variant_within_limits(model, wrist[1])) return true;
+  }
+  return false;
 }
 
 void inverse(const RobotModel& model, const Eigen::Isometry3d& flange_pose, IkSolutions& out) {

@@ -72,6 +72,8 @@ struct IkSolutions {
   }
 };
 void inverse(const RobotModel& model, const Eigen::Isometry3d& flange_pose, IkSolutions& out);
+// Whether inverse() would find a solution, without finding them all.
+[[nodiscard]] bool reachable(const RobotModel& model, const Eigen::Isometry3d& flange_pose);
 
 // The eight OPW branches (theta1 x shoulder x wrist flip) in robot joint
 // values wrapped to (-pi, pi], before limits; `valid[k]` is false where the

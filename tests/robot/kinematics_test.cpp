@@ -209,5 +209,32 @@ TEST(InverseKinematics, JointLimitsRemoveSolutions) {
   for (int k = 0; k < s.count; ++k) EXPECT_TRUE(m.within_limits(s.q[static_cast<std::size_t>(k)]));
 }
 
+// reachable() says what inverse() finds, on poses in reach, at its edge and beyond it.
+TEST(InverseKinematics, ReachableAgreesWithTheFullSolution) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coord(-1.2, 1.2);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  for (const char* type : {"kr6_r900_sixx", "kr6_r700_sixx"}) {
+    const RobotModel m = model(type);
+    int reached = 0;
+    int not_reached = 0;
+    for (int n = 0; n < 4000; ++n) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      if (n % 2 == 0) {
+        pose = forward(m, random_in_limits(m, rng));  // in reach
+      } else {
+        pose.translation() = Eigen::Vector3d(coord(rng), coord(rng), coord(rng));
+        pose.rotate(Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(coord(rng), coord(rng), coord(rng)).normalized()));
+      }
+      IkSolutions s;
+      inverse(m, pose, s);
+      ASSERT_EQ(reachable(m, pose), s.count > 0) << type << " pose " << n;
+      (s.count > 0 ? reached : not_reached) += 1;
+    }
+    EXPECT_GT(reached, 2000) << type;
+    EXPECT_GT(not_reached, 200) << type;  // the random half reaches beyond the arm or its limits
+  }
+}
+
 }  // namespace
 }  // namespace fabplan::robot
