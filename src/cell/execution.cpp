@@ -113,6 +113,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   };
   std::vector<double> free(robots, 0.0);
   std::vector<char> holding(robots, 0);
+  std::vector<char> due(robots, 0);  // robots with work among the units weighed now (set in the loop)
   std::vector<char> done(jobs.size(), 0);
   struct Attempt {
     StepMotion motion;
@@ -130,7 +131,10 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     // step, leaves the plate to the others.
     const bool holds_on = on.action == "pick" && !place_follows(k);
     std::optional<Joints> park;
-    if (robots > 1 && on.action == "place") park = runner.home_of(r);
+    // Making room is needless while no other robot has work coming (a plan that leaves one idle).
+    const bool others_due = std::any_of(due.begin(), due.end(), [&](char d) { return d != 0; }) &&
+                            !(due[r] && std::count(due.begin(), due.end(), char{1}) == 1);
+    if (robots > 1 && on.action == "place" && others_due) park = runner.home_of(r);
     if (robots > 1 && holds_on) park = runner.aside_of(r);
     Attempt a{runner.plan_step(on, q0, opening0, park), {}, {}, {}, 0};
     a.issues.assign(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
@@ -203,6 +207,15 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   for (std::size_t u = 0; u < units.size(); ++u) pending[u] = u;
   const std::size_t lookahead = robots > 1 ? kLookahead : 1;
   while (!pending.empty()) {
+    std::fill(due.begin(), due.end(), 0);
+    for (std::size_t i = 0; i < std::min(lookahead + 1, pending.size()); ++i) {
+      const Job& job = jobs[units[pending[i]].first];
+      if (options.reassign && job.action == "pick" && job.pick_job < 0) {
+        for (std::size_t r = 0; r < robots; ++r) due[r] = due[r] || !holding[r];  // any free robot may take it
+      } else {
+        due[job.pick_job >= 0 ? out.robot_of[static_cast<std::size_t>(job.pick_job)] : job.robot] = 1;
+      }
+    }
     std::optional<Option> best;
     // Reached before not reached, then clean before colliding, then the earliest end.
     auto rank = [](const Option& o) {

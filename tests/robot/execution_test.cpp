@@ -422,29 +422,54 @@ TEST(ScheduleHandshake, UrProgramsChangeOneOutputPerStep) {
   }
 }
 
-// A robot that holds its part while the other builds waits aside (its home turned a quarter turn
-// about A1), not at its home on the plate's edge; the exported program goes there too.
-TEST(Execution, ARobotHoldingForALaterStepWaitsAside) {
-  const CellDescription cell = default_cell_description(2);
+// robot2 picks at `from` first and places at `to` last; robot1 picks and places `pairs` in between.
+std::vector<Job> held_while_the_other_builds(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                             const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& pairs) {
   std::vector<Job> jobs;
-  // robot2 picks now and places last, on the brick robot1 places last; robot1 picks near robot2's side.
-  append_pair(jobs, {0.15, 0.16, 0.0096}, {-0.08, 0.06, 0.0288});
-  for (int n = 0; n < 3; ++n) append_pair(jobs, {0.12, -0.1 + 0.08 * n, 0.0096}, {-0.08, -0.1 + 0.08 * n, 0.0096});
+  append_pair(jobs, from, to);
+  for (const auto& [pick, place] : pairs) append_pair(jobs, pick, place);
   std::rotate(jobs.begin() + 1, jobs.begin() + 2, jobs.end());  // the first place goes to the end
   jobs.back().pick_job = 0;
   for (std::size_t k = 1; k + 1 < jobs.size(); k += 2) jobs[k + 1].pick_job = static_cast<int>(k);
   for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].index = static_cast<int>(k) + 1;
   jobs.front().robot = jobs.back().robot = 1;
+  return jobs;
+}
+
+// A robot that holds its part while the other builds waits aside (its home turned a quarter turn
+// about A1), not at its home on the plate's edge; the exported program goes there too.
+TEST(Execution, ARobotHoldingForALaterStepWaitsAside) {
+  const CellDescription cell = default_cell_description(2);
+  // robot2 places last, on the brick robot1 places last; robot1 picks near robot2's side.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs;
+  for (int n = 0; n < 3; ++n) pairs.push_back({{0.12, -0.1 + 0.08 * n, 0.0096}, {-0.08, -0.1 + 0.08 * n, 0.0096}});
+  const std::vector<Job> jobs = held_while_the_other_builds({0.15, 0.16, 0.0096}, {-0.08, 0.06, 0.0288}, pairs);
   const Execution e = execute(cell, cell.plate, jobs);
   for (const Issue& i : e.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
   const Waypoints& held = e.waypoints.front();
   ASSERT_TRUE(held.parks);
   EXPECT_NEAR(std::abs(held.park_q[0] - cell.robots[1].home[0]), std::numbers::pi / 2, 1e-12);
   for (std::size_t j = 1; j < 6; ++j) EXPECT_EQ(held.park_q[j], cell.robots[1].home[j]);
-  EXPECT_EQ(e.waypoints.back().park_q, cell.robots[1].home);  // after letting go: home
+  EXPECT_FALSE(e.waypoints.back().parks);  // the last step: nobody comes after it
   const RobotProgram p = krl_program(cell, 1, cell.plate, jobs, e, "plan.json");
   EXPECT_NE(p.source.find("\n  PTP XP1  ; wait aside"), std::string::npos) << p.source;
   EXPECT_NE(p.data.find("DECL E6AXIS XP1="), std::string::npos);
+}
+
+// While the other robot has nothing to do for a while (it holds its part for the last step),
+// the one that builds does not park after each place; it does once the other's turn comes near
+// (within the units the schedule weighs at once).
+TEST(Execution, NoRoomIsMadeForARobotWithNothingComing) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs;
+  for (int n = 0; n < 6; ++n) pairs.push_back({{-0.15, -0.15 + 0.05 * n, 0.0096}, {-0.08, -0.15 + 0.05 * n, 0.0096}});
+  const std::vector<Job> jobs = held_while_the_other_builds({0.15, 0.16, 0.0096}, {-0.08, 0.06, 0.0288}, pairs);
+  const Execution e = execute(cell, cell.plate, jobs);
+  for (const Issue& i : e.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
+  EXPECT_FALSE(e.waypoints[2].parks);  // robot1's first place: robot2's turn is far off
+  int parked = 0;                      // ... but as it comes near, robot1 makes room
+  for (std::size_t k = 2; k + 1 < jobs.size(); k += 2) parked += e.waypoints[k].parks ? 1 : 0;
+  EXPECT_GT(parked, 0);
 }
 
 }  // namespace
