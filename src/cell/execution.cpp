@@ -132,8 +132,8 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     const bool holds_on = on.action == "pick" && !place_follows(k);
     std::optional<Joints> park;
     // Making room is needless while no other robot has work coming (a plan that leaves one idle).
-    const bool others_due = std::any_of(due.begin(), due.end(), [&](char d) { return d != 0; }) &&
-                            !(due[r] && std::count(due.begin(), due.end(), char{1}) == 1);
+    bool others_due = false;
+    for (std::size_t o = 0; o < robots; ++o) others_due = others_due || (o != r && due[o]);
     if (robots > 1 && on.action == "place" && others_due) park = runner.home_of(r);
     if (robots > 1 && holds_on) park = runner.aside_of(r);
     Attempt a{runner.plan_step(on, q0, opening0, park), {}, {}, {}, 0};

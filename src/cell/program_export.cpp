@@ -73,6 +73,14 @@ constexpr int kKrlCountBits = 16;
 constexpr int kKrlPartnerFirstInput = 17;
 constexpr int kUrCountBits = 8;
 
+// The handshake counts a robot's steps on `bits` outputs: all of them must fit.
+void require_countable(const RobotSpec& spec, const std::vector<std::size_t>& steps, int bits) {
+  if (steps.size() >= (std::size_t{1} << bits)) {
+    throw std::invalid_argument(spec.name + " has more steps than its " + std::to_string(bits) +
+                                "-bit step count can show");
+  }
+}
+
 std::string partner_name(const CellDescription& cell, std::size_t o) { return identifier(cell.robots[o].name); }
 
 // The partners of robot r in index order: slot s of r's partner inputs holds robot partners[s].
@@ -148,10 +156,7 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
   if (handshake) src << "  FP_DONE = 0\n";
   const std::vector<std::size_t> steps = robot_steps(robot, jobs, execution);
   const auto waits = partner_waits(robot, cell.robots.size(), jobs, execution);
-  if (handshake && steps.size() >= (std::size_t{1} << kKrlCountBits)) {
-    throw std::invalid_argument(spec.name + " has more steps than its " + std::to_string(kKrlCountBits) +
-                                "-bit step count can show");
-  }
+  if (handshake) require_countable(spec, steps, kKrlCountBits);
   int n = 0;
   for (std::size_t s = 0; s < steps.size(); ++s) {
     const std::size_t k = steps[s];
@@ -240,10 +245,7 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       throw std::invalid_argument(spec.name + ": the URScript handshake wires one partner robot, the cell has " +
                                   std::to_string(cell.robots.size() - 1));
     }
-    if (steps.size() >= (std::size_t{1} << kUrCountBits)) {
-      throw std::invalid_argument(spec.name + " has more steps than its " + std::to_string(kUrCountBits) +
-                                  "-bit step count can show");
-    }
+    require_countable(spec, steps, kUrCountBits);
     const std::string partner = partner_name(cell, partners_of(cell, robot).front());
     s << "  # in step with " << partner << ": configurable digital outputs 0-" << kUrCountBits - 1
       << " count the steps finished (Gray code), wired to its configurable inputs 0-" << kUrCountBits - 1

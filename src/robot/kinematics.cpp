@@ -120,18 +120,26 @@ bool solve_numeric(const RobotModel& model, const Eigen::Isometry3d& goal, Joint
   return false;
 }
 
-void add_variants(const RobotModel& model, const Joints& q, IkSolutions& out) {
-  // Each joint takes q, q + 2 pi or q - 2 pi where its range holds them.
-  std::array<std::array<double, 3>, kJoints> values;
-  std::array<int, kJoints> counts{};
+// The values each joint may take for q: q, q + 2 pi or q - 2 pi where its range holds them.
+// False when some joint has none (q is out of the limits however turned).
+bool joint_variants(const RobotModel& model, const Joints& q, std::array<std::array<double, 3>, kJoints>& values,
+                    std::array<int, kJoints>& counts) {
+  counts.fill(0);
   for (std::size_t k = 0; k < kJoints; ++k) {
     for (double v : {q[k], q[k] + 2 * kPi, q[k] - 2 * kPi}) {
       if (v >= model.joints[k].lower && v <= model.joints[k].upper) {
         values[k][static_cast<std::size_t>(counts[k]++)] = v;
       }
     }
-    if (counts[k] == 0) return;
+    if (counts[k] == 0) return false;
   }
+  return true;
+}
+
+void add_variants(const RobotModel& model, const Joints& q, IkSolutions& out) {
+  std::array<std::array<double, 3>, kJoints> values;
+  std::array<int, kJoints> counts{};
+  if (!joint_variants(model, q, values, counts)) return;
   std::array<int, kJoints> pick{};
   while (true) {
     Joints s;
@@ -251,13 +259,9 @@ void opw_wrist(const OpwParameters& p, const Eigen::Matrix3d& r, const OpwArm& a
 
 // Whether q, or q with some joints 2 pi further either way, is within the limits.
 bool some_variant_within_limits(const RobotModel& model, const Joints& q) {
-  for (std::size_t k = 0; k < kJoints; ++k) {
-    bool fits = false;
-    for (double v : {q[k], q[k] + 2 * kPi, q[k] - 2 * kPi})
-      fits = fits || (v >= model.joints[k].lower && v <= model.joints[k].upper);
-    if (!fits) return false;
-  }
-  return true;
+  std::array<std::array<double, 3>, kJoints> values;
+  std::array<int, kJoints> counts{};
+  return joint_variants(model, q, values, counts);
 }
 
 }  // namespace

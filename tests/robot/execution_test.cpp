@@ -251,6 +251,16 @@ std::vector<Job> pairs_across_the_middle() {
   return jobs;
 }
 
+// Four pairs, picks on both sides, placed in a row along the far edge.
+std::vector<Job> pairs_to_a_far_row() {
+  std::vector<Job> jobs;
+  for (int n = 0; n < 4; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
+  }
+  return jobs;
+}
+
 // The parallel schedule with each pick (and its place) given to the robot that finishes it first.
 Execution execute_reassigned(const CellDescription& cell, const std::vector<Job>& jobs) {
   ExecutionOptions options;
@@ -283,11 +293,7 @@ TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
 
 TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
   const CellDescription cell = default_cell_description(2);
-  std::vector<Job> jobs;
-  for (int n = 0; n < 4; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
-  }
+  const std::vector<Job> jobs = pairs_to_a_far_row();
   const Execution e = execute_reassigned(cell, jobs);
   ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
   for (std::size_t r = 0; r < 2; ++r) {
@@ -371,11 +377,7 @@ TEST(ScheduleHandshake, KeepsTheScheduleOrderWhateverTheTiming) {
 
 TEST(ScheduleHandshake, ProgramsCountTheirStepsAndWaitForThePartners) {
   const CellDescription cell = default_cell_description(2);
-  std::vector<Job> jobs;
-  for (int n = 0; n < 4; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
-  }
+  const std::vector<Job> jobs = pairs_to_a_far_row();
   const Execution e = execute_reassigned(cell, jobs);
   for (std::size_t r = 0; r < 2; ++r) {
     const RobotProgram p = krl_program(cell, r, cell.plate, jobs, e, "plan.json");
