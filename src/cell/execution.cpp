@@ -25,12 +25,11 @@ using robot::Joints;
 
 constexpr double kRetry = 0.05;        // s between the start times tried for a step that would clash
 constexpr std::size_t kLookahead = 4;  // units of the plan weighed at once for the parallel schedule
+constexpr double kKeepOut = 0.1;       // m a robot waiting for its next pick keeps from the others above their places
 constexpr double kGiveUp = 30;  // s of waiting (or till the others are done) after which a clash is reported instead
 
-}  // namespace
-
-Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
-                  const ExecutionOptions& options) {
+Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                   const ExecutionOptions& options, Waiting waiting) {
   Execution out;
   Runner runner(cell, cell_from_plate, options, out.issues);
   const std::size_t robots = cell.robots.size();
@@ -115,12 +114,64 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   std::vector<char> holding(robots, 0);
   std::vector<char> due(robots, 0);  // robots with work among the units weighed now (set in the loop)
   std::vector<char> done(jobs.size(), 0);
+  const std::size_t lookahead = robots > 1 ? kLookahead : 1;
+  std::vector<std::size_t> pending(units.size());  // units not yet scheduled, in plan order
+  for (std::size_t u = 0; u < units.size(); ++u) pending[u] = u;
+  std::vector<int> aim(robots, -1);  // per robot: the pick it waits above since its latest place
+  // Of the picks among the units weighed at once, other than `except` and those the others wait
+  // above, the one robot r may run that lies nearest its base (the one it is likeliest to get).
+  auto next_pick = [&](std::size_t r, int except) -> int {
+    const Eigen::Vector2d base = (cell_from_plate.inverse() * cell.robots[r].base).translation().head<2>();
+    int nearest = -1;
+    double distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < std::min(lookahead + 1, pending.size()); ++i) {
+      const int k = static_cast<int>(units[pending[i]].first);
+      const Job& next = jobs[units[pending[i]].first];
+      bool aimed = false;
+      for (std::size_t o = 0; o < robots; ++o) aimed = aimed || (o != r && aim[o] == k);
+      if (next.action != "pick" || next.pick_job >= 0 || k == except || aimed || next.tcp_candidates.empty() ||
+          (!options.reassign && next.robot != r))
+        continue;
+      const double d = (next.tcp_candidates.front().translation().head<2>() - base).norm();
+      if (d < distance) {
+        nearest = k;
+        distance = d;
+      }
+    }
+    return nearest;
+  };
+  // Whether robot r resting at `at` keeps clear of the places still waiting (but its own and that
+  // of the pick it would wait for): of the tool columns, and of the other robots above them.
+  std::vector<std::vector<std::optional<RobotShape>>> above_place(jobs.size(),
+                                                                  std::vector<std::optional<RobotShape>>(robots));
+  auto out_of_the_way = [&](std::size_t r, const Joints& at, std::size_t own, std::size_t next) {
+    RobotShape rest;
+    runner.shape_resting(r, at, 0, rest);
+    for (std::size_t u : pending) {
+      for (std::size_t b = units[u].first; b < units[u].first + units[u].count; ++b) {
+        if (jobs[b].action != "place" || b == own || jobs[b].pick_job == static_cast<int>(next)) continue;
+        if (meet(rest.box_bounds, sweep[b], false)) return false;
+        for (std::size_t o = 0; o < robots; ++o) {
+          if (o == r) continue;
+          std::optional<RobotShape>& there = above_place[b][o];
+          if (!there) {
+            there.emplace();
+            if (auto qo = runner.above_contact(jobs[b], o, cell.robots[o].home))
+              runner.shape_resting(o, *qo, 0, *there);
+          }
+          if (!there->boxes.empty() && touch(rest, *there, kKeepOut)) return false;
+        }
+      }
+    }
+    return true;
+  };
   struct Attempt {
     StepMotion motion;
     std::vector<Issue> issues;
     std::vector<RobotShape> shapes;  // per sample, with several robots
     RobotShape after;
     double start = 0;
+    int aim = -1;  // the pick it then waits above
   };
   auto attempt = [&](std::size_t k, std::size_t r, const Joints& q0, double opening0, const std::vector<Box>& extra) {
     Job on = jobs[k];
@@ -131,12 +182,33 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     // step, leaves the plate to the others.
     const bool holds_on = on.action == "pick" && !place_follows(k);
     std::optional<Joints> park;
+    int aimed_at = -1;
     // Making room is needless while no other robot has work coming (a plan that leaves one idle).
     bool others_due = false;
     for (std::size_t o = 0; o < robots; ++o) others_due = others_due || (o != r && due[o]);
-    if (robots > 1 && on.action == "place" && others_due) park = runner.home_of(r);
+    if (robots > 1 && on.action == "place" && others_due && waiting == Waiting::kHome) park = runner.home_of(r);
+    if (robots > 1 && on.action == "place" && others_due && waiting != Waiting::kHome) {
+      const int next = next_pick(r, on.pick_job);
+      const std::size_t spared = next >= 0 ? static_cast<std::size_t>(next) : k;
+      std::optional<Joints> ready;
+      if (next >= 0) ready = runner.above_contact(jobs[spared], r, q0);
+      if (ready && out_of_the_way(r, *ready, k, spared)) {
+        park = ready;  // no way home and back
+        aimed_at = next;
+      } else if (waiting == Waiting::kAboveNextPickElseHome && out_of_the_way(r, runner.home_of(r), k, spared)) {
+        park = runner.home_of(r);
+      } else {
+        park = runner.aside_of(r);
+      }
+    }
     if (robots > 1 && holds_on) park = runner.aside_of(r);
-    Attempt a{runner.plan_step(on, q0, opening0, park), {}, {}, {}, 0};
+    Attempt a{runner.plan_step(on, q0, opening0, park), {}, {}, {}, 0, aimed_at};
+    using ParkedAt = Waypoints::ParkedAt;
+    if (park) {
+      a.motion.waypoints.parked_at = aimed_at >= 0                ? ParkedAt::kAboveNextPick
+                                     : *park == runner.home_of(r) ? ParkedAt::kHome
+                                                                  : ParkedAt::kAside;
+    }
     a.issues.assign(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
     out.issues.resize(mark);
     if (robots > 1 && a.motion.candidate >= 0) {
@@ -172,6 +244,7 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     q[r] = a.motion.end;
     opening[r] = a.motion.end_opening;
     holding[r] = job.action == "pick" ? 1 : 0;
+    aim[r] = a.aim;
     out.parallel[k] = {
         job.index, job.action, r, job.parts, a.start, a.start + a.motion.grip, a.start + a.motion.duration};
     free[r] = a.start + a.motion.duration;
@@ -203,9 +276,6 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     Attempt first;
     std::optional<Attempt> second;
   };
-  std::vector<std::size_t> pending(units.size());
-  for (std::size_t u = 0; u < units.size(); ++u) pending[u] = u;
-  const std::size_t lookahead = robots > 1 ? kLookahead : 1;
   while (!pending.empty()) {
     std::fill(due.begin(), due.end(), 0);
     for (std::size_t i = 0; i < std::min(lookahead + 1, pending.size()); ++i) {
@@ -234,8 +304,11 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
       if (job.pick_job >= 0) {
         choices.push_back(out.robot_of[static_cast<std::size_t>(job.pick_job)]);
       } else if (options.reassign && job.action == "pick") {
+        // A pick that a robot waits above is that robot's.
+        const auto aimer = std::find(aim.begin(), aim.end(), static_cast<int>(unit.first));
         for (std::size_t r = 0; r < robots; ++r) {
-          if (!holding[r]) choices.push_back(r);
+          if (!holding[r] && (aimer == aim.end() || aimer - aim.begin() == static_cast<std::ptrdiff_t>(r)))
+            choices.push_back(r);
         }
       } else if (job.action == "place" || !holding[job.robot]) {
         choices.push_back(job.robot);
@@ -298,6 +371,24 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     out.tracks.push_back(std::move(track));
   }
   return out;
+}
+
+}  // namespace
+
+Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                  const ExecutionOptions& options) {
+  if (cell.robots.size() < 2 || options.waiting != Waiting::kBest)
+    return schedule(cell, cell_from_plate, jobs, options, options.waiting);
+  // Waiting above the next pick saves the way home and back, but a robot waiting there, or at a
+  // home at the plate's edge, can stand in the way of work that comes later, in ways the check of
+  // the places waiting does not foresee: keep the cleanest schedule, then the shortest.
+  Execution best = schedule(cell, cell_from_plate, jobs, options, Waiting::kHome);
+  for (Waiting w : {Waiting::kAboveNextPickElseHome, Waiting::kAboveNextPickElseAside}) {
+    Execution other = schedule(cell, cell_from_plate, jobs, options, w);
+    if (std::tuple(other.issues.size(), other.makespan) < std::tuple(best.issues.size(), best.makespan))
+      best = std::move(other);
+  }
+  return best;
 }
 
 }  // namespace fabplan::cell

@@ -67,7 +67,8 @@ struct Waypoints {
   Eigen::Isometry3d contact = Eigen::Isometry3d::Identity();
   double jaw_seconds = 0;  // the gripper's close or open time
   bool parks = false;      // the step ends with a move out of the others' way (several robots) ...
-  robot::Joints park_q{};  // ... to here: the robot's home, or aside while it holds parts for later
+  robot::Joints park_q{};  // ... to here:
+  enum class ParkedAt { kHome, kAside, kAboveNextPick } parked_at = ParkedAt::kHome;  // (see Waiting)
 };
 
 struct Execution {
@@ -82,11 +83,21 @@ struct Execution {
   std::vector<std::size_t> order;     // the jobs in the order the parallel schedule starts them
 };
 
+// With several robots, where a robot that has let go of its parts waits while another robot has
+// work coming. A robot that holds parts for a later step always waits aside.
+enum class Waiting {
+  kBest,                    // the cleanest schedule of the three below, then the shortest
+  kHome,                    // at its home
+  kAboveNextPickElseHome,   // above its next pick if out of the others' way, else at home if that is, else aside
+  kAboveNextPickElseAside,  // above its next pick if out of the others' way, else aside
+};
+
 struct ExecutionOptions {
   double sample_period = 0.04;  // s between timeline samples
   double check_period = 0.01;   // s between collision and joint checks
   double pre_open = 0.012;      // m the jaws open beyond the part before closing on it
   bool reassign = false;        // give each pick (and its place) to the free robot that finishes it first
+  Waiting waiting = Waiting::kBest;
 };
 
 [[nodiscard]] Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,

@@ -16,6 +16,12 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
+// Where a step that makes room for the other robots leaves its robot (not home), and why.
+std::string park_note(const Waypoints& w, bool pick) {
+  if (w.parked_at == Waypoints::ParkedAt::kAboveNextPick) return "above the next pick, out of the other robots' way";
+  return pick ? "aside, holding the part(s) for a later step" : "aside, out of the other robots' way";
+}
+
 std::string identifier(const std::string& name) {
   std::string out;
   for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -192,11 +198,13 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
         << "\n"
         << std::setprecision(2) << "  WAIT SEC " << w.jaw_seconds << "\n"
         << "  LIN XU" << n << "\n";
-    if (w.parks && w.park_q == spec.home) {
+    if (w.parks && w.parked_at == Waypoints::ParkedAt::kHome) {
       src << "  PTP XHOME  ; leave the plate to the other robots\n";
     } else if (w.parks) {
-      dat << "  DECL E6AXIS XP" << n << "=" << e6axis(w.park_q) << "  ; aside, holding the part(s) for a later step\n";
-      src << "  PTP XP" << n << "  ; wait aside, out of the other robots' way\n";
+      dat << "  DECL E6AXIS XP" << n << "=" << e6axis(w.park_q) << "  ; " << park_note(w, pick) << "\n";
+      src << "  PTP XP" << n << "  ; wait "
+          << (w.parked_at == Waypoints::ParkedAt::kAside ? "aside" : "above the next pick")
+          << ", out of the other robots' way\n";
     }
     signal_done();
   }
@@ -304,7 +312,7 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       << ", v=" << cell.motion.lin_speed << ")\n";
     if (w.parks) {
       s << "  movej(" << ur_joints(w.park_q) << ", a=" << amax << ", v=" << vmax << ")  # "
-        << (w.park_q == spec.home ? "leave the plate" : "wait aside, holding the part(s) for a later step") << "\n";
+        << (w.parked_at == Waypoints::ParkedAt::kHome ? "leave the plate" : "wait " + park_note(w, pick)) << "\n";
     }
     signal_done();
   }

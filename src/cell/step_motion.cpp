@@ -66,6 +66,13 @@ Joints Runner::aside_of(std::size_t r) const {
   return cell_.robots[r].home;
 }
 
+std::optional<Joints> Runner::above_contact(const Job& job, std::size_t r, const Joints& near) const {
+  if (job.tcp_candidates.empty()) return std::nullopt;
+  Job on = job;
+  on.robot = r;
+  return solve(r, above_of(on, job.held.front(), job.tcp_candidates.front()), near);
+}
+
 StepMotion Runner::home(std::size_t r, const Joints& q0, double opening) const {
   StepMotion m;
   const robot::PtpMotion ptp(q0, cell_.robots[r].home, velocity_[r], acceleration_[r]);

@@ -69,6 +69,8 @@ class Runner {
   // Its home is at the plate's edge in the built-in cell, where a held brick would hang over the
   // other robots' work for as long as it waits.
   [[nodiscard]] Joints aside_of(std::size_t r) const;
+  // Robot r's joints above the first contact pose of a job (where its motion goes down), if it reaches there.
+  [[nodiscard]] std::optional<Joints> above_contact(const Job& job, std::size_t r, const Joints& near) const;
 
  private:
   [[nodiscard]] StepMotion choose_step(const Job& job, const Joints& q0, double opening0,

@@ -474,5 +474,46 @@ TEST(Execution, NoRoomIsMadeForARobotWithNothingComing) {
   EXPECT_GT(parked, 0);
 }
 
+// A robot that has let go waits above the next pick it may run, where that keeps it out of the
+// other's way: the pick then starts there, and the schedule saves the ways home and back.
+TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
+  const CellDescription cell = default_cell_description(2);
+  // Eight pairs, picked near the plate's corners (each robot's two), placed close together in the middle.
+  std::vector<Job> jobs;
+  for (int n = 0; n < 8; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    const double corner = (n / 2) % 2 == 0 ? -1 : 1;
+    append_pair(jobs, {side * (0.12 + 0.02 * (n / 4)), corner * 0.17, 0.0096},
+                {side * 0.016, -0.06 + 0.04 * (n / 2), 0.0096});
+  }
+  ExecutionOptions options;
+  options.reassign = true;
+  options.waiting = Waiting::kHome;
+  const Execution home = execute(cell, cell.plate, jobs, options);
+  options.waiting = Waiting::kAboveNextPickElseHome;
+  const Execution near = execute(cell, cell.plate, jobs, options);
+  for (const Issue& i : near.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
+  ASSERT_TRUE(home.issues.empty());
+  int above = 0;
+  int from_there = 0;
+  for (std::size_t k = 0; k < near.order.size(); ++k) {
+    const Waypoints& w = near.waypoints[near.order[k]];
+    if (!w.parks || w.parked_at != Waypoints::ParkedAt::kAboveNextPick) continue;
+    ++above;
+    // Mostly the robot's next step is that pick, from right there.
+    const std::size_t r = near.robot_of[near.order[k]];
+    std::size_t next = k + 1;
+    while (next < near.order.size() && near.robot_of[near.order[next]] != r) ++next;
+    if (next < near.order.size() && jobs[near.order[next]].action == "pick" &&
+        near.waypoints[near.order[next]].above_q == w.park_q)
+      ++from_there;
+  }
+  EXPECT_GT(above, 0);
+  EXPECT_GT(from_there, 0);
+  EXPECT_LT(near.makespan, home.makespan);
+  // Left to choose, the schedule takes the better of the ways to wait.
+  options.waiting = Waiting::kBest;
+  EXPECT_LE(execute(cell, cell.plate, jobs, options).makespan, near.makespan);
+}
 }  // namespace
 }  // namespace fabplan::cell
