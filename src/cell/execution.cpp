@@ -23,8 +23,8 @@ using detail::Runner;
 using detail::StepMotion;
 using robot::Joints;
 
-constexpr double kRetry = 0.05;        // s between the start times tried for a step that would clash
-constexpr std::size_t kLookahead = 4;  // units of the plan weighed at once for the parallel schedule
+constexpr double kRetry = 0.025;       // s between the start times tried for a step that would clash
+constexpr std::size_t kLookahead = 6;  // units of the plan weighed at once for the parallel schedule
 constexpr double kKeepOut = 0.1;       // m a robot waiting for its next pick keeps from the others above their places
 constexpr double kGiveUp = 30;  // s of waiting (or till the others are done) after which a clash is reported instead
 
@@ -40,7 +40,7 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   out.robot_of.resize(jobs.size());
 
   // In parallel. Steps go into the schedule one unit at a time (a pick with the place of what it
-  // lifts, or a step alone): of the next kLookahead units in plan order, the one that ends first,
+  // lifts, or a step alone): of the next kLookahead units in plan order, the one that starts first (then ends first),
   // among those that commute with the earlier ones still waiting (see `conflict`) and whose
   // motions clear what then really stands. A step starts when its robot is free, once the
   // contacts of the scheduled steps it does not commute with are done (so a brick goes in after
@@ -287,11 +287,13 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
     }
     std::optional<Option> best;
-    // Reached before not reached, then clean before colliding, then the earliest end.
+    // Reached before not reached, then clean before colliding, then the earliest start (a robot
+    // that can get going takes the work rather than wait for one that would finish it sooner),
+    // then the earliest end.
     auto rank = [](const Option& o) {
       const Attempt& end = o.second ? *o.second : o.first;
       return std::tuple(o.first.motion.candidate < 0 || (o.second && o.second->motion.candidate < 0),
-                        !o.first.issues.empty() || (o.second && !o.second->issues.empty()),
+                        !o.first.issues.empty() || (o.second && !o.second->issues.empty()), o.first.start,
                         end.start + end.motion.duration);
     };
     for (std::size_t i = 0; i < std::min(lookahead, pending.size()); ++i) {

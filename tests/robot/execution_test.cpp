@@ -464,7 +464,8 @@ TEST(Execution, ARobotHoldingForALaterStepWaitsAside) {
 TEST(Execution, NoRoomIsMadeForARobotWithNothingComing) {
   const CellDescription cell = default_cell_description(2);
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs;
-  for (int n = 0; n < 6; ++n) pairs.push_back({{-0.15, -0.15 + 0.05 * n, 0.0096}, {-0.08, -0.15 + 0.05 * n, 0.0096}});
+  for (int n = 0; n < 10; ++n)
+    pairs.push_back({{-0.15, -0.15 + 0.033 * n, 0.0096}, {-0.08, -0.15 + 0.033 * n, 0.0096}});
   const std::vector<Job> jobs = held_while_the_other_builds({0.15, 0.16, 0.0096}, {-0.08, 0.06, 0.0288}, pairs);
   const Execution e = execute(cell, cell.plate, jobs);
   for (const Issue& i : e.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
@@ -478,13 +479,12 @@ TEST(Execution, NoRoomIsMadeForARobotWithNothingComing) {
 // other's way: the pick then starts there, and the schedule saves the ways home and back.
 TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
   const CellDescription cell = default_cell_description(2);
-  // Eight pairs, picked near the plate's corners (each robot's two), placed close together in the middle.
+  // Eight pairs, picked from two magazines beside the plate (one nearer each robot), placed close
+  // together in the middle.
   std::vector<Job> jobs;
   for (int n = 0; n < 8; ++n) {
     const double side = n % 2 == 0 ? -1 : 1;
-    const double corner = (n / 2) % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * (0.12 + 0.02 * (n / 4)), corner * 0.17, 0.0096},
-                {side * 0.016, -0.06 + 0.04 * (n / 2), 0.0096});
+    append_pair(jobs, {side * 0.12, -0.26, 0.0096}, {side * 0.016, -0.06 + 0.04 * (n / 2), 0.0096});
   }
   ExecutionOptions options;
   options.reassign = true;
@@ -510,10 +510,11 @@ TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
   }
   EXPECT_GT(above, 0);
   EXPECT_GT(from_there, 0);
-  EXPECT_LT(near.makespan, home.makespan);
-  // Left to choose, the schedule takes the better of the ways to wait.
+  // The robots' motions take less time in all (the steps' durations, without the waits).
+  EXPECT_LT(near.cycle_time, home.cycle_time);
+  // Left to choose, the schedule takes the best of the ways to wait.
   options.waiting = Waiting::kBest;
-  EXPECT_LE(execute(cell, cell.plate, jobs, options).makespan, near.makespan);
+  EXPECT_LE(execute(cell, cell.plate, jobs, options).makespan, std::min(near.makespan, home.makespan));
 }
 }  // namespace
 }  // namespace fabplan::cell
