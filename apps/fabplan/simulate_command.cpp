@@ -79,11 +79,11 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
   auto* robots = sub->add_option("--robots", args->robots,
                                  "run in the built-in cell with this many robots, each pick and its place going to "
-                                 "the robot that can finish it first")
+                                 "the robot that can start it first")
                      ->check(CLI::Range(1, 8));
   robots->excludes(cell_option);
   sub->add_flag("--reassign", args->reassign,
-                "give each pick (and its place) to the free robot of the cell that can finish it first");
+                "give each pick (and its place) to the free robot of the cell that can start it first");
   return [args] { return run_simulate(*args); };
 }
 

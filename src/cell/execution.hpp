@@ -96,7 +96,7 @@ struct ExecutionOptions {
   double sample_period = 0.04;  // s between timeline samples
   double check_period = 0.01;   // s between collision and joint checks
   double pre_open = 0.012;      // m the jaws open beyond the part before closing on it
-  bool reassign = false;        // give each pick (and its place) to the free robot that finishes it first
+  bool reassign = false;        // give each pick (and its place) to the free robot that can start it first
   Waiting waiting = Waiting::kBest;
 };
 
