@@ -26,6 +26,7 @@ using robot::Joints;
 constexpr double kRetry = 0.025;       // s between the start times tried for a step that would clash
 constexpr std::size_t kLookahead = 6;  // units of the plan weighed at once for the parallel schedule
 constexpr double kKeepOut = 0.1;       // m a robot waiting for its next pick keeps from the others above their places
+constexpr double kAboutAsNear = 1.2;   // a magazine this much farther from a robot than from the nearest is not its
 constexpr double kGiveUp = 30;  // s of waiting (or till the others are done) after which a clash is reported instead
 
 Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
@@ -311,6 +312,18 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
         for (std::size_t r = 0; r < robots; ++r) {
           if (!holding[r] && (aimer == aim.end() || aimer - aim.begin() == static_cast<std::ptrdiff_t>(r)))
             choices.push_back(r);
+        }
+        // A magazine serves the free robot nearest it (and any about as near): a robot that
+        // reaches across for another's magazine crosses the other's way to its own.
+        if (job.from_feeder && choices.size() > 1 && !job.tcp_candidates.empty()) {
+          std::vector<double> reach(robots, 0);
+          double nearest = std::numeric_limits<double>::infinity();
+          for (std::size_t r : choices) {
+            const Eigen::Vector2d base = (cell_from_plate.inverse() * cell.robots[r].base).translation().head<2>();
+            reach[r] = (job.tcp_candidates.front().translation().head<2>() - base).norm();
+            nearest = std::min(nearest, reach[r]);
+          }
+          std::erase_if(choices, [&](std::size_t r) { return reach[r] > kAboutAsNear * nearest; });
         }
       } else if (job.action == "place" || !holding[job.robot]) {
         choices.push_back(job.robot);

@@ -34,6 +34,7 @@ struct Job {
   // The moving parts relative to the TCP (held after a pick, before a place), per contact candidate.
   std::vector<std::vector<Box>> held;
   int pick_job = -1;          // for a place: the position in the job list of the pick that lifted the parts
+  bool from_feeder = false;   // a pick from a magazine beside the plate
   std::vector<Box> standing;  // everything else standing during the step, in P (the plate included)
 };
 

@@ -137,6 +137,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     if (job.action == "pick" && step.contains("feeder")) {
       // The feeder presents the part unturned at its pose (bottom centre).
       const std::string feeder = step["feeder"].get<std::string>();
+      job.from_feeder = true;
       Eigen::Isometry3d at = plate_from_cell;
       std::size_t index = 0;
       for (; index < cell.feeders.size() && cell.feeders[index].name != feeder; ++index) {

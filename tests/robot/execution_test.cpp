@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 #include <regex>
 #include <sstream>
@@ -477,15 +478,20 @@ TEST(Execution, NoRoomIsMadeForARobotWithNothingComing) {
 
 // A robot that has let go waits above the next pick it may run, where that keeps it out of the
 // other's way: the pick then starts there, and the schedule saves the ways home and back.
-TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
-  const CellDescription cell = default_cell_description(2);
-  // Eight pairs, picked from two magazines beside the plate (one nearer each robot), placed close
-  // together in the middle.
+// Eight pairs, picked at two places beside the plate (one nearer each robot), placed close
+// together in the middle.
+std::vector<Job> pairs_from_beside_the_plate() {
   std::vector<Job> jobs;
   for (int n = 0; n < 8; ++n) {
     const double side = n % 2 == 0 ? -1 : 1;
     append_pair(jobs, {side * 0.12, -0.26, 0.0096}, {side * 0.016, -0.06 + 0.04 * (n / 2), 0.0096});
   }
+  return jobs;
+}
+
+TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
+  const CellDescription cell = default_cell_description(2);
+  const std::vector<Job> jobs = pairs_from_beside_the_plate();
   ExecutionOptions options;
   options.reassign = true;
   options.waiting = Waiting::kHome;
@@ -515,6 +521,37 @@ TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
   // Left to choose, the schedule takes the best of the ways to wait.
   options.waiting = Waiting::kBest;
   EXPECT_LE(execute(cell, cell.plate, jobs, options).makespan, std::min(near.makespan, home.makespan));
+}
+
+// Picks from magazines go to the robot nearest the magazine; the same picks from the plate go to
+// whichever robot can start them first.
+TEST(Execution, AMagazineServesTheRobotNearestIt) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<Job> jobs = pairs_from_beside_the_plate();
+  auto nearest = [&](const Job& pick) {
+    std::size_t best = 0;
+    double distance = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 0; r < 2; ++r) {
+      const Eigen::Vector3d base = (cell.plate.inverse() * cell.robots[r].base).translation();
+      const double d = (pick.tcp_candidates.front().translation() - base).head<2>().norm();
+      if (d < distance) {
+        best = r;
+        distance = d;
+      }
+    }
+    return best;
+  };
+  auto picks_by_the_nearest = [&](const Execution& e) {
+    int n = 0;
+    for (std::size_t k = 0; k < jobs.size(); k += 2) n += e.robot_of[k] == nearest(jobs[k]) ? 1 : 0;
+    return n;
+  };
+  const Execution off_the_plate = execute_reassigned(cell, jobs);
+  for (Job& j : jobs) j.from_feeder = j.action == "pick";
+  const Execution from_magazines = execute_reassigned(cell, jobs);
+  for (const Issue& i : from_magazines.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
+  EXPECT_EQ(picks_by_the_nearest(from_magazines), 8);
+  EXPECT_LT(picks_by_the_nearest(off_the_plate), 8);
 }
 }  // namespace
 }  // namespace fabplan::cell
