@@ -118,11 +118,17 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   const std::size_t lookahead = robots > 1 ? kLookahead : 1;
   std::vector<std::size_t> pending(units.size());  // units not yet scheduled, in plan order
   for (std::size_t u = 0; u < units.size(); ++u) pending[u] = u;
-  std::vector<int> aim(robots, -1);  // per robot: the pick it waits above since its latest place
+  std::vector<int> aim(robots, -1);      // per robot: the pick it waits above since its latest place
+  std::vector<Eigen::Vector2d> base_at;  // per robot: where its base stands over the plate
+  for (const RobotSpec& spec : cell.robots)
+    base_at.push_back((cell_from_plate.inverse() * spec.base).translation().head<2>());
+  // How far a job's first contact lies from robot r's base, across the plate.
+  auto reach = [&](std::size_t r, const Job& job) {
+    return (job.tcp_candidates.front().translation().head<2>() - base_at[r]).norm();
+  };
   // Of the picks among the units weighed at once, other than `except` and those the others wait
   // above, the one robot r may run that lies nearest its base (the one it is likeliest to get).
   auto next_pick = [&](std::size_t r, int except) -> int {
-    const Eigen::Vector2d base = (cell_from_plate.inverse() * cell.robots[r].base).translation().head<2>();
     int nearest = -1;
     double distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < std::min(lookahead + 1, pending.size()); ++i) {
@@ -133,7 +139,7 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       if (next.action != "pick" || next.pick_job >= 0 || k == except || aimed || next.tcp_candidates.empty() ||
           (!options.reassign && next.robot != r))
         continue;
-      const double d = (next.tcp_candidates.front().translation().head<2>() - base).norm();
+      const double d = reach(r, next);
       if (d < distance) {
         nearest = k;
         distance = d;
@@ -187,8 +193,9 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     // Making room is needless while no other robot has work coming (a plan that leaves one idle).
     bool others_due = false;
     for (std::size_t o = 0; o < robots; ++o) others_due = others_due || (o != r && due[o]);
-    if (robots > 1 && on.action == "place" && others_due && waiting == Waiting::kHome) park = runner.home_of(r);
-    if (robots > 1 && on.action == "place" && others_due && waiting != Waiting::kHome) {
+    if (robots > 1 && on.action == "place" && others_due && waiting == Waiting::kHome) {
+      park = runner.home_of(r);
+    } else if (robots > 1 && on.action == "place" && others_due) {
       const int next = next_pick(r, on.pick_job);
       const std::size_t spared = next >= 0 ? static_cast<std::size_t>(next) : k;
       std::optional<Joints> ready;
@@ -316,14 +323,9 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
         // A magazine serves the free robot nearest it (and any about as near): a robot that
         // reaches across for another's magazine crosses the other's way to its own.
         if (job.from_feeder && choices.size() > 1 && !job.tcp_candidates.empty()) {
-          std::vector<double> reach(robots, 0);
           double nearest = std::numeric_limits<double>::infinity();
-          for (std::size_t r : choices) {
-            const Eigen::Vector2d base = (cell_from_plate.inverse() * cell.robots[r].base).translation().head<2>();
-            reach[r] = (job.tcp_candidates.front().translation().head<2>() - base).norm();
-            nearest = std::min(nearest, reach[r]);
-          }
-          std::erase_if(choices, [&](std::size_t r) { return reach[r] > kAboutAsNear * nearest; });
+          for (std::size_t r : choices) nearest = std::min(nearest, reach(r, job));
+          std::erase_if(choices, [&](std::size_t r) { return reach(r, job) > kAboutAsNear * nearest; });
         }
       } else if (job.action == "place" || !holding[job.robot]) {
         choices.push_back(job.robot);

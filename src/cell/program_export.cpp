@@ -16,10 +16,15 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-// Where a step that makes room for the other robots leaves its robot (not home), and why.
+// Where a step that makes room for the other robots leaves its robot (not home) ...
+std::string park_place(const Waypoints& w) {
+  return w.parked_at == Waypoints::ParkedAt::kAboveNextPick ? "above the next pick" : "aside";
+}
+
+// ... and why.
 std::string park_note(const Waypoints& w, bool pick) {
-  if (w.parked_at == Waypoints::ParkedAt::kAboveNextPick) return "above the next pick, out of the other robots' way";
-  return pick ? "aside, holding the part(s) for a later step" : "aside, out of the other robots' way";
+  const bool holds = pick && w.parked_at == Waypoints::ParkedAt::kAside;
+  return park_place(w) + (holds ? ", holding the part(s) for a later step" : ", out of the other robots' way");
 }
 
 std::string identifier(const std::string& name) {
@@ -202,9 +207,7 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
       src << "  PTP XHOME  ; leave the plate to the other robots\n";
     } else if (w.parks) {
       dat << "  DECL E6AXIS XP" << n << "=" << e6axis(w.park_q) << "  ; " << park_note(w, pick) << "\n";
-      src << "  PTP XP" << n << "  ; wait "
-          << (w.parked_at == Waypoints::ParkedAt::kAside ? "aside" : "above the next pick")
-          << ", out of the other robots' way\n";
+      src << "  PTP XP" << n << "  ; wait " << park_place(w) << ", out of the other robots' way\n";
     }
     signal_done();
   }

@@ -241,28 +241,34 @@ RobotShape shape_on_track(const CellDescription& cell, const Track& track, doubl
   return shape;
 }
 
+// `count` pairs, pair n picked at pick(n, side) and placed at place(n, side), the side (-1, +1)
+// alternating from one pair to the next.
+template <typename Pick, typename Place>
+std::vector<Job> pairs_from_both_sides(int count, Pick pick, Place place) {
+  std::vector<Job> jobs;
+  for (int n = 0; n < count; ++n) {
+    const double side = n % 2 == 0 ? -1 : 1;
+    append_pair(jobs, pick(n, side), place(n, side));
+  }
+  return jobs;
+}
+
 // Six pairs, picks on both sides, all placed in a row across the middle: the robots'
 // arms would cross if both went for the middle at once.
 std::vector<Job> pairs_across_the_middle() {
-  std::vector<Job> jobs;
-  for (int n = 0; n < 6; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096});
-  }
-  return jobs;
+  return pairs_from_both_sides(
+      6, [](int n, double side) { return Eigen::Vector3d(side * 0.15, -0.15 + 0.06 * n, 0.0096); },
+      [](int n, double) { return Eigen::Vector3d(-0.08 + 0.032 * n, 0.0, 0.0096); });
 }
 
 // Four pairs, picks on both sides, placed in a row along the far edge.
 std::vector<Job> pairs_to_a_far_row() {
-  std::vector<Job> jobs;
-  for (int n = 0; n < 4; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.15, -0.1 + 0.06 * n, 0.0096}, {-0.05 + 0.05 * n, 0.1, 0.0096});
-  }
-  return jobs;
+  return pairs_from_both_sides(
+      4, [](int n, double side) { return Eigen::Vector3d(side * 0.15, -0.1 + 0.06 * n, 0.0096); },
+      [](int n, double) { return Eigen::Vector3d(-0.05 + 0.05 * n, 0.1, 0.0096); });
 }
 
-// The parallel schedule with each pick (and its place) given to the robot that finishes it first.
+// The parallel schedule with each pick (and its place) given to the robot that can start it first.
 Execution execute_reassigned(const CellDescription& cell, const std::vector<Job>& jobs) {
   ExecutionOptions options;
   options.reassign = true;
@@ -481,12 +487,9 @@ TEST(Execution, NoRoomIsMadeForARobotWithNothingComing) {
 // Eight pairs, picked at two places beside the plate (one nearer each robot), placed close
 // together in the middle.
 std::vector<Job> pairs_from_beside_the_plate() {
-  std::vector<Job> jobs;
-  for (int n = 0; n < 8; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.12, -0.26, 0.0096}, {side * 0.016, -0.06 + 0.04 * (n / 2), 0.0096});
-  }
-  return jobs;
+  return pairs_from_both_sides(
+      8, [](int, double side) { return Eigen::Vector3d(side * 0.12, -0.26, 0.0096); },
+      [](int n, double side) { return Eigen::Vector3d(side * 0.016, -0.06 + 0.04 * (n / 2), 0.0096); });
 }
 
 TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
