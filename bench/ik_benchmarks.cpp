@@ -1,5 +1,6 @@
 // Inverse kinematics per solve (target: at most 2 us with all branches) on
-// reachable poses of the KR 6 R900 sixx, and the forward kinematics beside it.
+// reachable poses of the KR 6 R900 sixx and the UR5, and the forward
+// kinematics beside it.
 
 #include <benchmark/benchmark.h>
 
@@ -31,17 +32,17 @@ std::vector<Eigen::Isometry3d> random_poses(const RobotModel& m, int n) {
   return poses;
 }
 
-// 1024 reachable poses of the KR 6 R900 sixx, served round robin.
-struct Kr6Poses {
-  RobotModel model = *make_robot_model("kr6_r900_sixx");
-  std::vector<Eigen::Isometry3d> poses = random_poses(model, 1024);
+// 1024 reachable poses of one arm type, served round robin.
+struct ArmPoses {
+  explicit ArmPoses(const char* type) : model(*make_robot_model(type)), poses(random_poses(model, 1024)) {}
+  RobotModel model;
+  std::vector<Eigen::Isometry3d> poses;
   std::size_t k = 0;
   const Eigen::Isometry3d& next() { return poses[k++ & 1023]; }
 };
 
-// All eight closed-form branches, limits and the +-2 pi variants applied.
-void BM_IkKr6R900AllBranches(benchmark::State& state) {
-  Kr6Poses p;
+void all_branches(benchmark::State& state, const char* type) {
+  ArmPoses p(type);
   IkSolutions out;
   for (auto _ : state) {
     inverse(p.model, p.next(), out);
@@ -49,12 +50,16 @@ void BM_IkKr6R900AllBranches(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
+// All eight closed-form branches, limits (and for the KUKA the +-2 pi variants) applied.
+void BM_IkKr6R900AllBranches(benchmark::State& state) { all_branches(state, "kr6_r900_sixx"); }
 BENCHMARK(BM_IkKr6R900AllBranches);
+void BM_IkUr5AllBranches(benchmark::State& state) { all_branches(state, "ur5"); }
+BENCHMARK(BM_IkUr5AllBranches);
 
 // The eight branches alone, before limits.
 void BM_IkKr6R900Branches(benchmark::State& state) {
-  Kr6Poses p;
-  OpwBranches out;
+  ArmPoses p("kr6_r900_sixx");
+  IkBranches out;
   for (auto _ : state) {
     opw_branches(*p.model.opw, p.next(), out);
     benchmark::DoNotOptimize(out.q[0][0]);

@@ -1,6 +1,5 @@
 #include "robot/kinematics.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -17,9 +16,11 @@ Eigen::Matrix3d rpy(const Eigen::Vector3d& v) {
       .toRotationMatrix();
 }
 
+// Into (-pi, pi], for angles a few turns from it (cheaper than std::remainder).
 double wrap(double a) {
-  a = std::remainder(a, 2 * kPi);  // [-pi, pi]
-  return a <= -kPi ? a + 2 * kPi : a;
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
 }
 
 UrdfJoint joint(const char* name, const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis, double lower_deg,
@@ -88,36 +89,9 @@ RobotModel ur5() {
   }
   m.flange = Eigen::Translation3d(a[5], 0, d[5]) * Eigen::AngleAxisd(alpha[5], Eigen::Vector3d::UnitX());
   m.home = {0, -kPi / 2, kPi / 2, -kPi / 2, -kPi / 2, 0};
+  m.ur = UrParameters{d[0], a[1], a[2], d[3], d[4], d[5]};
   assume_accelerations(m);
   return m;
-}
-
-// Damped least squares on the full pose from `seed`; true when it converged.
-bool solve_numeric(const RobotModel& model, const Eigen::Isometry3d& goal, Joints& q) {
-  std::array<Eigen::Isometry3d, kJoints> frames;
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    joint_frames(model, q, frames);
-    const Eigen::Isometry3d tip = frames[kJoints - 1] * model.flange;
-    Eigen::Matrix<double, 6, 1> error;
-    error.head<3>() = goal.translation() - tip.translation();
-    const Eigen::AngleAxisd turn(goal.linear() * tip.linear().transpose());
-    error.tail<3>() = turn.axis() * turn.angle();
-    if (error.norm() < 1e-11) return true;
-    Eigen::Matrix<double, 6, 6> jacobian;
-    for (std::size_t k = 0; k < kJoints; ++k) {
-      const Eigen::Vector3d z = frames[k].linear() * model.joints[k].axis;
-      jacobian.block<3, 1>(0, static_cast<Eigen::Index>(k)) = z.cross(tip.translation() - frames[k].translation());
-      jacobian.block<3, 1>(3, static_cast<Eigen::Index>(k)) = z;
-    }
-    const double lambda = 1e-6;
-    const Eigen::Matrix<double, 6, 6> jjt =
-        jacobian * jacobian.transpose() + lambda * Eigen::Matrix<double, 6, 6>::Identity();
-    Eigen::Matrix<double, 6, 1> step = jacobian.transpose() * jjt.partialPivLu().solve(error);
-    const double largest = step.cwiseAbs().maxCoeff();
-    if (largest > 0.3) step *= 0.3 / largest;  // stay in the region where the linearisation holds
-    for (std::size_t k = 0; k < kJoints; ++k) q[k] = wrap(q[k] + step[static_cast<Eigen::Index>(k)]);
-  }
-  return false;
 }
 
 // The values each joint may take for q: q, q + 2 pi or q - 2 pi where its range holds them.
@@ -266,7 +240,7 @@ bool some_variant_within_limits(const RobotModel& model, const Joints& q) {
 
 }  // namespace
 
-void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, OpwBranches& out) {
+void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, IkBranches& out) {
   const OpwArm arm = opw_arm(p, flange_pose);
   std::array<Joints, 2> wrist;
   for (std::size_t k = 0; k < 4; ++k) {
@@ -274,6 +248,68 @@ void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, 
     for (std::size_t flip = 0; flip < 2; ++flip) {
       out.q[k + 4 * flip] = wrist[flip];
       out.valid[k + 4 * flip] = arm.reach[k];
+    }
+  }
+}
+
+// Hawkins 2013 in our own derivation. With n = z1 = z2 = z3 = (sin q1, -cos q1, 0),
+// the three parallel shoulder, elbow and wrist-1 axes: frame 5's origin lies d4
+// along n (gives q1), the flange's d4 + d6 cos q5 (gives q5), n in flange axes is
+// (sin q5 cos q6, -sin q5 sin q6, cos q5) (gives q6), and what is left is a
+// planar two-link arm in frame 1 (q2, q3) with q2 + q3 + q4 its end's turn.
+void ur_branches(const UrParameters& p, const Eigen::Isometry3d& flange_pose, IkBranches& out) {
+  const Eigen::Matrix3d& r = flange_pose.linear();
+  const Eigen::Vector3d p06 = flange_pose.translation();
+  const Eigen::Vector3d p05 = p06 - p.d6 * r.col(2);
+  const double radius = std::hypot(p05.x(), p05.y());
+  out.valid.fill(false);
+  if (radius < std::abs(p.d4)) return;  // the wrist inside the shoulder's offset cylinder
+  const double phi = std::atan2(p05.y(), p05.x());
+  const double shoulder = std::asin(p.d4 / radius);
+  for (std::size_t left = 0; left < 2; ++left) {
+    const double q1 = left == 0 ? phi + shoulder : phi + kPi - shoulder;
+    const double s1 = std::sin(q1);
+    const double c1 = std::cos(q1);
+    const double cos5 = (p06.x() * s1 - p06.y() * c1 - p.d4) / p.d6;
+    if (std::abs(cos5) > 1.0 + 1e-12) continue;
+    const double c5 = std::clamp(cos5, -1.0, 1.0);
+    const double wrist = std::acos(c5);
+    // Frame 1 is Tz(d1) Rz(q1) Rx(pi/2); the flange seen from it:
+    Eigen::Matrix3d r01;
+    r01 << c1, 0, s1, s1, 0, -c1, 0, 1, 0;
+    const Eigen::Matrix3d r16 = r01.transpose() * r;
+    const Eigen::Vector3d p16 = r01.transpose() * (p06 - Eigen::Vector3d(0, 0, p.d1));
+    const double nx = r(0, 0) * s1 - r(1, 0) * c1;  // n along the flange's x: sin q5 cos q6
+    const double ny = r(0, 1) * s1 - r(1, 1) * c1;  // and y: -sin q5 sin q6
+    for (std::size_t up = 0; up < 2; ++up) {
+      const double s5 = (up == 0 ? 1.0 : -1.0) * std::sqrt(1.0 - c5 * c5);
+      const bool straight = std::abs(s5) < 1e-12;
+      const double c6 = straight ? 1.0 : nx / s5;
+      const double s6 = straight ? 0.0 : -ny / s5;
+      // Frame 4 seen from frame 1: strip T46 = Rz(q5) Tz(d5) Rx(-pi/2) Rz(q6) Tz(d6) off the flange.
+      Eigen::Matrix3d r46;
+      r46 << c5 * c6, -c5 * s6, -s5, s5 * c6, -s5 * s6, c5, -s6, -c6, 0;
+      const Eigen::Vector3d p46(-p.d6 * s5, p.d6 * c5, p.d5);
+      const Eigen::Matrix3d r14 = r16 * r46.transpose();
+      const Eigen::Vector3d p14 = p16 - r14 * p46;
+      const double x = p14.x();
+      const double y = p14.y();
+      const double cos3 = (x * x + y * y - p.a2 * p.a2 - p.a3 * p.a3) / (2 * p.a2 * p.a3);
+      if (std::abs(cos3) > 1.0 + 1e-12) continue;
+      const double c3 = std::clamp(cos3, -1.0, 1.0);
+      const double elbow = std::acos(c3);
+      const double q234 = std::atan2(r14(1, 0), r14(0, 0));
+      const double reach_angle = std::atan2(y, x);
+      const double q5 = up == 0 ? wrist : -wrist;
+      const double q6 = straight ? 0.0 : std::atan2(s6, c6);
+      for (std::size_t bent = 0; bent < 2; ++bent) {
+        const double s3 = (bent == 0 ? 1.0 : -1.0) * std::sqrt(1.0 - c3 * c3);
+        const double q3 = bent == 0 ? elbow : -elbow;
+        const double q2 = reach_angle - std::atan2(p.a3 * s3, p.a2 + p.a3 * c3);
+        const std::size_t k = left * 4 + up * 2 + bent;
+        out.q[k] = {wrap(q1), wrap(q2), q3, wrap(q234 - q2 - q3), q5, q6};
+        out.valid[k] = true;
+      }
     }
   }
 }
@@ -297,26 +333,17 @@ bool reachable(const RobotModel& model, const Eigen::Isometry3d& flange_pose) {
 
 void inverse(const RobotModel& model, const Eigen::Isometry3d& flange_pose, IkSolutions& out) {
   out.count = 0;
+  IkBranches branches;
   if (model.opw) {
-    OpwBranches branches;
     opw_branches(*model.opw, flange_pose, branches);
     for (std::size_t k = 0; k < 8; ++k) {
       if (branches.valid[k]) add_variants(model, branches.q[k], out);
     }
-    return;
-  }
-  // Numeric: one seed per base / shoulder / elbow / wrist combination.
-  const Eigen::Vector3d p = flange_pose.translation();
-  const double pan = std::atan2(p.y(), p.x());
-  for (int seed = 0; seed < 32; ++seed) {
-    Joints q{wrap(pan + ((seed & 1) ? kPi : 0.0)), (seed & 2) ? -kPi / 4 : -3 * kPi / 4,
-             (seed & 4) ? -kPi / 2 : kPi / 2,      (seed & 16) ? kPi / 2 : -kPi / 2,
-             (seed & 8) ? kPi / 2 : -kPi / 2,      0};
-    if (!solve_numeric(model, flange_pose, q) || !model.within_limits(q)) continue;
-    bool known = false;
-    for (int s = 0; s < out.count && !known; ++s)
-      known = max_joint_distance(out.q[static_cast<std::size_t>(s)], q) < 1e-6;
-    if (!known) out.add(q);
+  } else if (model.ur) {
+    ur_branches(*model.ur, flange_pose, branches);
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (branches.valid[k] && model.within_limits(branches.q[k])) out.add(branches.q[k]);
+    }
   }
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // Robot arm models and their kinematics: the serial chain in URDF form (what
 // the timeline file and the viewer use), forward kinematics along it, and
-// inverse kinematics — closed form for arms with an ortho-parallel basis and a
-// spherical wrist (OPW, Brandstötter et al. 2014: the KUKA KR 6 sixx arms),
-// damped least squares from several seeds for the UR5 (standard DH).
+// inverse kinematics in closed form — for arms with an ortho-parallel basis and a
+// spherical wrist (OPW, Brandstötter et al. 2014: the KUKA KR 6 sixx arms) and
+// for the UR arms through their standard DH table (Hawkins 2013).
 //
 // Frames: the robot base frame (KUKA $ROBROOT, URDF `base_link`), the flange
 // (`tool0`, z = flange normal). Units: metres, radians, seconds.
@@ -39,11 +39,18 @@ struct OpwParameters {
   Joints signs{1, 1, 1, 1, 1, 1};
 };
 
+// The UR arms' standard DH table, T_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i), with
+// alpha = (pi/2, 0, 0, pi/2, -pi/2, 0) and the a and d not listed here zero.
+struct UrParameters {
+  double d1 = 0, a2 = 0, a3 = 0, d4 = 0, d5 = 0, d6 = 0;
+};
+
 struct RobotModel {
   std::string type;  // "kr6_r900_sixx", "kr6_r700_sixx", "ur5"
   std::array<UrdfJoint, kJoints> joints;
   Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();  // last joint frame -> tool0
-  std::optional<OpwParameters> opw;                          // closed-form IK when set
+  std::optional<OpwParameters> opw;                          // a KUKA arm: OPW closed form
+  std::optional<UrParameters> ur;                            // a UR arm: DH closed form
   Joints home{};                                             // the maker's usual home pose
   // Not published by the makers: assumed as max_velocity / 0.25 s (robot-cell.md, 4.3).
   Joints max_acceleration{};
@@ -61,8 +68,10 @@ struct RobotModel {
 // Every joint frame in the base frame (for collision boxes along the links).
 void joint_frames(const RobotModel& model, const Joints& q, std::array<Eigen::Isometry3d, kJoints>& out);
 
-// All inverse kinematics solutions within the joint limits, including the
-// +-2 pi variants of joints whose range allows them.
+// All inverse kinematics solutions within the joint limits. For the KUKA arms
+// they include the +-2 pi variants of joints whose range allows them; the UR
+// arms' joints all turn +-2 pi, so each of their values has a twin 2 pi away
+// and only the eight branches' values in (-pi, pi] are listed.
 struct IkSolutions {
   static constexpr int kCapacity = 64;
   std::array<Joints, kCapacity> q;
@@ -75,14 +84,18 @@ void inverse(const RobotModel& model, const Eigen::Isometry3d& flange_pose, IkSo
 // Whether inverse() would find a solution, without finding them all.
 [[nodiscard]] bool reachable(const RobotModel& model, const Eigen::Isometry3d& flange_pose);
 
-// The eight OPW branches (theta1 x shoulder x wrist flip) in robot joint
-// values wrapped to (-pi, pi], before limits; `valid[k]` is false where the
-// pose is out of reach for that branch.
-struct OpwBranches {
+// The eight closed-form branches in robot joint values wrapped to (-pi, pi],
+// before limits; `valid[k]` is false where the pose is out of reach for that
+// branch.
+struct IkBranches {
   std::array<Joints, 8> q;
   std::array<bool, 8> valid{};
 };
-void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, OpwBranches& out);
+// OPW: theta1 x shoulder x wrist flip.
+void opw_branches(const OpwParameters& p, const Eigen::Isometry3d& flange_pose, IkBranches& out);
+// UR: shoulder left/right x wrist up/down x elbow up/down. Where the wrist is
+// straight (q5 = 0 or pi) q4 and q6 turn about one axis; q6 = 0 is chosen.
+void ur_branches(const UrParameters& p, const Eigen::Isometry3d& flange_pose, IkBranches& out);
 
 // The solution closest to `near` (max joint difference), if any.
 [[nodiscard]] std::optional<Joints> closest(const IkSolutions& solutions, const Joints& near);

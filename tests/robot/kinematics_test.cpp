@@ -148,11 +148,6 @@ void round_trip(const char* type, int poses, double tol) {
   for (int n = 0; n < poses; ++n) {
     const Joints q = random_in_limits(m, rng);
     const Eigen::Isometry3d pose = forward(m, q);
-    // The numeric UR5 solver is not made for the shoulder singularity (tool on the base axis).
-    if (!m.opw && pose.translation().head<2>().norm() < 0.2) {
-      --n;
-      continue;
-    }
     IkSolutions s;
     inverse(m, pose, s);
     ASSERT_GT(s.count, 0) << type << " pose " << n;
@@ -166,23 +161,60 @@ void round_trip(const char* type, int poses, double tol) {
     }
     found_original += original;
   }
-  // The closed form finds the generating configuration every time; the numeric
-  // UR5 solver from its eight seeds nearly always.
-  EXPECT_GE(found_original, m.opw ? poses : poses * 8 / 10) << type;
+  // The closed form finds the generating configuration every time.
+  EXPECT_EQ(found_original, poses) << type;
   EXPECT_GT(solutions, poses) << type << ": more than one branch on average";
 }
 
 TEST(InverseKinematics, Kr6R900RoundTripAllBranches) { round_trip("kr6_r900_sixx", 5000, 1e-9); }
 TEST(InverseKinematics, Kr6R700RoundTripAllBranches) { round_trip("kr6_r700_sixx", 5000, 1e-9); }
-TEST(InverseKinematics, Ur5RoundTrip) { round_trip("ur5", 500, 1e-9); }
+TEST(InverseKinematics, Ur5RoundTripAllBranches) { round_trip("ur5", 5000, 1e-9); }
+
+void expect_eight_distinct_branches(const IkBranches& b) {
+  for (std::size_t i = 0; i < 8; ++i) {
+    ASSERT_TRUE(b.valid[i]) << i;
+    for (std::size_t j = i + 1; j < 8; ++j) EXPECT_GT(max_joint_distance(b.q[i], b.q[j]), 1e-3) << i << " " << j;
+  }
+}
 
 TEST(InverseKinematics, EightBranchesAreDistinctForAGeneralPose) {
   const RobotModel m = model("kr6_r900_sixx");
-  OpwBranches b;
+  IkBranches b;
   opw_branches(*m.opw, forward(m, {0.3, -1.2, 1.1, 0.4, 0.7, 0.2}), b);
-  for (std::size_t i = 0; i < 8; ++i) {
-    ASSERT_TRUE(b.valid[i]);
-    for (std::size_t j = i + 1; j < 8; ++j) EXPECT_GT(max_joint_distance(b.q[i], b.q[j]), 1e-3) << i << " " << j;
+  expect_eight_distinct_branches(b);
+}
+
+TEST(InverseKinematics, Ur5HasEightDistinctBranchesForAGeneralPose) {
+  const RobotModel m = model("ur5");
+  IkBranches b;
+  const Eigen::Isometry3d pose = forward(m, {0.3, -1.2, 1.1, 0.4, 0.7, 0.2});
+  ur_branches(*m.ur, pose, b);
+  expect_eight_distinct_branches(b);
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_TRUE(same_pose(forward(m, b.q[k]), pose, 1e-9)) << k;
+}
+
+// Inside the cylinder of radius d4 about the base axis the wrist cannot be put:
+// the shoulder's offset keeps it out.
+TEST(InverseKinematics, Ur5CannotPutItsWristOnItsBaseAxis) {
+  const RobotModel m = model("ur5");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.02, 0.01, 0.5 + m.ur->d6);  // flange z up: the wrist 2 cm off the axis
+  IkSolutions s;
+  inverse(m, pose, s);
+  EXPECT_EQ(s.count, 0);
+  EXPECT_FALSE(reachable(m, pose));
+}
+
+// The UR5's wrist is straight at q5 = 0: q4 and q6 then turn about one axis and
+// the solver picks q6 = 0, still reproducing the pose.
+TEST(InverseKinematics, Ur5WithAStraightWristStillReproducesThePose) {
+  const RobotModel m = model("ur5");
+  const Eigen::Isometry3d pose = forward(m, {0.4, -1.0, 1.2, -0.3, 0.0, 0.9});
+  IkSolutions s;
+  inverse(m, pose, s);
+  ASSERT_GT(s.count, 0);
+  for (int k = 0; k < s.count; ++k) {
+    EXPECT_TRUE(same_pose(forward(m, s.q[static_cast<std::size_t>(k)]), pose, 1e-9)) << k;
   }
 }
 
@@ -198,7 +230,7 @@ TEST(InverseKinematics, OutOfReachHasNoSolution) {
 TEST(InverseKinematics, JointLimitsRemoveSolutions) {
   // Straight down just in front of the base: A1 turned back (theta1_ii) needs A2 beyond -190 or +45.
   const RobotModel m = model("kr6_r900_sixx");
-  OpwBranches b;
+  IkBranches b;
   const Eigen::Isometry3d pose = forward(m, {0, -kPi / 2, kPi / 2, 0, kPi / 2, 0});
   opw_branches(*m.opw, pose, b);
   int in_limits = 0;
