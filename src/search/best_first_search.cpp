@@ -18,17 +18,49 @@ using Clock = std::chrono::steady_clock;
 using NodeIndex = std::uint32_t;
 constexpr NodeIndex kRoot = 0xffffffffu;
 
+constexpr std::uint32_t kNoSituation = 0xffffffffu;
+
+// What the search keeps of every situation it has met. The situation itself is
+// held only while the node is open, in the pool of open situations; a closed
+// node is told apart by its two hashes (a 128-bit fingerprint) alone, so its
+// memory goes to new situations.
 struct Node {
-  // Its ids are dropped once the node is expanded (closed): a closed node is told apart by
-  // its two hashes alone, and the memory of expanded situations goes to new ones.
-  Situation situation;
-  std::uint64_t check_hash = 0;  // the situation's, kept when its ids go
-  NodeIndex parent = kRoot;
-  ProcessAction action;
-  ManipulatorSet manipulators;
+  std::uint64_t hash = 0;
+  std::uint64_t check_hash = 0;
   double g = 0;
+  ProcessAction action;
+  NodeIndex parent = kRoot;
+  std::uint32_t situation = kNoSituation;  // in the pool while open; kNoSituation once closed
   int h = 0;
-  bool closed = false;
+  ManipulatorSet manipulators;
+  [[nodiscard]] bool closed() const { return situation == kNoSituation; }
+};
+
+// Situations of open nodes, in slots that never move and are used again once
+// their node is closed.
+class OpenSituations {
+ public:
+  std::uint32_t add(Situation&& s) {
+    if (free_.empty()) {
+      slots_.push_back(std::move(s));
+      return static_cast<std::uint32_t>(slots_.size() - 1);
+    }
+    const std::uint32_t slot = free_.back();
+    free_.pop_back();
+    slots_[slot] = std::move(s);
+    return slot;
+  }
+  // Empties the slot (its ids go back) for a later add.
+  void release(std::uint32_t slot) {
+    slots_[slot] = Situation{};
+    free_.push_back(slot);
+  }
+  Situation& operator[](std::uint32_t slot) { return slots_[slot]; }
+  [[nodiscard]] std::size_t memory_bytes() const { return slots_.size() * (sizeof(Situation) + sizeof(std::uint32_t)); }
+
+ private:
+  BlockVector<Situation> slots_;
+  std::vector<std::uint32_t> free_;
 };
 
 struct OpenEntry {
@@ -46,11 +78,7 @@ struct OpenOrder {
   }
 };
 
-std::size_t ids_bytes(const Node& n) { return n.situation.size() * sizeof(AttributeId); }
-std::size_t node_bytes(const Node& n) {
-  // Node itself, its situation's ids, and its entry in the open list.
-  return sizeof(Node) + ids_bytes(n) + sizeof(OpenEntry);
-}
+std::size_t ids_bytes(const Situation& s) { return s.size() * sizeof(AttributeId); }
 
 }  // namespace
 
@@ -75,28 +103,37 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   const double w = config.heuristic_weight;
 
   BlockVector<Node> nodes;  // nodes never move: growing copies none of them
-  // Situations are stored once, in the node vector; the index finds them by hash.
+  OpenSituations situations;
+  // Situations are stored once, in the pool; the index finds their nodes by hash.
   SituationIndex index;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
   std::uint64_t seq = 0;
-  std::size_t memory = 0;  // now held: expanded situations give their ids back
+  std::size_t ids_memory = 0;  // ids now held: expanded situations give theirs back
   std::size_t peak_memory = 0;
+  // Nodes, the open list, the index, the pool of open situations and the ids they hold.
+  auto memory = [&] {
+    return nodes.size() * sizeof(Node) + open.size() * sizeof(OpenEntry) + index.memory_bytes() +
+           situations.memory_bytes() + ids_memory;
+  };
 
   Node root;
-  root.situation = problem.initial;
-  root.h = cost(root.situation);
-  stats.initial_estimate = root.h;
-  stats.best_estimate = root.h;
-  memory += node_bytes(root);
-  nodes.push_back(std::move(root));
-  index.insert(nodes[0].situation.hash(), 0, [](NodeIndex) { return false; });
-  open.push(OpenEntry{w * nodes[0].h, nodes[0].h, seq++, 0});
+  const int root_h = cost(problem.initial);
+  root.h = root_h;
+  root.hash = problem.initial.hash();
+  root.check_hash = problem.initial.check_hash();
+  ids_memory += ids_bytes(problem.initial);
+  root.situation = situations.add(Situation(problem.initial));
+  stats.initial_estimate = root_h;
+  stats.best_estimate = root_h;
+  nodes.push_back(Node(root));
+  index.insert(nodes[0].hash, 0, [](NodeIndex) { return false; });
+  open.push(OpenEntry{w * root_h, root_h, seq++, 0});
 
   std::vector<Successor> successors;
   auto finish = [&](SearchStatus status, StopReason stop) {
     result.status = status;
     result.stop = stop;
-    stats.peak_memory_bytes = std::max(peak_memory, memory + index.memory_bytes());
+    stats.peak_memory_bytes = std::max(peak_memory, memory());
     stats.search_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return result;
   };
@@ -105,11 +142,11 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     const OpenEntry top = open.top();
     open.pop();
     Node& current = nodes[top.node];
-    if (current.closed || top.f != current.g + w * current.h) continue;  // stale entry
+    if (current.closed() || top.f != current.g + w * current.h) continue;  // stale entry
 
     // The estimate is 0 at every goal situation (all goal attributes hold, anchored as in the
     // goal, nothing to remove): only then is the whole id list worth comparing.
-    if (current.h == 0 && is_goal(current.situation, problem.goal, *problem.attributes)) {
+    if (current.h == 0 && is_goal(situations[current.situation], problem.goal, *problem.attributes)) {
       result.plan_cost = current.g;
       for (NodeIndex n = top.node; nodes[n].parent != kRoot; n = nodes[n].parent) {
         result.steps.push_back(PlanStep{nodes[n].action, nodes[n].manipulators});
@@ -123,27 +160,26 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
       return finish(SearchStatus::kLimitReached, StopReason::kTimeLimit);
     }
 
-    current.closed = true;
     ++stats.expanded;
     const NodeIndex parent_index = top.node;
     const double parent_g = current.g;
     const int parent_h = current.h;
-    stats.pruned += generator.expand(current.situation, successors);
-    memory -= ids_bytes(current);
-    current.check_hash = current.situation.check_hash();
-    current.situation = Situation{};
+    stats.pruned += generator.expand(situations[current.situation], successors);
+    ids_memory -= ids_bytes(situations[current.situation]);
+    situations.release(current.situation);
+    current.situation = kNoSituation;
 
     for (Successor& s : successors) {
       ++stats.generated;
       const int h = cost(s.situation);
       const double weight = config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
       const double g = parent_g + weight;
-      // Look the situation up without copying it: a candidate node at the end.
-      nodes.push_back(Node{std::move(s.situation), 0, parent_index, s.action, s.manipulators, g, h, false});
-      const auto candidate = static_cast<NodeIndex>(nodes.size() - 1);
-      Situation& situation = nodes.back().situation;
+      const Situation& situation = s.situation;
+      const auto candidate = static_cast<NodeIndex>(nodes.size());
       const auto [found, inserted] = index.insert(situation.hash(), candidate, [&](NodeIndex n) {
-        return nodes[n].closed ? nodes[n].check_hash == situation.check_hash() : nodes[n].situation == situation;
+        const Node& known = nodes[n];
+        if (known.closed()) return known.hash == situation.hash() && known.check_hash == situation.check_hash();
+        return situations[known.situation] == situation;
       });
       if (!inserted) {
         Node& known = nodes[found];
@@ -152,24 +188,32 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
           known.parent = parent_index;
           known.action = s.action;
           known.manipulators = s.manipulators;
-          if (known.closed) {  // to be expanded again: it needs its ids back
-            known.closed = false;
-            known.situation = std::move(situation);
-            memory += ids_bytes(known);
+          if (known.closed()) {  // to be expanded again: it needs its ids back
+            ids_memory += ids_bytes(situation);
+            known.situation = situations.add(std::move(s.situation));
             ++stats.reopened;
           }
           open.push(OpenEntry{g + w * known.h, known.h, seq++, found});
         } else {
           ++stats.duplicates;
         }
-        nodes.pop_back();
         continue;
       }
-      memory += node_bytes(nodes.back());
+      Node node;
+      node.hash = situation.hash();
+      node.check_hash = situation.check_hash();
+      node.g = g;
+      node.action = s.action;
+      node.parent = parent_index;
+      node.h = h;
+      node.manipulators = s.manipulators;
+      ids_memory += ids_bytes(situation);
+      node.situation = situations.add(std::move(s.situation));
+      nodes.push_back(Node(node));
       stats.best_estimate = std::min(stats.best_estimate, h);
       open.push(OpenEntry{g + w * h, h, seq++, candidate});
     }
-    peak_memory = std::max(peak_memory, memory + index.memory_bytes());
+    peak_memory = std::max(peak_memory, memory());
     if (peak_memory > limits.max_memory_bytes) return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
   }
   return finish(SearchStatus::kNoPlan, StopReason::kNone);

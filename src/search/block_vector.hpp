@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/heap_tuning.hpp"
+
 namespace fabplan::search {
 
 template <class T>
@@ -33,6 +35,7 @@ class BlockVector {
     if (size_ == capacity_) {
       const std::size_t n = block_size(blocks_.size());
       blocks_.push_back(std::allocator<T>().allocate(n));
+      populate(blocks_.back(), n * sizeof(T));
       capacity_ += n;
     }
     ::new (static_cast<void*>(at(size_))) T(std::move(value));

@@ -1,8 +1,8 @@
 #pragma once
 // The search's index of known situations: open addressing with linear probing
-// over slots that keep each node's hash beside its number, so a probe compares
-// hashes without touching the node, growing moves no situation, and an insert
-// allocates nothing. Nodes are never removed.
+// over 8-byte slots that keep 32 bits of each node's hash beside its number, so
+// a probe compares hash bits without touching the node, growing moves no
+// situation, and an insert allocates nothing. Nodes are never removed.
 
 #include <cstdint>
 #include <utility>
@@ -16,19 +16,21 @@ class SituationIndex {
 
   SituationIndex() : slots_(kFirstSize) {}
 
-  // The node already known with this hash for which `same(known)` holds, or
-  // `node` itself, now known (second: true).
+  // The node already known whose high 32 hash bits match and for which
+  // `same(known)` holds, or `node` itself, now known (second: true). `same`
+  // decides: the index has compared only part of the hash.
   template <class Same>
   std::pair<Node, bool> insert(std::uint64_t hash, Node node, Same&& same) {
     if (2 * (size_ + 1) > slots_.size()) grow();
-    for (std::size_t k = slot_of(hash);; k = (k + 1) & (slots_.size() - 1)) {
+    const auto tag = static_cast<std::uint32_t>(hash >> 32);
+    for (std::size_t k = slot_of(tag);; k = (k + 1) & (slots_.size() - 1)) {
       Slot& slot = slots_[k];
       if (slot.node == kEmpty) {
-        slot = Slot{hash, node};
+        slot = Slot{tag, node};
         ++size_;
         return {node, true};
       }
-      if (slot.hash == hash && same(slot.node)) return {slot.node, false};
+      if (slot.tag == tag && same(slot.node)) return {slot.node, false};
     }
   }
 
@@ -39,13 +41,13 @@ class SituationIndex {
   static constexpr Node kEmpty = 0xffffffffu;
   static constexpr std::size_t kFirstSize = 64;  // a power of two
   struct Slot {
-    std::uint64_t hash = 0;
+    std::uint32_t tag = 0;  // the hash's high 32 bits
     Node node = kEmpty;
   };
 
-  // Fibonacci hashing: the high bits of the product pick the slot.
-  [[nodiscard]] std::size_t slot_of(std::uint64_t hash) const {
-    return static_cast<std::size_t>((hash * 0x9e3779b97f4a7c15ull) >> shift_);
+  // Fibonacci hashing of the tag: the high bits of the product pick the slot.
+  [[nodiscard]] std::size_t slot_of(std::uint32_t tag) const {
+    return static_cast<std::size_t>((std::uint64_t{tag} * 0x9e3779b97f4a7c15ull) >> shift_);
   }
   void grow();
 

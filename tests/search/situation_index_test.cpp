@@ -29,7 +29,7 @@ TEST(SituationIndexTest, FindsWhatItHoldsAcrossGrowth) {
     EXPECT_EQ(node, static_cast<SituationIndex::Node>(v));
   }
   EXPECT_EQ(f.index.size(), 5000u);
-  EXPECT_GE(f.index.memory_bytes(), 2 * 5000 * sizeof(std::uint64_t));  // at most half full
+  EXPECT_GE(f.index.memory_bytes(), 2 * 5000 * sizeof(std::uint64_t));  // 8-byte slots, at most half full
   for (int v = 0; v < 5000; v += 7) {
     const auto [node, inserted] = f.add(0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(v + 1), v);
     EXPECT_FALSE(inserted);
@@ -44,7 +44,10 @@ TEST(SituationIndexTest, EqualHashesOfDifferentSituationsAreKeptApart) {
   for (int v = 0; v < 100; ++v) EXPECT_TRUE(f.add(42, v).second);
   EXPECT_EQ(f.add(42, 37).first, 37u);
   EXPECT_FALSE(f.add(42, 37).second);
-  EXPECT_TRUE(f.add(43, 37).second);  // another hash is another situation, whatever `same` would say
+  // Hashes that differ in their high 32 bits are other situations, whatever `same` would say;
+  // below them `same` decides.
+  EXPECT_TRUE(f.add(42 + (std::uint64_t{1} << 32), 37).second);
+  EXPECT_FALSE(f.add(43, 37).second);
   EXPECT_EQ(f.index.size(), 101u);
 }
 
