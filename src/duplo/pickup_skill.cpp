@@ -11,6 +11,7 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
   const DuploWorld& world = *context_->world;
   const bool hints = context_->hints && context_->gripper_count() == 1;
   if (hints && !world.held_parts().empty()) return;  // the only gripper is busy
+  know_goal_cells();
   // With the hint, parts lying on the goal's site are cleared first: they must
   // move anyway, and nothing on the site can be finished while they lie there.
   std::vector<ProcessAction> clearing;
@@ -97,13 +98,30 @@ void PickupSkill::propose_feeder_picks(bool hints, std::vector<ProcessAction>& o
   }
 }
 
+void PickupSkill::know_goal_cells() const {
+  const DuploWorld& world = *context_->world;
+  if (goal_cells_.size() != world.part_count()) {
+    goal_cells_.assign(world.part_count(), GoalCells{});
+    for (PartIndex q = 1; q < static_cast<PartIndex>(world.part_count()); ++q) {
+      if (!context_->parts->parts[q].goal_pose) continue;
+      GoalCells& g = goal_cells_[static_cast<std::size_t>(q)];
+      g.box = context_->parts->goal_box(q);
+      g.in_grid = world.grid().contains(g.box);
+      g.on_plate = world.on_plate_studs(g.box);
+    }
+  }
+}
+
 bool PickupSkill::goal_cells_may_fit(PartIndex p) const {
   const DuploWorld& world = *context_->world;
   const DuploPart& part = context_->parts->parts[static_cast<std::size_t>(p)];
   if (!part.goal_pose || *part.goal_pose == world.pose(p)) return false;  // nowhere to go, or already there
-  const Box goal = box_of(*part.shape, *part.goal_pose);
+  const GoalCells& goal = goal_cells_[static_cast<std::size_t>(p)];       // propose knows them
   // Where p itself stands in those cells or under them, only lifting it out tells.
-  return world.box(p).overlaps_footprint(goal) || place_cells_fit(world, goal);
+  if (world.box(p).overlaps_footprint(goal.box)) return true;
+  // place_cells_fit, cheapest question first: most goals wait for what they plug onto.
+  if (!goal.on_plate && !world.any_part_below(goal.box)) return false;
+  return goal.in_grid && !world.grid().any_at_or_above(goal.box, goal.box.level);
 }
 
 bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) const {

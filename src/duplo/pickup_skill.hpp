@@ -35,8 +35,17 @@ class PickupSkill final : public SkillModule {
   // Picks from feeders: no grid checks, the part is presented clear of everything.
   void propose_feeder_picks(bool hints, std::vector<ProcessAction>& out) const;
 
+  // What goal_cells_may_fit knows of a part's goal from the problem alone.
+  struct GoalCells {
+    Box box;
+    bool in_grid = false;   // inside the grid's window
+    bool on_plate = false;  // plugs into plate studs
+  };
+  void know_goal_cells() const;  // fills goal_cells_ once
+
   const DuploContext* context_;
   const DeadlockPredictor* veto_;
+  mutable std::vector<GoalCells> goal_cells_;        // by part, filled on first use (parts with a goal)
   mutable std::vector<PartIndex> lifted_;            // scratch
   mutable std::vector<PartIndex> first_in_feeders_;  // scratch
 };

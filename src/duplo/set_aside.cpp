@@ -59,7 +59,15 @@ bool SetAside::in_the_way(const DuploWorld& world, PartIndex p) const {
 }
 
 bool SetAside::maybe_in_the_way(const DuploWorld& world, PartIndex p) const {
-  return world.state(p) == PartState::kStanding && !world.built(p) && touches(keep_out_, parts_->plate, world.box(p));
+  if (world.state(p) != PartState::kStanding || world.built(p)) return false;
+  // The part's cells on the plate, counted in the summed-area table (asked for every part).
+  const Plate& plate = parts_->plate;
+  const Box& b = world.box(p);
+  const int i0 = std::max(0, b.i);
+  const int j0 = std::max(0, b.j);
+  const int i1 = std::min(plate.nx, b.i + b.ex);
+  const int j1 = std::min(plate.nz, b.j + b.ez);
+  return i0 < i1 && j0 < j1 && keep_out_count(i0, j0, i1 - i0, j1 - j0) > 0;
 }
 
 void SetAside::places(const DuploWorld& world, PartIndex p, int count, std::vector<GridPose>& out) const {
