@@ -56,7 +56,12 @@ int run_simulate(const SimulateArgs& a) {
          << std::setprecision(3) << e.makespan / e.cycle_time << " of the cycle time).\n";
   }
   text << "Issues: " << e.issues.size() << ".\n";
-  if (!a.json_path.empty()) write_json(a.json_path, sim::timeline_to_json(simulation, cell, a.plan, a.cell_file));
+  if (!a.json_path.empty()) {
+    nlohmann::json timeline = sim::timeline_to_json(simulation, cell, a.plan, a.cell_file);
+    // Beside --plan-out it is that plan's timeline, numbered as it is.
+    if (!a.plan_out.empty()) sim::number_as_scheduled(timeline, simulation, a.plan_out);
+    write_json(a.json_path, timeline);
+  }
   if (!a.plan_out.empty()) {
     sim::add_schedule(plan, simulation, cell);
     write_json(a.plan_out, plan);

@@ -295,6 +295,24 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   return out;
 }
 
+void number_as_scheduled(json& timeline, const Simulation& sim, const std::string& plan_file) {
+  timeline["plan_file"] = plan_file;
+  const std::vector<std::size_t>& order = sim.execution.order;
+  if (order.size() != sim.jobs.size()) return;  // add_schedule kept the plan's order and numbers
+  std::map<long long, long long> scheduled;     // plan index -> index in the scheduled plan
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    scheduled[sim.jobs[order[n]].index] = static_cast<long long>(n) + 1;
+  }
+  auto renumber = [&](json& value) {
+    const auto it = scheduled.find(value.get<long long>());
+    if (it != scheduled.end()) value = it->second;
+  };
+  for (json& step : timeline.at("steps")) renumber(step.at("index"));
+  for (json& issue : timeline.at("issues")) {
+    if (issue.at("step").get<long long>() != 0) renumber(issue.at("step"));
+  }
+}
+
 void add_schedule(json& plan, const Simulation& sim, const cell::CellDescription& cell) {
   json& steps = plan.at("steps");
   json manipulators = json::array();

@@ -34,4 +34,10 @@ struct Simulation {
 // manipulators that run it (the cell's, reassigned steps included).
 void add_schedule(nlohmann::json& plan, const Simulation& simulation, const cell::CellDescription& cell);
 
+// The timeline for the plan add_schedule wrote to `plan_file`: that plan lists
+// its steps in the schedule's order and numbers them again from 1, so the
+// timeline's steps and issues take the same numbers (the viewer pairs steps by
+// number).
+void number_as_scheduled(nlohmann::json& timeline, const Simulation& simulation, const std::string& plan_file);
+
 }  // namespace fabplan::sim

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -806,10 +807,12 @@ TEST_F(Cli, SimulateHouseWritesATimelineWhoseJointsReachThePlacedBricks) {
 }
 
 // Two robots in parallel: the schedule may take up commuting steps ahead of the plan's order;
-// the plan it writes, in execution order, is still valid for both checkers.
+// the plan it writes, in execution order, is still valid for both checkers, and the timeline
+// written beside it numbers its steps as that plan does (the viewer pairs them by number).
 TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
   ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
-  const Result r = fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json"});
+  const Result r =
+      fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json", "--json", "timeline.json"});
   EXPECT_EQ(r.status, kExitSolved) << show(r);  // no collision, no step out of reach
   EXPECT_NE(r.out.find("Makespan: "), std::string::npos) << show(r);
   const json plan = read_json("plan2.json");
@@ -824,6 +827,23 @@ TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
     robots.insert(step["manipulators"][0].get<std::string>());
   }
   EXPECT_EQ(robots.size(), 2u);
+  const json original = read_json("plan.json");
+  const json timeline = read_json("timeline.json");
+  EXPECT_EQ(timeline["plan_file"], "plan2.json");
+  std::map<long long, json> timed;
+  for (const json& s : timeline["steps"]) timed[s["index"].get<long long>()] = s;
+  int moved = 0;
+  for (std::size_t k = 0; k < plan["steps"].size(); ++k) {
+    const json& step = plan["steps"][k];
+    ASSERT_TRUE(timed.count(step["index"].get<long long>())) << k;
+    const json& t = timed[step["index"].get<long long>()];
+    EXPECT_EQ(t["robot"], step["manipulators"][0]) << k;
+    EXPECT_EQ(t["action"], step["action"]) << k;
+    EXPECT_DOUBLE_EQ(t["start_s"].get<double>(), step["start_s"].get<double>()) << k;
+    EXPECT_DOUBLE_EQ(t["end_s"].get<double>(), step["end_s"].get<double>()) << k;
+    moved += step["parts"] != original["steps"][k]["parts"] || step["action"] != original["steps"][k]["action"];
+  }
+  EXPECT_GT(moved, 0) << "the schedule kept the plan's order: nothing here is renumbered";
   const Result v = fabplan({"validate", "@house.ldr", "@house-scene.ldr", path("plan2.json")});
   EXPECT_EQ(v.status, kExitSolved) << show(v);
   if (python_validator_available()) {
