@@ -10,16 +10,19 @@
 #include <vector>
 
 #include "cell/clearance.hpp"
+#include "cell/schedule_results.hpp"
+#include "cell/step_conflicts.hpp"
 #include "cell/step_motion.hpp"
 
 namespace fabplan::cell {
 namespace {
 
-using detail::append_track;
 using detail::Clearance;
-using detail::hold_until;
+using detail::complete_execution;
 using detail::kStartOpening;
+using detail::RobotsAtTheEnd;
 using detail::Runner;
+using detail::StepConflicts;
 using detail::StepMotion;
 using robot::Joints;
 
@@ -64,49 +67,11 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     units.push_back({k, paired ? 2u : 1u});
     k += paired ? 1 : 0;
   }
-  // Two steps commute unless one's tool, on its way down to the contact and at it, meets the
-  // other's parts, or their parts stand one above the other.
-  std::vector<std::vector<Eigen::AlignedBox3d>> sweep(jobs.size());  // tool boxes at contact, up to the sky
-  std::vector<std::vector<Eigen::AlignedBox3d>> parts(jobs.size());  // the parts it lifts or sets down
-  std::vector<std::vector<Box>> parts_at_contact(jobs.size());
-  // Job k's parts (in P) where contact candidate c has them.
-  auto at_contact = [&](std::size_t k, std::size_t c, std::vector<Box>& out_boxes) {
-    for (const Box& b : jobs[k].held[c]) out_boxes.push_back(Box{jobs[k].tcp_candidates[c] * b.pose, b.half});
-  };
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const Job& job = jobs[k];
-    for (std::size_t c = 0; c < job.tcp_candidates.size(); ++c) {
-      std::vector<Box> tool;
-      gripper_boxes(cell.grippers[job.robot], job.tcp_candidates[c], job.grip_width + options.pre_open, tool);
-      at_contact(k, c, tool);
-      for (const Box& b : tool) {
-        Eigen::AlignedBox3d e = bounds(b);
-        e.max().z() = std::numeric_limits<double>::infinity();
-        sweep[k].push_back(e);
-      }
-    }
-    if (job.tcp_candidates.empty()) continue;
-    at_contact(k, 0, parts_at_contact[k]);
-    for (const Box& b : parts_at_contact[k]) parts[k].push_back(bounds(b));
-  }
-  auto meet = [](const std::vector<Eigen::AlignedBox3d>& a, const std::vector<Eigen::AlignedBox3d>& b, bool column) {
-    for (const auto& x : a) {
-      for (const auto& y : b) {
-        if (column ? Eigen::AlignedBox2d(x.min().head<2>(), x.max().head<2>())
-                         .intersects(Eigen::AlignedBox2d(y.min().head<2>(), y.max().head<2>()))
-                   : x.intersects(y))
-          return true;
-      }
-    }
-    return false;
-  };
-  auto conflict = [&](std::size_t a, std::size_t b) {
-    return meet(sweep[a], parts[b], false) || meet(sweep[b], parts[a], false) || meet(parts[a], parts[b], true);
-  };
+  const StepConflicts conflicts(cell, jobs, options);
   auto depends = [&](const Unit& later, const Unit& earlier) {
     for (std::size_t b = later.first; b < later.first + later.count; ++b) {
       for (std::size_t a = earlier.first; a < earlier.first + earlier.count; ++a) {
-        if (jobs[b].pick_job == static_cast<int>(a) || conflict(a, b)) return true;
+        if (jobs[b].pick_job == static_cast<int>(a) || conflicts.conflict(a, b)) return true;
       }
     }
     return false;
@@ -157,7 +122,7 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     for (std::size_t u : pending) {
       for (std::size_t b = units[u].first; b < units[u].first + units[u].count; ++b) {
         if (jobs[b].action != "place" || b == own || jobs[b].pick_job == static_cast<int>(next)) continue;
-        if (meet(rest.box_bounds, sweep[b], false)) return false;
+        if (conflicts.in_tool_column(rest.box_bounds, b)) return false;
         for (std::size_t o = 0; o < robots; ++o) {
           if (o == r) continue;
           std::optional<RobotShape>& there = above_place[b][o];
@@ -234,7 +199,8 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     for (std::size_t u = 0; u < jobs.size(); ++u) {
       if (!done[u] || out.robot_of[u] == r) continue;
       others_end = std::max(others_end, out.parallel[u].end);
-      if (motions[u].candidate >= 0 && conflict(u, k)) from = std::max(from, out.parallel[u].grip - m.descend);
+      if (motions[u].candidate >= 0 && conflicts.conflict(u, k))
+        from = std::max(from, out.parallel[u].grip - m.descend);
     }
     for (double start = from; start <= std::max(from + kGiveUp, others_end + kRetry); start += kRetry) {
       if (!clearance.clash(r, m, a.shapes, a.after, start)) return start;
@@ -272,9 +238,10 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       const bool earlier_waiting = k < u.first && !done[k] && jobs[k].action == "pick";
       if (!later_done && !earlier_waiting) continue;
       if (later_done && motions[k].candidate >= 0) {
-        at_contact(k, static_cast<std::size_t>(motions[k].candidate), extra);
+        conflicts.parts_at(k, static_cast<std::size_t>(motions[k].candidate), extra);
       } else if (earlier_waiting) {
-        extra.insert(extra.end(), parts_at_contact[k].begin(), parts_at_contact[k].end());
+        const std::vector<Box>& lying = conflicts.parts_at_first_contact(k);
+        extra.insert(extra.end(), lying.begin(), lying.end());
       }
     }
     return extra;
@@ -351,42 +318,7 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     if (best->second) commit(unit.first + 1, best->robot, *best->second);
     pending.erase(std::find(pending.begin(), pending.end(), best->unit));
   }
-  // Execution order: by start time. Steps that do not commute keep their order.
-  std::stable_sort(out.order.begin(), out.order.end(),
-                   [&](std::size_t a, std::size_t b) { return out.parallel[a].start < out.parallel[b].start; });
-  std::vector<StepMotion> homes;
-  for (std::size_t r = 0; r < robots; ++r) homes.push_back(runner.home(r, q[r], opening[r]));
-  out.makespan = 0;
-  for (std::size_t r = 0; r < robots; ++r) out.makespan = std::max(out.makespan, free[r] + homes[r].duration);
-
-  // One after the other.
-  double t = 0;
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const Job& j = jobs[k];
-    out.sequential.push_back(
-        {j.index, j.action, out.robot_of[k], j.parts, t, t + motions[k].grip, t + motions[k].duration});
-    t += motions[k].duration;
-  }
-  double home_time = 0;
-  for (const StepMotion& h : homes) home_time = std::max(home_time, h.duration);
-  out.cycle_time = t + home_time;
-
-  // Tracks along the parallel schedule, each robot waiting in place between its steps.
-  for (std::size_t r = 0; r < robots; ++r) {
-    Track track;
-    track.robot = r;
-    track.t.push_back(0);
-    track.q.push_back(cell.robots[r].home);
-    track.opening.push_back(kStartOpening);
-    for (std::size_t k : out.order) {
-      if (out.robot_of[k] != r) continue;
-      hold_until(track, out.parallel[k].start);
-      append_track(track, motions[k], out.parallel[k].start, options.sample_period);
-    }
-    append_track(track, homes[r], free[r], options.sample_period);
-    hold_until(track, out.makespan);
-    out.tracks.push_back(std::move(track));
-  }
+  complete_execution(runner, cell, jobs, motions, RobotsAtTheEnd{q, opening, free}, options, out);
   return out;
 }
 

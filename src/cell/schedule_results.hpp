@@ -1,0 +1,29 @@
+#pragma once
+// Internal to the execution of a plan (cell/execution.cpp): once every step has
+// its robot, motion and start, what the execution reports: the order steps
+// start in, the makespan (each robot then goes home), the same steps one after
+// the other with the cycle time, and each robot's sampled track.
+
+#include <cstddef>
+#include <vector>
+
+#include "cell/cell_file.hpp"
+#include "cell/execution.hpp"
+#include "cell/step_motion.hpp"
+
+namespace fabplan::cell::detail {
+
+// The robots' state when the last step is scheduled.
+struct RobotsAtTheEnd {
+  std::vector<robot::Joints> q;
+  std::vector<double> opening;
+  std::vector<double> free;  // when each is done with its steps
+};
+
+// Fills out.order (sorted by start), makespan, sequential, cycle_time and tracks from
+// out.parallel, out.robot_of and the steps' motions.
+void complete_execution(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
+                        const std::vector<StepMotion>& motions, const RobotsAtTheEnd& at_end,
+                        const ExecutionOptions& options, Execution& out);
+
+}  // namespace fabplan::cell::detail
