@@ -47,7 +47,7 @@ Eigen::Isometry3d Runner::tcp_of(std::size_t r, const Joints& q) const {
 std::optional<Joints> Runner::solve(std::size_t r, const Eigen::Isometry3d& tcp, const Joints& near) const {
   robot::IkSolutions s;
   robot::inverse(cell_.robots[r].model, flange_for(r, tcp), s);
-  return robot::closest(s, near);
+  return robot::closest_turned(cell_.robots[r].model, s, near);
 }
 
 StepMotion Runner::plan_step(const Job& job, const Joints& q0, double opening0, const std::optional<Joints>& park) {

@@ -367,4 +367,21 @@ std::optional<Joints> closest(const IkSolutions& solutions, const Joints& near) 
   return best;
 }
 
+std::optional<Joints> closest_turned(const RobotModel& model, const IkSolutions& solutions, const Joints& near) {
+  if (model.opw) return closest(solutions, near);  // inverse() lists the turned variants already
+  IkSolutions turned;
+  for (int k = 0; k < solutions.count; ++k) {
+    Joints q = solutions.q[static_cast<std::size_t>(k)];
+    for (std::size_t j = 0; j < kJoints; ++j) {
+      for (double v : {q[j] + 2 * kPi, q[j] - 2 * kPi}) {
+        if (v >= model.joints[j].lower && v <= model.joints[j].upper &&
+            std::abs(v - near[j]) < std::abs(q[j] - near[j]))
+          q[j] = v;
+      }
+    }
+    turned.add(q);
+  }
+  return closest(turned, near);
+}
+
 }  // namespace fabplan::robot

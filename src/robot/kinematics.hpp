@@ -99,6 +99,12 @@ void ur_branches(const UrParameters& p, const Eigen::Isometry3d& flange_pose, Ik
 
 // The solution closest to `near` (max joint difference), if any.
 [[nodiscard]] std::optional<Joints> closest(const IkSolutions& solutions, const Joints& near);
+// The same, with each joint of each solution first turned by 2 pi where its
+// range holds that and it comes nearer: the UR arms' solutions are listed in
+// (-pi, pi] only, and a wrist at 3 rad should not turn back through 0 to reach
+// -3 rad when 3.28 rad is the same pose.
+[[nodiscard]] std::optional<Joints> closest_turned(const RobotModel& model, const IkSolutions& solutions,
+                                                   const Joints& near);
 [[nodiscard]] double max_joint_distance(const Joints& a, const Joints& b);
 
 }  // namespace fabplan::robot

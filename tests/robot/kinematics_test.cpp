@@ -193,6 +193,42 @@ TEST(InverseKinematics, Ur5HasEightDistinctBranchesForAGeneralPose) {
   for (std::size_t k = 0; k < 8; ++k) EXPECT_TRUE(same_pose(forward(m, b.q[k]), pose, 1e-9)) << k;
 }
 
+// A UR5 wrist at 3 rad reaches a pose whose listed solution has it at -3 rad by turning on to
+// 3.28 rad (the same pose, 0.28 rad away), not back through 0; the KUKA arms list their turned
+// variants already, so nothing changes for them.
+TEST(InverseKinematics, ClosestTurnedKeepsTheWristTurningOn) {
+  const RobotModel ur = model("ur5");
+  const Joints near{0.3, -1.2, 1.1, 0.4, 0.7, 3.0};
+  Joints target = near;
+  target[5] = -3.0;
+  IkSolutions s;
+  inverse(ur, forward(ur, target), s);
+  ASSERT_GT(s.count, 0);
+  const auto plain = closest(s, near);
+  const auto turned = closest_turned(ur, s, near);
+  ASSERT_TRUE(plain && turned);
+  EXPECT_NEAR((*turned)[5], -3.0 + 2 * kPi, 1e-6);
+  EXPECT_LT(max_joint_distance(*turned, near), 0.3);
+  EXPECT_GT(max_joint_distance(*plain, near), 0.3);  // what closest alone would have done
+  EXPECT_TRUE(same_pose(forward(ur, *turned), forward(ur, target), 1e-9));
+  EXPECT_TRUE(ur.within_limits(*turned));
+
+  const RobotModel kr = model("kr6_r900_sixx");
+  std::mt19937 rng(9);
+  for (int n = 0; n < 200; ++n) {
+    const Joints a = random_in_limits(kr, rng);
+    const Joints b = random_in_limits(kr, rng);
+    IkSolutions k;
+    inverse(kr, forward(kr, b), k);
+    const auto x = closest(k, a);
+    const auto y = closest_turned(kr, k, a);
+    ASSERT_EQ(x.has_value(), y.has_value());
+    if (x) {
+      EXPECT_DOUBLE_EQ(max_joint_distance(*x, a), max_joint_distance(*y, a)) << n;
+    }
+  }
+}
+
 // Inside the cylinder of radius d4 about the base axis the wrist cannot be put:
 // the shoulder's offset keeps it out.
 TEST(InverseKinematics, Ur5CannotPutItsWristOnItsBaseAxis) {
