@@ -116,16 +116,30 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
            situations.memory_bytes() + ids_memory;
   };
 
-  Node root;
+  // A situation into the pool, for an open node: its slot.
+  auto hold = [&](Situation&& situation) {
+    ids_memory += ids_bytes(situation);
+    return situations.add(std::move(situation));
+  };
+  // A node at the end for a situation met for the first time.
+  auto add_node = [&](Situation&& situation, NodeIndex parent, const ProcessAction& action,
+                      const ManipulatorSet& manipulators, double g, int h) {
+    Node node;
+    node.hash = situation.hash();
+    node.check_hash = situation.check_hash();
+    node.g = g;
+    node.action = action;
+    node.parent = parent;
+    node.h = h;
+    node.manipulators = manipulators;
+    node.situation = hold(std::move(situation));
+    nodes.push_back(Node(node));
+  };
+
   const int root_h = cost(problem.initial);
-  root.h = root_h;
-  root.hash = problem.initial.hash();
-  root.check_hash = problem.initial.check_hash();
-  ids_memory += ids_bytes(problem.initial);
-  root.situation = situations.add(Situation(problem.initial));
   stats.initial_estimate = root_h;
   stats.best_estimate = root_h;
-  nodes.push_back(Node(root));
+  add_node(Situation(problem.initial), kRoot, ProcessAction{}, ManipulatorSet{}, 0, root_h);
   index.insert(nodes[0].hash, 0, [](NodeIndex) { return false; });
   open.push(OpenEntry{w * root_h, root_h, seq++, 0});
 
@@ -189,8 +203,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
           known.action = s.action;
           known.manipulators = s.manipulators;
           if (known.closed()) {  // to be expanded again: it needs its ids back
-            ids_memory += ids_bytes(situation);
-            known.situation = situations.add(std::move(s.situation));
+            known.situation = hold(std::move(s.situation));
             ++stats.reopened;
           }
           open.push(OpenEntry{g + w * known.h, known.h, seq++, found});
@@ -199,17 +212,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
         }
         continue;
       }
-      Node node;
-      node.hash = situation.hash();
-      node.check_hash = situation.check_hash();
-      node.g = g;
-      node.action = s.action;
-      node.parent = parent_index;
-      node.h = h;
-      node.manipulators = s.manipulators;
-      ids_memory += ids_bytes(situation);
-      node.situation = situations.add(std::move(s.situation));
-      nodes.push_back(Node(node));
+      add_node(std::move(s.situation), parent_index, s.action, s.manipulators, g, h);
       stats.best_estimate = std::min(stats.best_estimate, h);
       open.push(OpenEntry{g + w * h, h, seq++, candidate});
     }
