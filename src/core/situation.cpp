@@ -1,8 +1,10 @@
 #include "core/situation.hpp"
 
 #include <algorithm>
-#include <cstring>
-#include <tuple>
+#include <bit>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fabplan {
 
@@ -35,6 +37,21 @@ bool Situation::contains(AttributeId id) const { return std::binary_search(ids_.
 
 Situation Situation::changed(std::span<const AttributeId> removed, std::span<const AttributeId> added,
                              const AttributeTable& table) const {
+  Situation out;
+  change_into(removed, added, table, out);
+  return out;
+}
+
+void Situation::clear() {
+  ids_.clear();
+  hash_ = 0;
+  check_ = 0;
+  occupied_ = 0;
+  occupants_ = {};
+}
+
+void Situation::change_into(std::span<const AttributeId> removed, std::span<const AttributeId> added,
+                            const AttributeTable& table, Situation& out) const {
   // Deltas are a handful of ids: sort copies of them and merge in one pass.
   thread_local std::vector<AttributeId> rem;
   thread_local std::vector<AttributeId> add;
@@ -46,7 +63,7 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
 
   // Copy the runs between the changed ids in blocks: a child differs from
   // its parent in a handful of ids out of hundreds.
-  Situation out;
+  out.ids_.clear();
   out.ids_.reserve(ids_.size() + add.size());
   out.hash_ = hash_;
   out.check_ = check_;
@@ -84,34 +101,52 @@ Situation Situation::changed(std::span<const AttributeId> removed, std::span<con
     out.occupants_ = {};
     for (AttributeId id : out.ids_) out.add_occupied(id, table);
   }
-  return out;
 }
 
 bool id_difference(std::span<const AttributeId> from, std::span<const AttributeId> to, std::size_t limit,
                    std::vector<AttributeId>& removed, std::vector<AttributeId>& added) {
   removed.clear();
   added.clear();
-  auto f = from.begin();
-  auto t = to.begin();
-  while (f != from.end() && t != to.end()) {
-    // Equal runs in blocks of 64 ids (memcmp is vectorised), then id by id.
-    constexpr std::ptrdiff_t kBlock = 64;
-    while (from.end() - f >= kBlock && to.end() - t >= kBlock &&
-           std::memcmp(&*f, &*t, kBlock * sizeof(AttributeId)) == 0) {
-      f += kBlock;
-      t += kBlock;
-    }
-    std::tie(f, t) = std::mismatch(f, from.end(), t, to.end());
-    if (f == from.end() || t == to.end()) break;
+  const AttributeId* f = from.data();
+  const AttributeId* const f_end = f + from.size();
+  const AttributeId* t = to.data();
+  const AttributeId* const t_end = t + to.size();
+  // One merge pass. Situations hold a few dozen ids and neighbours differ in a
+  // handful, so the equal runs are skipped four ids per compare.
+  const auto step = [&] {
     if (*f < *t) {
       removed.push_back(*f++);
     } else {
       added.push_back(*t++);
     }
-    if (removed.size() + added.size() > limit) return false;
+    return removed.size() + added.size() <= limit;
+  };
+#if defined(__SSE2__)
+  while (f_end - f >= 4 && t_end - t >= 4) {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(f));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t));
+    const auto equal = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi32(a, b)));
+    if (equal == 0xffffu) {
+      f += 4;
+      t += 4;
+      continue;
+    }
+    const int same = std::countr_one(equal) / 4;  // ids equal before the first that differs
+    f += same;
+    t += same;
+    if (!step()) return false;
   }
-  removed.insert(removed.end(), f, from.end());
-  added.insert(added.end(), t, to.end());
+#endif
+  while (f != f_end && t != t_end) {
+    if (*f == *t) {
+      ++f;
+      ++t;
+    } else if (!step()) {
+      return false;
+    }
+  }
+  if (f != f_end) removed.insert(removed.end(), f, f_end);
+  if (t != t_end) added.insert(added.end(), t, t_end);
   return removed.size() + added.size() <= limit;
 }
 

@@ -31,6 +31,13 @@ class Situation {
   // attribute or adding a present one is a no-op for that attribute.
   [[nodiscard]] Situation changed(std::span<const AttributeId> removed, std::span<const AttributeId> added,
                                   const AttributeTable& table) const;
+  // The same into `out` (not this one), reusing its storage: the search makes a child per
+  // successor, and buffers that go round spare it an allocation each.
+  void change_into(std::span<const AttributeId> removed, std::span<const AttributeId> added,
+                   const AttributeTable& table, Situation& out) const;
+  // No attributes, the storage kept for a later change_into.
+  void clear();
+  [[nodiscard]] std::size_t capacity() const { return ids_.capacity(); }
 
   friend bool operator==(const Situation& a, const Situation& b) { return a.hash_ == b.hash_ && a.ids_ == b.ids_; }
 
@@ -59,8 +66,7 @@ void copy_ids(std::span<const AttributeId> from, std::vector<AttributeId>& to);
 
 // The ids in `from` and not in `to` (removed) and the other way (added), for
 // sorted id lists; stops early and returns false when there are more than
-// `limit` in all. Neighbouring situations share long runs of ids, which are
-// skipped in blocks.
+// `limit` in all (the lists are then unspecified).
 bool id_difference(std::span<const AttributeId> from, std::span<const AttributeId> to, std::size_t limit,
                    std::vector<AttributeId>& removed, std::vector<AttributeId>& added);
 

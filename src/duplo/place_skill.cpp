@@ -20,7 +20,7 @@ ProcessAction place_action(const DuploWorld& world, PartIndex p, const GridPose&
 
 void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& out) const {
   const DuploWorld& world = *context_->world;
-  std::vector<GridPose> targets;
+  std::vector<GridPose>& targets = targets_;
   for (PartIndex p : world.held_parts()) {
     if (world.carried(p).size() > 1) {
       propose_set(p, out);
@@ -78,7 +78,7 @@ bool PlaceSkill::apply(const ProcessAction& action, const ManipulatorSet& manipu
   // Each part of the set plugs onto what stands under it; the set's own
   // placements stay as they are.
   const GridPose target = target_of(action);
-  std::vector<PartIndex> below;
+  std::vector<PartIndex>& below = below_;
   for (PartIndex m : world.carried(p)) {
     const GridPose pose = carried_pose(world, p, m, target);
     const Box box = box_of(*world.parts().parts[m].shape, pose);

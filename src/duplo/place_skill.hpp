@@ -4,6 +4,8 @@
 // lands on at once (the executionally equivalent attributes are established
 // together, whatever they are).
 
+#include <vector>
+
 #include "core/modules.hpp"
 #include "duplo/duplo_context.hpp"
 
@@ -26,6 +28,9 @@ class PlaceSkill final : public SkillModule {
   void propose_set(PartIndex h, std::vector<ProcessAction>& out) const;
 
   const DuploContext* context_;
+  // Scratch kept between calls: the search calls these once per situation.
+  mutable std::vector<GridPose> targets_;
+  mutable std::vector<PartIndex> below_;
 };
 
 }  // namespace fabplan::duplo

@@ -37,30 +37,38 @@ struct Node {
 };
 
 // Situations of open nodes, in slots that never move and are used again once
-// their node is closed.
+// their node is closed. A slot used again gives its storage back in `s`, for
+// the next successor: situations go round without an allocation each.
 class OpenSituations {
  public:
-  std::uint32_t add(Situation&& s) {
+  std::uint32_t add(Situation& s) {
     if (free_.empty()) {
       slots_.push_back(std::move(s));
       return static_cast<std::uint32_t>(slots_.size() - 1);
     }
     const std::uint32_t slot = free_.back();
     free_.pop_back();
-    slots_[slot] = std::move(s);
+    kept_bytes_ -= ids_bytes(slots_[slot].capacity());
+    std::swap(slots_[slot], s);
     return slot;
   }
-  // Empties the slot (its ids go back) for a later add.
+  // Empties the slot, keeping its storage, for a later add.
   void release(std::uint32_t slot) {
-    slots_[slot] = Situation{};
+    slots_[slot].clear();
+    kept_bytes_ += ids_bytes(slots_[slot].capacity());
     free_.push_back(slot);
   }
   Situation& operator[](std::uint32_t slot) { return slots_[slot]; }
-  [[nodiscard]] std::size_t memory_bytes() const { return slots_.size() * (sizeof(Situation) + sizeof(std::uint32_t)); }
+  // The slots, and the storage that free slots keep.
+  [[nodiscard]] std::size_t memory_bytes() const {
+    return slots_.size() * (sizeof(Situation) + sizeof(std::uint32_t)) + kept_bytes_;
+  }
 
  private:
+  static std::size_t ids_bytes(std::size_t ids) { return ids * sizeof(AttributeId); }
   BlockVector<Situation> slots_;
   std::vector<std::uint32_t> free_;
+  std::size_t kept_bytes_ = 0;
 };
 
 struct OpenEntry {
@@ -117,12 +125,12 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   };
 
   // A situation into the pool, for an open node: its slot.
-  auto hold = [&](Situation&& situation) {
+  auto hold = [&](Situation& situation) {
     ids_memory += ids_bytes(situation);
-    return situations.add(std::move(situation));
+    return situations.add(situation);
   };
   // A node at the end for a situation met for the first time.
-  auto add_node = [&](Situation&& situation, NodeIndex parent, const ProcessAction& action,
+  auto add_node = [&](Situation& situation, NodeIndex parent, const ProcessAction& action,
                       const ManipulatorSet& manipulators, double g, int h) {
     Node node;
     node.hash = situation.hash();
@@ -132,14 +140,15 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     node.parent = parent;
     node.h = h;
     node.manipulators = manipulators;
-    node.situation = hold(std::move(situation));
+    node.situation = hold(situation);
     nodes.push_back(Node(node));
   };
 
   const int root_h = cost(problem.initial);
   stats.initial_estimate = root_h;
   stats.best_estimate = root_h;
-  add_node(Situation(problem.initial), kRoot, ProcessAction{}, ManipulatorSet{}, 0, root_h);
+  Situation root(problem.initial);
+  add_node(root, kRoot, ProcessAction{}, ManipulatorSet{}, 0, root_h);
   index.insert(nodes[0].hash, 0, [](NodeIndex) { return false; });
   open.push(OpenEntry{w * root_h, root_h, seq++, 0});
 
@@ -203,7 +212,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
           known.action = s.action;
           known.manipulators = s.manipulators;
           if (known.closed()) {  // to be expanded again: it needs its ids back
-            known.situation = hold(std::move(s.situation));
+            known.situation = hold(s.situation);
             ++stats.reopened;
           }
           open.push(OpenEntry{g + w * known.h, known.h, seq++, found});
@@ -212,7 +221,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
         }
         continue;
       }
-      add_node(std::move(s.situation), parent_index, s.action, s.manipulators, g, h);
+      add_node(s.situation, parent_index, s.action, s.manipulators, g, h);
       stats.best_estimate = std::min(stats.best_estimate, h);
       open.push(OpenEntry{g + w * h, h, seq++, candidate});
     }

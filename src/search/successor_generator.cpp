@@ -3,6 +3,7 @@
 namespace fabplan::search {
 
 std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector<Successor>& out) {
+  for (Successor& s : out) spare_.push_back(std::move(s.situation));
   out.clear();
   PlanningProblem& p = *problem_;
   p.model->load(situation);
@@ -18,7 +19,12 @@ std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector
       for (const ManipulatorSet& set : sets_) {
         transition_.clear();
         if (!p.skills[s]->apply(action, set, transition_)) continue;
-        Situation child = situation.changed(transition_.removes, transition_.establishes, *p.attributes);
+        Situation child;
+        if (!spare_.empty()) {
+          child = std::move(spare_.back());
+          spare_.pop_back();
+        }
+        situation.change_into(transition_.removes, transition_.establishes, *p.attributes, child);
         bool rejected = false;
         if (use_filters_) {
           for (const SituationFilter* filter : p.filters) {
@@ -30,6 +36,7 @@ std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector
         }
         if (rejected) {
           ++pruned;
+          spare_.push_back(std::move(child));
           continue;
         }
         out.push_back(Successor{action, set, std::move(child)});

@@ -29,6 +29,7 @@ class SuccessorGenerator {
   std::vector<ProcessAction> actions_;
   std::vector<ManipulatorSet> sets_;
   Transition transition_;
+  std::vector<Situation> spare_;  // storage of earlier successors, for the next children
 };
 
 }  // namespace fabplan::search

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <random>
 #include <set>
 #include <vector>
@@ -196,6 +197,38 @@ TEST_F(SituationTest, OccupiedManipulatorsFollowEveryChange) {
   const Situation far_one = far.changed(std::vector<AttributeId>{far_a, held_a}, {}, table_);
   EXPECT_EQ(far_one.occupied(), std::uint64_t{1} << 40);
   EXPECT_EQ(far_one.changed(std::vector<AttributeId>{far_b}, {}, table_).occupied(), 0u);
+}
+
+// The world and the cost estimate follow the search by these differences: they
+// must be exactly the set differences, and give up past the limit.
+TEST(IdDifference, MatchesTheSetDifferencesAndRespectsTheLimit) {
+  std::mt19937 rng(7);
+  std::vector<AttributeId> removed;
+  std::vector<AttributeId> added;
+  for (int round = 0; round < 2000; ++round) {
+    std::set<AttributeId> a;
+    std::set<AttributeId> b;
+    const int n = static_cast<int>(rng() % 80);
+    for (int k = 0; k < n; ++k) {
+      const AttributeId id = rng() % 120;
+      const unsigned where = rng() % 10;  // mostly shared, as neighbouring situations are
+      if (where < 8 || where == 8) a.insert(id);
+      if (where < 8 || where == 9) b.insert(id);
+    }
+    const std::vector<AttributeId> from(a.begin(), a.end());
+    const std::vector<AttributeId> to(b.begin(), b.end());
+    std::vector<AttributeId> want_removed;
+    std::vector<AttributeId> want_added;
+    std::set_difference(from.begin(), from.end(), to.begin(), to.end(), std::back_inserter(want_removed));
+    std::set_difference(to.begin(), to.end(), from.begin(), from.end(), std::back_inserter(want_added));
+    const std::size_t limit = rng() % 12;
+    const bool within = want_removed.size() + want_added.size() <= limit;
+    ASSERT_EQ(id_difference(from, to, limit, removed, added), within) << "round " << round;
+    if (within) {
+      EXPECT_EQ(removed, want_removed) << "round " << round;
+      EXPECT_EQ(added, want_added) << "round " << round;
+    }
+  }
 }
 
 }  // namespace
