@@ -1,6 +1,7 @@
 #include "duplo/occupancy.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace fabplan::duplo {
 namespace {
@@ -14,6 +15,20 @@ std::uint64_t word_bits(int from, int to, int word) {
   const std::uint64_t ones = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1);
   return ones << (lo - word * 64);
 }
+
+// Per level: the bits of that level and all above it (the rules' most frequent question).
+struct LevelMask {
+  std::uint64_t lo = 0, hi = 0;
+};
+constexpr std::array<LevelMask, kMaxLevels> at_or_above_masks() {
+  std::array<LevelMask, kMaxLevels> out{};
+  for (int l = 0; l < kMaxLevels; ++l) {
+    out[static_cast<std::size_t>(l)] = {l < 64 ? ~std::uint64_t{0} << l : 0,
+                                        l < 64 ? ~std::uint64_t{0} : ~std::uint64_t{0} << (l - 64)};
+  }
+  return out;
+}
+constexpr std::array<LevelMask, kMaxLevels> kAtOrAbove = at_or_above_masks();
 
 }  // namespace
 
@@ -87,8 +102,10 @@ void OccupancyGrid::remove(const Box& b) {
 }
 
 bool OccupancyGrid::rect_any_at_or_above(int i0, int j0, int ex, int ez, int level) const {
-  const std::uint64_t lo = word_bits(level, kMaxLevels, 0);
-  const std::uint64_t hi = word_bits(level, kMaxLevels, 1);
+  if (level >= kMaxLevels) return false;
+  const LevelMask& at_or_above = kAtOrAbove[static_cast<std::size_t>(std::max(level, 0))];
+  const std::uint64_t lo = at_or_above.lo;
+  const std::uint64_t hi = at_or_above.hi;
   if (((used_.lo & lo) | (used_.hi & hi)) == 0) return false;  // nothing that high anywhere
   // Cells outside the grid hold nothing: clip the rectangle.
   const int ia = std::max(i0, i0_);

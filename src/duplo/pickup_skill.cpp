@@ -29,7 +29,9 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     if (hints && !maybe_in_the_way && !goal_cells_may_fit(p)) continue;
     std::optional<ProcessAction> aside;
     bool proposed = false;
-    for (int local = 0; local < grasps; ++local) {
+    // One grasp that gets the part to its goal is enough (hints): every such grasp
+    // leads to the same situation once the part is placed.
+    for (int local = 0; local < grasps && !proposed; ++local) {
       // Without hints, multi grasp offers every part with what comes up with
       // it; the hints only ever pick parts that can go straight to their goal.
       const auto axis = context_->multi_grasp && !hints
@@ -44,9 +46,6 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
         out.push_back(a);
         continue;
       }
-      // One grasp that gets the part to its goal is enough: every such grasp
-      // leads to the same situation once the part is placed.
-      if (proposed) continue;
       if (can_go_to_goal_after_lifting(p, local)) {
         (in_the_way ? clearing : out).push_back(a);
         proposed = true;
