@@ -194,9 +194,6 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
 
     for (Successor& s : successors) {
       ++stats.generated;
-      const int h = cost(s.situation);
-      const double weight = config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
-      const double g = parent_g + weight;
       const Situation& situation = s.situation;
       const auto candidate = static_cast<NodeIndex>(nodes.size());
       const auto [found, inserted] = index.insert(situation.hash(), candidate, [&](NodeIndex n) {
@@ -204,6 +201,10 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
         if (known.closed()) return known.hash == situation.hash() && known.check_hash == situation.check_hash();
         return situations[known.situation] == situation;
       });
+      // A situation met before has its estimate already: it depends on the situation alone.
+      const int h = inserted ? cost(situation) : nodes[found].h;
+      const double weight = config.paper_edge_weights ? std::max(1, parent_h - h) : 1.0;
+      const double g = parent_g + weight;
       if (!inserted) {
         Node& known = nodes[found];
         if (g < known.g) {
