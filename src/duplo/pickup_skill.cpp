@@ -1,6 +1,7 @@
 #include "duplo/pickup_skill.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "duplo/grip_rules.hpp"
@@ -32,6 +33,10 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     // One grasp that gets the part to its goal is enough (hints): every such grasp
     // leads to the same situation once the part is placed.
     for (int local = 0; local < grasps && !proposed; ++local) {
+      // The hints ask first whether the part could go to its goal (the rarer yes), then
+      // whether the fingers get at it where it lies.
+      const bool to_goal = hints && can_go_to_goal_after_lifting(p, local);
+      if (hints && !to_goal && !(maybe_in_the_way && !aside)) continue;
       // Without hints, multi grasp offers every part with what comes up with
       // it; the hints only ever pick parts that can go straight to their goal.
       const auto axis = context_->multi_grasp && !hints
@@ -44,12 +49,10 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
       a.args = {p, local, *axis, 0, 0, 0};
       if (!hints) {
         out.push_back(a);
-        continue;
-      }
-      if (can_go_to_goal_after_lifting(p, local)) {
+      } else if (to_goal) {
         (in_the_way ? clearing : out).push_back(a);
         proposed = true;
-      } else if (maybe_in_the_way && !aside) {
+      } else {
         aside = a;
       }
     }
@@ -105,6 +108,11 @@ void PickupSkill::know_goal_cells() const {
       if (!context_->parts->parts[q].goal_pose) continue;
       GoalCells& g = goal_cells_[static_cast<std::size_t>(q)];
       g.box = context_->parts->goal_box(q);
+      // The housing is centred on the grip: half its length from the box's centre, and a cell for rounding.
+      const FingerGeometry& f = context_->fingers;
+      const double half_cells = std::max(f.body_along_mm, f.body_across_mm) / 2 / (kLduPerStud * kMillimetresPerLdu);
+      const int grow = static_cast<int>(std::ceil(half_cells)) + 1 + f.strip_cells;
+      g.reach = Box{g.box.i - grow, g.box.j - grow, g.box.ex + 2 * grow, g.box.ez + 2 * grow, 0, kMaxLevels};
       g.in_grid = world.grid().contains(g.box);
       g.on_plate = world.on_plate_studs(g.box);
     }
@@ -126,12 +134,13 @@ bool PickupSkill::goal_cells_may_fit(PartIndex p) const {
 bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) const {
   const auto& goal = context_->parts->parts[p].goal_pose;
   if (!goal || *goal == context_->world->pose(p)) return false;  // nowhere to go, or already there
-  // Ask the place rules on the world with p lifted out of its cells.
+  // Ask the place rules on the world with p lifted out of its cells, where they look at them.
   DuploWorld& world = *context_->world;
   const Box box = world.box(p);
-  world.grid().remove(box);
+  const bool in_reach = box.overlaps_footprint(goal_cells_[static_cast<std::size_t>(p)].reach);
+  if (in_reach) world.grid().remove(box);
   const bool fits = place_axis(world, context_->fingers, p, local_axis, *goal).has_value();
-  world.grid().add(box);
+  if (in_reach) world.grid().add(box);
   return fits && !(veto_ && veto_->dooms(p, *goal));
 }
 

@@ -38,6 +38,7 @@ class PickupSkill final : public SkillModule {
   // What goal_cells_may_fit knows of a part's goal from the problem alone.
   struct GoalCells {
     Box box;
+    Box reach;              // the cells the place rules look at there: the box, the finger strips, the housing
     bool in_grid = false;   // inside the grid's window
     bool on_plate = false;  // plugs into plate studs
   };
