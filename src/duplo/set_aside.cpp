@@ -60,9 +60,16 @@ bool SetAside::in_the_way(const DuploWorld& world, PartIndex p) const {
 
 bool SetAside::maybe_in_the_way(const DuploWorld& world, PartIndex p) const {
   if (world.state(p) != PartState::kStanding || world.built(p)) return false;
-  // The part's cells on the plate, counted in the summed-area table (asked for every part).
+  if (world.pose(p) != parts_->parts[static_cast<std::size_t>(p)].scene_pose) return on_keep_out(world.box(p));
+  if (scene_on_keep_out_.size() != world.part_count()) scene_on_keep_out_.assign(world.part_count(), -1);
+  signed char& known = scene_on_keep_out_[static_cast<std::size_t>(p)];
+  if (known < 0) known = on_keep_out(world.box(p)) ? 1 : 0;
+  return known == 1;
+}
+
+bool SetAside::on_keep_out(const Box& b) const {
+  // The part's cells on the plate, counted in the summed-area table.
   const Plate& plate = parts_->plate;
-  const Box& b = world.box(p);
   const int i0 = std::max(0, b.i);
   const int j0 = std::max(0, b.j);
   const int i1 = std::min(plate.nx, b.i + b.ex);

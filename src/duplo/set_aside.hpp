@@ -29,12 +29,17 @@ class SetAside {
   [[nodiscard]] static bool touches(const std::vector<char>& mask, const Plate& plate, const Box& box);
   // Keep-out cells in a rectangle on the plate (summed-area table).
   [[nodiscard]] int keep_out_count(int i0, int j0, int ex, int ez) const;
+  // maybe_in_the_way's answer for a box.
+  [[nodiscard]] bool on_keep_out(const Box& box) const;
 
   const DuploParts* parts_;
   FingerGeometry fingers_;
   std::vector<char> footprint_;            // plate cells under the goal
   std::vector<char> keep_out_;             // ... and its finger strips
   mutable std::vector<int> keep_out_sat_;  // summed-area table of keep_out_, built on first use
+  // Per part, where it lay in the scene: on the keep-out (1), not (0), not yet asked (-1). Most
+  // parts still lie there, and the search asks about every part in every situation.
+  mutable std::vector<signed char> scene_on_keep_out_;
 };
 
 }  // namespace fabplan::duplo
