@@ -79,6 +79,12 @@ bool place_cells_fit(const DuploWorld& world, const Box& box) {
   return world.on_plate_studs(box) || world.any_part_below(box);  // something to plug onto
 }
 
+std::optional<int> place_fingers_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p,
+                                      int local_axis, const GridPose& pose) {
+  const PartShape& shape = *world.parts().parts[p].shape;
+  return free_axis(world.grid(), fingers, shape, box_of(shape, pose), local_axis, pose.rot);
+}
+
 std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p, int local_axis,
                               const GridPose& pose) {
   const PartShape& shape = *world.parts().parts[p].shape;

@@ -33,6 +33,11 @@ namespace fabplan::duplo {
 // are free with nothing above, and it plugs onto the plate or a part.
 [[nodiscard]] bool place_cells_fit(const DuploWorld& world, const Box& box);
 
+// The second half: the scene axis along which the fingers (and housing) fit for
+// part p placed at `pose` with its grasp, for a caller that knows the cells fit.
+[[nodiscard]] std::optional<int> place_fingers_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p,
+                                                    int local_axis, const GridPose& pose);
+
 // The scene axis to place held part p at `pose` with its grasp, or nothing when
 // the cells are taken or covered, nothing holds it up, or the fingers do not fit.
 [[nodiscard]] std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fingers, PartIndex p,

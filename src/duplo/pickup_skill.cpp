@@ -27,7 +27,8 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     const bool in_the_way = maybe_in_the_way && context_->set_aside->in_the_way(world, p);
     // A hint picks a part only for its goal or to move it out of the way: most parts wait
     // for their supports, which is quicker to see than whether the fingers get at them.
-    if (hints && !maybe_in_the_way && !goal_cells_may_fit(p)) continue;
+    const bool may_fit = hints && goal_cells_may_fit(p);
+    if (hints && !maybe_in_the_way && !may_fit) continue;
     std::optional<ProcessAction> aside;
     bool proposed = false;
     // One grasp that gets the part to its goal is enough (hints): every such grasp
@@ -35,7 +36,7 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
     for (int local = 0; local < grasps && !proposed; ++local) {
       // The hints ask first whether the part could go to its goal (the rarer yes), then
       // whether the fingers get at it where it lies.
-      const bool to_goal = hints && can_go_to_goal_after_lifting(p, local);
+      const bool to_goal = may_fit && can_go_to_goal_after_lifting(p, local);
       if (hints && !to_goal && !(maybe_in_the_way && !aside)) continue;
       // Without hints, multi grasp offers every part with what comes up with
       // it; the hints only ever pick parts that can go straight to their goal.
@@ -135,11 +136,15 @@ bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) cons
   const auto& goal = context_->parts->parts[p].goal_pose;
   if (!goal || *goal == context_->world->pose(p)) return false;  // nowhere to go, or already there
   // Ask the place rules on the world with p lifted out of its cells, where they look at them.
+  // The goal's cells fit (goal_cells_may_fit) unless p stands in them: then only the fingers are left to ask.
   DuploWorld& world = *context_->world;
   const Box box = world.box(p);
-  const bool in_reach = box.overlaps_footprint(goal_cells_[static_cast<std::size_t>(p)].reach);
+  const GoalCells& cells = goal_cells_[static_cast<std::size_t>(p)];
+  const bool in_reach = box.overlaps_footprint(cells.reach);
   if (in_reach) world.grid().remove(box);
-  const bool fits = place_axis(world, context_->fingers, p, local_axis, *goal).has_value();
+  const bool fits = box.overlaps_footprint(cells.box)
+                        ? place_axis(world, context_->fingers, p, local_axis, *goal).has_value()
+                        : place_fingers_axis(world, context_->fingers, p, local_axis, *goal).has_value();
   if (in_reach) world.grid().add(box);
   return fits && !(veto_ && veto_->dooms(p, *goal));
 }

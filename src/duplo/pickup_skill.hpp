@@ -28,6 +28,7 @@ class PickupSkill final : public SkillModule {
   // site (its footprint, or beside it where fingers need room). Parts on the
   // footprint are cleared first. Nothing else can change the world while the only gripper holds it,
   // and putting any other part down elsewhere only has to be undone later.
+  // Only for a part whose goal_cells_may_fit.
   [[nodiscard]] bool can_go_to_goal_after_lifting(PartIndex p, int local_axis) const;
   // False when standing part p's goal cells are taken or have nothing to plug onto (so it
   // cannot go there now, whatever the grasp); the cheap first half of the test above.
