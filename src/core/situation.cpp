@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -111,8 +112,8 @@ bool id_difference(std::span<const AttributeId> from, std::span<const AttributeI
   const AttributeId* const f_end = f + from.size();
   const AttributeId* t = to.data();
   const AttributeId* const t_end = t + to.size();
-  // One merge pass. Situations hold a few dozen ids and neighbours differ in a
-  // handful, so the equal runs are skipped four ids per compare.
+  // One merge pass. Neighbours differ in a handful of ids, so the equal runs
+  // are skipped four ids per compare (the house's situations hold about 28).
   const auto step = [&] {
     if (*f < *t) {
       removed.push_back(*f++);
@@ -123,17 +124,24 @@ bool id_difference(std::span<const AttributeId> from, std::span<const AttributeI
   };
 #if defined(__SSE2__)
   while (f_end - f >= 4 && t_end - t >= 4) {
-    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(f));
-    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t));
-    const auto equal = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi32(a, b)));
-    if (equal == 0xffffu) {
-      f += 4;
-      t += 4;
-      continue;
+    // Large situations (hundreds of bricks) share long runs: skip them in blocks of 64 ids.
+    constexpr std::ptrdiff_t kBlock = 64;
+    while (f_end - f >= kBlock && t_end - t >= kBlock && std::memcmp(f, t, kBlock * sizeof(AttributeId)) == 0) {
+      f += kBlock;
+      t += kBlock;
     }
-    const int same = std::countr_one(equal) / 4;  // ids equal before the first that differs
-    f += same;
-    t += same;
+    // Then four ids per compare up to the next difference.
+    bool differs = false;
+    while (!differs && f_end - f >= 4 && t_end - t >= 4) {
+      const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(f));
+      const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t));
+      const auto equal = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi32(a, b)));
+      const int same = equal == 0xffffu ? 4 : std::countr_one(equal) / 4;  // ids equal before the first that differs
+      f += same;
+      t += same;
+      differs = same < 4;
+    }
+    if (!differs) break;
     if (!step()) return false;
   }
 #endif

@@ -208,12 +208,16 @@ TEST(IdDifference, MatchesTheSetDifferencesAndRespectsTheLimit) {
   for (int round = 0; round < 2000; ++round) {
     std::set<AttributeId> a;
     std::set<AttributeId> b;
-    const int n = static_cast<int>(rng() % 80);
+    // A few dozen ids as in the house, up to hundreds as in large structures.
+    const bool large = round % 4 == 0;
+    const int n = static_cast<int>(rng() % (large ? 600 : 80));
     for (int k = 0; k < n; ++k) {
-      const AttributeId id = rng() % 120;
-      const unsigned where = rng() % 10;  // mostly shared, as neighbouring situations are
-      if (where < 8 || where == 8) a.insert(id);
-      if (where < 8 || where == 9) b.insert(id);
+      const AttributeId id = rng() % (large ? 900 : 120);
+      // Mostly in both, as in neighbouring situations; one in `sides` in one of them only.
+      const unsigned sides = large ? 100 : 10;
+      const unsigned where = rng() % sides;
+      if (where != sides - 1) a.insert(id);
+      if (where != sides - 2) b.insert(id);
     }
     const std::vector<AttributeId> from(a.begin(), a.end());
     const std::vector<AttributeId> to(b.begin(), b.end());
