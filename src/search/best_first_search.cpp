@@ -36,6 +36,10 @@ struct Node {
   [[nodiscard]] bool closed() const { return situation == kNoSituation; }
 };
 
+// The bytes of a situation's ids, and of the storage it holds for them.
+std::size_t ids_bytes(const Situation& s) { return s.size() * sizeof(AttributeId); }
+std::size_t storage_bytes(const Situation& s) { return s.capacity() * sizeof(AttributeId); }
+
 // Situations of open nodes, in slots that never move and are used again once
 // their node is closed. A slot used again gives its storage back in `s`, for
 // the next successor: situations go round without an allocation each.
@@ -48,14 +52,14 @@ class OpenSituations {
     }
     const std::uint32_t slot = free_.back();
     free_.pop_back();
-    kept_bytes_ -= ids_bytes(slots_[slot].capacity());
+    kept_bytes_ -= storage_bytes(slots_[slot]);
     std::swap(slots_[slot], s);
     return slot;
   }
   // Empties the slot, keeping its storage, for a later add.
   void release(std::uint32_t slot) {
     slots_[slot].clear();
-    kept_bytes_ += ids_bytes(slots_[slot].capacity());
+    kept_bytes_ += storage_bytes(slots_[slot]);
     free_.push_back(slot);
   }
   Situation& operator[](std::uint32_t slot) { return slots_[slot]; }
@@ -65,7 +69,6 @@ class OpenSituations {
   }
 
  private:
-  static std::size_t ids_bytes(std::size_t ids) { return ids * sizeof(AttributeId); }
   BlockVector<Situation> slots_;
   std::vector<std::uint32_t> free_;
   std::size_t kept_bytes_ = 0;
@@ -85,8 +88,6 @@ struct OpenOrder {
     return a.seq < b.seq;
   }
 };
-
-std::size_t ids_bytes(const Situation& s) { return s.size() * sizeof(AttributeId); }
 
 }  // namespace
 
