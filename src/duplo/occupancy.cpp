@@ -7,7 +7,7 @@ namespace fabplan::duplo {
 namespace {
 
 // Bits [from, to) of a 128-bit mask split into two words.
-std::uint64_t word_bits(int from, int to, int word) {
+constexpr std::uint64_t word_bits(int from, int to, int word) {
   const int lo = std::max(from, word * 64);
   const int hi = std::min(to, word * 64 + 64);
   if (lo >= hi) return 0;
@@ -23,8 +23,7 @@ struct LevelMask {
 constexpr std::array<LevelMask, kMaxLevels> at_or_above_masks() {
   std::array<LevelMask, kMaxLevels> out{};
   for (int l = 0; l < kMaxLevels; ++l) {
-    out[static_cast<std::size_t>(l)] = {l < 64 ? ~std::uint64_t{0} << l : 0,
-                                        l < 64 ? ~std::uint64_t{0} : ~std::uint64_t{0} << (l - 64)};
+    out[static_cast<std::size_t>(l)] = {word_bits(l, kMaxLevels, 0), word_bits(l, kMaxLevels, 1)};
   }
   return out;
 }
