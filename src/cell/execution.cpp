@@ -32,9 +32,15 @@ constexpr double kKeepOut = 0.1;       // m a robot waiting for its next pick ke
 constexpr double kAboutAsNear = 1.2;   // a magazine this much farther from a robot than from the nearest is not its
 constexpr double kGiveUp = 30;  // s of waiting (or till the others are done) after which a clash is reported instead
 
-Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
-                   const ExecutionOptions& options, Waiting waiting) {
-  Execution out;
+struct Scheduled {
+  Execution execution;
+  bool deferred = false;  // some pick went in just before its place, later than in the plan
+};
+
+Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                   const ExecutionOptions& options, Waiting waiting, bool defer) {
+  Scheduled scheduled;
+  Execution& out = scheduled.execution;
   Runner runner(cell, cell_from_plate, options, out.issues);
   const std::size_t robots = cell.robots.size();
   std::vector<Joints> q(robots);
@@ -54,23 +60,46 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   out.parallel.resize(jobs.size());
   out.waypoints.resize(jobs.size());
   Clearance clearance(runner, cell, jobs, motions);
-  // The units.
+  // The units: a pick with the place of what it lifts, or a step alone. A pick whose place comes
+  // later goes in just before it (with `defer`) where it commutes with the steps between, all of other robots
+  // (a plan for several robots may have one robot hold a part for long, idle, while the others work).
+  const StepConflicts conflicts(cell, jobs, options);
   struct Unit {
-    std::size_t first = 0, count = 1;
+    std::size_t first = 0;
+    std::optional<std::size_t> second;  // the place of what the pick lifts
+    [[nodiscard]] std::size_t last() const { return second ? *second : first; }
   };
-  auto place_follows = [&](std::size_t k) {
-    return k + 1 < jobs.size() && jobs[k + 1].pick_job == static_cast<int>(k);
+  std::vector<int> place_of(jobs.size(), -1);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (jobs[k].pick_job >= 0) place_of[static_cast<std::size_t>(jobs[k].pick_job)] = static_cast<int>(k);
+  }
+  auto deferrable = [&](std::size_t k, std::size_t p) {
+    for (std::size_t j = k + 1; j < p; ++j) {
+      if (jobs[j].robot == jobs[k].robot || conflicts.conflict(k, j)) return false;
+    }
+    return true;
   };
   std::vector<Unit> units;
+  std::vector<char> in_unit(jobs.size(), 0);
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const bool paired = place_follows(k);
-    units.push_back({k, paired ? 2u : 1u});
-    k += paired ? 1 : 0;
+    if (in_unit[k]) continue;
+    const int p = jobs[k].action == "pick" ? place_of[k] : -1;
+    if (p > static_cast<int>(k) &&
+        (p == static_cast<int>(k) + 1 || (defer && deferrable(k, static_cast<std::size_t>(p))))) {
+      units.push_back({k, static_cast<std::size_t>(p)});
+      in_unit[static_cast<std::size_t>(p)] = 1;
+      scheduled.deferred = scheduled.deferred || p > static_cast<int>(k) + 1;
+    } else {
+      units.push_back({k, std::nullopt});
+    }
   }
-  const StepConflicts conflicts(cell, jobs, options);
+  // In the plan's order of each unit's last step.
+  std::stable_sort(units.begin(), units.end(), [](const Unit& a, const Unit& b) { return a.last() < b.last(); });
+  std::vector<char> place_follows(jobs.size(), 0);  // per job: a pick whose unit goes on with its place
+  for (const Unit& u : units) place_follows[u.first] = u.second ? 1 : 0;
   auto depends = [&](const Unit& later, const Unit& earlier) {
-    for (std::size_t b = later.first; b < later.first + later.count; ++b) {
-      for (std::size_t a = earlier.first; a < earlier.first + earlier.count; ++a) {
+    for (std::size_t b : {later.first, later.last()}) {
+      for (std::size_t a : {earlier.first, earlier.last()}) {
         if (jobs[b].pick_job == static_cast<int>(a) || conflicts.conflict(a, b)) return true;
       }
     }
@@ -120,7 +149,7 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     RobotShape rest;
     runner.shape_resting(r, at, 0, rest);
     for (std::size_t u : pending) {
-      for (std::size_t b = units[u].first; b < units[u].first + units[u].count; ++b) {
+      for (std::size_t b : {units[u].first, units[u].last()}) {
         if (jobs[b].action != "place" || b == own || jobs[b].pick_job == static_cast<int>(next)) continue;
         if (conflicts.in_tool_column(rest.box_bounds, b)) return false;
         for (std::size_t o = 0; o < robots; ++o) {
@@ -152,7 +181,7 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     const std::size_t mark = out.issues.size();
     // With several robots, a robot that has let go of its parts, or that holds them for a later
     // step, leaves the plate to the others.
-    const bool holds_on = on.action == "pick" && !place_follows(k);
+    const bool holds_on = on.action == "pick" && !place_follows[k];
     std::optional<Joints> park;
     int aimed_at = -1;
     // Making room is needless while no other robot has work coming (a plan that leaves one idle).
@@ -229,13 +258,14 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     clearance.add(k, r, a.start);
   };
 
-  // What stands when a unit runs out of plan order, beyond what the plan had standing: parts set
-  // down by later steps already scheduled, parts not yet lifted by earlier steps still waiting.
-  auto out_of_order = [&](const Unit& u) {
+  // What stands when step `at` of unit u runs out of plan order, beyond what the plan had standing
+  // then: parts set down by later steps already scheduled, parts not yet lifted by earlier steps
+  // still waiting (but u's own).
+  auto out_of_order = [&](std::size_t at, const Unit& u) {
     std::vector<Box> extra;
     for (std::size_t k = 0; k < jobs.size(); ++k) {
-      const bool later_done = k > u.first && done[k] && jobs[k].action == "place";
-      const bool earlier_waiting = k < u.first && !done[k] && jobs[k].action == "pick";
+      const bool later_done = k > at && done[k] && jobs[k].action == "place";
+      const bool earlier_waiting = k < at && k != u.first && !done[k] && jobs[k].action == "pick";
       if (!later_done && !earlier_waiting) continue;
       if (later_done && motions[k].candidate >= 0) {
         conflicts.parts_at(k, static_cast<std::size_t>(motions[k].candidate), extra);
@@ -299,15 +329,16 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
       if (choices.empty() && i > 0) continue;
       if (choices.empty()) choices.push_back(job.robot);
-      const std::vector<Box> extra = out_of_order(unit);
+      const std::vector<Box> extra = out_of_order(unit.first, unit);
+      const std::vector<Box> extra_second = unit.second ? out_of_order(*unit.second, unit) : std::vector<Box>();
       for (std::size_t r : choices) {
         Option o{pending[i], r, attempt(unit.first, r, q[r], opening[r], extra), std::nullopt};
-        if (unit.count == 2)
-          o.second = attempt(unit.first + 1, r, o.first.motion.end, o.first.motion.end_opening, extra);
+        if (unit.second)
+          o.second = attempt(*unit.second, r, o.first.motion.end, o.first.motion.end_opening, extra_second);
         // Out of the plan's order only where the motions stay clean.
         if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
         o.first.start = earliest(unit.first, r, o.first, free[r]);
-        if (o.second) o.second->start = earliest(unit.first + 1, r, *o.second, o.first.start + o.first.motion.duration);
+        if (o.second) o.second->start = earliest(*unit.second, r, *o.second, o.first.start + o.first.motion.duration);
         // ... and only where the other robots let it through.
         if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
         if (!best || rank(o) < rank(*best)) best = std::move(o);
@@ -315,11 +346,26 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     }
     const Unit& unit = units[best->unit];
     commit(unit.first, best->robot, best->first);
-    if (best->second) commit(unit.first + 1, best->robot, *best->second);
+    if (best->second) commit(*unit.second, best->robot, *best->second);
     pending.erase(std::find(pending.begin(), pending.end(), best->unit));
   }
   complete_execution(runner, cell, jobs, motions, RobotsAtTheEnd{q, opening, free}, options, out);
-  return out;
+  return scheduled;
+}
+
+// Fewer issues, then the shorter makespan.
+bool better(const Execution& a, const Execution& b) {
+  return std::tuple(a.issues.size(), a.makespan) < std::tuple(b.issues.size(), b.makespan);
+}
+
+// With deferred picks, and where some were, also without: a robot that does not lift its part
+// early rests at its home meanwhile, which may stand in the others' way.
+Execution schedule_best_deferral(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+                                 const std::vector<Job>& jobs, const ExecutionOptions& options, Waiting waiting) {
+  Scheduled deferred = schedule(cell, cell_from_plate, jobs, options, waiting, true);
+  if (!deferred.deferred) return std::move(deferred.execution);
+  Execution as_planned = schedule(cell, cell_from_plate, jobs, options, waiting, false).execution;
+  return better(as_planned, deferred.execution) ? as_planned : std::move(deferred.execution);
 }
 
 }  // namespace
@@ -327,15 +373,14 @@ Execution schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
 Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                   const ExecutionOptions& options) {
   if (cell.robots.size() < 2 || options.waiting != Waiting::kBest)
-    return schedule(cell, cell_from_plate, jobs, options, options.waiting);
+    return schedule_best_deferral(cell, cell_from_plate, jobs, options, options.waiting);
   // Waiting above the next pick saves the way home and back, but a robot waiting there, or at a
   // home at the plate's edge, can stand in the way of work that comes later, in ways the check of
   // the places waiting does not foresee: keep the cleanest schedule, then the shortest.
-  Execution best = schedule(cell, cell_from_plate, jobs, options, Waiting::kHome);
+  Execution best = schedule_best_deferral(cell, cell_from_plate, jobs, options, Waiting::kHome);
   for (Waiting w : {Waiting::kAboveNextPickElseHome, Waiting::kAboveNextPickElseAside}) {
-    Execution other = schedule(cell, cell_from_plate, jobs, options, w);
-    if (std::tuple(other.issues.size(), other.makespan) < std::tuple(best.issues.size(), best.makespan))
-      best = std::move(other);
+    Execution other = schedule_best_deferral(cell, cell_from_plate, jobs, options, w);
+    if (better(other, best)) best = std::move(other);
   }
   return best;
 }

@@ -126,12 +126,25 @@ class Cli : public ::testing::Test {
     return j;
   }
 
+  // Both checkers (the Python one where ../shared has it) accept `file` as a plan of the house on its scene.
+  void expect_valid_house_plan(const std::string& file) const;
+
   fs::path dir_;
 };
 
 std::string show(const Result& r) {
   return "exit " + std::to_string(r.status) + "\n--- stdout ---\n" + r.out.substr(0, 4000) + "\n--- stderr ---\n" +
          r.err.substr(0, 4000);
+}
+
+void Cli::expect_valid_house_plan(const std::string& file) const {
+  const Result v = fabplan({"validate", "@house.ldr", "@house-scene.ldr", path(file)});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  if (python_validator_available()) {
+    const Result p =
+        python_validate({kExamples + "/house.ldr", kExamples + "/house-scene.ldr", path(file), "--single-grasp"});
+    EXPECT_EQ(p.status, 0) << show(p);
+  }
 }
 
 // The checks every solved plan file must pass.
@@ -844,22 +857,29 @@ TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
     moved += step["parts"] != original["steps"][k]["parts"] || step["action"] != original["steps"][k]["action"];
   }
   EXPECT_GT(moved, 0) << "the schedule kept the plan's order: nothing here is renumbered";
-  const Result v = fabplan({"validate", "@house.ldr", "@house-scene.ldr", path("plan2.json")});
-  EXPECT_EQ(v.status, kExitSolved) << show(v);
-  if (python_validator_available()) {
-    const Result p = python_validate(
-        {kExamples + "/house.ldr", kExamples + "/house-scene.ldr", path("plan2.json"), "--single-grasp"});
-    EXPECT_EQ(p.status, 0) << show(p);
-  }
+  expect_valid_house_plan("plan2.json");
 }
 
-// A plan made for two robots (one holds its first brick while the other builds): the waiting
-// robot keeps out of the way, so the simulation runs clean.
-TEST_F(Cli, SimulateAPlanMadeForTwoRobotsRunsClean) {
+// A plan made for two robots (the search has one robot lift its first brick and hold it while the
+// other builds): the schedule defers that pick to just before its place, so both robots build,
+// about as fast as from a plan made for one robot, and the scheduled plan stays valid.
+TEST_F(Cli, SimulateAPlanMadeForTwoRobotsSharesTheWork) {
   ASSERT_EQ(fabplan({"plan", "-q", "--robots", "2", "--json", "plan.json"}).status, kExitSolved);
-  const Result r = fabplan({"simulate", path("plan.json"), "--robots", "2"});
+  const Result r =
+      fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json", "--json", "timeline.json"});
   EXPECT_EQ(r.status, kExitSolved) << show(r);
   EXPECT_NE(r.out.find("Issues: 0."), std::string::npos) << show(r);
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan1.json"}).status, kExitSolved);
+  ASSERT_EQ(fabplan({"simulate", path("plan1.json"), "--json", "timeline1.json"}).status, kExitSolved);
+  const double one_robot = read_json("timeline1.json")["cycle_time_s"].get<double>();
+  const double makespan = read_json("timeline.json")["cycle_time_s"].get<double>();
+  EXPECT_LT(makespan, 0.85 * one_robot) << "one robot idles, holding a brick";  // 0.98 before the deferral
+  const json scheduled = read_json("plan2.json");
+  std::map<std::string, int> steps_of;
+  for (const json& step : scheduled["steps"]) ++steps_of[step["manipulators"][0].get<std::string>()];
+  EXPECT_GE(steps_of["robot1"], 16);
+  EXPECT_GE(steps_of["robot2"], 16);
+  expect_valid_house_plan("plan2.json");
 }
 
 // Each robot with magazines of its own beside the plate: the two share the work and never clash.

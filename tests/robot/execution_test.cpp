@@ -298,6 +298,31 @@ TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
   for (std::size_t k = 1; k < jobs.size(); k += 2) EXPECT_GE(e.parallel[k].start, e.parallel[k - 1].end - 1e-9);
 }
 
+// A plan for two robots where robot 2 lifts a brick first and places it last, while robot 1
+// does two pairs far from it: the schedule defers that pick to just before its place, so robot 2
+// never waits aside holding the brick, and the steps of the pairs still come in order.
+TEST(Execution, APickWhosePlaceComesLaterIsDeferredWhereItCommutes) {
+  const CellDescription cell = default_cell_description(2);
+  std::vector<Job> jobs = pick_and_place({0.1, 0.15, 0.0096}, {0.1, 0.05, 0.0096});
+  Job held_place = jobs[1];
+  jobs.pop_back();
+  append_pair(jobs, {-0.12, -0.15, 0.0096}, {-0.12, -0.05, 0.0096});
+  append_pair(jobs, {-0.05, -0.15, 0.0096}, {-0.05, -0.05, 0.0096});
+  held_place.index = static_cast<int>(jobs.size()) + 1;
+  held_place.pick_job = 0;
+  jobs.push_back(held_place);
+  for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].robot = k == 0 || k + 1 == jobs.size() ? 1 : 0;
+  const Execution e = execute(cell, cell.plate, jobs);
+  ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
+  EXPECT_FALSE(e.waypoints[0].parks) << "robot 2 waited aside holding the brick";
+  EXPECT_LT(e.parallel[5].start - e.parallel[0].end, 1e-9);  // the place goes on straight from its pick
+  EXPECT_EQ(e.robot_of[0], 1u);
+  EXPECT_EQ(e.robot_of[5], 1u);
+  EXPECT_GE(e.parallel[2].start, e.parallel[1].end - 1e-9);
+  EXPECT_GE(e.parallel[4].start, e.parallel[3].end - 1e-9);
+  EXPECT_LT(e.makespan, e.cycle_time);
+}
+
 TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
   const CellDescription cell = default_cell_description(2);
   const std::vector<Job> jobs = pairs_to_a_far_row();
