@@ -10,29 +10,23 @@ constexpr double kClearance = 0.01;  // m that two robots keep between their sha
 
 }  // namespace
 
-Clearance::Clearance(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
-                     const std::vector<StepMotion>& motions)
-    : runner_(runner), jobs_(jobs), motions_(motions), steps_(cell.robots.size()) {
-  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
-    RobotShape shape;
-    runner_.shape_resting(r, cell.robots[r].home, kStartOpening, shape);
-    start_bound_.push_back(shape.bound);
-  }
+Clearance::Clearance(const Runner& runner, const CellDescription& cell, const std::vector<StepMotion>& motions)
+    : motions_(motions), steps_(cell.robots.size()), start_shape_(cell.robots.size()) {
+  for (std::size_t r = 0; r < cell.robots.size(); ++r)
+    runner.shape_resting(r, cell.robots[r].home, kStartOpening, start_shape_[r]);
 }
 
 void Clearance::add(std::size_t job, std::size_t r, double start) {
-  RobotShape shape;
-  runner_.shape_after(jobs_[job], r, motions_[job], shape);
-  steps_[r].push_back({start, job, shape.bound});
+  steps_[r].push_back({start, job, motions_[job].after.bound});
 }
 
-std::optional<double> Clearance::clash(std::size_t r, const StepMotion& m, const std::vector<RobotShape>& shapes,
-                                       const RobotShape& after, double start) const {
-  RobotShape other;
+std::optional<double> Clearance::clash(std::size_t r, const StepMotion& m, double start) const {
+  const std::vector<RobotShape>& shapes = m.shapes;
+  const RobotShape& after = m.after;
   for (std::size_t k = 0; k < m.samples.size(); ++k) {
     const double t = start + m.samples[k].t;
     for (std::size_t o = 0; o < steps_.size(); ++o) {
-      if (o != r && near(shapes[k].bound, bound_at(o, t)) && touch(shapes[k], shape_at(o, t, other), kClearance))
+      if (o != r && near(shapes[k].bound, bound_at(o, t)) && touch(shapes[k], shape_at(o, t), kClearance))
         return m.samples[k].t;
     }
   }
@@ -47,9 +41,8 @@ std::optional<double> Clearance::clash(std::size_t r, const StepMotion& m, const
       const Step& s = *it;
       const StepMotion& om = motions_[s.job];
       for (std::size_t k = 0; k < om.samples.size(); ++k) {
-        if (s.start + om.samples[k].t < end || !near(after.bound, om.bound[k])) continue;
-        runner_.shape_at(jobs_[s.job], o, om, k, other);
-        if (touch(after, other, kClearance)) return s.start + om.samples[k].t - start;
+        if (s.start + om.samples[k].t < end || !near(after.bound, om.shapes[k].bound)) continue;
+        if (touch(after, om.shapes[k], kClearance)) return s.start + om.samples[k].t - start;
       }
     }
   }
@@ -77,25 +70,16 @@ std::optional<std::pair<const Clearance::Step*, std::size_t>> Clearance::at(std:
 
 Eigen::AlignedBox3d Clearance::bound_at(std::size_t o, double t) const {
   const auto a = at(o, t);
-  if (!a) return start_bound_[o];
+  if (!a) return start_shape_[o].bound;
   const StepMotion& m = motions_[a->first->job];
-  return a->second < m.samples.size() ? m.bound[a->second] : a->first->rest_bound;
+  return a->second < m.samples.size() ? m.shapes[a->second].bound : a->first->rest_bound;
 }
 
-const RobotShape& Clearance::shape_at(std::size_t o, double t, RobotShape& out) const {
+const RobotShape& Clearance::shape_at(std::size_t o, double t) const {
   const auto a = at(o, t);
-  if (!a) {
-    runner_.shape_resting(o, runner_.home_of(o), kStartOpening, out);
-  } else {
-    const std::size_t job = a->first->job;
-    const StepMotion& m = motions_[job];
-    if (a->second < m.samples.size()) {
-      runner_.shape_at(jobs_[job], o, m, a->second, out);
-    } else {
-      runner_.shape_after(jobs_[job], o, m, out);
-    }
-  }
-  return out;
+  if (!a) return start_shape_[o];
+  const StepMotion& m = motions_[a->first->job];
+  return a->second < m.samples.size() ? m.shapes[a->second] : m.after;
 }
 
 }  // namespace fabplan::cell::detail

@@ -19,16 +19,14 @@ namespace fabplan::cell::detail {
 // pose of its latest step until its next one), and whether a new step keeps clear of the others.
 class Clearance {
  public:
-  Clearance(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
-            const std::vector<StepMotion>& motions);
+  Clearance(const Runner& runner, const CellDescription& cell, const std::vector<StepMotion>& motions);
 
   // Job `job` (its motion already in `motions`) runs on robot r from `start`.
   void add(std::size_t job, std::size_t r, double start);
 
   // The first time into the motion (or after it, where the robot then rests) at which robot r
-  // running `m` from `start` would come closer than kClearance to another robot.
-  [[nodiscard]] std::optional<double> clash(std::size_t r, const StepMotion& m, const std::vector<RobotShape>& shapes,
-                                            const RobotShape& after, double start) const;
+  // running `m` (its shapes filled in) from `start` would come closer than kClearance to another robot.
+  [[nodiscard]] std::optional<double> clash(std::size_t r, const StepMotion& m, double start) const;
 
  private:
   struct Step {
@@ -44,13 +42,11 @@ class Clearance {
 
   [[nodiscard]] Eigen::AlignedBox3d bound_at(std::size_t o, double t) const;
 
-  const RobotShape& shape_at(std::size_t o, double t, RobotShape& out) const;
+  [[nodiscard]] const RobotShape& shape_at(std::size_t o, double t) const;
 
-  const Runner& runner_;
-  const std::vector<Job>& jobs_;
   const std::vector<StepMotion>& motions_;  // per job
   std::vector<std::vector<Step>> steps_;    // per robot, in time order
-  std::vector<Eigen::AlignedBox3d> start_bound_;
+  std::vector<RobotShape> start_shape_;     // per robot, resting at its home before its first step
 };
 
 }  // namespace fabplan::cell::detail

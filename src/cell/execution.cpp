@@ -59,7 +59,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   motions.resize(jobs.size());
   out.parallel.resize(jobs.size());
   out.waypoints.resize(jobs.size());
-  Clearance clearance(runner, cell, jobs, motions);
+  Clearance clearance(runner, cell, motions);
   // The units: a pick with the place of what it lifts, or a step alone. A pick whose place comes
   // later goes in just before it (with `defer`) where it commutes with the steps between, all of other robots
   // (a plan for several robots may have one robot hold a part for long, idle, while the others work).
@@ -169,8 +169,6 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   struct Attempt {
     StepMotion motion;
     std::vector<Issue> issues;
-    std::vector<RobotShape> shapes;  // per sample, with several robots
-    RobotShape after;
     double start = 0;
     int aim = -1;  // the pick it then waits above
   };
@@ -204,7 +202,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
     }
     if (robots > 1 && holds_on) park = runner.aside_of(r);
-    Attempt a{runner.plan_step(on, q0, opening0, park), {}, {}, {}, 0, aimed_at};
+    Attempt a{runner.plan_step(on, q0, opening0, park), {}, 0, aimed_at};
     using ParkedAt = Waypoints::ParkedAt;
     if (park) {
       a.motion.waypoints.parked_at = aimed_at >= 0                ? ParkedAt::kAboveNextPick
@@ -213,11 +211,6 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     }
     a.issues.assign(out.issues.begin() + static_cast<std::ptrdiff_t>(mark), out.issues.end());
     out.issues.resize(mark);
-    if (robots > 1 && a.motion.candidate >= 0) {
-      a.shapes.resize(a.motion.samples.size());
-      for (std::size_t s = 0; s < a.shapes.size(); ++s) runner.shape_at(on, r, a.motion, s, a.shapes[s]);
-      runner.shape_after(on, r, a.motion, a.after);
-    }
     return a;
   };
   // The earliest start from `from` that keeps the contact order and the clearance.
@@ -232,7 +225,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
         from = std::max(from, out.parallel[u].grip - m.descend);
     }
     for (double start = from; start <= std::max(from + kGiveUp, others_end + kRetry); start += kRetry) {
-      if (!clearance.clash(r, m, a.shapes, a.after, start)) return start;
+      if (!clearance.clash(r, m, start)) return start;
     }
     std::ostringstream why;
     why << cell.robots[r].name << " would wait more than " << kGiveUp

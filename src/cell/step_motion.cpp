@@ -52,7 +52,7 @@ std::optional<Joints> Runner::solve(std::size_t r, const Eigen::Isometry3d& tcp,
 
 StepMotion Runner::plan_step(const Job& job, const Joints& q0, double opening0, const std::optional<Joints>& park) {
   StepMotion m = choose_step(job, q0, opening0, park);
-  if (m.candidate >= 0) occupy(job, m);
+  occupy(job, m);
   return m;
 }
 
@@ -261,19 +261,26 @@ void Runner::append_ptp(const robot::PtpMotion& ptp, double from_opening, double
 }
 
 void Runner::occupy(const Job& job, StepMotion& m) const {
-  m.bound.clear();
+  m.shapes.clear();
   if (cell_.robots.size() < 2) return;
-  RobotShape shape;
-  for (std::size_t k = 0; k < m.samples.size(); ++k) {
-    shape_at(job, job.robot, m, k, shape);
-    m.bound.push_back(shape.bound);
-  }
+  m.shapes.resize(m.samples.size());
+  for (std::size_t k = 0; k < m.samples.size(); ++k) shape_at(job, job.robot, m, k, m.shapes[k]);
+  shape_after(job, job.robot, m, m.after);
 }
 
 std::optional<std::string> Runner::first_collision(const Job& job, const std::vector<Box>& held,
                                                    const std::vector<Sample>& samples,
                                                    const std::vector<Box>& obstacles, bool limits) const {
   const std::size_t r = job.robot;
+  // Boxes whose bounds (grown by far more than the box test's tolerance) are apart do not
+  // overlap: the exact test runs only where they meet.
+  constexpr double kSlack = 1e-6;
+  std::vector<Eigen::AlignedBox3d> obstacle_bounds;
+  obstacle_bounds.reserve(obstacles.size());
+  for (const Box& b : obstacles) {
+    const Eigen::AlignedBox3d e = bounds(b);
+    obstacle_bounds.emplace_back(e.min().array() - kSlack, e.max().array() + kSlack);
+  }
   std::vector<Box> moving;
   for (const Sample& s : samples) {
     if (limits && !cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
@@ -283,8 +290,10 @@ std::optional<std::string> Runner::first_collision(const Job& job, const std::ve
     const std::size_t gripper_count = moving.size();
     for (const Box& b : held) moving.push_back(Box{tcp * b.pose, b.half});
     for (std::size_t k = 0; k < moving.size(); ++k) {
-      for (const Box& standing : obstacles) {
-        if (!overlap(moving[k], standing)) continue;
+      const Eigen::AlignedBox3d moving_bound = bounds(moving[k]);
+      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+        const Box& standing = obstacles[o];
+        if (!moving_bound.intersects(obstacle_bounds[o]) || !overlap(moving[k], standing)) continue;
         std::ostringstream why;
         why.precision(2);
         why << std::fixed << "at " << s.t << " s into the step, "

@@ -36,8 +36,11 @@ struct StepMotion {
   double end_opening = 0;
   int candidate = -1;  // chosen contact pose, -1 when the step could not run
   Waypoints waypoints;
-  double descend = 0;                      // from the start of the step: the straight move down begins
-  std::vector<Eigen::AlignedBox3d> bound;  // per sample, with several robots: around the robot's shape
+  double descend = 0;  // from the start of the step: the straight move down begins
+  // With several robots: the robot's shape per sample (holding what it holds then), and where
+  // the step leaves it; the schedule checks every later step against them.
+  std::vector<RobotShape> shapes;
+  RobotShape after;
 };
 
 class Runner {
@@ -91,7 +94,7 @@ class Runner {
   void append_ptp(const robot::PtpMotion& ptp, double from_opening, double to_opening, double& t,
                   std::vector<Sample>& out) const;
 
-  // With several robots, the bounds of the robot's shape along the motion.
+  // With several robots, the robot's shapes along the motion and after it.
   void occupy(const Job& job, StepMotion& m) const;
 
   // What the first sample that leaves the joint limits or hits a standing part does, if any.
