@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <stdexcept>
 
 namespace fabplan::cell::detail {
 namespace {
@@ -41,7 +42,7 @@ std::optional<double> Clearance::clash(std::size_t r, const StepMotion& m, doubl
       const Step& s = *it;
       const StepMotion& om = motions_[s.job];
       for (std::size_t k = 0; k < om.samples.size(); ++k) {
-        if (s.start + om.samples[k].t < end || !near(after.bound, om.shapes[k].bound)) continue;
+        if (s.start + om.samples[k].t < end || !near(after.bound, sample_shape(om, k).bound)) continue;
         if (touch(after, om.shapes[k], kClearance)) return s.start + om.samples[k].t - start;
       }
     }
@@ -72,14 +73,19 @@ Eigen::AlignedBox3d Clearance::bound_at(std::size_t o, double t) const {
   const auto a = at(o, t);
   if (!a) return start_shape_[o].bound;
   const StepMotion& m = motions_[a->first->job];
-  return a->second < m.samples.size() ? m.shapes[a->second].bound : a->first->rest_bound;
+  return a->second < m.samples.size() ? sample_shape(m, a->second).bound : a->first->rest_bound;
 }
 
 const RobotShape& Clearance::shape_at(std::size_t o, double t) const {
   const auto a = at(o, t);
   if (!a) return start_shape_[o];
   const StepMotion& m = motions_[a->first->job];
-  return a->second < m.samples.size() ? m.shapes[a->second] : m.after;
+  return a->second < m.samples.size() ? sample_shape(m, a->second) : m.after;
+}
+
+const RobotShape& Clearance::sample_shape(const StepMotion& m, std::size_t k) {
+  if (k >= m.shapes.size()) throw std::logic_error("clearance: a motion was asked about after its shapes were let go");
+  return m.shapes[k];
 }
 
 }  // namespace fabplan::cell::detail

@@ -43,6 +43,8 @@ class Clearance {
   [[nodiscard]] Eigen::AlignedBox3d bound_at(std::size_t o, double t) const;
 
   [[nodiscard]] const RobotShape& shape_at(std::size_t o, double t) const;
+  // Sample k's shape; the schedule lets a motion's shapes go once no later step can meet it.
+  [[nodiscard]] static const RobotShape& sample_shape(const StepMotion& m, std::size_t k);
 
   const std::vector<StepMotion>& motions_;  // per job
   std::vector<std::vector<Step>> steps_;    // per robot, in time order

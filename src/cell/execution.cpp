@@ -249,6 +249,13 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     done[k] = 1;
     out.order.push_back(k);
     clearance.add(k, r, a.start);
+    // Every later step starts once its robot is free, so the clearance check never again looks
+    // at a motion over before all robots are free: its shapes go (where it leaves its robot stays).
+    const double horizon = *std::min_element(free.begin(), free.end());
+    for (std::size_t j : out.order) {
+      if (!motions[j].shapes.empty() && out.parallel[j].end < horizon)
+        std::vector<RobotShape>().swap(motions[j].shapes);
+    }
   };
 
   // What stands when step `at` of unit u runs out of plan order, beyond what the plan had standing
