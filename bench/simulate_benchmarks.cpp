@@ -1,0 +1,62 @@
+// Simulated execution of the house plan in the built-in cell, in-process (the
+// plan made once, outside the timing): one robot's cycle, and the parallel
+// schedule of two robots, for a plan made for one robot (`simulate --robots 2`)
+// and for one made for two (`plan --robots 2`, where the schedule defers a pick).
+
+#include <benchmark/benchmark.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cell/cell_file.hpp"
+#include "cell/robot_gripper_module.hpp"
+#include "duplo/catalogue.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/ldraw.hpp"
+#include "search/search_config.hpp"
+#include "sim/plan_file.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+using namespace fabplan;
+
+void simulate_house(benchmark::State& state) {
+  const auto planned_for = static_cast<int>(state.range(0));
+  const auto robots = static_cast<int>(state.range(1));
+  const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+  const duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
+  const duplo::Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
+  duplo::DuploOptions options;
+  options.cell = cell::default_cell(planned_for);
+  const duplo::PlanRun run =
+      duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+  if (run.plan.status != duplo::PlanStatus::kSolved) {
+    state.SkipWithError("no plan");
+    return;
+  }
+  const nlohmann::json plan =
+      sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", std::nullopt, 0});
+  const cell::CellDescription robot_cell = cell::default_cell_description(robots);
+  double makespan = 0;
+  std::size_t issues = 0;
+  for (auto _ : state) {
+    const sim::Simulation s = sim::simulate_plan(plan, "house-plan.json", scene, catalogue, robot_cell, robots > 1);
+    makespan = s.execution.makespan;
+    issues = s.execution.issues.size();
+    benchmark::DoNotOptimize(s);
+  }
+  if (issues != 0) state.SkipWithError("the simulation reports issues");
+  state.counters["makespan_s"] = makespan;
+}
+
+}  // namespace
+
+BENCHMARK(simulate_house)
+    ->ArgNames({"planned_for", "robots"})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({2, 2})
+    ->Unit(benchmark::kMillisecond);
