@@ -9,7 +9,7 @@ namespace fabplan::cell::detail {
 namespace {
 
 const std::vector<Box> kNothing;
-constexpr double kAround = 0.12;  // m around a contact whose standing parts set the height above it
+constexpr double kAround = 0.12;  // m around a place whose standing parts set the height above it
 
 std::string where(const Eigen::Vector3d& p) {
   std::ostringstream s;
@@ -206,14 +206,33 @@ Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
     const double low = in_plate.pose.translation().z() - (in_plate.pose.linear().cwiseAbs() * b.half).z();
     depth = std::max(depth, contact.translation().z() - low);
   }
-  // What stands around the contact, within reach of the housing; the moves there from
-  // farther away are checked and travel higher where they clip something.
+  // What stands around the contact sets the height. Around a place, all within reach of the
+  // housing: the robot leaves it over the work it builds, and a point-to-point move away from
+  // lower down clipped the walls beside it. Around a pick, only what stands under the tool's
+  // column (its boxes at the contact, `clearance` wider): a brick lying beside a wall is fetched
+  // without climbing over the wall. The moves there and away are checked, and travel higher
+  // where they clip something.
+  const bool pick = job.action == "pick";
+  std::vector<Eigen::AlignedBox2d> column;
+  if (pick) {
+    std::vector<Box> tool;
+    gripper_boxes(g, contact, job.grip_width + options_.pre_open, tool);
+    for (const Box& b : held) tool.push_back(Box{contact * b.pose, b.half});
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(cell_.motion.clearance);
+    for (const Box& b : tool) {
+      const Eigen::AlignedBox3d e = bounds(b);
+      column.emplace_back(Eigen::Vector2d(e.min().head<2>() - margin), Eigen::Vector2d(e.max().head<2>() + margin));
+    }
+  }
   double top = 0;
   const Eigen::Vector2d at = contact.translation().head<2>();
   for (const Box& b : job.standing) {
     const Eigen::AlignedBox3d e = bounds(b);
     const Eigen::AlignedBox2d footprint(e.min().head<2>(), e.max().head<2>());
-    if (footprint.exteriorDistance(at) <= kAround) top = std::max(top, e.max().z());
+    const bool beside = pick ? std::any_of(column.begin(), column.end(),
+                                           [&](const Eigen::AlignedBox2d& c) { return c.intersects(footprint); })
+                             : footprint.exteriorDistance(at) <= kAround;
+    if (beside) top = std::max(top, e.max().z());
   }
   Eigen::Isometry3d above = contact;
   above.translation().z() =

@@ -96,6 +96,25 @@ TEST(Execution, OutOfReachAndCollisionsAreReported) {
   EXPECT_NE(hit.issues[0].what.find("hits a standing part"), std::string::npos) << hit.issues[0].what;
 }
 
+// A tower 10 cm tall beside a pick, outside the tool's column, and within 12 cm of the place: the
+// pick goes down from just above its brick, the place from above the tower (it leaves over it).
+TEST(Execution, APickBesideATowerDoesNotClimbOverIt) {
+  const CellDescription cell = default_cell_description(1);
+  auto jobs = pick_and_place({0.05, 0.0, 0.0096}, {-0.05, 0.0, 0.0096});
+  const Box tower = box_at({0.05, 0.08, 0.05}, {0.0159, 0.0159, 0.05});
+  for (Job& j : jobs) j.standing.push_back(tower);
+  const Execution e = execute(cell, cell.plate, jobs);
+  EXPECT_TRUE(e.issues.empty()) << e.issues.front().what;
+  ASSERT_TRUE(e.waypoints[0].reached && e.waypoints[1].reached);
+  EXPECT_LT(e.waypoints[0].above.translation().z(), 0.1);
+  EXPECT_GT(e.waypoints[1].above.translation().z(), 0.1 + cell.motion.clearance);
+  // Moved into the tool's column, the tower sets the pick's height too.
+  jobs[0].standing.back() = box_at({0.05, 0.04, 0.05}, {0.0159, 0.0159, 0.05});
+  const Execution beside = execute(cell, cell.plate, jobs);
+  ASSERT_TRUE(beside.waypoints[0].reached);
+  EXPECT_GT(beside.waypoints[0].above.translation().z(), 0.1 + cell.motion.clearance);
+}
+
 // The numbers inside the first {...} or [...] after `key` in `text`.
 std::vector<double> numbers_after(const std::string& text, const std::string& key) {
   const std::size_t at = text.find(key);
@@ -484,7 +503,7 @@ TEST(Execution, ARobotHoldingForALaterStepWaitsAside) {
   ASSERT_TRUE(held.parks);
   EXPECT_NEAR(std::abs(held.park_q[0] - cell.robots[1].home[0]), std::numbers::pi / 2, 1e-12);
   for (std::size_t j = 1; j < 6; ++j) EXPECT_EQ(held.park_q[j], cell.robots[1].home[j]);
-  EXPECT_FALSE(e.waypoints.back().parks);  // the last step: nobody comes after it
+  EXPECT_FALSE(e.waypoints[e.order.back()].parks);  // the schedule's last step: nobody comes after it
   const RobotProgram p = krl_program(cell, 1, cell.plate, jobs, e, "plan.json");
   EXPECT_NE(p.source.find("\n  PTP XP1  ; wait aside"), std::string::npos) << p.source;
   EXPECT_NE(p.data.find("DECL E6AXIS XP1="), std::string::npos);
