@@ -365,7 +365,8 @@ Execution schedule_best_deferral(const CellDescription& cell, const Eigen::Isome
   Scheduled deferred = schedule(cell, cell_from_plate, jobs, options, waiting, true);
   if (!deferred.deferred) return std::move(deferred.execution);
   Execution as_planned = schedule(cell, cell_from_plate, jobs, options, waiting, false).execution;
-  return better(as_planned, deferred.execution) ? as_planned : std::move(deferred.execution);
+  if (better(as_planned, deferred.execution)) return as_planned;
+  return std::move(deferred.execution);
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 // other (the cycle time), and with several robots in parallel (the makespan):
 // the robots' shapes (links, gripper, held parts) keep a clearance from each
 // other along every motion, steps that do not commute keep the plan's order,
-// and steps that do may run ahead of it.
+// and steps that do may run ahead of it (and a pick that the plan has long before
+// its place, with only other robots' steps between, may go in just before it).
 //
 // All poses here are in the plate frame P (the frame of the plan's poses,
 // z up, metres); `cell_from_plate` places it in the cell.
