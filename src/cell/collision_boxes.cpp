@@ -74,6 +74,12 @@ void gripper_boxes(const GripperSpec& g, const Eigen::Isometry3d& tcp, double op
   out.push_back(body);
 }
 
+void tool_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, const std::vector<Box>& held,
+                std::vector<Box>& out) {
+  gripper_boxes(gripper, tcp, opening, out);
+  for (const Box& b : held) out.push_back(Box{tcp * b.pose, b.half});
+}
+
 void robot_shape(const RobotSpec& robot, const GripperSpec& gripper, const Eigen::Isometry3d& frame_from_base,
                  const robot::Joints& q, double opening, const std::vector<Box>& held, RobotShape& out) {
   out.boxes.clear();
@@ -87,8 +93,7 @@ void robot_shape(const RobotSpec& robot, const GripperSpec& gripper, const Eigen
     from = to;
   }
   const Eigen::Isometry3d tcp = frame_from_base * robot::forward(robot.model, q) * gripper.tcp();
-  gripper_boxes(gripper, tcp, opening, out.boxes);
-  for (const Box& b : held) out.boxes.push_back(Box{tcp * b.pose, b.half});
+  tool_boxes(gripper, tcp, opening, held, out.boxes);
   out.box_bounds.clear();
   out.bound.setEmpty();
   for (const Box& b : out.boxes) {

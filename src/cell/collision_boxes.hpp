@@ -20,8 +20,11 @@ struct Box {
 [[nodiscard]] bool overlap(const Box& a, const Box& b);
 [[nodiscard]] Eigen::AlignedBox3d bounds(const Box& b);
 
-// Finger, body and held-part boxes of a gripper at a TCP pose with a jaw opening (for tests and the checks).
+// Finger and body boxes of a gripper at a TCP pose with a jaw opening (for tests and the checks).
 void gripper_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out);
+// The same, then the held parts' boxes (given relative to the TCP) where the TCP takes them.
+void tool_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, const std::vector<Box>& held,
+                std::vector<Box>& out);
 
 // A robot's boxes at a pose, with their bounds, for checks of one robot against another.
 struct RobotShape {

@@ -26,8 +26,7 @@ StepConflicts::StepConflicts(const CellDescription& cell, const std::vector<Job>
     const Job& job = jobs[k];
     for (std::size_t c = 0; c < job.tcp_candidates.size(); ++c) {
       std::vector<Box> tool;
-      gripper_boxes(cell.grippers[job.robot], job.tcp_candidates[c], job.grip_width + options.pre_open, tool);
-      parts_at(k, c, tool);
+      tool_boxes(cell.grippers[job.robot], job.tcp_candidates[c], job.grip_width + options.pre_open, job.held[c], tool);
       for (const Box& b : tool) {
         Eigen::AlignedBox3d e = bounds(b);
         e.max().z() = std::numeric_limits<double>::infinity();

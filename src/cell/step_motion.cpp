@@ -216,8 +216,7 @@ Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
   std::vector<Eigen::AlignedBox2d> column;
   if (pick) {
     std::vector<Box> tool;
-    gripper_boxes(g, contact, job.grip_width + options_.pre_open, tool);
-    for (const Box& b : held) tool.push_back(Box{contact * b.pose, b.half});
+    tool_boxes(g, contact, job.grip_width + options_.pre_open, held, tool);
     const Eigen::Vector2d margin = Eigen::Vector2d::Constant(cell_.motion.clearance);
     for (const Box& b : tool) {
       const Eigen::AlignedBox3d e = bounds(b);
@@ -305,9 +304,8 @@ std::optional<std::string> Runner::first_collision(const Job& job, const std::ve
     if (limits && !cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
     const Eigen::Isometry3d tcp = tcp_of(r, s.q);
     moving.clear();
-    gripper_boxes(cell_.grippers[r], tcp, s.opening, moving);
-    const std::size_t gripper_count = moving.size();
-    for (const Box& b : held) moving.push_back(Box{tcp * b.pose, b.half});
+    tool_boxes(cell_.grippers[r], tcp, s.opening, held, moving);
+    const std::size_t gripper_count = moving.size() - held.size();
     for (std::size_t k = 0; k < moving.size(); ++k) {
       const Eigen::AlignedBox3d moving_bound = bounds(moving[k]);
       for (std::size_t o = 0; o < obstacles.size(); ++o) {
