@@ -42,8 +42,9 @@ std::optional<double> Clearance::clash(std::size_t r, const StepMotion& m, doubl
       const Step& s = *it;
       const StepMotion& om = motions_[s.job];
       for (std::size_t k = 0; k < om.samples.size(); ++k) {
-        if (s.start + om.samples[k].t < end || !near(after.bound, sample_shape(om, k).bound)) continue;
-        if (touch(after, om.shapes[k], kClearance)) return s.start + om.samples[k].t - start;
+        if (s.start + om.samples[k].t < end) continue;
+        const RobotShape& other = sample_shape(om, k);
+        if (near(after.bound, other.bound) && touch(after, other, kClearance)) return s.start + om.samples[k].t - start;
       }
     }
   }
