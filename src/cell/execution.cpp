@@ -172,7 +172,10 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     double start = 0;
     int aim = -1;  // the pick it then waits above
   };
-  auto attempt = [&](std::size_t k, std::size_t r, const Joints& q0, double opening0, const std::vector<Box>& extra) {
+  // With `stage` (aside or its home), a pick whose place must wait for the others ends there,
+  // holding its parts, out of the way of the others' work (see the options below).
+  auto attempt = [&](std::size_t k, std::size_t r, const Joints& q0, double opening0, const std::vector<Box>& extra,
+                     std::optional<Joints> stage = std::nullopt) {
     Job on = jobs[k];
     on.robot = r;
     on.standing.insert(on.standing.end(), extra.begin(), extra.end());
@@ -202,6 +205,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
     }
     if (robots > 1 && holds_on) park = runner.aside_of(r);
+    if (robots > 1 && stage) park = stage;
     Attempt a{runner.plan_step(on, q0, opening0, park), {}, 0, aimed_at};
     using ParkedAt = Waypoints::ParkedAt;
     if (park) {
@@ -292,6 +296,8 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
     }
     std::optional<Option> best;
+    auto clean = [](const Option& o) { return o.first.issues.empty() && (!o.second || o.second->issues.empty()); };
+    auto end_of = [](const Attempt& a) { return a.start + a.motion.duration; };
     // Reached before not reached, then clean before colliding, then the earliest start (a robot
     // that can get going takes the work rather than wait for one that would finish it sooner),
     // then the earliest end.
@@ -331,17 +337,30 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       if (choices.empty()) choices.push_back(job.robot);
       const std::vector<Box> extra = out_of_order(unit.first, unit);
       const std::vector<Box> extra_second = unit.second ? out_of_order(*unit.second, unit) : std::vector<Box>();
-      for (std::size_t r : choices) {
-        Option o{pending[i], r, attempt(unit.first, r, q[r], opening[r], extra), std::nullopt};
+      auto option = [&](std::size_t r, const std::optional<Joints>& stage) -> std::optional<Option> {
+        Option o{pending[i], r, attempt(unit.first, r, q[r], opening[r], extra, stage), std::nullopt};
         if (unit.second)
           o.second = attempt(*unit.second, r, o.first.motion.end, o.first.motion.end_opening, extra_second);
         // Out of the plan's order only where the motions stay clean.
-        if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
+        if (i > 0 && !clean(o)) return std::nullopt;
         o.first.start = earliest(unit.first, r, o.first, free[r]);
         if (o.second) o.second->start = earliest(*unit.second, r, *o.second, o.first.start + o.first.motion.duration);
         // ... and only where the other robots let it through.
-        if (i > 0 && (!o.first.issues.empty() || (o.second && !o.second->issues.empty()))) continue;
-        if (!best || rank(o) < rank(*best)) best = std::move(o);
+        if (i > 0 && !clean(o)) return std::nullopt;
+        return o;
+      };
+      for (std::size_t r : choices) {
+        std::optional<Option> o = option(r, std::nullopt);
+        // A robot whose place must wait for the others may wait aside or at its home with its parts
+        // instead of above where it took them (which can be in the others' way): where its place
+        // then ends sooner.
+        if (o && robots > 1 && o->second && o->second->start > end_of(o->first) && clean(*o)) {
+          for (const Joints& at : {runner.aside_of(r), runner.home_of(r)}) {
+            std::optional<Option> staged = option(r, at);
+            if (staged && clean(*staged) && end_of(*staged->second) < end_of(*o->second)) o = std::move(staged);
+          }
+        }
+        if (o && (!best || rank(*o) < rank(*best))) best = std::move(o);
       }
     }
     const Unit& unit = units[best->unit];

@@ -86,7 +86,8 @@ struct Execution {
 };
 
 // With several robots, where a robot that has let go of its parts waits while another robot has
-// work coming. A robot that holds parts for a later step always waits aside.
+// work coming. A robot that holds parts for a later step always waits aside; one whose place must
+// wait for the others waits above where it took them, aside or at its home, where the place ends soonest.
 enum class Waiting {
   kBest,                    // the cleanest schedule of the three below, then the shortest
   kHome,                    // at its home

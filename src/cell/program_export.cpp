@@ -21,10 +21,14 @@ std::string park_place(const Waypoints& w) {
   return w.parked_at == Waypoints::ParkedAt::kAboveNextPick ? "above the next pick" : "aside";
 }
 
-// ... and why.
+// ... and why (a pick that parks waits there with its parts until their place can go in).
 std::string park_note(const Waypoints& w, bool pick) {
-  const bool holds = pick && w.parked_at == Waypoints::ParkedAt::kAside;
-  return park_place(w) + (holds ? ", holding the part(s) for a later step" : ", out of the other robots' way");
+  return park_place(w) + (pick ? ", holding the part(s) until their place" : ", out of the other robots' way");
+}
+
+// The comment on a move home that makes room for the other robots.
+std::string home_note(bool pick) {
+  return pick ? "wait at home holding the part(s) until their place" : "leave the plate to the other robots";
 }
 
 std::string identifier(const std::string& name) {
@@ -204,10 +208,10 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
         << std::setprecision(2) << "  WAIT SEC " << w.jaw_seconds << "\n"
         << "  LIN XU" << n << "\n";
     if (w.parks && w.parked_at == Waypoints::ParkedAt::kHome) {
-      src << "  PTP XHOME  ; leave the plate to the other robots\n";
+      src << "  PTP XHOME  ; " << home_note(pick) << "\n";
     } else if (w.parks) {
       dat << "  DECL E6AXIS XP" << n << "=" << e6axis(w.park_q) << "  ; " << park_note(w, pick) << "\n";
-      src << "  PTP XP" << n << "  ; wait " << park_place(w) << ", out of the other robots' way\n";
+      src << "  PTP XP" << n << "  ; wait " << park_note(w, pick) << "\n";
     }
     signal_done();
   }
@@ -315,7 +319,7 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       << ", v=" << cell.motion.lin_speed << ")\n";
     if (w.parks) {
       s << "  movej(" << ur_joints(w.park_q) << ", a=" << amax << ", v=" << vmax << ")  # "
-        << (w.parked_at == Waypoints::ParkedAt::kHome ? "leave the plate" : "wait " + park_note(w, pick)) << "\n";
+        << (w.parked_at == Waypoints::ParkedAt::kHome ? home_note(pick) : "wait " + park_note(w, pick)) << "\n";
     }
     signal_done();
   }

@@ -570,6 +570,32 @@ TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
   EXPECT_LE(execute(cell, cell.plate, jobs, options).makespan, std::min(near.makespan, home.makespan));
 }
 
+// A robot whose place must wait for the other to leave the middle may wait at its home or aside
+// with its brick, where its place then ends sooner than from above where it took the brick.
+TEST(Execution, ARobotWhosePlaceMustWaitMayWaitOutOfTheWayWithItsPart) {
+  const CellDescription cell = default_cell_description(2);
+  const std::vector<Job> jobs = pairs_from_beside_the_plate();
+  const Execution e = execute_reassigned(cell, jobs);
+  for (const Issue& i : e.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
+  int staged = 0;
+  for (std::size_t k = 0; k + 1 < jobs.size(); k += 2) {
+    const Waypoints& pick = e.waypoints[k];
+    if (!pick.parks) continue;
+    ++staged;
+    const std::size_t r = e.robot_of[k];
+    EXPECT_NE(pick.parked_at, Waypoints::ParkedAt::kAboveNextPick);
+    const double turn = std::abs(pick.park_q[0] - cell.robots[r].home[0]);
+    EXPECT_TRUE(turn < 1e-12 || std::abs(turn - std::numbers::pi / 2) < 1e-12) << turn;
+    for (std::size_t j = 1; j < 6; ++j) EXPECT_EQ(pick.park_q[j], cell.robots[r].home[j]);
+    EXPECT_EQ(e.robot_of[k + 1], r);
+    EXPECT_GT(e.parallel[k + 1].start, e.parallel[k].end) << "waited out of the way, yet the place went on at once";
+    // The robot's program says why it goes there.
+    const RobotProgram p = krl_program(cell, r, cell.plate, jobs, e, "plan.json");
+    EXPECT_NE(p.source.find("holding the part(s) until their place"), std::string::npos) << p.source;
+  }
+  EXPECT_GT(staged, 0);
+}
+
 // Picks from magazines go to the robot nearest the magazine; the same picks from the plate go to
 // whichever robot can start them first.
 TEST(Execution, AMagazineServesTheRobotNearestIt) {
