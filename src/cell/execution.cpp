@@ -281,9 +281,28 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     return extra;
   };
   struct Option {
-    std::size_t unit = 0, robot = 0;
+    std::size_t slot = 0, robot = 0;  // the unit's place in `pending`, the robot
     Attempt first;
     std::optional<Attempt> second;
+  };
+  auto clean = [](const Option& o) { return o.first.issues.empty() && (!o.second || o.second->issues.empty()); };
+  auto end_of = [](const Attempt& a) { return a.start + a.motion.duration; };
+  // Unit `pending[slot]` on robot r (with `stage`, see `attempt`), timed; none where it would run out
+  // of the plan's order and not be clean.
+  auto option = [&](std::size_t slot, std::size_t r, const std::optional<Joints>& stage) -> std::optional<Option> {
+    const Unit& unit = units[pending[slot]];
+    Option o{slot, r, attempt(unit.first, r, q[r], opening[r], out_of_order(unit.first, unit), stage), std::nullopt};
+    if (unit.second) {
+      o.second =
+          attempt(*unit.second, r, o.first.motion.end, o.first.motion.end_opening, out_of_order(*unit.second, unit));
+    }
+    // Out of the plan's order only where the motions stay clean.
+    if (slot > 0 && !clean(o)) return std::nullopt;
+    o.first.start = earliest(unit.first, r, o.first, free[r]);
+    if (o.second) o.second->start = earliest(*unit.second, r, *o.second, end_of(o.first));
+    // ... and only where the other robots let it through.
+    if (slot > 0 && !clean(o)) return std::nullopt;
+    return o;
   };
   while (!pending.empty()) {
     std::fill(due.begin(), due.end(), 0);
@@ -296,8 +315,6 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
     }
     std::optional<Option> best;
-    auto clean = [](const Option& o) { return o.first.issues.empty() && (!o.second || o.second->issues.empty()); };
-    auto end_of = [](const Attempt& a) { return a.start + a.motion.duration; };
     // Reached before not reached, then clean before colliding, then the earliest start (a robot
     // that can get going takes the work rather than wait for one that would finish it sooner),
     // then the earliest end.
@@ -335,38 +352,27 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
       if (choices.empty() && i > 0) continue;
       if (choices.empty()) choices.push_back(job.robot);
-      const std::vector<Box> extra = out_of_order(unit.first, unit);
-      const std::vector<Box> extra_second = unit.second ? out_of_order(*unit.second, unit) : std::vector<Box>();
-      auto option = [&](std::size_t r, const std::optional<Joints>& stage) -> std::optional<Option> {
-        Option o{pending[i], r, attempt(unit.first, r, q[r], opening[r], extra, stage), std::nullopt};
-        if (unit.second)
-          o.second = attempt(*unit.second, r, o.first.motion.end, o.first.motion.end_opening, extra_second);
-        // Out of the plan's order only where the motions stay clean.
-        if (i > 0 && !clean(o)) return std::nullopt;
-        o.first.start = earliest(unit.first, r, o.first, free[r]);
-        if (o.second) o.second->start = earliest(*unit.second, r, *o.second, o.first.start + o.first.motion.duration);
-        // ... and only where the other robots let it through.
-        if (i > 0 && !clean(o)) return std::nullopt;
-        return o;
-      };
       for (std::size_t r : choices) {
-        std::optional<Option> o = option(r, std::nullopt);
-        // A robot whose place must wait for the others may wait aside or at its home with its parts
-        // instead of above where it took them (which can be in the others' way): where its place
-        // then ends sooner.
-        if (o && robots > 1 && o->second && o->second->start > end_of(o->first) && clean(*o)) {
-          for (const Joints& at : {runner.aside_of(r), runner.home_of(r)}) {
-            std::optional<Option> staged = option(r, at);
-            if (staged && clean(*staged) && end_of(*staged->second) < end_of(*o->second)) o = std::move(staged);
-          }
-        }
+        std::optional<Option> o = option(i, r, std::nullopt);
         if (o && (!best || rank(*o) < rank(*best))) best = std::move(o);
       }
     }
-    const Unit& unit = units[best->unit];
+    // A robot whose place must wait for the others may wait aside or at its home with its parts
+    // instead of above where it took them (which can be in the others' way): where its place then
+    // ends sooner. Tried for the option chosen only (it starts as early either way).
+    if (robots > 1 && best->second && best->second->start > end_of(best->first) && clean(*best)) {
+      const std::size_t slot = best->slot;
+      const std::size_t r = best->robot;
+      for (const Joints& at : {runner.aside_of(r), runner.home_of(r)}) {
+        std::optional<Option> staged = option(slot, r, at);
+        if (staged && clean(*staged) && end_of(*staged->second) < end_of(*best->second)) best = std::move(staged);
+      }
+    }
+    const std::size_t chosen = pending[best->slot];
+    const Unit& unit = units[chosen];
     commit(unit.first, best->robot, best->first);
     if (best->second) commit(*unit.second, best->robot, *best->second);
-    pending.erase(std::find(pending.begin(), pending.end(), best->unit));
+    pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(best->slot));
   }
   complete_execution(runner, cell, jobs, motions, RobotsAtTheEnd{q, opening, free}, options, out);
   return scheduled;
