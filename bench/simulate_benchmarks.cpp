@@ -59,4 +59,5 @@ BENCHMARK(simulate_house)
     ->Args({1, 1})
     ->Args({1, 2})
     ->Args({2, 2})
+    ->UseRealTime()  // with several robots the ways of waiting are scheduled on threads of their own
     ->Unit(benchmark::kMillisecond);

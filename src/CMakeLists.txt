@@ -16,7 +16,8 @@ fabplan_library(fabplan_robot robot)
 target_link_libraries(fabplan_robot PUBLIC Eigen3::Eigen)
 
 fabplan_library(fabplan_cell cell)
-target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_search fabplan_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_search fabplan_core PRIVATE nlohmann_json::nlohmann_json
+                                                                                     Threads::Threads)
 
 fabplan_library(fabplan_duplo duplo)
 target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)

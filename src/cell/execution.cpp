@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <future>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -402,10 +403,16 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
     return schedule_best_deferral(cell, cell_from_plate, jobs, options, options.waiting);
   // Waiting above the next pick saves the way home and back, but a robot waiting there, or at a
   // home at the plate's edge, can stand in the way of work that comes later, in ways the check of
-  // the places waiting does not foresee: keep the cleanest schedule, then the shortest.
-  Execution best = schedule_best_deferral(cell, cell_from_plate, jobs, options, Waiting::kHome);
-  for (Waiting w : {Waiting::kAboveNextPickElseHome, Waiting::kAboveNextPickElseAside}) {
-    Execution other = schedule_best_deferral(cell, cell_from_plate, jobs, options, w);
+  // the places waiting does not foresee: keep the cleanest schedule, then the shortest (the first
+  // of equals). The three are independent, so they are built at once, each on its own thread.
+  std::vector<std::future<Execution>> ways;
+  for (Waiting w : {Waiting::kHome, Waiting::kAboveNextPickElseHome, Waiting::kAboveNextPickElseAside}) {
+    ways.push_back(std::async(std::launch::async,
+                              [&, w] { return schedule_best_deferral(cell, cell_from_plate, jobs, options, w); }));
+  }
+  Execution best = ways.front().get();
+  for (std::size_t k = 1; k < ways.size(); ++k) {
+    Execution other = ways[k].get();
     if (better(other, best)) best = std::move(other);
   }
   return best;
