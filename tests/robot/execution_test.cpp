@@ -317,6 +317,24 @@ TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
   for (std::size_t k = 1; k < jobs.size(); k += 2) EXPECT_GE(e.parallel[k].start, e.parallel[k - 1].end - 1e-9);
 }
 
+// The ways of waiting are scheduled on threads of their own: the schedule kept is the same,
+// run after run.
+TEST(Execution, TheParallelScheduleIsTheSameRunAfterRun) {
+  const CellDescription cell = default_cell_description(2);
+  const std::vector<Job> jobs = pairs_across_the_middle();
+  const Execution first = execute_reassigned(cell, jobs);
+  for (int run = 0; run < 3; ++run) {
+    const Execution again = execute_reassigned(cell, jobs);
+    ASSERT_EQ(again.order, first.order);
+    EXPECT_EQ(again.robot_of, first.robot_of);
+    EXPECT_EQ(again.makespan, first.makespan);
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      EXPECT_EQ(again.parallel[k].start, first.parallel[k].start) << "step " << k;
+      EXPECT_EQ(again.parallel[k].end, first.parallel[k].end) << "step " << k;
+    }
+  }
+}
+
 // A plan for two robots where robot 2 lifts a brick first and places it last, while robot 1
 // does two pairs far from it: the schedule defers that pick to just before its place, so robot 2
 // never waits aside holding the brick, and the steps of the pairs still come in order.
