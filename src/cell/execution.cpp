@@ -288,15 +288,21 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   };
   auto clean = [](const Option& o) { return o.first.issues.empty() && (!o.second || o.second->issues.empty()); };
   auto end_of = [](const Attempt& a) { return a.start + a.motion.duration; };
+  // What stands beyond the plan's standing parts at each step of unit `pending[slot]` (see `out_of_order`).
+  struct Extra {
+    std::vector<Box> first, second;
+  };
+  auto extra_of = [&](std::size_t slot) {
+    const Unit& unit = units[pending[slot]];
+    return Extra{out_of_order(unit.first, unit), unit.second ? out_of_order(*unit.second, unit) : std::vector<Box>()};
+  };
   // Unit `pending[slot]` on robot r (with `stage`, see `attempt`), timed; none where it would run out
   // of the plan's order and not be clean.
-  auto option = [&](std::size_t slot, std::size_t r, const std::optional<Joints>& stage) -> std::optional<Option> {
+  auto option = [&](std::size_t slot, std::size_t r, const Extra& extra,
+                    const std::optional<Joints>& stage) -> std::optional<Option> {
     const Unit& unit = units[pending[slot]];
-    Option o{slot, r, attempt(unit.first, r, q[r], opening[r], out_of_order(unit.first, unit), stage), std::nullopt};
-    if (unit.second) {
-      o.second =
-          attempt(*unit.second, r, o.first.motion.end, o.first.motion.end_opening, out_of_order(*unit.second, unit));
-    }
+    Option o{slot, r, attempt(unit.first, r, q[r], opening[r], extra.first, stage), std::nullopt};
+    if (unit.second) o.second = attempt(*unit.second, r, o.first.motion.end, o.first.motion.end_opening, extra.second);
     // Out of the plan's order only where the motions stay clean.
     if (slot > 0 && !clean(o)) return std::nullopt;
     o.first.start = earliest(unit.first, r, o.first, free[r]);
@@ -353,8 +359,9 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       }
       if (choices.empty() && i > 0) continue;
       if (choices.empty()) choices.push_back(job.robot);
+      const Extra extra = extra_of(i);
       for (std::size_t r : choices) {
-        std::optional<Option> o = option(i, r, std::nullopt);
+        std::optional<Option> o = option(i, r, extra, std::nullopt);
         if (o && (!best || rank(*o) < rank(*best))) best = std::move(o);
       }
     }
@@ -364,8 +371,9 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     if (robots > 1 && best->second && best->second->start > end_of(best->first) && clean(*best)) {
       const std::size_t slot = best->slot;
       const std::size_t r = best->robot;
+      const Extra extra = extra_of(slot);
       for (const Joints& at : {runner.aside_of(r), runner.home_of(r)}) {
-        std::optional<Option> staged = option(slot, r, at);
+        std::optional<Option> staged = option(slot, r, extra, at);
         if (staged && clean(*staged) && end_of(*staged->second) < end_of(*best->second)) best = std::move(staged);
       }
     }
