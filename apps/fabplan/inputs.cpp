@@ -129,10 +129,10 @@ std::string file_named_in_plan(const std::string& name, const std::string& plan_
 
 PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
                           const std::optional<std::string>& parts_file) {
-  if (!plan.is_object() || plan.value("schema", std::string()) != "fabplan.plan/1") {
+  if (!plan.is_object() || plan.value("schema", nlohmann::json()) != "fabplan.plan/1") {
     throw InputError(plan_path, 0, "schema: must be \"fabplan.plan/1\"");
   }
-  if (plan.value("status", std::string()) != "solved") {
+  if (plan.value("status", nlohmann::json()) != "solved") {
     throw InputError(plan_path, 0,
                      "status: the plan is not solved (" + plan.value("status", nlohmann::json()).dump() + ")");
   }
@@ -155,8 +155,11 @@ PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_pa
 cell::CellDescription plan_cell(const nlohmann::json& plan, const std::string& cell_file) {
   if (!cell_file.empty()) return cell::read_cell_file(cell_file);
   int robots = 0;
-  if (plan.contains("cell") && plan["cell"].contains("manipulators")) {
-    for (const auto& m : plan["cell"]["manipulators"]) robots += m.value("kind", std::string()) == "robot";
+  const auto declared = plan.find("cell");
+  if (declared != plan.end() && declared->is_object() && declared->contains("manipulators") &&
+      (*declared)["manipulators"].is_array()) {
+    for (const auto& m : (*declared)["manipulators"])
+      robots += m.is_object() && m.value("kind", nlohmann::json()) == "robot";
   }
   return cell::default_cell_description(std::max(1, robots));
 }

@@ -1,10 +1,12 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
 #include "duplo/tool_poses.hpp"
+#include "sim/plan_checker.hpp"
 
 namespace fabplan::sim {
 namespace {
@@ -31,10 +33,32 @@ cell::Box body_box(const PartState& p, double shrink) {
   return b;
 }
 
+// Member `key` of the JSON object `in` (at `where` in plan file `name`), which must be there.
+const json& member(const json& in, const char* key, const std::string& where, const std::string& name) {
+  if (!in.is_object() || !in.contains(key)) throw InputError(name, 0, where + "." + key + ": missing");
+  return in[key];
+}
+
+std::string text(const json& v, const std::string& where, const std::string& name) {
+  if (!v.is_string()) throw InputError(name, 0, where + ": must be a string, not " + v.dump());
+  return v.get<std::string>();
+}
+
+std::vector<std::string> texts(const json& v, const std::string& where, const std::string& name) {
+  if (!v.is_array()) throw InputError(name, 0, where + ": must be a list of strings, not " + v.dump());
+  std::vector<std::string> out;
+  for (const json& x : v) out.push_back(text(x, where, name));
+  return out;
+}
+
+bool numbers(const json& v, std::size_t n) {
+  return v.is_array() && v.size() == n && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
+}
+
 Eigen::Isometry3d read_ldraw_pose(const json& pose, const std::string& where, const std::string& name) {
-  const json& pos = pose.at("position");
-  const json& mat = pose.at("matrix");
-  if (!pos.is_array() || pos.size() != 3 || !mat.is_array() || mat.size() != 9) {
+  const json& pos = member(pose, "position", where, name);
+  const json& mat = member(pose, "matrix", where, name);
+  if (!numbers(pos, 3) || !numbers(mat, 9)) {
     throw InputError(name, 0, where + ": a pose needs a position of 3 and a matrix of 9 numbers");
   }
   std::array<double, 3> p{};
@@ -79,6 +103,11 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
 
 Simulation simulate_plan(const json& plan, const std::string& name, const duplo::Layout& scene,
                          const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell, bool reassign) {
+  // A plan that breaks a rule of plan-format.md on its scene (a part lifted twice, a brick
+  // set down in the air, a malformed step) is bad input: its motions would mean nothing. The
+  // goal plays no part in these rules, so an empty one is checked against.
+  const CheckResult check = check_plan(duplo::Layout{}, scene, plan, catalogue);
+  if (!check.valid) throw InputError(name, 0, "the plan breaks a rule of the plan format: " + check.message);
   Simulation sim;
   const Eigen::Isometry3d plate = duplo::plate_frame_pose(scene.plate.position, scene.plate.matrix);
   sim.cell_from_plate = cell.plate * plate.inverse();
@@ -91,8 +120,12 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
   }
   std::map<std::string, const duplo::PartShape*> shapes;
   if (plan.contains("parts") && plan["parts"].is_array()) {
-    for (const json& p : plan["parts"]) {
-      if (const duplo::PartShape* s = catalogue.find(p.value("part", std::string()))) shapes[p.value("id", "")] = s;
+    for (std::size_t k = 0; k < plan["parts"].size(); ++k) {
+      const json& p = plan["parts"][k];
+      const std::string where = "parts[" + std::to_string(k) + "]";
+      const std::string id = text(member(p, "id", where, name), where + ".id", name);
+      if (const duplo::PartShape* s = catalogue.find(text(member(p, "part", where, name), where + ".part", name)))
+        shapes[id] = s;
     }
   }
   std::map<std::string, std::size_t> robot_of;
@@ -105,21 +138,26 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
   plate_box.half = Eigen::Vector3d(scene.plate.nx * kHalfStud - kContactGap, scene.plate.nz * kHalfStud - kContactGap,
                                    0.005 - kContactGap);
 
-  const json& steps = plan.at("steps");
+  const json& steps = member(plan, "steps", "plan", name);
   std::map<std::string, std::size_t> pick_of;  // gripped part -> job of its pick
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const json& step = steps[k];
     const std::string where = "steps[" + std::to_string(k) + "]";
     cell::Job job;
-    job.index = step.value("index", static_cast<int>(k) + 1);
-    job.action = step.value("action", std::string());
+    const json number = step.value("index", json(static_cast<int>(k) + 1));
+    if (!number.is_number_integer() || number.get<long long>() < 1 || number.get<long long>() > (1LL << 30))
+      throw InputError(name, 0, where + ".index: must be a step number, not " + number.dump());
+    job.index = number.get<int>();
+    job.action = step.value("action", json()).is_string() ? step["action"].get<std::string>() : std::string();
     if (job.action != "pick" && job.action != "place") {
       throw InputError(name, 0,
                        where + ".action: must be \"pick\" or \"place\", not " + step.value("action", json()).dump());
     }
+    const std::vector<std::string> manipulators =
+        texts(member(step, "manipulators", where, name), where + ".manipulators", name);
     bool assigned = false;
-    for (const json& m : step.at("manipulators")) {
-      const auto it = robot_of.find(m.get<std::string>());
+    for (const std::string& m : manipulators) {
+      const auto it = robot_of.find(m);
       if (it != robot_of.end()) {
         job.robot = it->second;
         assigned = true;
@@ -131,12 +169,13 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
                        where + ".manipulators: none of " + step.at("manipulators").dump() +
                            " is a robot or gripper of the cell (use --cell or --robots)");
     }
-    const std::string gripped = step.at("grip").at("part").get<std::string>();
-    const std::string axis = step.at("grip").value("axis", "x");
-    job.parts = step.at("parts").get<std::vector<std::string>>();
+    const json& grip = member(step, "grip", where, name);
+    const std::string gripped = text(member(grip, "part", where + ".grip", name), where + ".grip.part", name);
+    const std::string axis = text(grip.value("axis", json("x")), where + ".grip.axis", name);
+    job.parts = texts(member(step, "parts", where, name), where + ".parts", name);
     if (job.action == "pick" && step.contains("feeder")) {
       // The feeder presents the part unturned at its pose (bottom centre).
-      const std::string feeder = step["feeder"].get<std::string>();
+      const std::string feeder = text(step["feeder"], where + ".feeder", name);
       job.from_feeder = true;
       Eigen::Isometry3d at = plate_from_cell;
       std::size_t index = 0;
@@ -156,15 +195,19 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
       if (!parts.count(id)) throw InputError(name, 0, where + ".parts: no part " + id + " in the scene");
     }
     if (!parts.count(gripped)) throw InputError(name, 0, where + ".grip.part: no part " + gripped + " in the scene");
+    if (std::find(job.parts.begin(), job.parts.end(), gripped) == job.parts.end())
+      throw InputError(name, 0, where + ".grip.part: part " + gripped + " is not among the step's parts");
+    std::map<std::string, PartState> landed;  // by a place
     if (job.action == "place") {
       if (!pick_of.count(gripped))
         throw InputError(name, 0, where + ": places part " + gripped + " that no pick holds");
       // The contact poses where the parts land (the step's axis tells how the jaws stand; a
       // square part's matrix does not show a quarter turn).
-      std::map<std::string, PartState> landed;
       for (const std::string& id : job.parts) {
         landed[id] = parts[id];
-        landed[id].pose = read_ldraw_pose(step.at("poses").at(id), where + ".poses." + id, name);
+        landed[id].pose =
+            read_ldraw_pose(member(member(step, "poses", where, name), id.c_str(), where + ".poses", name),
+                            where + ".poses." + id, name);
       }
       add_contacts(job, landed, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
       job.pick_job = static_cast<int>(pick_of[gripped]);
@@ -177,11 +220,9 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     for (const auto& [id, p] : parts) {
       if (p.standing) job.standing.push_back(body_box(p, kContactGap));
     }
-    if (job.action == "place") {
-      for (const std::string& id : job.parts) {
-        parts[id].pose = read_ldraw_pose(step.at("poses").at(id), where + ".poses." + id, name);
-        parts[id].standing = true;
-      }
+    for (const auto& [id, at] : landed) {
+      parts[id].pose = at.pose;
+      parts[id].standing = true;
     }
     sim.jobs.push_back(std::move(job));
   }

@@ -21,8 +21,9 @@ struct Simulation {
   cell::Execution execution;
 };
 
-// Throws InputError(plan_name, 0, "steps[3].manipulators: no robot named robot2 in the cell") for steps the
-// cell cannot run.
+// Throws InputError(plan_name, 0, reason) for a plan that breaks a rule of plan-format.md on the scene
+// (as sim::check_plan finds it, the goal aside), and for steps the cell cannot run
+// ("steps[3].manipulators: none of [\"robot2\"] is a robot or gripper of the cell").
 [[nodiscard]] Simulation simulate_plan(const nlohmann::json& plan, const std::string& plan_name,
                                        const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
                                        const cell::CellDescription& cell, bool reassign = false);

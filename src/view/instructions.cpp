@@ -322,7 +322,7 @@ std::vector<InstructionPage> make_instructions(const nlohmann::json& model) {
     const std::string grip = step.contains("grip") ? step["grip"]["part"].get<std::string>() : *fresh.begin();
     page.caption = std::to_string(page.place_number) + ". " + label_of(model, parts[grip]) + " [" + grip + "]";
     if (fresh.size() > 1) page.caption += " with " + std::to_string(fresh.size() - 1) + " more";
-    if (step.value("target", std::string()) == "intermediate") page.caption += " (set aside)";
+    if (step.value("target", nlohmann::json()) == "intermediate") page.caption += " (set aside)";
     page.svg = render_svg(boxes, page.caption);
     pages.push_back(std::move(page));
   }

@@ -29,7 +29,7 @@ void check_plan_for_view(const nlohmann::json& plan, const duplo::Layout& scene,
                          const std::string& source) {
   auto fail = [&](const std::string& reason) { throw InputError(source, 0, reason); };
   if (!plan.is_object()) fail("not a plan: the file holds no JSON object");
-  if (plan.value("schema", std::string()) != "fabplan.plan/1") fail("not a plan: schema is not \"fabplan.plan/1\"");
+  if (plan.value("schema", nlohmann::json()) != "fabplan.plan/1") fail("not a plan: schema is not \"fabplan.plan/1\"");
   if (!plan.contains("steps") || !plan["steps"].is_array()) fail("steps: needs a list");
   std::set<std::string> known;
   for (const duplo::Brick& b : scene.bricks) known.insert(b.id);
@@ -82,10 +82,11 @@ void check_plan_for_view(const nlohmann::json& plan, const duplo::Layout& scene,
 void check_timeline(const nlohmann::json& timeline, const nlohmann::json& plan, const std::string& source) {
   auto fail = [&](const std::string& reason) { throw InputError(source, 0, reason); };
   if (!timeline.is_object()) fail("not a timeline: the file holds no JSON object");
-  if (timeline.value("schema", std::string()) != "fabplan.timeline/1") {
+  if (timeline.value("schema", nlohmann::json()) != "fabplan.timeline/1") {
     fail("not a timeline: schema is not \"fabplan.timeline/1\"");
   }
-  if (!timeline.contains("plate") || !is_number_array(timeline["plate"].value("frame", nlohmann::json()), 16)) {
+  if (!timeline.contains("plate") || !timeline["plate"].is_object() ||
+      !is_number_array(timeline["plate"].value("frame", nlohmann::json()), 16)) {
     fail("plate.frame: needs 16 numbers");
   }
   if (!timeline.contains("robots") || !timeline["robots"].is_array() || timeline["robots"].empty()) {

@@ -907,6 +907,50 @@ TEST_F(Cli, SimulateBadInputExitsTwenty) {
   EXPECT_NE(r.err.find("is a robot or gripper of the cell"), std::string::npos) << show(r);
 }
 
+// A plan that breaks a rule of the plan format is not simulated or exported (its motions would
+// mean nothing): the message names the file and the step, as validate would.
+TEST_F(Cli, SimulateAndExportRefuseAPlanThatBreaksARule) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  json plan = read_json("plan.json");
+  json& place = plan["steps"][3];  // the second place
+  ASSERT_EQ(place["action"], "place");
+  const std::string part = place["parts"][0].get<std::string>();
+  place["poses"][part]["position"][1] = -240;  // five levels up, in the air
+  write_file(dir_ / "floating.json", plan.dump(1));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"simulate", path("floating.json")},
+        std::vector<std::string>{"export", path("floating.json"), "--krl", path("krl")}}) {
+    const Result r = fabplan(args);
+    EXPECT_EQ(r.status, kExitBadInput) << show(r);
+    EXPECT_NE(r.err.find("floating.json: the plan breaks a rule of the plan format: step 4: parts ['" + part +
+                         "'] stand unconnected to the plate"),
+              std::string::npos)
+        << show(r);
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "krl"));
+}
+
+// Fields of the wrong type in a plan file are bad input that names the field, never an internal error.
+TEST_F(Cli, SimulateNamesAPlanFieldOfTheWrongType) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  const json plan = read_json("plan.json");
+  struct Case {
+    std::string field, value, message;
+  };
+  for (const Case& c : {Case{"/steps/1/manipulators/0", "true", "steps[1].manipulators: must be a string, not true"},
+                        Case{"/parts/0/id", "7", "parts[0].id: must be a string, not 7"},
+                        Case{"/steps/4/index", "\"5\"", "steps[4].index: must be a step number, not \"5\""},
+                        Case{"/schema", "1", "schema: must be \"fabplan.plan/1\""}}) {
+    json broken = plan;
+    broken[json::json_pointer(c.field)] = json::parse(c.value);
+    write_file(dir_ / "broken.json", broken.dump(1));
+    const Result r = fabplan({"simulate", path("broken.json")});
+    EXPECT_EQ(r.status, kExitBadInput) << c.field << "\n" << show(r);
+    EXPECT_NE(r.err.find("broken.json"), std::string::npos) << show(r);
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.field << "\n" << show(r);
+  }
+}
+
 // A plate partly out of reach: the plan says which bricks which robot cannot reach.
 TEST_F(Cli, PlanWithAPlateOutOfReachNamesTheUnreachableBricks) {
   {
