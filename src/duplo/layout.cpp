@@ -299,6 +299,28 @@ void check_support(const Layout& layout, const CellOwners& owner, bool ground_le
   }
 }
 
+// A goal without a plate of its own stands on the scene's: each of its bottom parts over at least
+// one stud of it. Else that part could never go in, and the search would only say that no order works.
+void check_on_plate(const std::vector<Brick>& bricks, const Plate& plate, std::optional<std::array<int, 2>> at) {
+  for (const Brick& b : bricks) {
+    if (b.pose.level != 0) continue;
+    const Box box = footprint(b);
+    bool stud = false;
+    for (int i = box.i0; i < box.i1 && !stud; ++i) {
+      for (int j = box.j0; j < box.j1 && !stud; ++j) stud = plate.has_stud(i, j);
+    }
+    if (stud) continue;
+    const std::string placed =
+        at ? "placed by --at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) : "centred on it";
+    throw InputError(b.file, b.line,
+                     "part " + b.shape->file + " stands on no stud of the scene's " + std::to_string(plate.nx) + "x" +
+                         std::to_string(plate.nz) + " plate with the goal " + placed + " (its cells " +
+                         std::to_string(box.i0) + ".." + std::to_string(box.i1 - 1) + ", " + std::to_string(box.j0) +
+                         ".." + std::to_string(box.j1 - 1) + "; the plate's are 0.." + std::to_string(plate.nx - 1) +
+                         ", 0.." + std::to_string(plate.nz - 1) + ")");
+  }
+}
+
 int floor_div(int a, int b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
 
 // A goal without a plate: one shared stud grid, lowest part on level 0, centred or at `at`.
@@ -390,6 +412,7 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
     layout.bricks = bricks_on_plate(parts, goal_plate.position, goal_plate.matrix, goal_plate.nx, goal_plate.nz);
   } else {
     layout.bricks = bricks_without_plate(parts, scene_plate, at);
+    check_on_plate(layout.bricks, scene_plate, at);
   }
   check_support(layout, check_overlaps(layout.bricks), plate_part == nullptr);
   return layout;

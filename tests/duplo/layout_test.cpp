@@ -216,6 +216,29 @@ TEST(Layout, GoalWithoutPlateIsCentred) {
   EXPECT_EQ(g.bricks[1].pose, (GridPose{10, 10, 2, 0}));
 }
 
+// Placed off the plate, or over a corner cell that has no stud, the goal's bottom brick could never
+// go in: that is bad input, named, not a search that finds no order.
+TEST(Layout, GoalWithoutPlateMustStandOnTheScenesStuds) {
+  const Layout house = scene_file(kExamples + "house.ldr");
+  const LdrawModel tower = read_ldraw_file(kData + "duplo_tower_2x2.ldr");
+  EXPECT_NO_THROW((void)make_goal_layout(tower, catalogue(), house.plate, std::array<int, 2>{22, 22}));
+  for (const auto& [at, cells] : {std::pair(std::array<int, 2>{23, 23}, std::string("cells 23..24, 23..24")),
+                                  std::pair(std::array<int, 2>{24, 0}, std::string("cells 24..25, 0..1")),
+                                  std::pair(std::array<int, 2>{-2, 5}, std::string("cells -2..-1, 5..6"))}) {
+    try {
+      (void)make_goal_layout(tower, catalogue(), house.plate, at);
+      ADD_FAILURE() << at[0] << "," << at[1];
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 6);
+      EXPECT_NE(std::string(e.what()).find("part 3437.dat stands on no stud of the scene's 24x24 plate with the goal "
+                                           "placed by --at " +
+                                           std::to_string(at[0]) + "," + std::to_string(at[1]) + " (its " + cells),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Layout, GoalWithoutPlateMustShareOneGrid) {
   const Layout house = scene_file(kExamples + "house.ldr");
   const std::string text =
