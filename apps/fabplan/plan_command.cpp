@@ -1,5 +1,6 @@
 // fabplan plan: set up, search, print and write the plan.
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
@@ -174,9 +176,12 @@ int run_plan(PlanArgs& a) {
 
 const CLI::Validator kNonNegative(
     [](const std::string& text) {
-      return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos
+      std::int64_t value = 0;  // the seed's type: a larger one would be read as another seed
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos && error == std::errc() &&
+                     end == text.data() + text.size()
                  ? std::string()
-                 : "must be a non-negative integer, not '" + text + "'";
+                 : "must be a non-negative integer below 2^63, not '" + text + "'";
     },
     "SEED");
 const CLI::Validator kPositive(

@@ -323,6 +323,11 @@ TEST_F(Cli, SceneAndScatterExcludeEachOther) {
   EXPECT_EQ(r.status, kExitBadInput) << show(r);
   const Result n = fabplan({"plan", "@diamond.ldr", "--scatter", "-1"});
   EXPECT_EQ(n.status, kExitBadInput) << show(n);
+  // A seed too large for its type is refused, not read as another seed.
+  const Result big = fabplan({"plan", "@diamond.ldr", "--scatter", "9223372036854775808"});
+  EXPECT_EQ(big.status, kExitBadInput) << show(big);
+  EXPECT_NE(big.err.find("--scatter: must be a non-negative integer below 2^63"), std::string::npos) << show(big);
+  EXPECT_EQ(fabplan({"plan", "@diamond.ldr", "--scatter", "9223372036854775807", "-q"}).status, kExitSolved);
 }
 
 // --scatter-anywhere: "bricks may also lie on the goal's footprint (the plan clears the site)".
