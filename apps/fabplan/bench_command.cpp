@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "sim/experiments.hpp"
 
 namespace fabplan::app {
@@ -153,14 +154,14 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--experiment", args->experiments,
                   "diamond, house-1 ... house-6 (repeatable; default: all), or scale alone: the scale series");
   sub->add_option("--runs", args->runs, "runs per experiment, seeds 1..N (default: the paper's count)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number_up_to(INT32_MAX));
   sub->add_option("--config", args->config, "paper, fast or both")->capture_default_str();
   sub->add_option("--jsonl", args->jsonl, "write one JSON record per run to this file");
   sub->add_option("--time-limit", args->time_limit_s, "seconds per run before it is stopped (reported, not dropped)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveNumber)
       ->capture_default_str();
   sub->add_option("--max-memory", args->max_memory_mb, "MiB of search memory per run before it is stopped")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveNumber)
       ->capture_default_str();
   return [args] { return run_bench(*args); };
 }

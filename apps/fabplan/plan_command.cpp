@@ -1,14 +1,10 @@
 // fabplan plan: set up, search, print and write the plan.
 
-#include <charconv>
 #include <chrono>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <system_error>
 
 #include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
@@ -18,6 +14,7 @@
 #include "duplo/tool_poses.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "option_checks.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "view_page.hpp"
@@ -174,25 +171,6 @@ int run_plan(PlanArgs& a) {
 
 }  // namespace
 
-const CLI::Validator kNonNegative(
-    [](const std::string& text) {
-      std::int64_t value = 0;  // the seed's type: a larger one would be read as another seed
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-      return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos && error == std::errc() &&
-                     end == text.data() + text.size()
-                 ? std::string()
-                 : "must be a non-negative integer below 2^63, not '" + text + "'";
-    },
-    "SEED");
-const CLI::Validator kPositive(
-    [](const std::string& text) {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      return end && *end == '\0' && v > 0 && std::isfinite(v) ? std::string()
-                                                              : "must be a positive number, not '" + text + "'";
-    },
-    "POSITIVE");
-
 Command add_plan_command(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* sub =
@@ -202,7 +180,7 @@ Command add_plan_command(CLI::App& app) {
   auto* scene = sub->add_option("--scene", args->input.scene, "initial scene (.ldr/.mpd)");
   auto* scatter =
       sub->add_option("--scatter", args->scatter, "replace the scene with the paper's random set-up of this seed")
-          ->check(kNonNegative);
+          ->check(kSeed);
   scene->excludes(scatter);
   sub->add_flag("--scatter-anywhere", args->input.scatter_anywhere,
                 "with --scatter: bricks may also lie on the goal's footprint (the plan clears the site)");
@@ -214,10 +192,10 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("--json", args->json_path, "write the plan file (fabplan.plan/1) here; '-' = standard output");
   sub->add_option("--view", args->view_path, "also write the viewer page (as fabplan view does) here");
   sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)")
-      ->check(kPositive);
-  sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)")->check(kPositive);
+      ->check(whole_number_up_to(UINT64_MAX));
+  sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)")->check(kPositiveNumber);
   sub->add_option("--max-memory", args->max_memory_mb, "stop when the search holds this many MiB (exit 11)")
-      ->check(kPositive)
+      ->check(kPositiveNumber)
       ->capture_default_str();
   auto* cell_option =
       sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1): robots with their grippers, feeders");

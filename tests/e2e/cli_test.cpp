@@ -687,6 +687,24 @@ TEST_F(Cli, BenchUnknownExperimentIsBadInput) {
   EXPECT_EQ(fabplan({"bench", "--experiment", "nope"}).status, kExitBadInput);
 }
 
+// Counts and limits say what they want (CLI11's own check printed "not in range 0.000000 to 1797693...").
+TEST_F(Cli, CountsAndLimitsOutOfRangeSayWhatTheyWant) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  for (const Case& c :
+       {Case{{"bench", "--runs", "0"}, "--runs: must be a whole number from 1 to 2147483647, not '0'"},
+        Case{{"bench", "--runs", "2.5"}, "--runs: must be a whole number from 1 to 2147483647, not '2.5'"},
+        Case{{"bench", "--time-limit", "0"}, "--time-limit: must be a positive number, not '0'"},
+        Case{{"plan", "--max-states", "99999999999999999999"}, "--max-states: must be a whole number from 1 to"},
+        Case{{"plan", "--max-memory", "-1"}, "--max-memory: must be a positive number, not '-1'"}}) {
+    const Result r = fabplan(c.args);
+    EXPECT_EQ(r.status, kExitBadInput) << show(r);
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << show(r);
+  }
+}
+
 // The scale series plans every generated structure and checks every plan.
 TEST_F(Cli, BenchScaleSeriesSolvesEveryStructure) {
   const Result r = fabplan({"bench", "--experiment", "scale"});
