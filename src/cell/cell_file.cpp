@@ -46,9 +46,13 @@ class Reader {
     return value.get<int>();
   }
 
-  double fraction(const json& value, const std::string& where) const {
-    if (!value.is_number() || value.get<double>() <= 0 || value.get<double>() > 1) {
-      fail(where, "must be a number in (0, 1], not " + value.dump());
+  // A number from `lowest` to `highest`: the motions' sampling follows their durations, so a
+  // speed near zero would take the simulation's time and memory without bound.
+  double between(const json& value, const std::string& where, double lowest, double highest) const {
+    if (!value.is_number() || !(value.get<double>() >= lowest) || !(value.get<double>() <= highest)) {
+      std::ostringstream range;
+      range << "must be a number from " << lowest << " to " << highest << ", not " << value.dump();
+      fail(where, range.str());
     }
     return value.get<double>();
   }
@@ -169,12 +173,12 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
     const json& o = doc["overrides"];
     if (!o.is_object()) r.fail("overrides", "must be an object");
     r.known_keys(o, "overrides", {"lin_speed", "lin_acceleration", "approach", "clearance"});
-    if (o.contains("lin_speed")) cell.motion.lin_speed = r.positive(o["lin_speed"], "overrides.lin_speed");
+    if (o.contains("lin_speed")) cell.motion.lin_speed = r.between(o["lin_speed"], "overrides.lin_speed", 0.01, 2);
     if (o.contains("lin_acceleration")) {
-      cell.motion.lin_acceleration = r.positive(o["lin_acceleration"], "overrides.lin_acceleration");
+      cell.motion.lin_acceleration = r.between(o["lin_acceleration"], "overrides.lin_acceleration", 0.1, 50);
     }
-    if (o.contains("approach")) cell.motion.approach = r.positive(o["approach"], "overrides.approach");
-    if (o.contains("clearance")) cell.motion.clearance = r.positive(o["clearance"], "overrides.clearance");
+    if (o.contains("approach")) cell.motion.approach = r.between(o["approach"], "overrides.approach", 0.001, 0.5);
+    if (o.contains("clearance")) cell.motion.clearance = r.between(o["clearance"], "overrides.clearance", 0.001, 0.5);
   }
   const json homes = doc.contains("homes") ? doc["homes"] : json::object();
   if (!homes.is_object()) r.fail("homes", "must be an object of named joint poses");
@@ -210,8 +214,9 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
         rs.home = r.joints_deg(h, where + ".home", rs.model);
       }
     }
-    if (robot.contains("speed")) rs.speed = r.fraction(robot["speed"], where + ".speed");
-    if (robot.contains("acceleration")) rs.acceleration = r.fraction(robot["acceleration"], where + ".acceleration");
+    if (robot.contains("speed")) rs.speed = r.between(robot["speed"], where + ".speed", 0.01, 1);
+    if (robot.contains("acceleration"))
+      rs.acceleration = r.between(robot["acceleration"], where + ".acceleration", 0.01, 1);
     const json& g = r.member(robot, where, "gripper");
     const std::string gw = where + ".gripper";
     if (!g.is_object()) r.fail(gw, "must be an object");

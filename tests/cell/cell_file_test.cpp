@@ -114,7 +114,11 @@ TEST(CellFile, BadRobotValuesNameTheKeyTheValueAndWhy) {
   EXPECT_EQ(robot(R"("home":[0,-200,90,0,0,0])"),
             "cell.json: robots[0].home: joint 2 = -200 deg is outside the kr6_r900_sixx's limits -190..45");
   EXPECT_EQ(robot(R"("home":"park")"), "cell.json: robots[0].home: no home pose named \"park\" in \"homes\"");
-  EXPECT_EQ(robot(R"("speed":1.5)"), "cell.json: robots[0].speed: must be a number in (0, 1], not 1.5");
+  EXPECT_EQ(robot(R"("speed":1.5)"), "cell.json: robots[0].speed: must be a number from 0.01 to 1, not 1.5");
+  // Near zero, the motions (sampled along their durations) would take the simulation's time and
+  // memory without bound: 1e-7 took 19 GB before it was stopped.
+  EXPECT_EQ(robot(R"("speed":1e-7)"), "cell.json: robots[0].speed: must be a number from 0.01 to 1, not 1e-07");
+  EXPECT_EQ(robot(R"("acceleration":0)"), "cell.json: robots[0].acceleration: must be a number from 0.01 to 1, not 0");
   EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g",
                          "fingers":{"length":0.005}}}]})"),
             "cell.json: robots[0].gripper.fingers.grip_depth: must be shorter than the fingers (0.005)");
@@ -123,7 +127,16 @@ TEST(CellFile, BadRobotValuesNameTheKeyTheValueAndWhy) {
   EXPECT_EQ(
       error_of(
           R"({"schema":"fabplan.cell/1","overrides":{"lin_speed":-1},"robots":[{"name":"a","gripper":{"name":"g"}}]})"),
-      "cell.json: overrides.lin_speed: must be a positive number, not -1");
+      "cell.json: overrides.lin_speed: must be a number from 0.01 to 2, not -1");
+  auto override = [](const std::string& field) {
+    return error_of(R"({"schema":"fabplan.cell/1","overrides":{)" + field +
+                    R"(},"robots":[{"name":"a","gripper":{"name":"g"}}]})");
+  };
+  EXPECT_EQ(override(R"("lin_acceleration":1e-6)"),
+            "cell.json: overrides.lin_acceleration: must be a number from 0.1 to 50, not 1e-06");
+  EXPECT_EQ(override(R"("approach":2)"), "cell.json: overrides.approach: must be a number from 0.001 to 0.5, not 2");
+  EXPECT_EQ(override(R"("clearance":"1")"),
+            "cell.json: overrides.clearance: must be a number from 0.001 to 0.5, not \"1\"");
 }
 
 }  // namespace
