@@ -85,14 +85,14 @@ void robot_shape(const RobotSpec& robot, const GripperSpec& gripper, const Eigen
   out.boxes.clear();
   std::array<Eigen::Isometry3d, robot::kJoints> frames;
   robot::joint_frames(robot.model, q, frames);
+  const Eigen::Isometry3d flange = frames[robot::kJoints - 1] * robot.model.flange;  // as robot::forward has it
   Eigen::Vector3d from = frame_from_base.translation();
   for (std::size_t k = 0; k <= robot::kJoints; ++k) {
-    const Eigen::Isometry3d joint = k < robot::kJoints ? frames[k] : frames[k - 1] * robot.model.flange;
-    const Eigen::Vector3d to = frame_from_base * joint.translation();
+    const Eigen::Vector3d to = frame_from_base * (k < robot::kJoints ? frames[k] : flange).translation();
     if ((to - from).norm() > 1e-6) out.boxes.push_back(segment_box(from, to, kLinkHalfWidth[k]));
     from = to;
   }
-  const Eigen::Isometry3d tcp = frame_from_base * robot::forward(robot.model, q) * gripper.tcp();
+  const Eigen::Isometry3d tcp = frame_from_base * flange * gripper.tcp();
   tool_boxes(gripper, tcp, opening, held, out.boxes);
   out.box_bounds.clear();
   out.bound.setEmpty();
