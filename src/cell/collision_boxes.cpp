@@ -82,7 +82,11 @@ void tool_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double
 
 void robot_shape(const RobotSpec& robot, const GripperSpec& gripper, const Eigen::Isometry3d& frame_from_base,
                  const robot::Joints& q, double opening, const std::vector<Box>& held, RobotShape& out) {
+  // Links, two fingers and the body, the held parts: one allocation each (shapes are kept per sample).
+  const std::size_t count = robot::kJoints + 1 + 3 + held.size();
   out.boxes.clear();
+  out.boxes.reserve(count);
+  out.box_bounds.reserve(count);
   std::array<Eigen::Isometry3d, robot::kJoints> frames;
   robot::joint_frames(robot.model, q, frames);
   const Eigen::Isometry3d flange = frames[robot::kJoints - 1] * robot.model.flange;  // as robot::forward has it
