@@ -402,6 +402,12 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
   layout.path = model.path;
   layout.plate = scene_plate;
   if (plate_part != nullptr) {
+    // --at would be ignored: say so rather than plan somewhere the user did not ask for.
+    if (at) {
+      fail(*plate_part->part, "--at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) +
+                                  " places a goal without a base plate; this goal has one (" + plate_part->part->part +
+                                  "), which is aligned with the scene's");
+    }
     const Plate goal_plate = make_plate(*plate_part);
     const std::string scene_file = scene_plate.shape != nullptr ? scene_plate.shape->canonical : std::string("?");
     if (goal_plate.shape->canonical != scene_file) {

@@ -239,6 +239,21 @@ TEST(Layout, GoalWithoutPlateMustStandOnTheScenesStuds) {
   }
 }
 
+// --at places a goal without a plate; given for one with a plate, it would be ignored.
+TEST(Layout, AtIsRefusedForAGoalWithItsOwnPlate) {
+  const Layout house = scene_file(kExamples + "house.ldr");
+  const LdrawModel goal = read_ldraw_file(kExamples + "house.ldr");
+  try {
+    (void)make_goal_layout(goal, catalogue(), house.plate, std::array<int, 2>{3, 3});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(std::string(e.what()).find("--at 3,3 places a goal without a base plate; this goal has one (4268.dat)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Layout, GoalWithoutPlateMustShareOneGrid) {
   const Layout house = scene_file(kExamples + "house.ldr");
   const std::string text =
