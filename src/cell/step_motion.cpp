@@ -114,7 +114,7 @@ StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0
     for (double lift : {0.0, 0.04, 0.08, 0.12}) {
       StepMotion tried = m;
       if (!build(job, c, q0, opening0, lift, park, tried)) break;
-      const auto hit = first_collision(job, job.held[c], tried.samples, job.standing, true);
+      const auto hit = first_collision(job, job.held[c], tried, job.standing, true);
       if (!hit) return tried;
       if (!colliding) {
         colliding = std::move(tried);
@@ -286,8 +286,7 @@ void Runner::occupy(const Job& job, StepMotion& m) const {
   shape_after(job, job.robot, m, m.after);
 }
 
-std::optional<std::string> Runner::first_collision(const Job& job, const std::vector<Box>& held,
-                                                   const std::vector<Sample>& samples,
+std::optional<std::string> Runner::first_collision(const Job& job, const std::vector<Box>& held, const StepMotion& m,
                                                    const std::vector<Box>& obstacles, bool limits) const {
   const std::size_t r = job.robot;
   // Boxes whose bounds (grown by far more than the box test's tolerance) are apart do not
@@ -300,12 +299,15 @@ std::optional<std::string> Runner::first_collision(const Job& job, const std::ve
     obstacle_bounds.emplace_back(e.min().array() - kSlack, e.max().array() + kSlack);
   }
   std::vector<Box> moving;
-  for (const Sample& s : samples) {
+  const bool pick = job.action == "pick";
+  for (const Sample& s : m.samples) {
     if (limits && !cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
     const Eigen::Isometry3d tcp = tcp_of(r, s.q);
+    // The parts move with the jaws only while they hold them: after a pick closes, until a place opens.
+    const std::vector<Box>& carried = (pick ? s.t >= m.grip : s.t < m.grip) ? held : kNothing;
     moving.clear();
-    tool_boxes(cell_.grippers[r], tcp, s.opening, held, moving);
-    const std::size_t gripper_count = moving.size() - held.size();
+    tool_boxes(cell_.grippers[r], tcp, s.opening, carried, moving);
+    const std::size_t gripper_count = moving.size() - carried.size();
     for (std::size_t k = 0; k < moving.size(); ++k) {
       const Eigen::AlignedBox3d moving_bound = bounds(moving[k]);
       for (std::size_t o = 0; o < obstacles.size(); ++o) {

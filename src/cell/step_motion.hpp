@@ -97,10 +97,11 @@ class Runner {
   // With several robots, the robot's shapes along the motion and after it.
   void occupy(const Job& job, StepMotion& m) const;
 
-  // What the first sample that leaves the joint limits or hits a standing part does, if any.
+  // What the first sample of m that leaves the joint limits or hits a standing part does, if any (the
+  // held parts count while the jaws hold them: from a pick's close, until a place's open).
   [[nodiscard]] std::optional<std::string> first_collision(const Job& job, const std::vector<Box>& held,
-                                                           const std::vector<Sample>& samples,
-                                                           const std::vector<Box>& obstacles, bool limits) const;
+                                                           const StepMotion& m, const std::vector<Box>& obstacles,
+                                                           bool limits) const;
 
   const CellDescription& cell_;
   const ExecutionOptions& options_;

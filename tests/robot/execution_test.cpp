@@ -11,6 +11,7 @@
 #include "cell/execution.hpp"
 #include "cell/program_export.hpp"
 #include "cell/schedule_handshake.hpp"
+#include "cell/step_motion.hpp"
 
 namespace fabplan::cell {
 namespace {
@@ -113,6 +114,34 @@ TEST(Execution, APickBesideATowerDoesNotClimbOverIt) {
   const Execution beside = execute(cell, cell.plate, jobs);
   ASSERT_TRUE(beside.waypoints[0].reached);
   EXPECT_GT(beside.waypoints[0].above.translation().z(), 0.1 + cell.motion.clearance);
+}
+
+// The parts move with the jaws only while they hold them: a pick's jaws travel empty until they
+// close. Here a part 5 cm tall hangs below the jaws once they hold it; where the robot starts, a
+// small box stands 4 cm below the TCP, clear of the empty jaws but inside where the part will be.
+TEST(Execution, AnEmptyGripperDoesNotCarryThePartItWillPick) {
+  const CellDescription cell = default_cell_description(1);
+  std::vector<Issue> issues;
+  const ExecutionOptions options;
+  detail::Runner runner(cell, cell.plate, options, issues);
+  Job pick = pick_and_place({0.1, 0.1, 0.06}, {-0.1, -0.05, 0.06})[0];
+  pick.held = {{box_at({0, 0, 0.02}, {0.0159, 0.0159, 0.03})}};  // tool z points down
+  Eigen::Isometry3d start = pick.tcp_candidates[0];
+  start.translation() = Eigen::Vector3d(-0.05, 0.1, 0.12);
+  const auto q0 = runner.solve(0, start, cell.robots[0].home);
+  ASSERT_TRUE(q0);
+  pick.standing.push_back(box_at({-0.05, 0.1, 0.08}, {0.005, 0.005, 0.005}));
+  const detail::StepMotion m = runner.plan_step(pick, *q0, 0.05, std::nullopt);
+  EXPECT_TRUE(issues.empty()) << issues.front().what;
+  EXPECT_GE(m.candidate, 0);
+  // A place's jaws hold it from the start: the same box is hit.
+  Job place = pick;
+  place.action = "place";
+  (void)runner.plan_step(place, *q0, 0.05, std::nullopt);
+  ASSERT_FALSE(issues.empty());
+  EXPECT_NE(issues.front().what.find("at 0.00 s into the step, a held part of robot1 hits a standing part"),
+            std::string::npos)
+      << issues.front().what;
 }
 
 // The numbers inside the first {...} or [...] after `key` in `text`.
