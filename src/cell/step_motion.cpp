@@ -11,6 +11,9 @@ namespace {
 const std::vector<Box> kNothing;
 constexpr double kAround = 0.12;  // m around a place whose standing parts set the height above it
 
+// The jaws hold the step's parts at time t into its motion: after a pick closes, until a place opens.
+bool holding(const Job& job, const StepMotion& m, double t) { return job.action == "pick" ? t >= m.grip : t < m.grip; }
+
 std::string where(const Eigen::Vector3d& p) {
   std::ostringstream s;
   s.precision(3);
@@ -86,7 +89,7 @@ StepMotion Runner::home(std::size_t r, const Joints& q0, double opening) const {
 
 void Runner::shape_at(const Job& job, std::size_t r, const StepMotion& m, std::size_t k, RobotShape& out) const {
   const Sample& s = m.samples[k];
-  const bool held = m.candidate >= 0 && (job.action == "pick" ? s.t >= m.grip : s.t < m.grip);
+  const bool held = m.candidate >= 0 && holding(job, m, s.t);
   robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], s.q, s.opening,
               held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
 }
@@ -299,12 +302,10 @@ std::optional<std::string> Runner::first_collision(const Job& job, const std::ve
     obstacle_bounds.emplace_back(e.min().array() - kSlack, e.max().array() + kSlack);
   }
   std::vector<Box> moving;
-  const bool pick = job.action == "pick";
   for (const Sample& s : m.samples) {
     if (limits && !cell_.robots[r].model.within_limits(s.q)) return cell_.robots[r].name + " leaves its joint limits";
     const Eigen::Isometry3d tcp = tcp_of(r, s.q);
-    // The parts move with the jaws only while they hold them: after a pick closes, until a place opens.
-    const std::vector<Box>& carried = (pick ? s.t >= m.grip : s.t < m.grip) ? held : kNothing;
+    const std::vector<Box>& carried = holding(job, m, s.t) ? held : kNothing;  // the parts move with the jaws
     moving.clear();
     tool_boxes(cell_.grippers[r], tcp, s.opening, carried, moving);
     const std::size_t gripper_count = moving.size() - carried.size();
