@@ -11,6 +11,15 @@ option(FABPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(FABPLAN_TESTS "Build the tests" ON)
 option(FABPLAN_BENCH "Build the benchmarks" ON)
 
+# A compiler cache where one is installed (scripts/setup.sh installs ccache): a clean clone, CI's
+# or another work tree's, reuses what compiled before. Paths under the source folder are hashed
+# relative to it, so two clones share entries.
+find_program(FABPLAN_CCACHE ccache)
+if(FABPLAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" CCACHE_NOHASHDIR=1
+                                  "${FABPLAN_CCACHE}")
+endif()
+
 add_library(fabplan_warnings INTERFACE)
 target_compile_options(fabplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                                   $<$<BOOL:${FABPLAN_WERROR}>:-Werror>)
