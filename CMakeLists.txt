@@ -10,6 +10,7 @@ option(FABPLAN_WERROR "Treat warnings as errors" OFF)
 option(FABPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FABPLAN_TESTS "Build the tests" ON)
 option(FABPLAN_BENCH "Build the benchmarks" ON)
+option(FABPLAN_VIEWER_TESTS "Run the viewer's JavaScript and browser tests with the others" ON)
 
 # A compiler cache where one is installed (scripts/setup.sh installs ccache): a clean clone, CI's
 # or another work tree's, reuses what compiled before. Paths under the source folder are hashed
@@ -45,6 +46,21 @@ include(cmake/embed_text.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps/fabplan)
+if(FABPLAN_TESTS OR FABPLAN_BENCH)
+  # Where tests and benchmarks find the sources, their data and the program (test_paths.hpp): one
+  # generated file instead of compile definitions, so a clone in another folder compiles the same
+  # test objects and the compiler cache serves them.
+  file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/tests/test_paths.cpp" CONTENT
+  "#include \"test_paths.hpp\"
+  namespace fabplan::test_paths {
+  const char* const kSourceDir = \"${PROJECT_SOURCE_DIR}\";
+  const char* const kTestData = \"${PROJECT_SOURCE_DIR}/tests/data\";
+  const char* const kFabplanExe = \"$<TARGET_FILE:fabplan>\";
+  }  // namespace fabplan::test_paths
+  ")
+  add_library(fabplan_test_paths STATIC "${PROJECT_BINARY_DIR}/tests/test_paths.cpp")
+  target_include_directories(fabplan_test_paths PUBLIC "${PROJECT_SOURCE_DIR}/tests")
+endif()
 if(FABPLAN_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -10,6 +10,7 @@
 #include "search/cost_model.hpp"
 #include "search/search_config.hpp"
 #include "search/successor_generator.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -21,7 +22,7 @@ struct House {
   duplo::Layout goal;
   std::unique_ptr<duplo::DuploProblem> problem;
   House() {
-    const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+    const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
     scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
     goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
     problem = std::make_unique<duplo::DuploProblem>(goal, scene, duplo::DuploOptions{});

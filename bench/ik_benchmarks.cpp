@@ -13,6 +13,7 @@
 #include "duplo/ldraw.hpp"
 #include "robot/kinematics.hpp"
 #include "search/search_config.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -86,7 +87,7 @@ namespace {
 void BM_PlanHouseReach(benchmark::State& state) {
   using namespace fabplan;
   const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
-  const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+  const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   const duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
   const duplo::Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
   const int robots = static_cast<int>(state.range(1));

@@ -14,6 +14,7 @@
 #include "duplo/ldraw.hpp"
 #include "duplo/structure_generators.hpp"
 #include "search/search_config.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -29,7 +30,7 @@ const Case& load(const std::string& name) {
   static std::map<std::string, Case> cases;
   auto [it, inserted] = cases.try_emplace(name);
   if (inserted) {
-    const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+    const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
     Case& c = it->second;
     c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), c.catalogue);
     c.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + name + ".ldr"), c.catalogue, c.scene.plate);

@@ -17,6 +17,7 @@
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "sim/simulation.hpp"
+#include "test_paths.hpp"
 
 namespace {
 
@@ -26,7 +27,7 @@ void simulate_house(benchmark::State& state) {
   const auto planned_for = static_cast<int>(state.range(0));
   const auto robots = static_cast<int>(state.range(1));
   const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
-  const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+  const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   const duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
   const duplo::Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
   duplo::DuploOptions options;

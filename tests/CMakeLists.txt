@@ -7,10 +7,8 @@ function(fabplan_test_suite name dir)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock fabplan_warnings)
-  target_compile_definitions(${name} PRIVATE
-    FABPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FABPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(${name} PRIVATE ${ARGN} fabplan_test_paths GTest::gtest GTest::gtest_main GTest::gmock
+                                        fabplan_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -26,15 +24,18 @@ fabplan_test_suite(sim_tests sim fabplan_sim)
 fabplan_test_suite(view_tests view fabplan_view)
 fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)
 if(TARGET e2e_tests)
-  target_compile_definitions(e2e_tests PRIVATE FABPLAN_EXE="$<TARGET_FILE:fabplan>")
   add_dependencies(e2e_tests fabplan)
 endif()
 
 # The viewer (viewer/): its JavaScript unit tests (node's test runner) and the
 # page in headless Chromium. scripts/setup.sh installs node, npm's packages and
 # Chromium; the browser test is skipped (exit 77) only when there is no Chromium.
+# The sanitizer build leaves them out (FABPLAN_VIEWER_TESTS=OFF): they test JavaScript and a page,
+# which the release build's run has tested already.
 find_program(FABPLAN_NODE node)
-if(FABPLAN_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/node_modules")
+if(NOT FABPLAN_VIEWER_TESTS)
+  message(STATUS "the viewer's tests are left out of this build (FABPLAN_VIEWER_TESTS=OFF)")
+elseif(FABPLAN_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/viewer/node_modules")
   add_test(NAME viewer_unit_tests COMMAND "${FABPLAN_NODE}" --test test/unit/
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}/viewer")
   add_test(NAME viewer_browser_test

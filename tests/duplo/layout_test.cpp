@@ -5,12 +5,13 @@
 #include <string>
 
 #include "core/input_error.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::duplo {
 namespace {
 
-const std::string kData = FABPLAN_TEST_DATA "/ldraw/";
-const std::string kExamples = FABPLAN_SOURCE_DIR "/examples/duplo/";
+const std::string kData = std::string(fabplan::test_paths::kTestData) + "/ldraw/";
+const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
 
 const PartCatalogue& catalogue() {
   static const PartCatalogue c = PartCatalogue::builtin();

@@ -5,11 +5,12 @@
 #include <string>
 
 #include "core/input_error.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::duplo {
 namespace {
 
-const std::string kData = FABPLAN_TEST_DATA "/ldraw/";
+const std::string kData = std::string(fabplan::test_paths::kTestData) + "/ldraw/";
 
 using Mat3 = std::array<double, 9>;
 constexpr Mat3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};

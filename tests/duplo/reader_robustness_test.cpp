@@ -12,6 +12,7 @@
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
 #include "duplo/scatter.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -48,7 +49,7 @@ std::string mutate(std::string text, SplitMix64& rng) {
 
 TEST(ReaderRobustness, MutatedModelsFailCleanlyOrRead) {
   const PartCatalogue catalogue = PartCatalogue::builtin();
-  const std::string dir = FABPLAN_SOURCE_DIR;
+  const std::string dir = std::string(fabplan::test_paths::kSourceDir);
   const std::vector<std::string> files = {dir + "/examples/duplo/house.ldr", dir + "/examples/duplo/diamond-scene.ldr",
                                           dir + "/tests/data/ldraw/duplo_corner.mpd",
                                           dir + "/tests/data/ldraw/duplo_wall_editor_style.ldr"};

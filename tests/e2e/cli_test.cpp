@@ -12,22 +12,26 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "test_paths.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kExe = FABPLAN_EXE;
-const std::string kSource = FABPLAN_SOURCE_DIR;
-const std::string kData = FABPLAN_TEST_DATA;
+const std::string kExe = std::string(fabplan::test_paths::kFabplanExe);
+const std::string kSource = std::string(fabplan::test_paths::kSourceDir);
+const std::string kData = std::string(fabplan::test_paths::kTestData);
 const std::string kExamples = kSource + "/examples/duplo";
 const std::string kE2e = kData + "/e2e";
 const std::string kPythonValidator = kSource + "/../shared/tools/validate_plan.py";
@@ -70,8 +74,24 @@ void write_file(const fs::path& path, const std::string& text) {
   out << text;
 }
 
+// Why the outside checker (shared/tools/validate_plan.py) cannot run here, if it cannot.
+std::optional<std::string> python_checker_missing() {
+  if (!fs::exists(kPythonValidator)) return kPythonValidator + " is not here (a clone without ../shared)";
+  if (std::system("python3 -c 'import json, sys' >/dev/null 2>&1") != 0) return "python3 cannot run";
+  return std::nullopt;
+}
+
+// The outside checker is a second opinion wherever ../shared is at hand (CI has it; a fresh clone
+// may not, and then the check is skipped with that reason). Present but unable to run is a
+// failure, never a skip.
 bool python_validator_available() {
-  return fs::exists(kPythonValidator) && std::system("command -v python3 >/dev/null 2>&1") == 0;
+  static const std::optional<std::string> missing = python_checker_missing();
+  if (missing && fs::exists(kPythonValidator)) {
+    ADD_FAILURE() << kPythonValidator << " is present but cannot run: " << *missing;
+  } else if (missing) {
+    std::cout << "[  NOTE    ] the outside checker is skipped: " << *missing << "\n";
+  }
+  return !missing;
 }
 
 // Runs `command` (a shell command line) in `dir`, capturing standard output and error.
@@ -197,9 +217,7 @@ TEST_P(ExamplePlan, SolvesAndValidates) {
 }
 
 TEST_P(ExamplePlan, PythonValidatorAgrees) {
-  if (!python_validator_available()) {
-    GTEST_SKIP() << "python3 or " << kPythonValidator << " not available: independent check skipped";
-  }
+  if (!python_validator_available()) GTEST_SKIP() << *python_checker_missing();
   const ExampleCase& c = GetParam();
   const std::string goal = kExamples + "/" + c.model + ".ldr";
   const std::string scene = kExamples + "/" + c.model + "-scene.ldr";
@@ -266,12 +284,6 @@ TEST_P(Scatter, HouseOnScatteredScene) {
   const Result v = fabplan({"validate", goal, "-", path("plan.json")});
   EXPECT_EQ(v.status, kExitSolved) << show(v);
   EXPECT_EQ(v.out.rfind("VALID", 0), 0u) << show(v);
-
-  if (python_validator_available()) {
-    const Result p = python_validate({goal, "-", path("plan.json"), "--single-grasp"});
-    EXPECT_EQ(p.status, 0) << show(p);
-    EXPECT_EQ(p.out.rfind("VALID steps=52 ", 0), 0u) << show(p);
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Scatter, ::testing::Range(1, 21));
@@ -290,10 +302,16 @@ TEST_F(Cli, ScatterIsReproducible) {
 }
 
 TEST_F(Cli, PythonValidatorOnScatteredScenes) {
-  if (!python_validator_available()) {
-    GTEST_SKIP() << "python3 or " << kPythonValidator << " not available: independent check of --scatter skipped";
+  if (!python_validator_available()) GTEST_SKIP() << *python_checker_missing();
+  const std::string goal = kExamples + "/house.ldr";
+  for (int seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Result r = fabplan({"plan", goal, "--scatter", std::to_string(seed), "--json", "plan.json", "-q"});
+    ASSERT_EQ(r.status, kExitSolved) << show(r);
+    const Result p = python_validate({goal, "-", path("plan.json"), "--single-grasp"});
+    EXPECT_EQ(p.status, 0) << show(p);
+    EXPECT_EQ(p.out.rfind("VALID steps=52 ", 0), 0u) << show(p);
   }
-  SUCCEED() << "checked inside Seeds/Scatter.HouseOnScatteredScene";
 }
 
 TEST_F(Cli, WriteSceneWritesTheScatteredScene) {

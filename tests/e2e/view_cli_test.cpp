@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -46,8 +48,8 @@ class ViewCli : public ::testing::Test {
   }
   // Runs fabplan with arguments (no quoting needed: the tests use plain names) in the test's folder.
   Outcome fabplan(const std::string& args) const {
-    const std::string line =
-        "cd '" + dir_.string() + "' && '" + std::string(FABPLAN_EXE) + "' " + args + " >out.txt 2>&1";
+    const std::string line = "cd '" + dir_.string() + "' && '" + std::string(fabplan::test_paths::kFabplanExe) + "' " +
+                             args + " >out.txt 2>&1";
     const int raw = std::system(line.c_str());
     return {raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir_ / "out.txt")};
   }
@@ -89,7 +91,8 @@ class ViewCli : public ::testing::Test {
 constexpr int kExitBadInput = 20;
 
 TEST(ViewCliPlain, HelpNamesTheCommand) {
-  const int raw = std::system((std::string("'") + FABPLAN_EXE + "' view --help >/dev/null 2>&1").c_str());
+  const int raw = std::system(
+      (std::string("'") + std::string(fabplan::test_paths::kFabplanExe) + "' view --help >/dev/null 2>&1").c_str());
   EXPECT_EQ(WEXITSTATUS(raw), 0);
 }
 

@@ -16,6 +16,7 @@
 
 #include "search/best_first_search.hpp"
 #include "search/successor_generator.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::toy {
 namespace {
@@ -182,7 +183,7 @@ TEST(ToyDomain, ModelAndSkills) {
 
 TEST(ToyDomain, IncludesNoDuploHeader) {
   for (const char* file : {"/tests/search/toy_domain.hpp", "/tests/search/toy_domain_test.cpp"}) {
-    std::ifstream in(std::string(FABPLAN_SOURCE_DIR) + file);
+    std::ifstream in(std::string(fabplan::test_paths::kSourceDir) + file);
     ASSERT_TRUE(in) << file;
     std::string line;
     while (std::getline(in, line)) {

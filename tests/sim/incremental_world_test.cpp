@@ -12,6 +12,7 @@
 #include "duplo/structure_generators.hpp"
 #include "search/cost_model.hpp"
 #include "search/search_config.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -27,7 +28,8 @@ struct CheckedLoads : ::testing::Test {
 };
 
 Layout house_goal(const Layout& scene) {
-  return make_goal_layout(read_ldraw_file(FABPLAN_SOURCE_DIR "/examples/duplo/house.ldr"), catalogue(), scene.plate);
+  return make_goal_layout(read_ldraw_file(std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/house.ldr"),
+                          catalogue(), scene.plate);
 }
 
 Layout scattered(const Layout& goal, std::uint64_t seed, bool anywhere) {
@@ -46,8 +48,8 @@ void plan(const Layout& goal, const Layout& scene, const std::string& config_nam
 }
 
 TEST_F(CheckedLoads, HouseInBothConfigurationsAndScatteredScenes) {
-  const Layout scene =
-      make_scene_layout(read_ldraw_file(FABPLAN_SOURCE_DIR "/examples/duplo/house-scene.ldr"), catalogue());
+  const Layout scene = make_scene_layout(
+      read_ldraw_file(std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/house-scene.ldr"), catalogue());
   const Layout goal = house_goal(scene);
   plan(goal, scene, "fast", {}, 0);
   plan(goal, scene, "paper", {}, 0);
@@ -58,8 +60,8 @@ TEST_F(CheckedLoads, HouseInBothConfigurationsAndScatteredScenes) {
 }
 
 TEST_F(CheckedLoads, MultiGraspWithoutBottomUpJumpsBetweenSubAssemblies) {
-  const Layout scene =
-      make_scene_layout(read_ldraw_file(FABPLAN_SOURCE_DIR "/examples/duplo/house-scene.ldr"), catalogue());
+  const Layout scene = make_scene_layout(
+      read_ldraw_file(std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/house-scene.ldr"), catalogue());
   const Layout goal = house_goal(scene);
   DuploOptions multi;
   multi.multi_grasp = true;
@@ -68,8 +70,8 @@ TEST_F(CheckedLoads, MultiGraspWithoutBottomUpJumpsBetweenSubAssemblies) {
 }
 
 TEST_F(CheckedLoads, TwoGrippersAndFeeders) {
-  const Layout scene =
-      make_scene_layout(read_ldraw_file(FABPLAN_SOURCE_DIR "/examples/duplo/house-scene.ldr"), catalogue());
+  const Layout scene = make_scene_layout(
+      read_ldraw_file(std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/house-scene.ldr"), catalogue());
   const Layout goal = house_goal(scene);
   DuploOptions two;
   two.cell = cell::default_cell(2);

@@ -11,6 +11,7 @@
 #include "search/search_config.hpp"
 #include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::sim {
 namespace {
@@ -110,7 +111,7 @@ TEST(MultiGrasp, APickThatWouldTearTheStructureIsNotOffered) {
 }
 
 TEST(MultiGrasp, HouseAndDiamondPlansAreValidInBothConfigurations) {
-  const std::string dir = FABPLAN_SOURCE_DIR "/examples/duplo/";
+  const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   for (const char* name : {"house", "diamond"}) {
     Case c;
     c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), catalogue());
@@ -127,7 +128,7 @@ TEST(MultiGrasp, WithoutBottomUpTheDiamondIsBuiltAsideAndMovedWhole) {
   // The paper's experiment #4 on the diamond: its cost estimate rewards goal
   // placements anywhere, so the bricks go onto the yellow one where it lies,
   // and the finished sub-assembly goes to the goal in one move.
-  const std::string dir = FABPLAN_SOURCE_DIR "/examples/duplo/";
+  const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   Case c;
   c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue());
   c.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "diamond.ldr"), catalogue(), c.scene.plate);

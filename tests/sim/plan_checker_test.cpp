@@ -13,6 +13,7 @@
 
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::sim {
 namespace {
@@ -533,7 +534,7 @@ TEST_F(Feeders, WrongIdentityAndUnknownFeeder) {
 // (2, 8), red (14, 15), blue (6, 3), green (7, 18); goal cells yellow (11, 11),
 // red (10, 11) and blue (12, 11) on level 2, green (11, 11) on level 4.
 TEST(Diamond, HandWrittenPlanIsValid) {
-  const std::string dir = std::string(FABPLAN_SOURCE_DIR) + "/examples/duplo/";
+  const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   const auto catalogue = duplo::PartCatalogue::builtin();
   const Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue);
   const Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "diamond.ldr"), catalogue, scene.plate);

@@ -11,11 +11,12 @@
 #include "search/search_config.hpp"
 #include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::sim {
 namespace {
 
-const std::string kExamples = FABPLAN_SOURCE_DIR "/examples/duplo/";
+const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
 
 const duplo::PartCatalogue& catalogue() {
   static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();

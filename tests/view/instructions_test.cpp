@@ -12,12 +12,13 @@
 #include "duplo/duplo_plan.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
+#include "test_paths.hpp"
 #include "view/view_model.hpp"
 
 namespace fabplan::view {
 namespace {
 
-const std::string kExamples = FABPLAN_SOURCE_DIR "/examples/duplo/";
+const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
 
 const duplo::PartCatalogue& catalogue() {
   static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
