@@ -152,15 +152,126 @@ Eigen::Isometry3d GripperSpec::tcp() const {
   return mount * Eigen::Translation3d(0, 0, jaw_height + fingers.length - fingers.grip_depth);
 }
 
-CellDescription parse_cell(const std::string& text, const std::string& name) {
-  json doc;
+namespace {
+
+// Names of robots, grippers and feeders: one set, no name twice.
+class NameSet {
+ public:
+  explicit NameSet(const Reader& r) : r_(r) {}
+  void add(const std::string& n, const std::string& where) {
+    if (!names_.insert(n).second) r_.fail(where, "the name \"" + n + "\" is used twice");
+  }
+
+ private:
+  const Reader& r_;
+  std::set<std::string> names_;
+};
+
+json parse_json(const std::string& text, const std::string& name) {
   try {
-    doc = json::parse(text);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     int line = 1;
     for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) line += text[k] == '\n';
     throw InputError(name, line, std::string("not valid JSON: ") + e.what());
   }
+}
+
+void read_overrides(const Reader& r, const json& o, MotionSettings& motion) {
+  if (!o.is_object()) r.fail("overrides", "must be an object");
+  r.known_keys(o, "overrides", {"lin_speed", "lin_acceleration", "approach", "clearance"});
+  if (o.contains("lin_speed")) motion.lin_speed = r.between(o["lin_speed"], "overrides.lin_speed", 0.01, 2);
+  if (o.contains("lin_acceleration")) {
+    motion.lin_acceleration = r.between(o["lin_acceleration"], "overrides.lin_acceleration", 0.1, 50);
+  }
+  if (o.contains("approach")) motion.approach = r.between(o["approach"], "overrides.approach", 0.001, 0.5);
+  if (o.contains("clearance")) motion.clearance = r.between(o["clearance"], "overrides.clearance", 0.001, 0.5);
+}
+
+void read_fingers(const Reader& r, const json& f, const std::string& fw, FingerSpec& fingers) {
+  if (!f.is_object()) r.fail(fw, "must be an object");
+  r.known_keys(f, fw, {"length", "width", "thickness", "grip_depth"});
+  if (f.contains("length")) fingers.length = r.positive(f["length"], fw + ".length");
+  if (f.contains("width")) fingers.width = r.positive(f["width"], fw + ".width");
+  if (f.contains("thickness")) fingers.thickness = r.positive(f["thickness"], fw + ".thickness");
+  if (f.contains("grip_depth")) fingers.grip_depth = r.positive(f["grip_depth"], fw + ".grip_depth");
+  if (fingers.grip_depth >= fingers.length) {
+    r.fail(fw + ".grip_depth", "must be shorter than the fingers (" + f.value("length", json(0.06)).dump() + ")");
+  }
+}
+
+GripperSpec read_gripper(const Reader& r, const json& g, const std::string& gw, NameSet& names) {
+  if (!g.is_object()) r.fail(gw, "must be an object");
+  r.known_keys(g, gw, {"name", "type", "max_opening_mm", "finger_strip_cells", "mount", "fingers"});
+  GripperSpec spec;
+  spec.name = r.text(r.member(g, gw, "name"), gw + ".name");
+  names.add(spec.name, gw + ".name");
+  if (g.contains("type")) spec.type = r.text(g["type"], gw + ".type");
+  if (spec.type != "wsg50") r.fail(gw + ".type", "unknown gripper type \"" + spec.type + "\" (known: wsg50)");
+  if (g.contains("max_opening_mm")) spec.max_opening_mm = r.positive(g["max_opening_mm"], gw + ".max_opening_mm");
+  if (spec.max_opening_mm > 110) {
+    r.fail(gw + ".max_opening_mm", "the WSG 50-110 opens at most 110 mm, not " + g["max_opening_mm"].dump());
+  }
+  if (g.contains("finger_strip_cells")) {
+    spec.finger_strip_cells = r.whole(g["finger_strip_cells"], gw + ".finger_strip_cells", 1);
+  }
+  if (g.contains("mount")) spec.mount = r.pose(g["mount"], gw + ".mount");
+  if (g.contains("fingers")) read_fingers(r, g["fingers"], gw + ".fingers", spec.fingers);
+  return spec;
+}
+
+// A robot's home: six angles, or the name of one of the file's "homes".
+robot::Joints read_home(const Reader& r, const json& h, const std::string& where, const json& homes,
+                        const robot::RobotModel& model) {
+  if (!h.is_string()) return r.joints_deg(h, where, model);
+  const auto named = homes.find(h.get<std::string>());
+  if (named == homes.end()) r.fail(where, "no home pose named " + h.dump() + " in \"homes\"");
+  return r.joints_deg(*named, "homes." + h.get<std::string>(), model);
+}
+
+// Robot k of n (robots[k]); its base defaults to the layout around the plate.
+RobotSpec read_robot(const Reader& r, const json& robot, std::size_t k, std::size_t n, const json& homes,
+                     const Eigen::Isometry3d& plate, NameSet& names) {
+  const std::string where = "robots[" + std::to_string(k) + "]";
+  if (!robot.is_object()) r.fail(where, "must be an object");
+  r.known_keys(robot, where, {"name", "type", "gripper", "base", "home", "speed", "acceleration"});
+  RobotSpec rs;
+  rs.name = r.text(r.member(robot, where, "name"), where + ".name");
+  names.add(rs.name, where + ".name");
+  const std::string type = robot.contains("type") ? r.text(robot["type"], where + ".type") : "kr6_r900_sixx";
+  auto model = robot::make_robot_model(type);
+  if (!model) r.fail(where + ".type", "unknown robot type \"" + type + "\" (known: " + known_robot_types() + ")");
+  rs.model = *model;
+  rs.base = robot.contains("base") ? r.pose(robot["base"], where + ".base") : default_base(k, n, plate);
+  rs.home =
+      robot.contains("home") ? read_home(r, robot["home"], where + ".home", homes, rs.model) : default_home(rs.model);
+  if (robot.contains("speed")) rs.speed = r.between(robot["speed"], where + ".speed", 0.01, 1);
+  if (robot.contains("acceleration"))
+    rs.acceleration = r.between(robot["acceleration"], where + ".acceleration", 0.01, 1);
+  return rs;
+}
+
+// Feeder k (feeders[k]); by default one of a row of magazines beside the plate on the -y side.
+FeederSpec read_feeder(const Reader& r, const json& f, std::size_t k, const Eigen::Isometry3d& plate, NameSet& names) {
+  const std::string where = "feeders[" + std::to_string(k) + "]";
+  if (!f.is_object()) r.fail(where, "must be an object");
+  r.known_keys(f, where, {"name", "part", "color", "count", "pose"});
+  FeederSpec spec;
+  spec.name = r.text(r.member(f, where, "name"), where + ".name");
+  names.add(spec.name, where + ".name");
+  spec.part = r.text(r.member(f, where, "part"), where + ".part");
+  spec.colour = r.whole(r.member(f, where, "color"), where + ".color", 0);
+  if (f.contains("count") && !f["count"].is_null()) spec.count = r.whole(f["count"], where + ".count", 0);
+  spec.pose = Eigen::Isometry3d::Identity();
+  spec.pose.translation() = plate * Eigen::Vector3d(-0.15 + 0.08 * static_cast<double>(k), -0.26, 0);
+  if (f.contains("pose")) spec.pose = r.pose(f["pose"], where + ".pose");
+  return spec;
+}
+
+}  // namespace
+
+CellDescription parse_cell(const std::string& text, const std::string& name) {
+  const json doc = parse_json(text, name);
   const Reader r(name);
   if (!doc.is_object()) r.fail("the file", "must be a JSON object");
   r.known_keys(doc, "the file", {"schema", "robots", "feeders", "plate", "homes", "overrides"});
@@ -169,110 +280,28 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
   }
   CellDescription cell;
   cell.plate = doc.contains("plate") ? r.pose(doc["plate"], "plate") : default_plate();
-  if (doc.contains("overrides")) {
-    const json& o = doc["overrides"];
-    if (!o.is_object()) r.fail("overrides", "must be an object");
-    r.known_keys(o, "overrides", {"lin_speed", "lin_acceleration", "approach", "clearance"});
-    if (o.contains("lin_speed")) cell.motion.lin_speed = r.between(o["lin_speed"], "overrides.lin_speed", 0.01, 2);
-    if (o.contains("lin_acceleration")) {
-      cell.motion.lin_acceleration = r.between(o["lin_acceleration"], "overrides.lin_acceleration", 0.1, 50);
-    }
-    if (o.contains("approach")) cell.motion.approach = r.between(o["approach"], "overrides.approach", 0.001, 0.5);
-    if (o.contains("clearance")) cell.motion.clearance = r.between(o["clearance"], "overrides.clearance", 0.001, 0.5);
-  }
+  if (doc.contains("overrides")) read_overrides(r, doc["overrides"], cell.motion);
   const json homes = doc.contains("homes") ? doc["homes"] : json::object();
   if (!homes.is_object()) r.fail("homes", "must be an object of named joint poses");
-  std::set<std::string> names;
-  auto unique = [&](const std::string& n, const std::string& where) {
-    if (!names.insert(n).second) r.fail(where, "the name \"" + n + "\" is used twice");
-  };
+  NameSet names(r);
   const json& robots = r.member(doc, "the file", "robots");
   if (!robots.is_array() || robots.empty()) r.fail("robots", "must be a non-empty list");
   if (robots.size() * 2 > kMaxManipulators) r.fail("robots", "at most 32 robots");
   for (std::size_t k = 0; k < robots.size(); ++k) {
-    const std::string where = "robots[" + std::to_string(k) + "]";
-    const json& robot = robots[k];
-    if (!robot.is_object()) r.fail(where, "must be an object");
-    r.known_keys(robot, where, {"name", "type", "gripper", "base", "home", "speed", "acceleration"});
-    RobotSpec rs;
-    rs.name = r.text(r.member(robot, where, "name"), where + ".name");
-    unique(rs.name, where + ".name");
-    const std::string type = robot.contains("type") ? r.text(robot["type"], where + ".type") : "kr6_r900_sixx";
-    auto model = robot::make_robot_model(type);
-    if (!model) r.fail(where + ".type", "unknown robot type \"" + type + "\" (known: " + known_robot_types() + ")");
-    rs.model = *model;
-    rs.base =
-        robot.contains("base") ? r.pose(robot["base"], where + ".base") : default_base(k, robots.size(), cell.plate);
-    rs.home = default_home(rs.model);
-    if (robot.contains("home")) {
-      const json& h = robot["home"];
-      if (h.is_string()) {
-        const auto named = homes.find(h.get<std::string>());
-        if (named == homes.end()) r.fail(where + ".home", "no home pose named " + h.dump() + " in \"homes\"");
-        rs.home = r.joints_deg(*named, "homes." + h.get<std::string>(), rs.model);
-      } else {
-        rs.home = r.joints_deg(h, where + ".home", rs.model);
-      }
-    }
-    if (robot.contains("speed")) rs.speed = r.between(robot["speed"], where + ".speed", 0.01, 1);
-    if (robot.contains("acceleration"))
-      rs.acceleration = r.between(robot["acceleration"], where + ".acceleration", 0.01, 1);
-    const json& g = r.member(robot, where, "gripper");
-    const std::string gw = where + ".gripper";
-    if (!g.is_object()) r.fail(gw, "must be an object");
-    r.known_keys(g, gw, {"name", "type", "max_opening_mm", "finger_strip_cells", "mount", "fingers"});
-    GripperSpec spec;
-    spec.name = r.text(r.member(g, gw, "name"), gw + ".name");
-    unique(spec.name, gw + ".name");
-    if (g.contains("type")) spec.type = r.text(g["type"], gw + ".type");
-    if (spec.type != "wsg50") r.fail(gw + ".type", "unknown gripper type \"" + spec.type + "\" (known: wsg50)");
-    if (g.contains("max_opening_mm")) spec.max_opening_mm = r.positive(g["max_opening_mm"], gw + ".max_opening_mm");
-    if (spec.max_opening_mm > 110) {
-      r.fail(gw + ".max_opening_mm", "the WSG 50-110 opens at most 110 mm, not " + g["max_opening_mm"].dump());
-    }
-    if (g.contains("finger_strip_cells")) {
-      spec.finger_strip_cells = r.whole(g["finger_strip_cells"], gw + ".finger_strip_cells", 1);
-    }
-    if (g.contains("mount")) spec.mount = r.pose(g["mount"], gw + ".mount");
-    if (g.contains("fingers")) {
-      const json& f = g["fingers"];
-      const std::string fw = gw + ".fingers";
-      if (!f.is_object()) r.fail(fw, "must be an object");
-      r.known_keys(f, fw, {"length", "width", "thickness", "grip_depth"});
-      if (f.contains("length")) spec.fingers.length = r.positive(f["length"], fw + ".length");
-      if (f.contains("width")) spec.fingers.width = r.positive(f["width"], fw + ".width");
-      if (f.contains("thickness")) spec.fingers.thickness = r.positive(f["thickness"], fw + ".thickness");
-      if (f.contains("grip_depth")) spec.fingers.grip_depth = r.positive(f["grip_depth"], fw + ".grip_depth");
-      if (spec.fingers.grip_depth >= spec.fingers.length) {
-        r.fail(fw + ".grip_depth", "must be shorter than the fingers (" + f.value("length", json(0.06)).dump() + ")");
-      }
-    }
+    RobotSpec rs = read_robot(r, robots[k], k, robots.size(), homes, cell.plate, names);
+    const std::string gw = "robots[" + std::to_string(k) + "].gripper";
+    GripperSpec spec = read_gripper(r, r.member(robots[k], "robots[" + std::to_string(k) + "]", "gripper"), gw, names);
     const auto robot_id = static_cast<ManipulatorId>(cell.manipulators.size());
     cell.manipulators.push_back(Manipulator{rs.name, ManipulatorKind::kRobot, kNoManipulator});
     cell.manipulators.push_back(Manipulator{spec.name, ManipulatorKind::kGripper, robot_id});
     cell.robots.push_back(std::move(rs));
-    cell.grippers.push_back(spec);
+    cell.grippers.push_back(std::move(spec));
   }
   if (doc.contains("feeders")) {
     const json& feeders = doc["feeders"];
     if (!feeders.is_array()) r.fail("feeders", "must be a list");
-    for (std::size_t k = 0; k < feeders.size(); ++k) {
-      const std::string where = "feeders[" + std::to_string(k) + "]";
-      const json& f = feeders[k];
-      if (!f.is_object()) r.fail(where, "must be an object");
-      r.known_keys(f, where, {"name", "part", "color", "count", "pose"});
-      FeederSpec spec;
-      spec.name = r.text(r.member(f, where, "name"), where + ".name");
-      unique(spec.name, where + ".name");
-      spec.part = r.text(r.member(f, where, "part"), where + ".part");
-      spec.colour = r.whole(r.member(f, where, "color"), where + ".color", 0);
-      if (f.contains("count") && !f["count"].is_null()) spec.count = r.whole(f["count"], where + ".count", 0);
-      // Default: a row of magazines beside the plate on the -y side.
-      spec.pose = Eigen::Isometry3d::Identity();
-      spec.pose.translation() = cell.plate * Eigen::Vector3d(-0.15 + 0.08 * static_cast<double>(k), -0.26, 0);
-      if (f.contains("pose")) spec.pose = r.pose(f["pose"], where + ".pose");
-      cell.feeders.push_back(spec);
-    }
+    for (std::size_t k = 0; k < feeders.size(); ++k)
+      cell.feeders.push_back(read_feeder(r, feeders[k], k, cell.plate, names));
   }
   return cell;
 }
