@@ -84,7 +84,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   std::vector<char> in_unit(jobs.size(), 0);
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     if (in_unit[k]) continue;
-    const int p = jobs[k].action == "pick" ? place_of[k] : -1;
+    const int p = jobs[k].action == StepAction::kPick ? place_of[k] : -1;
     if (p > static_cast<int>(k) &&
         (p == static_cast<int>(k) + 1 || (defer && deferrable(k, static_cast<std::size_t>(p))))) {
       units.push_back({k, static_cast<std::size_t>(p)});
@@ -131,8 +131,8 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       const Job& next = jobs[units[pending[i]].first];
       bool aimed = false;
       for (std::size_t o = 0; o < robots; ++o) aimed = aimed || (o != r && aim[o] == k);
-      if (next.action != "pick" || next.pick_job >= 0 || k == except || aimed || next.tcp_candidates.empty() ||
-          (!options.reassign && next.robot != r))
+      if (next.action != StepAction::kPick || next.pick_job >= 0 || k == except || aimed ||
+          next.tcp_candidates.empty() || (!options.reassign && next.robot != r))
         continue;
       const double d = reach(r, next);
       if (d < distance) {
@@ -151,7 +151,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     runner.shape_resting(r, at, 0, rest);
     for (std::size_t u : pending) {
       for (std::size_t b : {units[u].first, units[u].last()}) {
-        if (jobs[b].action != "place" || b == own || jobs[b].pick_job == static_cast<int>(next)) continue;
+        if (jobs[b].action != StepAction::kPlace || b == own || jobs[b].pick_job == static_cast<int>(next)) continue;
         if (conflicts.in_tool_column(rest.box_bounds, b)) return false;
         for (std::size_t o = 0; o < robots; ++o) {
           if (o == r) continue;
@@ -183,15 +183,15 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     const std::size_t mark = out.issues.size();
     // With several robots, a robot that has let go of its parts, or that holds them for a later
     // step, leaves the plate to the others.
-    const bool holds_on = on.action == "pick" && !place_follows[k];
+    const bool holds_on = on.action == StepAction::kPick && !place_follows[k];
     std::optional<Joints> park;
     int aimed_at = -1;
     // Making room is needless while no other robot has work coming (a plan that leaves one idle).
     bool others_due = false;
     for (std::size_t o = 0; o < robots; ++o) others_due = others_due || (o != r && due[o]);
-    if (robots > 1 && on.action == "place" && others_due && waiting == Waiting::kHome) {
+    if (robots > 1 && on.action == StepAction::kPlace && others_due && waiting == Waiting::kHome) {
       park = runner.home_of(r);
-    } else if (robots > 1 && on.action == "place" && others_due) {
+    } else if (robots > 1 && on.action == StepAction::kPlace && others_due) {
       const int next = next_pick(r, on.pick_job);
       const std::size_t spared = next >= 0 ? static_cast<std::size_t>(next) : k;
       std::optional<Joints> ready;
@@ -244,7 +244,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     out.robot_of[k] = r;
     q[r] = a.motion.end;
     opening[r] = a.motion.end_opening;
-    holding[r] = job.action == "pick" ? 1 : 0;
+    holding[r] = job.action == StepAction::kPick ? 1 : 0;
     aim[r] = a.aim;
     out.parallel[k] = {
         job.index, job.action, r, job.parts, a.start, a.start + a.motion.grip, a.start + a.motion.duration};
@@ -269,8 +269,8 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
   auto out_of_order = [&](std::size_t at, const Unit& u) {
     std::vector<Box> extra;
     for (std::size_t k = 0; k < jobs.size(); ++k) {
-      const bool later_done = k > at && done[k] && jobs[k].action == "place";
-      const bool earlier_waiting = k < at && k != u.first && !done[k] && jobs[k].action == "pick";
+      const bool later_done = k > at && done[k] && jobs[k].action == StepAction::kPlace;
+      const bool earlier_waiting = k < at && k != u.first && !done[k] && jobs[k].action == StepAction::kPick;
       if (!later_done && !earlier_waiting) continue;
       if (later_done && motions[k].candidate >= 0) {
         conflicts.parts_at(k, static_cast<std::size_t>(motions[k].candidate), extra);
@@ -315,7 +315,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
     std::fill(due.begin(), due.end(), 0);
     for (std::size_t i = 0; i < std::min(lookahead + 1, pending.size()); ++i) {
       const Job& job = jobs[units[pending[i]].first];
-      if (options.reassign && job.action == "pick" && job.pick_job < 0) {
+      if (options.reassign && job.action == StepAction::kPick && job.pick_job < 0) {
         for (std::size_t r = 0; r < robots; ++r) due[r] = due[r] || !holding[r];  // any free robot may take it
       } else {
         due[job.pick_job >= 0 ? out.robot_of[static_cast<std::size_t>(job.pick_job)] : job.robot] = 1;
@@ -340,7 +340,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
       std::vector<std::size_t> choices;
       if (job.pick_job >= 0) {
         choices.push_back(out.robot_of[static_cast<std::size_t>(job.pick_job)]);
-      } else if (options.reassign && job.action == "pick") {
+      } else if (options.reassign && job.action == StepAction::kPick) {
         // A pick that a robot waits above is that robot's.
         const auto aimer = std::find(aim.begin(), aim.end(), static_cast<int>(unit.first));
         for (std::size_t r = 0; r < robots; ++r) {
@@ -354,7 +354,7 @@ Scheduled schedule(const CellDescription& cell, const Eigen::Isometry3d& cell_fr
           for (std::size_t r : choices) nearest = std::min(nearest, reach(r, job));
           std::erase_if(choices, [&](std::size_t r) { return reach(r, job) > kAboutAsNear * nearest; });
         }
-      } else if (job.action == "place" || !holding[job.robot]) {
+      } else if (job.action == StepAction::kPlace || !holding[job.robot]) {
         choices.push_back(job.robot);
       }
       if (choices.empty() && i > 0) continue;

@@ -114,7 +114,7 @@ std::size_t slot_of(const std::vector<std::size_t>& partners, std::size_t o) {
 std::string step_comment(const Job& job) {
   std::string parts;
   for (const std::string& p : job.parts) parts += (parts.empty() ? "" : " ") + p;
-  return "step " + std::to_string(job.index) + ": " + job.action + " part(s) " + parts;
+  return "step " + std::to_string(job.index) + ": " + std::string(action_name(job.action)) + " part(s) " + parts;
 }
 
 }  // namespace
@@ -199,7 +199,7 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
     dat << "  DECL E6AXIS XA" << n << "=" << e6axis(w.above_q) << "  ; " << step_comment(job) << ", above\n"
         << "  DECL POS XC" << n << "=" << frame(w.contact) << "  ; contact\n"
         << "  DECL POS XU" << n << "=" << frame(w.above) << "  ; above, straight up\n";
-    const bool pick = job.action == "pick";
+    const bool pick = job.action == StepAction::kPick;
     src << "  PTP XA" << n << "\n"
         << "  LIN XC" << n << "\n"
         << "  WAIT SEC 0  ; advance run stop: the jaws move only at the contact pose\n"
@@ -308,7 +308,7 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       signal_done();
       continue;
     }
-    const bool pick = job.action == "pick";
+    const bool pick = job.action == StepAction::kPick;
     s << "  movej(" << ur_joints(w.above_q) << ", a=" << amax << ", v=" << vmax << ")\n"
       << "  movel(" << ur_pose(base_from_plate * w.contact) << ", a=" << cell.motion.lin_acceleration
       << ", v=" << cell.motion.lin_speed << ")\n"

@@ -24,7 +24,7 @@
 #include <string>
 
 #include "cell/cell_file.hpp"
-#include "cell/execution.hpp"
+#include "cell/schedule_types.hpp"
 
 namespace fabplan::cell {
 

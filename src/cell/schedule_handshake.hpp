@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "cell/execution.hpp"
+#include "cell/schedule_types.hpp"
 
 namespace fabplan::cell {
 

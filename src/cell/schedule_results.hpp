@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/execution.hpp"
+#include "cell/schedule_types.hpp"
 #include "cell/step_motion.hpp"
 
 namespace fabplan::cell::detail {

@@ -10,7 +10,7 @@
 
 #include "cell/cell_file.hpp"
 #include "cell/collision_boxes.hpp"
-#include "cell/execution.hpp"
+#include "cell/schedule_types.hpp"
 
 namespace fabplan::cell::detail {
 

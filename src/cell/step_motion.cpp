@@ -12,7 +12,9 @@ const std::vector<Box> kNothing;
 constexpr double kAround = 0.12;  // m around a place whose standing parts set the height above it
 
 // The jaws hold the step's parts at time t into its motion: after a pick closes, until a place opens.
-bool holding(const Job& job, const StepMotion& m, double t) { return job.action == "pick" ? t >= m.grip : t < m.grip; }
+bool holding(const Job& job, const StepMotion& m, double t) {
+  return job.action == StepAction::kPick ? t >= m.grip : t < m.grip;
+}
 
 std::string where(const Eigen::Vector3d& p) {
   std::ostringstream s;
@@ -95,7 +97,7 @@ void Runner::shape_at(const Job& job, std::size_t r, const StepMotion& m, std::s
 }
 
 void Runner::shape_after(const Job& job, std::size_t r, const StepMotion& m, RobotShape& out) const {
-  const bool held = m.candidate >= 0 && job.action == "pick";
+  const bool held = m.candidate >= 0 && job.action == StepAction::kPick;
   robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], m.end, m.end_opening,
               held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
 }
@@ -130,7 +132,7 @@ StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0
     return *colliding;
   }
   std::ostringstream why;
-  why << cell_.robots[r].name << " cannot reach the " << job.action << " of part "
+  why << cell_.robots[r].name << " cannot reach the " << action_name(job.action) << " of part "
       << (job.parts.empty() ? std::string("?") : job.parts.front()) << " at "
       << where(job.tcp_candidates.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero())
                                           : Eigen::Vector3d(job.tcp_candidates.front().translation()))
@@ -142,7 +144,7 @@ StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0
 bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift,
                    const std::optional<Joints>& park, StepMotion& m) {
   const std::size_t r = job.robot;
-  const bool pick = job.action == "pick";
+  const bool pick = job.action == StepAction::kPick;
   const double open = job.grip_width + options_.pre_open;
   const Eigen::Isometry3d& contact = job.tcp_candidates[c];
   const std::vector<Box>& held = job.held[c];
@@ -215,7 +217,7 @@ Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
   // column (its boxes at the contact, `clearance` wider): a brick lying beside a wall is fetched
   // without climbing over the wall. The moves there and away are checked, and travel higher
   // where they clip something.
-  const bool pick = job.action == "pick";
+  const bool pick = job.action == StepAction::kPick;
   std::vector<Eigen::AlignedBox2d> column;
   if (pick) {
     std::vector<Box> tool;
@@ -259,7 +261,7 @@ bool Runner::follow_line(const Job& job, const robot::LinMotion& line, const Joi
         if (robot::max_joint_distance(*next, q) > 0.5) return false;  // another branch: not one straight move
         std::ostringstream s;
         s << cell_.robots[r].name << " joint " << j + 1 << " would turn at " << speed << " rad/s on the straight "
-          << job.action << " move, above its limit " << cell_.robots[r].model.joints[j].max_velocity;
+          << action_name(job.action) << " move, above its limit " << cell_.robots[r].model.joints[j].max_velocity;
         issues_.push_back({job.index, s.str()});
       }
     }

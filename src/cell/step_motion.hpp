@@ -11,7 +11,7 @@
 
 #include "cell/cell_file.hpp"
 #include "cell/collision_boxes.hpp"
-#include "cell/execution.hpp"
+#include "cell/schedule_types.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/motion.hpp"
 

@@ -148,11 +148,13 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     if (!number.is_number_integer() || number.get<long long>() < 1 || number.get<long long>() > (1LL << 30))
       throw InputError(name, 0, where + ".index: must be a step number, not " + number.dump());
     job.index = number.get<int>();
-    job.action = step.value("action", json()).is_string() ? step["action"].get<std::string>() : std::string();
-    if (job.action != "pick" && job.action != "place") {
+    const std::string action =
+        step.value("action", json()).is_string() ? step["action"].get<std::string>() : std::string();
+    if (action != "pick" && action != "place") {
       throw InputError(name, 0,
                        where + ".action: must be \"pick\" or \"place\", not " + step.value("action", json()).dump());
     }
+    job.action = action == "pick" ? cell::StepAction::kPick : cell::StepAction::kPlace;
     const std::vector<std::string> manipulators =
         texts(member(step, "manipulators", where, name), where + ".manipulators", name);
     bool assigned = false;
@@ -173,7 +175,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     const std::string gripped = text(member(grip, "part", where + ".grip", name), where + ".grip.part", name);
     const std::string axis = text(grip.value("axis", json("x")), where + ".grip.axis", name);
     job.parts = texts(member(step, "parts", where, name), where + ".parts", name);
-    if (job.action == "pick" && step.contains("feeder")) {
+    if (job.action == cell::StepAction::kPick && step.contains("feeder")) {
       // The feeder presents the part unturned at its pose (bottom centre).
       const std::string feeder = text(step["feeder"], where + ".feeder", name);
       job.from_feeder = true;
@@ -198,7 +200,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     if (std::find(job.parts.begin(), job.parts.end(), gripped) == job.parts.end())
       throw InputError(name, 0, where + ".grip.part: part " + gripped + " is not among the step's parts");
     std::map<std::string, PartState> landed;  // by a place
-    if (job.action == "place") {
+    if (job.action == cell::StepAction::kPlace) {
       if (!pick_of.count(gripped))
         throw InputError(name, 0, where + ": places part " + gripped + " that no pick holds");
       // The contact poses where the parts land (the step's axis tells how the jaws stand; a
@@ -289,7 +291,7 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
     step["start_s"] = s.start;
     step["end_s"] = s.end;
     step["grip_s"] = s.grip;
-    step["action"] = s.action;
+    step["action"] = std::string(cell::action_name(s.action));
     step["parts"] = s.parts;
     steps.push_back(std::move(step));
   }
@@ -308,7 +310,7 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
     const cell::StepTiming* pick = nullptr;
     for (const cell::StepTiming& s : e.parallel) {
       if (s.robot != t.robot) continue;
-      if (s.action == "pick") {
+      if (s.action == cell::StepAction::kPick) {
         pick = &s;
       } else if (pick) {
         holding.push_back(Holding{pick->grip, s.grip, &pick->parts});

@@ -55,7 +55,7 @@ std::vector<Job> pick_and_place(const Eigen::Vector3d& from, const Eigen::Vector
   for (std::size_t k = 0; k < 2; ++k) {
     Job& j = jobs[k];
     j.index = static_cast<int>(k) + 1;
-    j.action = k == 0 ? "pick" : "place";
+    j.action = k == 0 ? StepAction::kPick : StepAction::kPlace;
     j.parts = {"7"};
     Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
     tcp.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // tool z down, jaws along x
@@ -136,7 +136,7 @@ TEST(Execution, AnEmptyGripperDoesNotCarryThePartItWillPick) {
   EXPECT_GE(m.candidate, 0);
   // A place's jaws hold it from the start: the same box is hit.
   Job place = pick;
-  place.action = "place";
+  place.action = StepAction::kPlace;
   (void)runner.plan_step(place, *q0, 0.05, std::nullopt);
   ASSERT_FALSE(issues.empty());
   EXPECT_NE(issues.front().what.find("at 0.00 s into the step, a held part of robot1 hits a standing part"),
@@ -401,7 +401,7 @@ TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
     for (std::size_t k : e.order) {
       if (e.robot_of[k] != r) continue;
       expected.push_back(jobs[k].index);
-      places += jobs[k].action == "place" ? 1 : 0;
+      places += jobs[k].action == StepAction::kPlace ? 1 : 0;
     }
     std::vector<int> seen;
     const std::regex comment(R"(; step (\d+): )");
@@ -604,7 +604,7 @@ TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
     const std::size_t r = near.robot_of[near.order[k]];
     std::size_t next = k + 1;
     while (next < near.order.size() && near.robot_of[near.order[next]] != r) ++next;
-    if (next < near.order.size() && jobs[near.order[next]].action == "pick" &&
+    if (next < near.order.size() && jobs[near.order[next]].action == StepAction::kPick &&
         near.waypoints[near.order[next]].above_q == w.park_q)
       ++from_there;
   }
@@ -667,7 +667,7 @@ TEST(Execution, AMagazineServesTheRobotNearestIt) {
     return n;
   };
   const Execution off_the_plate = execute_reassigned(cell, jobs);
-  for (Job& j : jobs) j.from_feeder = j.action == "pick";
+  for (Job& j : jobs) j.from_feeder = j.action == StepAction::kPick;
   const Execution from_magazines = execute_reassigned(cell, jobs);
   for (const Issue& i : from_magazines.issues) ADD_FAILURE() << "step " << i.step << ": " << i.what;
   EXPECT_EQ(picks_by_the_nearest(from_magazines), 8);
