@@ -1,5 +1,6 @@
-# One library per folder; dependencies point one way:
-# core <- search <- cell <- duplo <- sim <- view <- apps; robot (kinematics, Eigen only) <- cell.
+# One library per folder; dependencies point one way (each link below is one that includes use):
+# core <- search <- duplo; robot (kinematics, Eigen only) <- cell; core <- cell <- duplo <- sim <- apps;
+# cell <- exec (the execution engine) <- sim; duplo <- view <- apps.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -16,8 +17,10 @@ fabplan_library(fabplan_robot robot)
 target_link_libraries(fabplan_robot PUBLIC Eigen3::Eigen)
 
 fabplan_library(fabplan_cell cell)
-target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_search fabplan_core PRIVATE nlohmann_json::nlohmann_json
-                                                                                     Threads::Threads)
+target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_core PRIVATE nlohmann_json::nlohmann_json)
+
+fabplan_library(fabplan_exec exec)
+target_link_libraries(fabplan_exec PUBLIC fabplan_cell fabplan_robot PRIVATE Threads::Threads)
 
 fabplan_library(fabplan_duplo duplo)
 target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)
@@ -30,7 +33,7 @@ embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/dup
 embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
 fabplan_library(fabplan_sim sim)
-target_link_libraries(fabplan_sim PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_sim PUBLIC fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_view view)
-target_link_libraries(fabplan_view PUBLIC fabplan_sim fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_view PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)

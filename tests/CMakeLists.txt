@@ -17,13 +17,14 @@ endfunction()
 fabplan_test_suite(core_tests core fabplan_core)
 fabplan_test_suite(search_tests search fabplan_cell fabplan_search)
 fabplan_test_suite(cell_tests cell fabplan_cell)
+fabplan_test_suite(exec_tests exec fabplan_exec)
 # The kinematics are cross-checked against orocos-KDL (tests only; the library needs Eigen alone).
 find_package(orocos_kdl REQUIRED)
-fabplan_test_suite(robot_tests robot fabplan_robot fabplan_cell ${orocos_kdl_LIBRARIES})
+fabplan_test_suite(robot_tests robot fabplan_robot ${orocos_kdl_LIBRARIES})
 target_include_directories(robot_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 fabplan_test_suite(duplo_tests duplo fabplan_duplo fabplan_sim)  # sim: its checker validates every plan
 fabplan_test_suite(sim_tests sim fabplan_sim)
-fabplan_test_suite(view_tests view fabplan_view)
+fabplan_test_suite(view_tests view fabplan_view fabplan_sim)  # sim: the tests read plan files
 fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)
 if(TARGET e2e_tests)
   target_compile_definitions(e2e_tests PRIVATE FABPLAN_EXE="$<TARGET_FILE:fabplan>")

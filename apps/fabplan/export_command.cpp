@@ -7,9 +7,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cell/program_export.hpp"
 #include "commands.hpp"
 #include "core/input_error.hpp"
+#include "exec/program_export.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "sim/simulation.hpp"
@@ -38,21 +38,21 @@ int run_export(const ExportArgs& a) {
   const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
   const cell::CellDescription cell = plan_cell(plan, a.cell_file);
   const sim::Simulation simulation = sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell);
-  const cell::Execution& e = simulation.execution;
-  for (const cell::Issue& i : e.issues) std::cerr << "fabplan: warning: step " << i.step << ": " << i.what << "\n";
+  const exec::Execution& e = simulation.execution;
+  for (const exec::Issue& i : e.issues) std::cerr << "fabplan: warning: step " << i.step << ": " << i.what << "\n";
   int written = 0;
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {
     const bool kuka = cell.robots[r].model.opw.has_value();
     if (kuka && !a.krl_dir.empty()) {
-      const cell::RobotProgram p = cell::krl_program(cell, r, simulation.cell_from_plate, simulation.jobs, e, a.plan);
+      const exec::RobotProgram p = exec::krl_program(cell, r, simulation.cell_from_plate, simulation.jobs, e, a.plan);
       std::filesystem::create_directories(a.krl_dir);
       write_text(std::filesystem::path(a.krl_dir) / (p.name + ".src"), p.source);
       write_text(std::filesystem::path(a.krl_dir) / (p.name + ".dat"), p.data);
       ++written;
     }
     if (!kuka && !a.urscript.empty()) {
-      const cell::RobotProgram p =
-          cell::urscript_program(cell, r, simulation.cell_from_plate, simulation.jobs, e, a.plan);
+      const exec::RobotProgram p =
+          exec::urscript_program(cell, r, simulation.cell_from_plate, simulation.jobs, e, a.plan);
       std::filesystem::path file(a.urscript);
       if (cell.robots.size() > 1)
         file.replace_filename(file.stem().string() + "-" + p.name + file.extension().string());

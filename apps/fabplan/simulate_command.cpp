@@ -46,10 +46,10 @@ int run_simulate(const SimulateArgs& a) {
   const sim::Simulation simulation =
       sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || a.robots > 0);
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
-  const cell::Execution& e = simulation.execution;
+  const exec::Execution& e = simulation.execution;
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
        << " robot(s)" << (a.cell_file.empty() ? " (built-in cell)" : " (cell " + a.cell_file + ")") << "\n";
-  for (const cell::Issue& i : e.issues) text << "  step " << i.step << ": " << i.what << "\n";
+  for (const exec::Issue& i : e.issues) text << "  step " << i.step << ": " << i.what << "\n";
   text << std::fixed << std::setprecision(2) << "Cycle time: " << e.cycle_time << " s (steps one after the other).\n";
   if (cell.robots.size() > 1) {
     text << "Makespan: " << e.makespan << " s with " << cell.robots.size() << " robots in parallel ("

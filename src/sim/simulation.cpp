@@ -24,9 +24,9 @@ struct PartState {
   bool standing = true;
 };
 
-cell::Box body_box(const PartState& p, double shrink) {
+exec::Box body_box(const PartState& p, double shrink) {
   const double h = p.shape->height_levels * kLevel;
-  cell::Box b;
+  exec::Box b;
   b.pose = p.pose * Eigen::Translation3d(0, 0, -h / 2);
   b.half = Eigen::Vector3d(p.shape->studs_x * kHalfStud - kPlay - shrink, p.shape->studs_z * kHalfStud - kPlay - shrink,
                            h / 2 - shrink);
@@ -80,7 +80,7 @@ json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v
 
 // The two contact poses of the jaws on `gripped` (the jaw axis either way round) and the held
 // parts relative to each.
-void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts, const std::string& gripped,
+void add_contacts(exec::Job& job, const std::map<std::string, PartState>& parts, const std::string& gripped,
                   const std::string& axis, double grip_depth) {
   const PartState& g = parts.at(gripped);
   const Eigen::Vector3d extent = g.pose.linear().cwiseAbs() * body_box(g, 0).half;
@@ -90,10 +90,10 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
   for (int c = 0; c < contacts.count; ++c) {
     const Eigen::Isometry3d& tcp = contacts.pose[static_cast<std::size_t>(c)];
     job.tcp_candidates.push_back(tcp);
-    std::vector<cell::Box> held;
+    std::vector<exec::Box> held;
     for (const std::string& id : job.parts) {
-      const cell::Box b = body_box(parts.at(id), 0);
-      held.push_back(cell::Box{tcp.inverse() * b.pose, b.half});
+      const exec::Box b = body_box(parts.at(id), 0);
+      held.push_back(exec::Box{tcp.inverse() * b.pose, b.half});
     }
     job.held.push_back(std::move(held));
   }
@@ -133,7 +133,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     robot_of[cell.robots[r].name] = r;
     robot_of[cell.grippers[r].name] = r;
   }
-  cell::Box plate_box;
+  exec::Box plate_box;
   plate_box.pose = plate * Eigen::Translation3d(0, 0, -0.005);
   plate_box.half = Eigen::Vector3d(scene.plate.nx * kHalfStud - kContactGap, scene.plate.nz * kHalfStud - kContactGap,
                                    0.005 - kContactGap);
@@ -143,7 +143,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const json& step = steps[k];
     const std::string where = "steps[" + std::to_string(k) + "]";
-    cell::Job job;
+    exec::Job job;
     const json number = step.value("index", json(static_cast<int>(k) + 1));
     if (!number.is_number_integer() || number.get<long long>() < 1 || number.get<long long>() > (1LL << 30))
       throw InputError(name, 0, where + ".index: must be a step number, not " + number.dump());
@@ -154,7 +154,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
       throw InputError(name, 0,
                        where + ".action: must be \"pick\" or \"place\", not " + step.value("action", json()).dump());
     }
-    job.action = action == "pick" ? cell::StepAction::kPick : cell::StepAction::kPlace;
+    job.action = action == "pick" ? exec::StepAction::kPick : exec::StepAction::kPlace;
     const std::vector<std::string> manipulators =
         texts(member(step, "manipulators", where, name), where + ".manipulators", name);
     bool assigned = false;
@@ -175,7 +175,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     const std::string gripped = text(member(grip, "part", where + ".grip", name), where + ".grip.part", name);
     const std::string axis = text(grip.value("axis", json("x")), where + ".grip.axis", name);
     job.parts = texts(member(step, "parts", where, name), where + ".parts", name);
-    if (job.action == cell::StepAction::kPick && step.contains("feeder")) {
+    if (job.action == exec::StepAction::kPick && step.contains("feeder")) {
       // The feeder presents the part unturned at its pose (bottom centre).
       const std::string feeder = text(step["feeder"], where + ".feeder", name);
       job.from_feeder = true;
@@ -200,7 +200,7 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     if (std::find(job.parts.begin(), job.parts.end(), gripped) == job.parts.end())
       throw InputError(name, 0, where + ".grip.part: part " + gripped + " is not among the step's parts");
     std::map<std::string, PartState> landed;  // by a place
-    if (job.action == cell::StepAction::kPlace) {
+    if (job.action == exec::StepAction::kPlace) {
       if (!pick_of.count(gripped))
         throw InputError(name, 0, where + ": places part " + gripped + " that no pick holds");
       // The contact poses where the parts land (the step's axis tells how the jaws stand; a
@@ -228,9 +228,9 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     }
     sim.jobs.push_back(std::move(job));
   }
-  cell::ExecutionOptions options;
+  exec::ExecutionOptions options;
   options.reassign = reassign;
-  sim.execution = cell::execute(cell, sim.cell_from_plate, sim.jobs, options);
+  sim.execution = exec::execute(cell, sim.cell_from_plate, sim.jobs, options);
   return sim;
 }
 
@@ -238,7 +238,7 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
                       const std::string& cell_file) {
   // The binding fields of shared/design/plan-format.md, then fabplan's
   // additions for viewers (docs/timeline-format.md).
-  const cell::Execution& e = sim.execution;
+  const exec::Execution& e = sim.execution;
   json out = json::object();
   out["schema"] = "fabplan.timeline/1";
   out["plan_file"] = plan_file;
@@ -247,7 +247,7 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   out["sequential_time_s"] = e.cycle_time;
 
   std::vector<double> busy(cell.robots.size(), 0.0);
-  for (const cell::StepTiming& s : e.parallel) busy[s.robot] += s.end - s.start;
+  for (const exec::StepTiming& s : e.parallel) busy[s.robot] += s.end - s.start;
   json robots = json::array();
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {
     const cell::RobotSpec& spec = cell.robots[r];
@@ -284,14 +284,14 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   out["plate"] = json{{"frame", matrix_json(sim.cell_from_plate)}};
 
   json steps = json::array();
-  for (const cell::StepTiming& s : e.parallel) {
+  for (const exec::StepTiming& s : e.parallel) {
     json step = json::object();
     step["index"] = s.index;
     step["robot"] = cell.robots[s.robot].name;
     step["start_s"] = s.start;
     step["end_s"] = s.end;
     step["grip_s"] = s.grip;
-    step["action"] = std::string(cell::action_name(s.action));
+    step["action"] = std::string(exec::action_name(s.action));
     step["parts"] = s.parts;
     steps.push_back(std::move(step));
   }
@@ -300,17 +300,17 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   // Samples, robot by robot; `held` follows the grips: a pick's parts from its
   // grip on, until the grip of the place that lets them go.
   json samples = json::array();
-  for (const cell::Track& t : e.tracks) {
+  for (const exec::Track& t : e.tracks) {
     struct Holding {
       double from;
       double to;
       const std::vector<std::string>* parts;
     };
     std::vector<Holding> holding;
-    const cell::StepTiming* pick = nullptr;
-    for (const cell::StepTiming& s : e.parallel) {
+    const exec::StepTiming* pick = nullptr;
+    for (const exec::StepTiming& s : e.parallel) {
       if (s.robot != t.robot) continue;
-      if (s.action == cell::StepAction::kPick) {
+      if (s.action == exec::StepAction::kPick) {
         pick = &s;
       } else if (pick) {
         holding.push_back(Holding{pick->grip, s.grip, &pick->parts});
@@ -333,7 +333,7 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   out["samples"] = std::move(samples);
 
   json issues = json::array();
-  for (const cell::Issue& i : e.issues) issues.push_back(json{{"step", i.step}, {"what", i.what}});
+  for (const exec::Issue& i : e.issues) issues.push_back(json{{"step", i.step}, {"what", i.what}});
   out["issues"] = std::move(issues);
   return out;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // A fabplan.plan/1 file executed in a robot cell: its steps become jobs for
-// cell::execute (tool poses from the DUPLO grid, held parts and standing parts
+// exec::execute (tool poses from the DUPLO grid, held parts and standing parts
 // as boxes), and the result is written as a fabplan.timeline/1 file
 // (docs/timeline-format.md).
 
@@ -9,16 +9,16 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "cell/cell_file.hpp"
-#include "cell/execution.hpp"
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
+#include "exec/execution.hpp"
 
 namespace fabplan::sim {
 
 struct Simulation {
   Eigen::Isometry3d cell_from_plate = Eigen::Isometry3d::Identity();
-  std::vector<cell::Job> jobs;
-  cell::Execution execution;
+  std::vector<exec::Job> jobs;
+  exec::Execution execution;
 };
 
 // Throws InputError(plan_name, 0, reason) for a plan that breaks a rule of plan-format.md on the scene

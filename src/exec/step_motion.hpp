@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the execution of a plan (cell/execution.cpp, with cell/clearance.cpp): the
+// Internal to the execution of a plan (exec/scheduler.cpp, with exec/clearance.cpp): the
 // motions of one step, sampled, and the Runner that plans them for a job and gives the robot's
 // shape along them.
 
@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/collision_boxes.hpp"
-#include "cell/schedule_types.hpp"
+#include "exec/collision_boxes.hpp"
+#include "exec/schedule_types.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/motion.hpp"
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 
 using robot::Joints;
 
@@ -45,7 +45,7 @@ struct StepMotion {
 
 class Runner {
  public:
-  Runner(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const ExecutionOptions& options,
+  Runner(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const ExecutionOptions& options,
          std::vector<Issue>& issues);
 
   // Flange pose in the robot's base frame for a TCP pose in the plate frame.
@@ -103,7 +103,7 @@ class Runner {
                                                            const StepMotion& m, const std::vector<Box>& obstacles,
                                                            bool limits) const;
 
-  const CellDescription& cell_;
+  const cell::CellDescription& cell_;
   const ExecutionOptions& options_;
   std::vector<Issue>& issues_;
   std::vector<Eigen::Isometry3d> plate_from_base_;
@@ -115,4 +115,4 @@ void append_track(Track& track, const StepMotion& m, double start, double period
 
 void hold_until(Track& track, double t);
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/clearance.hpp"
-#include "cell/collision_boxes.hpp"
-#include "cell/schedule_types.hpp"
-#include "cell/step_conflicts.hpp"
-#include "cell/step_motion.hpp"
+#include "exec/clearance.hpp"
+#include "exec/collision_boxes.hpp"
+#include "exec/schedule_types.hpp"
+#include "exec/step_conflicts.hpp"
+#include "exec/step_motion.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 // Which robot takes a unit.
 enum class RobotChoice {
@@ -56,7 +56,7 @@ struct SchedulePolicy {
 // One schedule of `jobs`: construct, then run() once. The references must outlive it.
 class Scheduler {
  public:
-  Scheduler(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+  Scheduler(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
             const ExecutionOptions& options, SchedulePolicy policy);
   Scheduler(const Scheduler&) = delete;
   Scheduler& operator=(const Scheduler&) = delete;
@@ -134,7 +134,7 @@ class Scheduler {
   void commit(std::size_t k, std::size_t r, Attempt& a);
   void release_shapes();
 
-  const CellDescription& cell_;
+  const cell::CellDescription& cell_;
   const std::vector<Job>& jobs_;
   const ExecutionOptions& options_;
   const SchedulePolicy policy_;
@@ -161,4 +161,4 @@ class Scheduler {
   std::vector<std::vector<std::optional<RobotShape>>> above_place_;
 };
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

@@ -1,17 +1,17 @@
-#include "cell/clearance.hpp"
+#include "exec/clearance.hpp"
 
 #include <algorithm>
 #include <iterator>
 #include <stdexcept>
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 namespace {
 
 constexpr double kClearance = 0.01;  // m that two robots keep between their shapes
 
 }  // namespace
 
-Clearance::Clearance(const Runner& runner, const CellDescription& cell, const std::vector<StepMotion>& motions)
+Clearance::Clearance(const Runner& runner, const cell::CellDescription& cell, const std::vector<StepMotion>& motions)
     : motions_(motions), steps_(cell.robots.size()), start_shape_(cell.robots.size()) {
   for (std::size_t r = 0; r < cell.robots.size(); ++r)
     runner.shape_resting(r, cell.robots[r].home, kStartOpening, start_shape_[r]);
@@ -89,4 +89,4 @@ const RobotShape& Clearance::sample_shape(const StepMotion& m, std::size_t k) {
   return m.shapes[k];
 }
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

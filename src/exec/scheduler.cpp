@@ -1,13 +1,13 @@
-#include "cell/scheduler.hpp"
+#include "exec/scheduler.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <sstream>
 #include <utility>
 
-#include "cell/schedule_results.hpp"
+#include "exec/schedule_results.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 using detail::kStartOpening;
 using detail::StepMotion;
@@ -21,7 +21,7 @@ SchedulePolicy policy_for(const ExecutionOptions& options, Waiting waiting, bool
   return policy;
 }
 
-Scheduler::Scheduler(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+Scheduler::Scheduler(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
                      const std::vector<Job>& jobs, const ExecutionOptions& options, SchedulePolicy policy)
     : cell_(cell),
       jobs_(jobs),
@@ -40,7 +40,7 @@ Scheduler::Scheduler(const CellDescription& cell, const Eigen::Isometry3d& cell_
       aim_(robots_, -1),
       done_(jobs.size(), 0),
       above_place_(jobs.size(), std::vector<std::optional<RobotShape>>(robots_)) {
-  for (const RobotSpec& spec : cell.robots) {
+  for (const cell::RobotSpec& spec : cell.robots) {
     q_.push_back(spec.home);
     base_at_.push_back((cell_from_plate.inverse() * spec.base).translation().head<2>());
   }
@@ -414,4 +414,4 @@ Execution Scheduler::run() {
   return std::move(out_);
 }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

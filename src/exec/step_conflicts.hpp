@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the execution of a plan (cell/execution.cpp): which steps of a
+// Internal to the execution of a plan (exec/scheduler.cpp): which steps of a
 // plan commute, so the parallel schedule may run them in either order or at
 // once. Two steps commute unless one's tool, on its way down to the contact and
 // at it, meets the other's parts, or their parts stand one above the other.
@@ -9,14 +9,14 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/collision_boxes.hpp"
-#include "cell/schedule_types.hpp"
+#include "exec/collision_boxes.hpp"
+#include "exec/schedule_types.hpp"
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 
 class StepConflicts {
  public:
-  StepConflicts(const CellDescription& cell, const std::vector<Job>& jobs, const ExecutionOptions& options);
+  StepConflicts(const cell::CellDescription& cell, const std::vector<Job>& jobs, const ExecutionOptions& options);
 
   // Steps a and b do not commute.
   [[nodiscard]] bool conflict(std::size_t a, std::size_t b) const;
@@ -34,4 +34,4 @@ class StepConflicts {
   std::vector<std::vector<Box>> parts_at_contact_;
 };
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

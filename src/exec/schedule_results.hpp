@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the execution of a plan (cell/execution.cpp): once every step has
+// Internal to the execution of a plan (exec/scheduler.cpp): once every step has
 // its robot, motion and start, what the execution reports: the order steps
 // start in, the makespan (each robot then goes home), the same steps one after
 // the other with the cycle time, and each robot's sampled track.
@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/schedule_types.hpp"
-#include "cell/step_motion.hpp"
+#include "exec/schedule_types.hpp"
+#include "exec/step_motion.hpp"
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 
 // The robots' state when the last step is scheduled.
 struct RobotsAtTheEnd {
@@ -22,8 +22,8 @@ struct RobotsAtTheEnd {
 
 // Fills out.order (sorted by start), makespan, sequential, cycle_time and tracks from
 // out.parallel, out.robot_of and the steps' motions.
-void complete_execution(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
+void complete_execution(const Runner& runner, const cell::CellDescription& cell, const std::vector<Job>& jobs,
                         const std::vector<StepMotion>& motions, const RobotsAtTheEnd& at_end,
                         const ExecutionOptions& options, Execution& out);
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

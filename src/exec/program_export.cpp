@@ -1,4 +1,4 @@
-#include "cell/program_export.hpp"
+#include "exec/program_export.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cell/schedule_handshake.hpp"
+#include "exec/schedule_handshake.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -89,17 +89,17 @@ constexpr int kKrlPartnerFirstInput = 17;
 constexpr int kUrCountBits = 8;
 
 // The handshake counts a robot's steps on `bits` outputs: all of them must fit.
-void require_countable(const RobotSpec& spec, const std::vector<std::size_t>& steps, int bits) {
+void require_countable(const cell::RobotSpec& spec, const std::vector<std::size_t>& steps, int bits) {
   if (steps.size() >= (std::size_t{1} << bits)) {
     throw std::invalid_argument(spec.name + " has more steps than its " + std::to_string(bits) +
                                 "-bit step count can show");
   }
 }
 
-std::string partner_name(const CellDescription& cell, std::size_t o) { return identifier(cell.robots[o].name); }
+std::string partner_name(const cell::CellDescription& cell, std::size_t o) { return identifier(cell.robots[o].name); }
 
 // The partners of robot r in index order: slot s of r's partner inputs holds robot partners[s].
-std::vector<std::size_t> partners_of(const CellDescription& cell, std::size_t r) {
+std::vector<std::size_t> partners_of(const cell::CellDescription& cell, std::size_t r) {
   std::vector<std::size_t> out;
   for (std::size_t o = 0; o < cell.robots.size(); ++o) {
     if (o != r) out.push_back(o);
@@ -128,9 +128,9 @@ Eigen::Vector3d kuka_abc_deg(const Eigen::Matrix3d& r) {
   return abc;
 }
 
-RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
+RobotProgram krl_program(const cell::CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
                          const std::vector<Job>& jobs, const Execution& execution, const std::string& plan_file) {
-  const RobotSpec& spec = cell.robots[robot];
+  const cell::RobotSpec& spec = cell.robots[robot];
   if (!spec.model.opw) throw std::invalid_argument(spec.name + " is a " + spec.model.type + ", not a KUKA arm");
   RobotProgram out;
   out.name = identifier(spec.name);
@@ -234,9 +234,10 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
   return out;
 }
 
-RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
-                              const std::vector<Job>& jobs, const Execution& execution, const std::string& plan_file) {
-  const RobotSpec& spec = cell.robots[robot];
+RobotProgram urscript_program(const cell::CellDescription& cell, std::size_t robot,
+                              const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                              const Execution& execution, const std::string& plan_file) {
+  const cell::RobotSpec& spec = cell.robots[robot];
   if (spec.model.opw) throw std::invalid_argument(spec.name + " is a " + spec.model.type + ", not a UR arm");
   RobotProgram out;
   out.name = identifier(spec.name);
@@ -328,4 +329,4 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
   return out;
 }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

@@ -8,13 +8,17 @@
 #include <regex>
 #include <sstream>
 
-#include "cell/execution.hpp"
-#include "cell/program_export.hpp"
-#include "cell/schedule_handshake.hpp"
-#include "cell/step_motion.hpp"
+#include "exec/execution.hpp"
+#include "exec/program_export.hpp"
+#include "exec/schedule_handshake.hpp"
+#include "exec/step_motion.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 namespace {
+
+using cell::CellDescription;
+using cell::default_cell_description;
+using cell::parse_cell;
 
 Box box_at(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, double yaw = 0) {
   Box b;
@@ -674,4 +678,4 @@ TEST(Execution, AMagazineServesTheRobotNearestIt) {
   EXPECT_LT(picks_by_the_nearest(off_the_plate), 8);
 }
 }  // namespace
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

@@ -1,13 +1,13 @@
-#include "cell/execution.hpp"
+#include "exec/execution.hpp"
 
 #include <future>
 #include <tuple>
 #include <utility>
 #include <vector>
 
-#include "cell/scheduler.hpp"
+#include "exec/scheduler.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 namespace {
 
 // Fewer issues, then the shorter makespan.
@@ -17,7 +17,7 @@ bool better(const Execution& a, const Execution& b) {
 
 // With deferred picks, and where some were, also without: a robot that does not lift its part
 // early rests at its home meanwhile, which may stand in the others' way.
-Execution schedule_best_deferral(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+Execution schedule_best_deferral(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
                                  const std::vector<Job>& jobs, const ExecutionOptions& options, Waiting waiting) {
   Scheduler deferring(cell, cell_from_plate, jobs, options, policy_for(options, waiting, true));
   Execution deferred = deferring.run();
@@ -29,8 +29,8 @@ Execution schedule_best_deferral(const CellDescription& cell, const Eigen::Isome
 
 }  // namespace
 
-Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
-                  const ExecutionOptions& options) {
+Execution execute(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+                  const std::vector<Job>& jobs, const ExecutionOptions& options) {
   if (cell.robots.size() < 2 || options.waiting != Waiting::kBest)
     return schedule_best_deferral(cell, cell_from_plate, jobs, options, options.waiting);
   // Waiting above the next pick saves the way home and back, but a robot waiting there, or at a
@@ -50,4 +50,4 @@ Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_fro
   return best;
 }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

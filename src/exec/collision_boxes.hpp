@@ -10,7 +10,7 @@
 #include "cell/cell_file.hpp"
 #include "robot/kinematics.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 // An oriented box: pose of its centre, half extents along its axes.
 struct Box {
@@ -21,10 +21,11 @@ struct Box {
 [[nodiscard]] Eigen::AlignedBox3d bounds(const Box& b);
 
 // Finger and body boxes of a gripper at a TCP pose with a jaw opening (for tests and the checks).
-void gripper_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out);
+void gripper_boxes(const cell::GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening,
+                   std::vector<Box>& out);
 // The same, then the held parts' boxes (given relative to the TCP) where the TCP takes them.
-void tool_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, const std::vector<Box>& held,
-                std::vector<Box>& out);
+void tool_boxes(const cell::GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening,
+                const std::vector<Box>& held, std::vector<Box>& out);
 
 // A robot's boxes at a pose, with their bounds, for checks of one robot against another.
 struct RobotShape {
@@ -34,10 +35,11 @@ struct RobotShape {
 };
 
 // The arm's links (in `frame` <- robot base), the gripper and the held parts (relative to the TCP).
-void robot_shape(const RobotSpec& robot, const GripperSpec& gripper, const Eigen::Isometry3d& frame_from_base,
-                 const robot::Joints& q, double opening, const std::vector<Box>& held, RobotShape& out);
+void robot_shape(const cell::RobotSpec& robot, const cell::GripperSpec& gripper,
+                 const Eigen::Isometry3d& frame_from_base, const robot::Joints& q, double opening,
+                 const std::vector<Box>& held, RobotShape& out);
 
 // True when two shapes come closer than `margin` (boxes grown by half of it each).
 [[nodiscard]] bool touch(const RobotShape& a, const RobotShape& b, double margin);
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

@@ -1,11 +1,11 @@
-#include "cell/step_motion.hpp"
+#include "exec/step_motion.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 namespace {
 
 const std::vector<Box> kNothing;
@@ -25,10 +25,10 @@ std::string where(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-Runner::Runner(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const ExecutionOptions& options,
-               std::vector<Issue>& issues)
+Runner::Runner(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+               const ExecutionOptions& options, std::vector<Issue>& issues)
     : cell_(cell), options_(options), issues_(issues) {
-  for (const RobotSpec& r : cell.robots) {
+  for (const cell::RobotSpec& r : cell.robots) {
     plate_from_base_.push_back(cell_from_plate.inverse() * r.base);
     Joints v;
     Joints a;
@@ -173,7 +173,7 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
   }
   t += down.duration();
   // 3. the jaws close on the parts (pick) or let them go (place).
-  const GripperSpec& g = cell_.grippers[r];
+  const cell::GripperSpec& g = cell_.grippers[r];
   const double jaws = robot::gripper_duration(after - before, g.speed, g.acceleration, pick ? g.settle : 0.05);
   const int steps = std::max(1, static_cast<int>(std::ceil(jaws / options_.check_period)));
   for (int k = 1; k <= steps; ++k) {
@@ -204,7 +204,7 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
 
 Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
                                    const Eigen::Isometry3d& contact) const {
-  const GripperSpec& g = cell_.grippers[job.robot];
+  const cell::GripperSpec& g = cell_.grippers[job.robot];
   double depth = g.fingers.grip_depth;  // how far the moving things reach below the TCP
   for (const Box& b : held) {
     const Box in_plate{contact * b.pose, b.half};
@@ -356,4 +356,4 @@ void hold_until(Track& track, double t) {
   }
 }
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

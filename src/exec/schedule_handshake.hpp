@@ -12,9 +12,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "cell/schedule_types.hpp"
+#include "exec/schedule_types.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 // The jobs robot `robot` runs, in the order the schedule starts them.
 [[nodiscard]] std::vector<std::size_t> robot_steps(std::size_t robot, const std::vector<Job>& jobs,
@@ -35,4 +35,4 @@ struct PartnerWait {
 // one bit, and a partner reading while it changes sees the old count or the new.
 [[nodiscard]] constexpr unsigned gray_code(unsigned n) { return n ^ (n >> 1); }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

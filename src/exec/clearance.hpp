@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the execution of a plan (cell/execution.cpp): where the robots are during the
+// Internal to the execution of a plan (exec/scheduler.cpp): where the robots are during the
 // parallel schedule, and whether a new step keeps clear of them.
 
 #include <Eigen/Geometry>
@@ -9,17 +9,17 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/collision_boxes.hpp"
-#include "cell/schedule_types.hpp"
-#include "cell/step_motion.hpp"
+#include "exec/collision_boxes.hpp"
+#include "exec/schedule_types.hpp"
+#include "exec/step_motion.hpp"
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 
 // Where every robot is at any time of the parallel schedule built so far (resting at the end
 // pose of its latest step until its next one), and whether a new step keeps clear of the others.
 class Clearance {
  public:
-  Clearance(const Runner& runner, const CellDescription& cell, const std::vector<StepMotion>& motions);
+  Clearance(const Runner& runner, const cell::CellDescription& cell, const std::vector<StepMotion>& motions);
 
   // Job `job` (its motion already in `motions`) runs on robot r from `start`.
   void add(std::size_t job, std::size_t r, double start);
@@ -51,4 +51,4 @@ class Clearance {
   std::vector<RobotShape> start_shape_;     // per robot, resting at its home before its first step
 };
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

@@ -1,8 +1,8 @@
-#include "cell/schedule_handshake.hpp"
+#include "exec/schedule_handshake.hpp"
 
 #include <algorithm>
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 std::vector<std::size_t> robot_steps(std::size_t robot, const std::vector<Job>& jobs, const Execution& execution) {
   std::vector<std::size_t> out;
@@ -41,4 +41,4 @@ std::vector<std::vector<PartnerWait>> partner_waits(std::size_t robot, std::size
   return out;
 }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

@@ -1,9 +1,9 @@
-#include "cell/collision_boxes.hpp"
+#include "exec/collision_boxes.hpp"
 
 #include <array>
 #include <cmath>
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 namespace {
 
 // Half widths of the link envelopes: base column, shoulder, upper arm, elbow, forearm, wrist, flange.
@@ -58,9 +58,9 @@ Eigen::AlignedBox3d bounds(const Box& b) {
   return {b.pose.translation() - e, b.pose.translation() + e};
 }
 
-void gripper_boxes(const GripperSpec& g, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out) {
+void gripper_boxes(const cell::GripperSpec& g, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out) {
   // TCP frame: x along the jaws, z out of the flange (down onto the work).
-  const FingerSpec& f = g.fingers;
+  const cell::FingerSpec& f = g.fingers;
   const double finger_z = f.grip_depth - f.length / 2;
   for (double side : {-1.0, 1.0}) {
     Box finger;
@@ -74,14 +74,15 @@ void gripper_boxes(const GripperSpec& g, const Eigen::Isometry3d& tcp, double op
   out.push_back(body);
 }
 
-void tool_boxes(const GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening, const std::vector<Box>& held,
-                std::vector<Box>& out) {
+void tool_boxes(const cell::GripperSpec& gripper, const Eigen::Isometry3d& tcp, double opening,
+                const std::vector<Box>& held, std::vector<Box>& out) {
   gripper_boxes(gripper, tcp, opening, out);
   for (const Box& b : held) out.push_back(Box{tcp * b.pose, b.half});
 }
 
-void robot_shape(const RobotSpec& robot, const GripperSpec& gripper, const Eigen::Isometry3d& frame_from_base,
-                 const robot::Joints& q, double opening, const std::vector<Box>& held, RobotShape& out) {
+void robot_shape(const cell::RobotSpec& robot, const cell::GripperSpec& gripper,
+                 const Eigen::Isometry3d& frame_from_base, const robot::Joints& q, double opening,
+                 const std::vector<Box>& held, RobotShape& out) {
   // Links, two fingers and the body, the held parts: one allocation each (shapes are kept per sample).
   const std::size_t count = robot::kJoints + 1 + 3 + held.size();
   out.boxes.clear();
@@ -121,4 +122,4 @@ bool touch(const RobotShape& a, const RobotShape& b, double margin) {
   return false;
 }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

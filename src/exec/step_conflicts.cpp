@@ -1,8 +1,8 @@
-#include "cell/step_conflicts.hpp"
+#include "exec/step_conflicts.hpp"
 
 #include <limits>
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 namespace {
 
 // Any box of a meets any of b (in plan view only: `column`).
@@ -20,7 +20,8 @@ bool meet(const std::vector<Eigen::AlignedBox3d>& a, const std::vector<Eigen::Al
 
 }  // namespace
 
-StepConflicts::StepConflicts(const CellDescription& cell, const std::vector<Job>& jobs, const ExecutionOptions& options)
+StepConflicts::StepConflicts(const cell::CellDescription& cell, const std::vector<Job>& jobs,
+                             const ExecutionOptions& options)
     : jobs_(&jobs), sweep_(jobs.size()), parts_(jobs.size()), parts_at_contact_(jobs.size()) {
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& job = jobs[k];
@@ -52,4 +53,4 @@ void StepConflicts::parts_at(std::size_t k, std::size_t c, std::vector<Box>& out
   for (const Box& b : job.held[c]) out.push_back(Box{job.tcp_candidates[c] * b.pose, b.half});
 }
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

@@ -1,11 +1,11 @@
-#include "cell/schedule_results.hpp"
+#include "exec/schedule_results.hpp"
 
 #include <algorithm>
 #include <utility>
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 
-void complete_execution(const Runner& runner, const CellDescription& cell, const std::vector<Job>& jobs,
+void complete_execution(const Runner& runner, const cell::CellDescription& cell, const std::vector<Job>& jobs,
                         const std::vector<StepMotion>& motions, const RobotsAtTheEnd& at_end,
                         const ExecutionOptions& options, Execution& out) {
   const std::size_t robots = cell.robots.size();
@@ -47,4 +47,4 @@ void complete_execution(const Runner& runner, const CellDescription& cell, const
   }
 }
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "cell/cell_file.hpp"
-#include "cell/schedule_types.hpp"
+#include "exec/schedule_types.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
-[[nodiscard]] Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+[[nodiscard]] Execution execute(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
                                 const std::vector<Job>& jobs, const ExecutionOptions& options = {});
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

@@ -14,10 +14,10 @@
 #include <string_view>
 #include <vector>
 
-#include "cell/collision_boxes.hpp"
+#include "exec/collision_boxes.hpp"
 #include "robot/kinematics.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 enum class StepAction {
   kPick,   // the jaws close at the contact pose
@@ -30,7 +30,7 @@ enum class StepAction {
 struct Job {
   int index = 0;  // the plan's step index
   StepAction action = StepAction::kPick;
-  std::size_t robot = 0;  // index into CellDescription::robots
+  std::size_t robot = 0;  // index into cell::CellDescription::robots
   std::vector<std::string> parts;
   std::vector<Eigen::Isometry3d> tcp_candidates;  // contact poses, equivalent for the task, in preference order
   double grip_width = 0;                          // m, jaw opening on the part
@@ -105,4 +105,4 @@ struct ExecutionOptions {
   Waiting waiting = Waiting::kBest;
 };
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

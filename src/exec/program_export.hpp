@@ -24,9 +24,9 @@
 #include <string>
 
 #include "cell/cell_file.hpp"
-#include "cell/schedule_types.hpp"
+#include "exec/schedule_types.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 
 struct RobotProgram {
   std::string name;    // program name (the robot's name, made a valid identifier)
@@ -35,16 +35,16 @@ struct RobotProgram {
 };
 
 // Throws std::invalid_argument when the robot is not a KUKA arm (or has more steps than 16 bits count).
-[[nodiscard]] RobotProgram krl_program(const CellDescription& cell, std::size_t robot,
+[[nodiscard]] RobotProgram krl_program(const cell::CellDescription& cell, std::size_t robot,
                                        const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                                        const Execution& execution, const std::string& plan_file);
 // Throws std::invalid_argument when the robot is not a UR arm, or, with several robots, when
 // there are more than two or it has more steps than 8 bits count.
-[[nodiscard]] RobotProgram urscript_program(const CellDescription& cell, std::size_t robot,
+[[nodiscard]] RobotProgram urscript_program(const cell::CellDescription& cell, std::size_t robot,
                                             const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                                             const Execution& execution, const std::string& plan_file);
 
 // Z-Y-X Euler angles in degrees (KUKA A, B, C) of a rotation.
 [[nodiscard]] Eigen::Vector3d kuka_abc_deg(const Eigen::Matrix3d& r);
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec
