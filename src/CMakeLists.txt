@@ -1,6 +1,6 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
-# core <- search <- duplo; robot (kinematics, Eigen only) <- cell; core <- cell <- duplo <- sim <- apps;
-# cell <- exec (the execution engine) <- sim; duplo <- view <- apps.
+# core <- search <- duplo; core <- cell <- duplo <- sim <- apps; robot (kinematics, Eigen only) <- cell;
+# cell, robot <- exec (the execution engine) <- sim, apps; duplo <- view <- apps (docs/architecture.md).
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
