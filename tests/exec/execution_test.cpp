@@ -12,6 +12,7 @@
 #include "exec/program_export.hpp"
 #include "exec/schedule_handshake.hpp"
 #include "exec/step_motion.hpp"
+#include "job_fixtures.hpp"
 
 namespace fabplan::exec {
 namespace {
@@ -19,13 +20,11 @@ namespace {
 using cell::CellDescription;
 using cell::default_cell_description;
 using cell::parse_cell;
-
-Box box_at(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, double yaw = 0) {
-  Box b;
-  b.pose = Eigen::Translation3d(centre) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
-  b.half = half;
-  return b;
-}
+using fixtures::append_pair;
+using fixtures::box_at;
+using fixtures::pairs_across_the_middle;
+using fixtures::pairs_from_both_sides;
+using fixtures::pick_and_place;
 
 TEST(BoxOverlap, SeparatedTouchingAndTurned) {
   const Eigen::Vector3d h(0.01, 0.01, 0.01);
@@ -50,26 +49,6 @@ TEST(GripperBoxes, FingersBesideTheJawsBodyAbove) {
   const Box brick = box_at({0, 0, 0}, {0.0159, 0.0159, 0.0096});
   EXPECT_FALSE(overlap(brick, boxes[0]));
   EXPECT_FALSE(overlap(brick, boxes[1]));
-}
-
-// One pick and one place in front of the robot: reachable, timed, the second
-// robot-free; a standing tower in the way is reported.
-std::vector<Job> pick_and_place(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
-  std::vector<Job> jobs(2);
-  for (std::size_t k = 0; k < 2; ++k) {
-    Job& j = jobs[k];
-    j.index = static_cast<int>(k) + 1;
-    j.action = k == 0 ? StepAction::kPick : StepAction::kPlace;
-    j.parts = {"7"};
-    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-    tcp.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // tool z down, jaws along x
-    tcp.translation() = (k == 0 ? from : to);
-    j.tcp_candidates = {tcp};
-    j.grip_width = 0.0318;
-    j.held = {{box_at({0, 0, 0}, {0.0159, 0.0159, 0.0096})}};
-    j.standing = {box_at({0, 0, -0.0055}, {0.19, 0.19, 0.005})};  // the plate
-  }
-  return jobs;
 }
 
 TEST(Execution, PickAndPlaceInTheDefaultCell) {
@@ -270,14 +249,6 @@ TEST(Execution, TwoRobotsWorkAtOnceButNotInTheSameZone) {
   }
 }
 
-// Appends a pick at `from` and the place of the same part at `to`, numbered after the jobs before them.
-void append_pair(std::vector<Job>& jobs, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
-  auto pair = pick_and_place(from, to);
-  for (Job& j : pair) j.index += static_cast<int>(jobs.size());
-  pair[1].pick_job = static_cast<int>(jobs.size());
-  jobs.insert(jobs.end(), pair.begin(), pair.end());
-}
-
 // The robots' shapes (links, gripper) at time t of the parallel schedule, from the tracks.
 RobotShape shape_on_track(const CellDescription& cell, const Track& track, double t) {
   std::size_t k = 0;
@@ -291,26 +262,6 @@ RobotShape shape_on_track(const CellDescription& cell, const Track& track, doubl
   robot_shape(cell.robots[track.robot], cell.grippers[track.robot],
               cell.plate.inverse() * cell.robots[track.robot].base, q, track.opening[k], {}, shape);
   return shape;
-}
-
-// `count` pairs, pair n picked at pick(n, side) and placed at place(n, side), the side (-1, +1)
-// alternating from one pair to the next.
-template <typename Pick, typename Place>
-std::vector<Job> pairs_from_both_sides(int count, Pick pick, Place place) {
-  std::vector<Job> jobs;
-  for (int n = 0; n < count; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, pick(n, side), place(n, side));
-  }
-  return jobs;
-}
-
-// Six pairs, picks on both sides, all placed in a row across the middle: the robots'
-// arms would cross if both went for the middle at once.
-std::vector<Job> pairs_across_the_middle() {
-  return pairs_from_both_sides(
-      6, [](int n, double side) { return Eigen::Vector3d(side * 0.15, -0.15 + 0.06 * n, 0.0096); },
-      [](int n, double) { return Eigen::Vector3d(-0.08 + 0.032 * n, 0.0, 0.0096); });
 }
 
 // Four pairs, picks on both sides, placed in a row along the far edge.

@@ -8,65 +8,35 @@
 #include <algorithm>
 #include <vector>
 
+#include "job_fixtures.hpp"
+
 namespace fabplan::exec {
 namespace {
 
 using cell::CellDescription;
 using cell::default_cell_description;
-
-Box box_at(const Eigen::Vector3d& centre, const Eigen::Vector3d& half) {
-  Box b;
-  b.pose = Eigen::Translation3d(centre) * Eigen::Isometry3d::Identity();
-  b.half = half;
-  return b;
-}
-
-// A DUPLO 2x2 brick's job at `at` (tool z down, jaws along x), on the plate.
-Job job_at(StepAction action, const Eigen::Vector3d& at, int index) {
-  Job j;
-  j.index = index;
-  j.action = action;
-  j.parts = {"7"};
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-  tcp.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  tcp.translation() = at;
-  j.tcp_candidates = {tcp};
-  j.grip_width = 0.0318;
-  j.held = {{box_at({0, 0, 0}, {0.0159, 0.0159, 0.0096})}};
-  j.standing = {box_at({0, 0, -0.0055}, {0.19, 0.19, 0.005})};  // the plate
-  return j;
-}
-
-// Appends a pick at `from` and the place of its part at `to`, on `robot`.
-void append_pair(std::vector<Job>& jobs, const Eigen::Vector3d& from, const Eigen::Vector3d& to, std::size_t robot) {
-  const int n = static_cast<int>(jobs.size());
-  jobs.push_back(job_at(StepAction::kPick, from, n + 1));
-  jobs.push_back(job_at(StepAction::kPlace, to, n + 2));
-  jobs.back().pick_job = n;
-  jobs[jobs.size() - 2].robot = jobs.back().robot = robot;
-}
+using fixtures::append_pair;
+using fixtures::pairs_across_the_middle;
+using fixtures::pick_and_place;
 
 // Robot 2 lifts a brick first and places it last; robot 1 does two pairs far from it between.
 std::vector<Job> a_pick_long_before_its_place() {
-  std::vector<Job> jobs;
-  jobs.push_back(job_at(StepAction::kPick, {0.1, 0.15, 0.0096}, 1));
-  jobs[0].robot = 1;
-  append_pair(jobs, {-0.12, -0.15, 0.0096}, {-0.12, -0.05, 0.0096}, 0);
-  append_pair(jobs, {-0.05, -0.15, 0.0096}, {-0.05, -0.05, 0.0096}, 0);
-  jobs.push_back(job_at(StepAction::kPlace, {0.1, 0.05, 0.0096}, 6));
-  jobs.back().robot = 1;
-  jobs.back().pick_job = 0;
+  std::vector<Job> jobs = pick_and_place({0.1, 0.15, 0.0096}, {0.1, 0.05, 0.0096});
+  Job held_place = jobs[1];
+  jobs.pop_back();
+  append_pair(jobs, {-0.12, -0.15, 0.0096}, {-0.12, -0.05, 0.0096});
+  append_pair(jobs, {-0.05, -0.15, 0.0096}, {-0.05, -0.05, 0.0096});
+  held_place.index = static_cast<int>(jobs.size()) + 1;
+  held_place.pick_job = 0;
+  jobs.push_back(held_place);
+  for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].robot = k == 0 || k + 1 == jobs.size() ? 1 : 0;
   return jobs;
 }
 
-// Six pairs, picks on both sides (the side's robot), placed in a row across the middle.
-std::vector<Job> pairs_across_the_middle() {
-  std::vector<Job> jobs;
-  for (int n = 0; n < 6; ++n) {
-    const double side = n % 2 == 0 ? -1 : 1;
-    append_pair(jobs, {side * 0.15, -0.15 + 0.06 * n, 0.0096}, {-0.08 + 0.032 * n, 0.0, 0.0096},
-                static_cast<std::size_t>(n % 2));
-  }
+// pairs_across_the_middle, the pairs alternating between robots 1 and 2.
+std::vector<Job> pairs_across_the_middle_by_side() {
+  std::vector<Job> jobs = pairs_across_the_middle();
+  for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].robot = (k / 2) % 2;
   return jobs;
 }
 
@@ -107,7 +77,7 @@ TEST(SchedulePolicy, WithoutDeferralNoPickIsDeferred) {
 
 TEST(SchedulePolicy, AFixedRobotChoiceKeepsEveryStepOnItsRobot) {
   const CellDescription cell = default_cell_description(2);
-  const std::vector<Job> jobs = pairs_across_the_middle();
+  const std::vector<Job> jobs = pairs_across_the_middle_by_side();
   SchedulePolicy policy;
   policy.robot_choice = RobotChoice::kFixed;
   const Execution e = schedule(cell, jobs, policy);
@@ -117,8 +87,7 @@ TEST(SchedulePolicy, AFixedRobotChoiceKeepsEveryStepOnItsRobot) {
 
 TEST(SchedulePolicy, TheFirstFreeRobotTakesWorkPlannedForTheOther) {
   const CellDescription cell = default_cell_description(2);
-  std::vector<Job> jobs = pairs_across_the_middle();
-  for (Job& j : jobs) j.robot = 0;
+  const std::vector<Job> jobs = pairs_across_the_middle();  // all on robot 0
   SchedulePolicy policy;
   policy.robot_choice = RobotChoice::kFirstFree;
   const Execution e = schedule(cell, jobs, policy);
@@ -128,7 +97,7 @@ TEST(SchedulePolicy, TheFirstFreeRobotTakesWorkPlannedForTheOther) {
 
 TEST(SchedulePolicy, WaitingAtHomeParksAtHomeOnly) {
   const CellDescription cell = default_cell_description(2);
-  const std::vector<Job> jobs = pairs_across_the_middle();
+  const std::vector<Job> jobs = pairs_across_the_middle_by_side();
   SchedulePolicy policy;
   policy.waiting = Waiting::kHome;
   const Execution e = schedule(cell, jobs, policy);
