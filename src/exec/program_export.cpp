@@ -1,4 +1,4 @@
-#include "cell/program_export.hpp"
+#include "exec/program_export.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cell/schedule_handshake.hpp"
+#include "exec/schedule_handshake.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -89,17 +89,17 @@ constexpr int kKrlPartnerFirstInput = 17;
 constexpr int kUrCountBits = 8;
 
 // The handshake counts a robot's steps on `bits` outputs: all of them must fit.
-void require_countable(const RobotSpec& spec, const std::vector<std::size_t>& steps, int bits) {
+void require_countable(const cell::RobotSpec& spec, const std::vector<std::size_t>& steps, int bits) {
   if (steps.size() >= (std::size_t{1} << bits)) {
     throw std::invalid_argument(spec.name + " has more steps than its " + std::to_string(bits) +
                                 "-bit step count can show");
   }
 }
 
-std::string partner_name(const CellDescription& cell, std::size_t o) { return identifier(cell.robots[o].name); }
+std::string partner_name(const cell::CellDescription& cell, std::size_t o) { return identifier(cell.robots[o].name); }
 
 // The partners of robot r in index order: slot s of r's partner inputs holds robot partners[s].
-std::vector<std::size_t> partners_of(const CellDescription& cell, std::size_t r) {
+std::vector<std::size_t> partners_of(const cell::CellDescription& cell, std::size_t r) {
   std::vector<std::size_t> out;
   for (std::size_t o = 0; o < cell.robots.size(); ++o) {
     if (o != r) out.push_back(o);
@@ -114,7 +114,7 @@ std::size_t slot_of(const std::vector<std::size_t>& partners, std::size_t o) {
 std::string step_comment(const Job& job) {
   std::string parts;
   for (const std::string& p : job.parts) parts += (parts.empty() ? "" : " ") + p;
-  return "step " + std::to_string(job.index) + ": " + job.action + " part(s) " + parts;
+  return "step " + std::to_string(job.index) + ": " + std::string(action_name(job.action)) + " part(s) " + parts;
 }
 
 }  // namespace
@@ -128,9 +128,9 @@ Eigen::Vector3d kuka_abc_deg(const Eigen::Matrix3d& r) {
   return abc;
 }
 
-RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
+RobotProgram krl_program(const cell::CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
                          const std::vector<Job>& jobs, const Execution& execution, const std::string& plan_file) {
-  const RobotSpec& spec = cell.robots[robot];
+  const cell::RobotSpec& spec = cell.robots[robot];
   if (!spec.model.opw) throw std::invalid_argument(spec.name + " is a " + spec.model.type + ", not a KUKA arm");
   RobotProgram out;
   out.name = identifier(spec.name);
@@ -199,7 +199,7 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
     dat << "  DECL E6AXIS XA" << n << "=" << e6axis(w.above_q) << "  ; " << step_comment(job) << ", above\n"
         << "  DECL POS XC" << n << "=" << frame(w.contact) << "  ; contact\n"
         << "  DECL POS XU" << n << "=" << frame(w.above) << "  ; above, straight up\n";
-    const bool pick = job.action == "pick";
+    const bool pick = job.action == StepAction::kPick;
     src << "  PTP XA" << n << "\n"
         << "  LIN XC" << n << "\n"
         << "  WAIT SEC 0  ; advance run stop: the jaws move only at the contact pose\n"
@@ -234,9 +234,10 @@ RobotProgram krl_program(const CellDescription& cell, std::size_t robot, const E
   return out;
 }
 
-RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
-                              const std::vector<Job>& jobs, const Execution& execution, const std::string& plan_file) {
-  const RobotSpec& spec = cell.robots[robot];
+RobotProgram urscript_program(const cell::CellDescription& cell, std::size_t robot,
+                              const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
+                              const Execution& execution, const std::string& plan_file) {
+  const cell::RobotSpec& spec = cell.robots[robot];
   if (spec.model.opw) throw std::invalid_argument(spec.name + " is a " + spec.model.type + ", not a UR arm");
   RobotProgram out;
   out.name = identifier(spec.name);
@@ -308,7 +309,7 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
       signal_done();
       continue;
     }
-    const bool pick = job.action == "pick";
+    const bool pick = job.action == StepAction::kPick;
     s << "  movej(" << ur_joints(w.above_q) << ", a=" << amax << ", v=" << vmax << ")\n"
       << "  movel(" << ur_pose(base_from_plate * w.contact) << ", a=" << cell.motion.lin_acceleration
       << ", v=" << cell.motion.lin_speed << ")\n"
@@ -328,4 +329,4 @@ RobotProgram urscript_program(const CellDescription& cell, std::size_t robot, co
   return out;
 }
 
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec

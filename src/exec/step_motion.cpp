@@ -1,18 +1,20 @@
-#include "cell/step_motion.hpp"
+#include "exec/step_motion.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
-namespace fabplan::cell::detail {
+namespace fabplan::exec::detail {
 namespace {
 
 const std::vector<Box> kNothing;
 constexpr double kAround = 0.12;  // m around a place whose standing parts set the height above it
 
 // The jaws hold the step's parts at time t into its motion: after a pick closes, until a place opens.
-bool holding(const Job& job, const StepMotion& m, double t) { return job.action == "pick" ? t >= m.grip : t < m.grip; }
+bool holding(const Job& job, const StepMotion& m, double t) {
+  return job.action == StepAction::kPick ? t >= m.grip : t < m.grip;
+}
 
 std::string where(const Eigen::Vector3d& p) {
   std::ostringstream s;
@@ -23,10 +25,10 @@ std::string where(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-Runner::Runner(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate, const ExecutionOptions& options,
-               std::vector<Issue>& issues)
+Runner::Runner(const cell::CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
+               const ExecutionOptions& options, std::vector<Issue>& issues)
     : cell_(cell), options_(options), issues_(issues) {
-  for (const RobotSpec& r : cell.robots) {
+  for (const cell::RobotSpec& r : cell.robots) {
     plate_from_base_.push_back(cell_from_plate.inverse() * r.base);
     Joints v;
     Joints a;
@@ -95,7 +97,7 @@ void Runner::shape_at(const Job& job, std::size_t r, const StepMotion& m, std::s
 }
 
 void Runner::shape_after(const Job& job, std::size_t r, const StepMotion& m, RobotShape& out) const {
-  const bool held = m.candidate >= 0 && job.action == "pick";
+  const bool held = m.candidate >= 0 && job.action == StepAction::kPick;
   robot_shape(cell_.robots[r], cell_.grippers[r], plate_from_base_[r], m.end, m.end_opening,
               held ? job.held[static_cast<std::size_t>(m.candidate)] : kNothing, out);
 }
@@ -130,7 +132,7 @@ StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0
     return *colliding;
   }
   std::ostringstream why;
-  why << cell_.robots[r].name << " cannot reach the " << job.action << " of part "
+  why << cell_.robots[r].name << " cannot reach the " << action_name(job.action) << " of part "
       << (job.parts.empty() ? std::string("?") : job.parts.front()) << " at "
       << where(job.tcp_candidates.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero())
                                           : Eigen::Vector3d(job.tcp_candidates.front().translation()))
@@ -142,7 +144,7 @@ StepMotion Runner::choose_step(const Job& job, const Joints& q0, double opening0
 bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double opening0, double lift,
                    const std::optional<Joints>& park, StepMotion& m) {
   const std::size_t r = job.robot;
-  const bool pick = job.action == "pick";
+  const bool pick = job.action == StepAction::kPick;
   const double open = job.grip_width + options_.pre_open;
   const Eigen::Isometry3d& contact = job.tcp_candidates[c];
   const std::vector<Box>& held = job.held[c];
@@ -171,7 +173,7 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
   }
   t += down.duration();
   // 3. the jaws close on the parts (pick) or let them go (place).
-  const GripperSpec& g = cell_.grippers[r];
+  const cell::GripperSpec& g = cell_.grippers[r];
   const double jaws = robot::gripper_duration(after - before, g.speed, g.acceleration, pick ? g.settle : 0.05);
   const int steps = std::max(1, static_cast<int>(std::ceil(jaws / options_.check_period)));
   for (int k = 1; k <= steps; ++k) {
@@ -202,7 +204,7 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
 
 Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
                                    const Eigen::Isometry3d& contact) const {
-  const GripperSpec& g = cell_.grippers[job.robot];
+  const cell::GripperSpec& g = cell_.grippers[job.robot];
   double depth = g.fingers.grip_depth;  // how far the moving things reach below the TCP
   for (const Box& b : held) {
     const Box in_plate{contact * b.pose, b.half};
@@ -215,7 +217,7 @@ Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
   // column (its boxes at the contact, `clearance` wider): a brick lying beside a wall is fetched
   // without climbing over the wall. The moves there and away are checked, and travel higher
   // where they clip something.
-  const bool pick = job.action == "pick";
+  const bool pick = job.action == StepAction::kPick;
   std::vector<Eigen::AlignedBox2d> column;
   if (pick) {
     std::vector<Box> tool;
@@ -259,7 +261,7 @@ bool Runner::follow_line(const Job& job, const robot::LinMotion& line, const Joi
         if (robot::max_joint_distance(*next, q) > 0.5) return false;  // another branch: not one straight move
         std::ostringstream s;
         s << cell_.robots[r].name << " joint " << j + 1 << " would turn at " << speed << " rad/s on the straight "
-          << job.action << " move, above its limit " << cell_.robots[r].model.joints[j].max_velocity;
+          << action_name(job.action) << " move, above its limit " << cell_.robots[r].model.joints[j].max_velocity;
         issues_.push_back({job.index, s.str()});
       }
     }
@@ -354,4 +356,4 @@ void hold_until(Track& track, double t) {
   }
 }
 
-}  // namespace fabplan::cell::detail
+}  // namespace fabplan::exec::detail

@@ -1,34 +1,36 @@
 #pragma once
-// Simulated execution of a plan in a cell, domain-neutral: each step is a job
-// for one robot (grasp or release at a tool pose, with the held parts as boxes),
-// turned into motions — a synchronous point-to-point move to a pose above the
-// contact pose, a straight move down, the jaws closing or opening, a straight
-// move up — timed with trapezoids, checked for reach, joint limits and joint
-// speeds along the straight moves, and for collisions of fingers, gripper body
-// and held parts with what is standing. Jobs are then scheduled: one after the
-// other (the cycle time), and with several robots in parallel (the makespan):
-// the robots' shapes (links, gripper, held parts) keep a clearance from each
-// other along every motion, steps that do not commute keep the plan's order,
-// and steps that do may run ahead of it (and a pick that the plan has long before
-// its place, with only other robots' steps between, may go in just before it).
+// The values the execution engine takes and gives: a plan's steps as jobs for
+// robots, the options of a run, and what the run reports (the steps' timing,
+// the robots' sampled tracks, the taught poses and the issues). The algorithm
+// is elsewhere (execution.hpp, scheduler.hpp); the engine's files include this
+// header, not each other, for these types.
 //
 // All poses here are in the plate frame P (the frame of the plan's poses,
-// z up, metres); `cell_from_plate` places it in the cell.
+// z up, metres).
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "cell/cell_file.hpp"
-#include "cell/collision_boxes.hpp"
+#include "exec/collision_boxes.hpp"
 #include "robot/kinematics.hpp"
 
-namespace fabplan::cell {
+namespace fabplan::exec {
+
+enum class StepAction {
+  kPick,   // the jaws close at the contact pose
+  kPlace,  // they open
+};
+
+// The word for an action in plan files, timelines and messages: "pick" or "place".
+[[nodiscard]] constexpr std::string_view action_name(StepAction a) { return a == StepAction::kPick ? "pick" : "place"; }
 
 struct Job {
-  int index = 0;          // the plan's step index
-  std::string action;     // "pick" (jaws close at the contact pose) or "place" (they open)
-  std::size_t robot = 0;  // index into CellDescription::robots
+  int index = 0;  // the plan's step index
+  StepAction action = StepAction::kPick;
+  std::size_t robot = 0;  // index into cell::CellDescription::robots
   std::vector<std::string> parts;
   std::vector<Eigen::Isometry3d> tcp_candidates;  // contact poses, equivalent for the task, in preference order
   double grip_width = 0;                          // m, jaw opening on the part
@@ -41,7 +43,7 @@ struct Job {
 
 struct StepTiming {
   int index = 0;
-  std::string action;
+  StepAction action = StepAction::kPick;
   std::size_t robot = 0;
   std::vector<std::string> parts;
   double start = 0, grip = 0, end = 0;
@@ -103,7 +105,4 @@ struct ExecutionOptions {
   Waiting waiting = Waiting::kBest;
 };
 
-[[nodiscard]] Execution execute(const CellDescription& cell, const Eigen::Isometry3d& cell_from_plate,
-                                const std::vector<Job>& jobs, const ExecutionOptions& options = {});
-
-}  // namespace fabplan::cell
+}  // namespace fabplan::exec
