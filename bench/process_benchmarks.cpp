@@ -38,8 +38,7 @@ void process_baseline_true(benchmark::State& state) {
 
 void process_fabplan_plan_house(benchmark::State& state) {
   for (auto _ : state) {
-    if (run_process({std::string(fabplan::test_paths::kFabplanExe), "plan", "-q"}) != 0)
-      state.SkipWithError("fabplan plan failed");
+    if (run_process({fabplan::test_paths::kFabplanExe, "plan", "-q"}) != 0) state.SkipWithError("fabplan plan failed");
   }
 }
 
