@@ -1,7 +1,7 @@
 #include "duplo/deadlock_predictor.hpp"
 
+#include "duplo/action_parameters.hpp"
 #include "duplo/grip_rules.hpp"
-#include "duplo/place_skill.hpp"
 
 namespace fabplan::duplo {
 
@@ -30,15 +30,17 @@ void DeadlockPredictor::remember(const Situation& child, std::shared_ptr<const I
 
 bool DeadlockPredictor::rejects(const Situation&, const ProcessAction& action, const Situation& child) const {
   const DuploWorld& world = *context_->world;
-  const PartIndex h = action.args[0];
   if (action.kind != kActionPlace) {
+    const PartIndex h = pick_parameters(action).part;
     // Lifting a part that is not built leaves what is built, and so the order,
     // as it was (nothing built hangs on a part that is not).
     const bool keeps_built = world.state(h) != PartState::kStanding || !world.built(h);
     if (parent_order() && keeps_built) remember(child, cached_order_);
     return false;
   }
-  const GridPose target = PlaceSkill::target_of(action);
+  const PlaceParameters place = place_parameters(action);
+  const PartIndex h = place.part;
+  const GridPose& target = place.target;
   if (world.carried(h).size() > 1) return dooms_set(h, target);
   if (dooms(h, target)) return true;
   if (child_known_) {

@@ -7,6 +7,7 @@
 
 #include "core/attribute.hpp"
 #include "core/manipulator.hpp"
+#include "duplo/action_parameters.hpp"
 #include "duplo/duplo_attributes.hpp"
 #include "duplo/duplo_parts.hpp"
 #include "duplo/duplo_world.hpp"
@@ -14,8 +15,6 @@
 #include "duplo/set_aside.hpp"
 
 namespace fabplan::duplo {
-
-enum DuploActionKind : std::uint16_t { kActionPick = 0, kActionPlace = 1 };
 
 // A goal placement of a part on a support, as data for computing targets.
 struct GoalSupport {

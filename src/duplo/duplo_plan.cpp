@@ -61,14 +61,17 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
     step.index = ++index;
     step.kind = static_cast<DuploActionKind>(s.action.kind);
     for (std::uint8_t k = 0; k < s.manipulators.count; ++k) step.manipulators.push_back(s.manipulators.ids[k]);
-    step.grip_part = s.action.args[0];
     if (step.kind == kActionPick) {
-      step.axis = s.action.args[2];
-      step.from_feeder = s.action.args[3] == kFromFeeder;
+      const PickParameters pick = pick_parameters(s.action);
+      step.grip_part = pick.part;
+      step.axis = scene_axis(pick.axis);
+      step.from_feeder = pick.from_feeder;
       if (step.from_feeder || !world.lifted_with(step.grip_part, step.parts)) step.parts = {step.grip_part};
     } else {
-      step.target = PlaceSkill::target_of(s.action);
-      step.axis = s.action.args[5];
+      const PlaceParameters place = place_parameters(s.action);
+      step.grip_part = place.part;
+      step.target = place.target;
+      step.axis = scene_axis(place.axis);
       step.to_goal = true;
       for (PartIndex m : world.carried(step.grip_part)) {
         step.parts.push_back(m);

@@ -44,10 +44,8 @@ void PickupSkill::propose(const Situation&, std::vector<ProcessAction>& out) con
                             ? lift_axis(*context_->world, context_->fingers, p, local, lifted_)
                             : pick_axis(world, context_->fingers, p, local);
       if (!axis) continue;
-      ProcessAction a;
-      a.kind = kActionPick;
-      a.behaviours = kBehaviourMove | kBehaviourGrasp;
-      a.args = {p, local, *axis, 0, 0, 0};
+      const ProcessAction a =
+          pick_action(PickParameters{.part = p, .grasp = static_cast<std::uint8_t>(local), .axis = jaw_axis(*axis)});
       if (!hints) {
         out.push_back(a);
       } else if (to_goal) {
@@ -91,11 +89,9 @@ void PickupSkill::propose_feeder_picks(bool hints, std::vector<ProcessAction>& o
           !(goal && place_axis(world, context_->fingers, p, local, *goal) && !(veto_ && veto_->dooms(p, *goal)))) {
         continue;
       }
-      ProcessAction a;
-      a.kind = kActionPick;
-      a.behaviours = kBehaviourMove | kBehaviourGrasp;
-      a.args = {p, local, local, kFromFeeder, 0, 0};  // the feeder presents the part unturned
-      out.push_back(a);
+      // The feeder presents the part unturned: the jaws' axis is the grasp's.
+      out.push_back(pick_action(PickParameters{
+          .part = p, .grasp = static_cast<std::uint8_t>(local), .axis = jaw_axis(local), .from_feeder = true}));
       if (hints) break;  // one grasp that reaches the goal is enough
     }
   }
@@ -150,14 +146,14 @@ bool PickupSkill::can_go_to_goal_after_lifting(PartIndex p, int local_axis) cons
 }
 
 bool PickupSkill::apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const {
-  const PartIndex p = action.args[0];
+  const PickParameters pick = pick_parameters(action);
   const ManipulatorId gripper = context_->gripper_of(manipulators);
   if (gripper == kNoManipulator) return false;
-  context_->world->placements_of(p, out.removes);
+  context_->world->placements_of(pick.part, out.removes);
   AttributeTraits traits;
   traits.structural = false;
   traits.occupies = gripper;
-  out.establishes.push_back(context_->table->intern(context_->types.grasp_key(p, gripper, action.args[1]), traits));
+  out.establishes.push_back(context_->table->intern(context_->types.grasp_key(pick.part, gripper, pick.grasp), traits));
   return true;
 }
 

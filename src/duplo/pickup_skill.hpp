@@ -10,8 +10,7 @@
 
 namespace fabplan::duplo {
 
-// Pick args: {part, local grasp axis, scene axis of the jaws, kFromFeeder or 0}.
-inline constexpr std::int32_t kFromFeeder = 1;
+// Its actions carry PickParameters (duplo/action_parameters.hpp).
 class PickupSkill final : public SkillModule {
  public:
   // `veto`, when given, is asked whether the goal placement a hint counts on

@@ -7,13 +7,8 @@
 namespace fabplan::duplo {
 namespace {
 
-ProcessAction place_action(const DuploWorld& world, PartIndex p, const GridPose& t, int axis) {
-  ProcessAction a;
-  a.kind = kActionPlace;
-  a.behaviours = kBehaviourMove | kBehaviourRelease;
-  a.holder = world.holder(p);
-  a.args = {p, t.i, t.j, t.level, t.rot, axis};
-  return a;
+ProcessAction place_at(const DuploWorld& world, PartIndex p, const GridPose& t, int axis) {
+  return place_action(PlaceParameters{.part = p, .target = t, .axis = jaw_axis(axis)}, world.holder(p));
 }
 
 }  // namespace
@@ -29,7 +24,7 @@ void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& out) cons
     auto propose_at = [&](const GridPose& t) {
       const auto axis = place_axis(world, context_->fingers, p, world.grip_axis(p), t);
       if (!axis) return false;
-      out.push_back(place_action(world, p, t, *axis));
+      out.push_back(place_at(world, p, t, *axis));
       return true;
     };
     targets.clear();
@@ -66,18 +61,19 @@ void PlaceSkill::propose_set(PartIndex h, std::vector<ProcessAction>& out) const
   }
   for (const GridPose& t : targets) {
     const auto axis = place_set_axis(world, context_->fingers, h, world.grip_axis(h), t);
-    if (axis) out.push_back(place_action(world, h, t, *axis));
+    if (axis) out.push_back(place_at(world, h, t, *axis));
   }
 }
 
 bool PlaceSkill::apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const {
   const DuploWorld& world = *context_->world;
-  const PartIndex p = action.args[0];
+  const PlaceParameters place = place_parameters(action);
+  const PartIndex p = place.part;
   if (!manipulators.contains(world.holder(p))) return false;
   out.removes.push_back(world.grasp_attribute(p));
   // Each part of the set plugs onto what stands under it; the set's own
   // placements stay as they are.
-  const GridPose target = target_of(action);
+  const GridPose& target = place.target;
   std::vector<PartIndex>& below = below_;
   for (PartIndex m : world.carried(p)) {
     const GridPose pose = carried_pose(world, p, m, target);

@@ -11,17 +11,13 @@
 
 namespace fabplan::duplo {
 
-// Place args: {part, i, j, level, rot, scene axis of the jaws}.
+// Its actions carry PlaceParameters (duplo/action_parameters.hpp).
 class PlaceSkill final : public SkillModule {
  public:
   explicit PlaceSkill(const DuploContext& context) : context_(&context) {}
   [[nodiscard]] std::string_view name() const override { return "duplo.place"; }
   void propose(const Situation& situation, std::vector<ProcessAction>& out) const override;
   bool apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const override;
-
-  [[nodiscard]] static GridPose target_of(const ProcessAction& action) {
-    return GridPose{action.args[1], action.args[2], action.args[3], action.args[4]};
-  }
 
  private:
   // Multi grasp: where a carried sub-assembly held by h may go.

@@ -4,10 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "duplo/action_parameters.hpp"
 #include "duplo/duplo_problem.hpp"
 #include "duplo/duplo_world.hpp"
-#include "duplo/pickup_skill.hpp"
-#include "duplo/place_skill.hpp"
 
 namespace fabplan::duplo {
 
@@ -49,16 +48,18 @@ cell::ContactPoses contact_poses(const PartShape& shape, const Eigen::Isometry3d
 
 bool DuploActionGeometry::contact_poses(const ProcessAction& action, const Situation&, cell::ContactPoses& out) const {
   const DuploParts& parts = *context_->parts;
-  const PartIndex p = action.args[0];
-  const PartShape& shape = *parts.parts[static_cast<std::size_t>(p)].shape;
   if (action.kind == kActionPick) {
-    if (action.args[3] == kFromFeeder) return false;  // the feeder presents it where the cell says
-    out = duplo::contact_poses(shape, plate_frame_pose(parts.plate, shape, context_->world->pose(p)),
-                               action.args[2] == 0, grip_depth_);
+    const PickParameters pick = pick_parameters(action);
+    if (pick.from_feeder) return false;  // the feeder presents it where the cell says
+    const PartShape& shape = *parts.parts[static_cast<std::size_t>(pick.part)].shape;
+    out = duplo::contact_poses(shape, plate_frame_pose(parts.plate, shape, context_->world->pose(pick.part)),
+                               pick.axis == JawAxis::kX, grip_depth_);
     return true;
   }
-  out = duplo::contact_poses(shape, plate_frame_pose(parts.plate, shape, PlaceSkill::target_of(action)),
-                             action.args[5] == 0, grip_depth_);
+  const PlaceParameters place = place_parameters(action);
+  const PartShape& shape = *parts.parts[static_cast<std::size_t>(place.part)].shape;
+  out = duplo::contact_poses(shape, plate_frame_pose(parts.plate, shape, place.target), place.axis == JawAxis::kX,
+                             grip_depth_);
   return true;
 }
 

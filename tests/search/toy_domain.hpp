@@ -29,6 +29,13 @@ namespace fabplan::toy {
 
 class BlocksDomain;
 
+// What a pick and a place carry: the block, and what it stands on before a
+// pick or after a place (a block or the table).
+struct Move {
+  PartIndex block = 0;
+  PartIndex support = 0;
+};
+
 class BlocksModel final : public SituationModel {
  public:
   explicit BlocksModel(const BlocksDomain& domain) : domain_(&domain) {}
@@ -240,8 +247,7 @@ inline void PickSkill::propose(const Situation&, std::vector<ProcessAction>& out
     ProcessAction a;
     a.kind = kPick;
     a.behaviours = kBehaviourMove | kBehaviourGrasp;
-    a.args[0] = b;
-    a.args[1] = model.below(b);
+    a.set_parameters(Move{b, model.below(b)});
     out.push_back(a);
   }
 }
@@ -249,8 +255,9 @@ inline void PickSkill::propose(const Situation&, std::vector<ProcessAction>& out
 inline bool PickSkill::apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const {
   const ManipulatorId g = domain_->gripper_in(manipulators);
   if (g == kNoManipulator) return false;
-  out.removes.push_back(domain_->on(action.args[0], action.args[1]));
-  out.establishes.push_back(domain_->holding(action.args[0], g));
+  const Move move = action.parameters<Move>();
+  out.removes.push_back(domain_->on(move.block, move.support));
+  out.establishes.push_back(domain_->holding(move.block, g));
   return true;
 }
 
@@ -263,12 +270,11 @@ inline void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& ou
     a.kind = kPlace;
     a.behaviours = kBehaviourMove | kBehaviourRelease;
     a.holder = g;
-    a.args[0] = b;
-    a.args[1] = domain_->table_part();
+    a.set_parameters(Move{b, domain_->table_part()});
     out.push_back(a);
     for (PartIndex c = 0; c < domain_->blocks(); ++c) {
       if (c == b || !model.clear(c)) continue;
-      a.args[1] = c;
+      a.set_parameters(Move{b, c});
       out.push_back(a);
     }
   }
@@ -276,8 +282,9 @@ inline void PlaceSkill::propose(const Situation&, std::vector<ProcessAction>& ou
 
 inline bool PlaceSkill::apply(const ProcessAction& action, const ManipulatorSet& manipulators, Transition& out) const {
   if (!manipulators.contains(action.holder)) return false;
-  out.removes.push_back(domain_->holding(action.args[0], action.holder));
-  out.establishes.push_back(domain_->on(action.args[0], action.args[1]));
+  const Move move = action.parameters<Move>();
+  out.removes.push_back(domain_->holding(move.block, action.holder));
+  out.establishes.push_back(domain_->on(move.block, move.support));
   return true;
 }
 

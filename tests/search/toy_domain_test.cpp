@@ -166,7 +166,7 @@ TEST(ToyDomain, ModelAndSkills) {
   std::vector<ProcessAction> picks;
   d.pick().propose(s, picks);
   ASSERT_EQ(picks.size(), 1u);
-  EXPECT_EQ(picks[0].args[0], kB);
+  EXPECT_EQ(picks[0].parameters<Move>().block, kB);
   std::vector<ProcessAction> places;
   d.place().propose(s, places);
   EXPECT_EQ(places.size(), 2u);  // onto the table, onto b
@@ -445,7 +445,7 @@ TEST(ToySearch, SuccessorGeneratorCountsOnceAndRespectsBusyGripper) {
     EXPECT_EQ(s.action.kind, kPlace);
     EXPECT_EQ(s.action.skill, 1);
     EXPECT_FALSE(s.situation.contains(d.holding(kC, g)));
-    EXPECT_TRUE(s.situation.contains(d.on(kC, static_cast<PartIndex>(s.action.args[1]))));
+    EXPECT_TRUE(s.situation.contains(d.on(kC, s.action.parameters<Move>().support)));
   }
 }
 
