@@ -1,7 +1,6 @@
 #include "duplo/duplo_plan.hpp"
 
 #include <chrono>
-#include <stdexcept>
 
 #include "duplo/grip_rules.hpp"
 
@@ -17,6 +16,36 @@ const char* to_string(PlanStatus status) {
       return "limit_reached";
   }
   return "?";
+}
+
+DuploStep describe_step(DuploProblem& problem, const search::PlanStep& s, int index) {
+  const DuploParts& parts = problem.parts();
+  DuploWorld& world = *problem.context().world;
+  world.load(s.before);
+  DuploStep step;
+  step.index = index;
+  step.kind = static_cast<DuploActionKind>(s.action.kind);
+  for (std::uint8_t k = 0; k < s.manipulators.count; ++k) step.manipulators.push_back(s.manipulators.ids[k]);
+  if (step.kind == kActionPick) {
+    const PickParameters pick = pick_parameters(s.action);
+    step.grip_part = pick.part;
+    step.axis = scene_axis(pick.axis);
+    step.from_feeder = pick.from_feeder;
+    if (step.from_feeder || !world.lifted_with(step.grip_part, step.parts)) step.parts = {step.grip_part};
+    return step;
+  }
+  const PlaceParameters place = place_parameters(s.action);
+  step.grip_part = place.part;
+  step.target = place.target;
+  step.axis = scene_axis(place.axis);
+  step.to_goal = true;
+  for (PartIndex m : world.carried(step.grip_part)) {
+    step.parts.push_back(m);
+    step.poses.push_back(carried_pose(world, step.grip_part, m, step.target));
+    const auto& goal = parts.parts[m].goal_pose;
+    step.to_goal = step.to_goal && goal && *goal == step.poses.back();
+  }
+  return step;
 }
 
 DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const search::SearchLimits& limits) {
@@ -47,46 +76,8 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
                     std::to_string(result.stats.initial_estimate) + " at the start";
       break;
   }
-  // Replay the plan on the world model: what a pick lifts and where a place
-  // puts every carried part follow from the situation before the step.
-  const DuploParts& parts = problem.parts();
-  DuploWorld& world = *problem.context().world;
-  PlanningProblem& p = problem.problem();
-  Situation situation = p.initial;
-  Transition transition;
   int index = 0;
-  for (const search::PlanStep& s : result.steps) {
-    world.load(situation);
-    DuploStep step;
-    step.index = ++index;
-    step.kind = static_cast<DuploActionKind>(s.action.kind);
-    for (std::uint8_t k = 0; k < s.manipulators.count; ++k) step.manipulators.push_back(s.manipulators.ids[k]);
-    if (step.kind == kActionPick) {
-      const PickParameters pick = pick_parameters(s.action);
-      step.grip_part = pick.part;
-      step.axis = scene_axis(pick.axis);
-      step.from_feeder = pick.from_feeder;
-      if (step.from_feeder || !world.lifted_with(step.grip_part, step.parts)) step.parts = {step.grip_part};
-    } else {
-      const PlaceParameters place = place_parameters(s.action);
-      step.grip_part = place.part;
-      step.target = place.target;
-      step.axis = scene_axis(place.axis);
-      step.to_goal = true;
-      for (PartIndex m : world.carried(step.grip_part)) {
-        step.parts.push_back(m);
-        step.poses.push_back(carried_pose(world, step.grip_part, m, step.target));
-        const auto& goal = parts.parts[m].goal_pose;
-        step.to_goal = step.to_goal && goal && *goal == step.poses.back();
-      }
-    }
-    transition.clear();
-    if (!p.skills[s.action.skill]->apply(s.action, s.manipulators, transition)) {
-      throw std::logic_error("plan step " + std::to_string(step.index) + " does not replay");
-    }
-    situation = situation.changed(transition.removes, transition.establishes, *p.attributes);
-    plan.steps.push_back(std::move(step));
-  }
+  for (const search::PlanStep& s : result.steps) plan.steps.push_back(describe_step(problem, s, ++index));
   return plan;
 }
 

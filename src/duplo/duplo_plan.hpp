@@ -36,6 +36,12 @@ struct DuploPlan {
   double total_ms = 0;  // analysis + search + plan extraction (set by plan_duplo)
 };
 
+// What one step of a plan does, in domain terms: the parts a pick lifts (the
+// gripped part first, with what comes up with it), where a place puts each part
+// it carries and whether they all land in their goal poses. Reads the world at
+// the situation before the step, which it loads. `index` is 1-based.
+[[nodiscard]] DuploStep describe_step(DuploProblem& problem, const search::PlanStep& step, int index);
+
 // Searches and turns the result into steps.
 [[nodiscard]] DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config,
                               const search::SearchLimits& limits);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
+#include <stdexcept>
+#include <string>
 
 #include "search/block_vector.hpp"
 #include "search/cost_model.hpp"
@@ -89,6 +91,37 @@ struct OpenOrder {
   }
 };
 
+// The steps from the root to node `last`, each with the situation it starts
+// from. A closed node keeps its fingerprint but not its situation (that memory
+// goes to new ones), so the path's situations are derived once more from the
+// initial one, each checked against the fingerprint its node kept, and the
+// last against the goal situation itself.
+std::vector<PlanStep> path_to(NodeIndex last, const Situation& goal, const BlockVector<Node>& nodes,
+                              const Situation& initial, SuccessorGenerator& generator) {
+  std::vector<NodeIndex> path;
+  for (NodeIndex n = last; nodes[n].parent != kRoot; n = nodes[n].parent) path.push_back(n);
+  std::reverse(path.begin(), path.end());
+  std::vector<PlanStep> steps;
+  steps.reserve(path.size());
+  Situation situation(initial);
+  Situation next;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Node& node = nodes[path[k]];
+    const bool followed = generator.follow(situation, node.action, node.manipulators, next);
+    const bool arrived = k + 1 == path.size()
+                             ? followed && next == goal
+                             : followed && next.hash() == node.hash && next.check_hash() == node.check_hash;
+    if (!arrived) {
+      throw std::logic_error("search: step " + std::to_string(k + 1) +
+                             " of the plan does not lead to the situation the search reached");
+    }
+    steps.push_back(PlanStep{node.action, node.manipulators, std::move(situation)});
+    situation = std::move(next);
+    next = Situation();
+  }
+  return steps;
+}
+
 }  // namespace
 
 const char* to_string(SearchStatus status) {
@@ -172,10 +205,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     // goal, nothing to remove): only then is the whole id list worth comparing.
     if (current.h == 0 && is_goal(situations[current.situation], problem.goal, *problem.attributes)) {
       result.plan_cost = current.g;
-      for (NodeIndex n = top.node; nodes[n].parent != kRoot; n = nodes[n].parent) {
-        result.steps.push_back(PlanStep{nodes[n].action, nodes[n].manipulators});
-      }
-      std::reverse(result.steps.begin(), result.steps.end());
+      result.steps = path_to(top.node, situations[current.situation], nodes, problem.initial, generator);
       return finish(SearchStatus::kSolved, StopReason::kNone);
     }
     if (stats.expanded >= limits.max_states) return finish(SearchStatus::kLimitReached, StopReason::kMaxStates);

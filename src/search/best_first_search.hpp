@@ -19,6 +19,7 @@ enum class SearchStatus { kSolved, kNoPlan, kLimitReached };
 struct PlanStep {
   ProcessAction action;
   ManipulatorSet manipulators;
+  Situation before;  // the situation the step starts from: what a domain reads to say what the step does
 };
 
 struct SearchResult {

@@ -46,4 +46,16 @@ std::uint64_t SuccessorGenerator::expand(const Situation& situation, std::vector
   return pruned;
 }
 
+bool SuccessorGenerator::follow(const Situation& situation, const ProcessAction& action,
+                                const ManipulatorSet& manipulators, Situation& out) {
+  PlanningProblem& p = *problem_;
+  p.model->load(situation);
+  transition_.clear();
+  if (action.skill >= p.skills.size() || !p.skills[action.skill]->apply(action, manipulators, transition_)) {
+    return false;
+  }
+  situation.change_into(transition_.removes, transition_.establishes, *p.attributes, out);
+  return true;
+}
+
 }  // namespace fabplan::search

@@ -23,6 +23,12 @@ class SuccessorGenerator {
   // Replaces `out` with the successors of `situation`; returns how many the filters dropped.
   std::uint64_t expand(const Situation& situation, std::vector<Successor>& out);
 
+  // Into `out`, the situation that `action` with `manipulators` leads to from
+  // `situation`, as expand computes it (it loads the model; no filter is
+  // asked); false when the skill cannot apply it there.
+  bool follow(const Situation& situation, const ProcessAction& action, const ManipulatorSet& manipulators,
+              Situation& out);
+
  private:
   PlanningProblem* problem_;
   bool use_filters_;

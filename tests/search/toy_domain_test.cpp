@@ -82,7 +82,7 @@ std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
 }
 
 // Plays the plan from the initial situation; every step must be one the modules
-// offer.
+// offer, from the situation the search gives before it.
 ::testing::AssertionResult replays(PlanningProblem& p, const std::vector<search::PlanStep>& steps,
                                    Situation* final_situation = nullptr) {
   Situation s = p.initial;
@@ -94,6 +94,7 @@ std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
       if (e.action == step.action && e.manipulators == step.manipulators) offered = true;
     }
     if (!offered) return ::testing::AssertionFailure() << "step " << i << " is not offered by the modules";
+    if (!(step.before == s)) return ::testing::AssertionFailure() << "step " << i << ": another situation before it";
     Transition t;
     if (!p.skills[step.action.skill]->apply(step.action, step.manipulators, t)) {
       return ::testing::AssertionFailure() << "step " << i << " cannot be applied";
@@ -417,7 +418,8 @@ TEST(ToySearch, ProposeIsCalledOncePerExpandedSituationPerSkill) {
     EXPECT_EQ(pick.proposes, expanded) << config.name;
     EXPECT_EQ(place.proposes, expanded) << config.name;
     EXPECT_EQ(scripted.proposes, expanded) << config.name;
-    EXPECT_EQ(d.model().loads() - loads_before, expanded) << config.name;  // one load per expansion
+    // One load per expansion, and one per step when the search derives the plan's situations.
+    EXPECT_EQ(d.model().loads() - loads_before, expanded + static_cast<int>(r.steps.size())) << config.name;
     // The scripted action gets one manipulator set per free gripper and is
     // never a successor.
     EXPECT_LE(scripted.applies, expanded);
