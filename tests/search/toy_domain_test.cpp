@@ -10,6 +10,7 @@
 #include <queue>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -426,6 +427,35 @@ TEST(ToySearch, ProposeIsCalledOncePerExpandedSituationPerSkill) {
     EXPECT_GT(scripted.applies, 0);
     EXPECT_TRUE(replays(p, r.steps)) << config.name;  // after counting: replays() proposes too
   }
+}
+
+// Applies only what it proposed since the model last loaded a situation: it
+// breaks the modules' contract (apply depends on earlier calls), so the search
+// cannot follow its plan once more to give the steps' situations.
+class ForgetfulSkill final : public SkillModule {
+ public:
+  ForgetfulSkill(const SkillModule& inner, const BlocksModel& model) : inner_(&inner), model_(&model) {}
+  [[nodiscard]] std::string_view name() const override { return "test.forgetful"; }
+  void propose(const Situation& s, std::vector<ProcessAction>& out) const override {
+    proposed_at_ = model_->loads();
+    inner_->propose(s, out);
+  }
+  bool apply(const ProcessAction& a, const ManipulatorSet& m, Transition& out) const override {
+    return proposed_at_ == model_->loads() && inner_->apply(a, m, out);
+  }
+
+ private:
+  const SkillModule* inner_;
+  const BlocksModel* model_;
+  mutable int proposed_at_ = -1;
+};
+
+TEST(ToySearch, APlanThatDoesNotFollowAgainIsALogicError) {
+  BlocksDomain d(3);
+  ForgetfulSkill place(d.place(), d.model());
+  PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
+  p.skills = {&d.pick(), &place};
+  EXPECT_THROW((void)search::best_first_search(p, paper_config(), SearchLimits{}), std::logic_error);
 }
 
 TEST(ToySearch, SuccessorGeneratorCountsOnceAndRespectsBusyGripper) {
