@@ -10,6 +10,7 @@
 #include <queue>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -83,7 +84,7 @@ std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
 }
 
 // Plays the plan from the initial situation; every step must be one the modules
-// offer.
+// offer, from the situation the search gives before it.
 ::testing::AssertionResult replays(PlanningProblem& p, const std::vector<search::PlanStep>& steps,
                                    Situation* final_situation = nullptr) {
   Situation s = p.initial;
@@ -95,6 +96,7 @@ std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
       if (e.action == step.action && e.manipulators == step.manipulators) offered = true;
     }
     if (!offered) return ::testing::AssertionFailure() << "step " << i << " is not offered by the modules";
+    if (!(step.before == s)) return ::testing::AssertionFailure() << "step " << i << ": another situation before it";
     Transition t;
     if (!p.skills[step.action.skill]->apply(step.action, step.manipulators, t)) {
       return ::testing::AssertionFailure() << "step " << i << " cannot be applied";
@@ -167,7 +169,7 @@ TEST(ToyDomain, ModelAndSkills) {
   std::vector<ProcessAction> picks;
   d.pick().propose(s, picks);
   ASSERT_EQ(picks.size(), 1u);
-  EXPECT_EQ(picks[0].args[0], kB);
+  EXPECT_EQ(picks[0].parameters<Move>().block, kB);
   std::vector<ProcessAction> places;
   d.place().propose(s, places);
   EXPECT_EQ(places.size(), 2u);  // onto the table, onto b
@@ -418,13 +420,43 @@ TEST(ToySearch, ProposeIsCalledOncePerExpandedSituationPerSkill) {
     EXPECT_EQ(pick.proposes, expanded) << config.name;
     EXPECT_EQ(place.proposes, expanded) << config.name;
     EXPECT_EQ(scripted.proposes, expanded) << config.name;
-    EXPECT_EQ(d.model().loads() - loads_before, expanded) << config.name;  // one load per expansion
+    // One load per expansion, and one per step when the search derives the plan's situations.
+    EXPECT_EQ(d.model().loads() - loads_before, expanded + static_cast<int>(r.steps.size())) << config.name;
     // The scripted action gets one manipulator set per free gripper and is
     // never a successor.
     EXPECT_LE(scripted.applies, expanded);
     EXPECT_GT(scripted.applies, 0);
     EXPECT_TRUE(replays(p, r.steps)) << config.name;  // after counting: replays() proposes too
   }
+}
+
+// Applies only what it proposed since the model last loaded a situation: it
+// breaks the modules' contract (apply depends on earlier calls), so the search
+// cannot follow its plan once more to give the steps' situations.
+class ForgetfulSkill final : public SkillModule {
+ public:
+  ForgetfulSkill(const SkillModule& inner, const BlocksModel& model) : inner_(&inner), model_(&model) {}
+  [[nodiscard]] std::string_view name() const override { return "test.forgetful"; }
+  void propose(const Situation& s, std::vector<ProcessAction>& out) const override {
+    proposed_at_ = model_->loads();
+    inner_->propose(s, out);
+  }
+  bool apply(const ProcessAction& a, const ManipulatorSet& m, Transition& out) const override {
+    return proposed_at_ == model_->loads() && inner_->apply(a, m, out);
+  }
+
+ private:
+  const SkillModule* inner_;
+  const BlocksModel* model_;
+  mutable int proposed_at_ = -1;
+};
+
+TEST(ToySearch, APlanThatDoesNotFollowAgainIsALogicError) {
+  BlocksDomain d(3);
+  ForgetfulSkill place(d.place(), d.model());
+  PlanningProblem p = d.problem(d.situation({{kA, kB, kC}}), d.situation({{kC, kB, kA}}));
+  p.skills = {&d.pick(), &place};
+  EXPECT_THROW((void)search::best_first_search(p, paper_config(), SearchLimits{}), std::logic_error);
 }
 
 TEST(ToySearch, SuccessorGeneratorCountsOnceAndRespectsBusyGripper) {
@@ -446,7 +478,7 @@ TEST(ToySearch, SuccessorGeneratorCountsOnceAndRespectsBusyGripper) {
     EXPECT_EQ(s.action.kind, kPlace);
     EXPECT_EQ(s.action.skill, 1);
     EXPECT_FALSE(s.situation.contains(d.holding(kC, g)));
-    EXPECT_TRUE(s.situation.contains(d.on(kC, static_cast<PartIndex>(s.action.args[1]))));
+    EXPECT_TRUE(s.situation.contains(d.on(kC, s.action.parameters<Move>().support)));
   }
 }
 
