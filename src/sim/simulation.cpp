@@ -99,6 +99,38 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
   }
 }
 
+// A feeder's part NAME/K is the K-th taken from that feeder in the plan's order
+// (plan-format.md): after the steps were reordered, number the feeder picks again
+// in their new order, and rename those parts wherever the plan names them.
+void renumber_feeder_parts(json& plan) {
+  std::map<std::string, std::string> renamed;  // old id -> new id
+  std::map<std::string, int> taken;            // feeder -> parts taken so far
+  for (const json& step : plan.at("steps")) {
+    if (step.value("action", "") != "pick" || !step.contains("feeder")) continue;
+    const std::string feeder = step["feeder"].get<std::string>();
+    renamed[step.at("grip").at("part").get<std::string>()] = feeder + "/" + std::to_string(++taken[feeder]);
+  }
+  const auto rename = [&](json& id) {
+    const auto it = renamed.find(id.get<std::string>());
+    if (it != renamed.end()) id = it->second;
+  };
+  for (json& step : plan.at("steps")) {
+    rename(step.at("grip").at("part"));
+    for (json& id : step.at("parts")) rename(id);
+    if (step.contains("poses")) {
+      json poses = json::object();
+      for (auto& [id, pose] : step["poses"].items()) {
+        const auto it = renamed.find(id);
+        poses[it == renamed.end() ? id : it->second] = std::move(pose);
+      }
+      step["poses"] = std::move(poses);
+    }
+  }
+  if (plan.contains("parts")) {
+    for (json& part : plan["parts"]) rename(part.at("id"));
+  }
+}
+
 }  // namespace
 
 Simulation simulate_plan(const json& plan, const std::string& name, const duplo::Layout& scene,
@@ -377,6 +409,7 @@ void add_schedule(json& plan, const Simulation& sim, const cell::CellDescription
       ordered.back()["index"] = ordered.size();
     }
     steps = std::move(ordered);
+    renumber_feeder_parts(plan);
   }
 }
 

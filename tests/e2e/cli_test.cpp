@@ -1005,4 +1005,42 @@ TEST_F(Cli, ExportWritesKrlForTheKukaAndRefusesUrScript) {
   EXPECT_NE(ur.err.find("--urscript for UR arms"), std::string::npos) << show(ur);
 }
 
+// Issue 17.1: two robots taking from the same feeders. The schedule's order takes the
+// feeders' parts in another order than the plan did; the plan it writes numbers them again
+// (NAME/K is the K-th part taken from NAME in the written order), so both checkers accept it.
+TEST_F(Cli, SimulateTwoRobotsRenumbersFeederPartsInTheScheduledOrder) {
+  ASSERT_EQ(fabplan({"plan", "@house.ldr", "--feeders", "auto", "-q", "--json", "p.json"}).status, kExitSolved);
+  const Result r = fabplan({"simulate", path("p.json"), "--robots", "2", "--plan-out", "q.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json before = read_json("p.json");
+  const json after = read_json("q.json");
+  ASSERT_EQ(after["steps"].size(), before["steps"].size());
+  std::map<std::string, int> taken;
+  int reordered = 0;
+  for (std::size_t k = 0; k < after["steps"].size(); ++k) {
+    const json& step = after["steps"][k];
+    reordered += step["parts"] != before["steps"][k]["parts"];
+    if (!step.contains("feeder")) continue;
+    const std::string id = step["feeder"].get<std::string>() + "/" + std::to_string(++taken[step["feeder"]]);
+    EXPECT_EQ(step["grip"]["part"], id) << "step " << k + 1;
+    EXPECT_EQ(step["parts"], json::array({id})) << "step " << k + 1;
+  }
+  EXPECT_GT(reordered, 0) << "the schedule kept the plan's order: nothing here is renumbered";
+  std::set<std::string> listed;
+  for (const json& p : after["parts"]) listed.insert(p["id"].get<std::string>());
+  for (const json& step : after["steps"]) {
+    for (const json& id : step["parts"]) EXPECT_TRUE(listed.count(id.get<std::string>())) << id;
+    if (step.contains("poses")) {
+      for (const json& id : step["parts"]) EXPECT_TRUE(step["poses"].contains(id.get<std::string>())) << id;
+    }
+  }
+  const Result v = fabplan({"validate", "@house.ldr", "-", path("q.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  EXPECT_NE(v.out.find("VALID"), std::string::npos) << show(v);
+  if (python_validator_available()) {
+    const Result p = python_validate({kExamples + "/house.ldr", "-", path("q.json")});
+    EXPECT_EQ(p.status, 0) << show(p);
+  }
+}
+
 }  // namespace
