@@ -36,8 +36,10 @@ int run_export(const ExportArgs& a) {
   if (a.krl_dir.empty() && a.urscript.empty()) throw InputError("export", 0, "give --krl DIR and/or --urscript FILE");
   const nlohmann::json plan = read_json_file(a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
-  const cell::CellDescription cell = plan_cell(plan, a.cell_file);
-  const sim::Simulation simulation = sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell);
+  const RunCell run_cell = plan_cell(plan, a.cell_file);
+  const cell::CellDescription& cell = run_cell.cell;
+  const sim::Simulation simulation =
+      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, run_cell.reassign);
   const cell::Execution& e = simulation.execution;
   for (const cell::Issue& i : e.issues) std::cerr << "fabplan: warning: step " << i.step << ": " << i.what << "\n";
   int written = 0;

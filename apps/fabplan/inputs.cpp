@@ -152,16 +152,19 @@ PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_pa
   return out;
 }
 
-cell::CellDescription plan_cell(const nlohmann::json& plan, const std::string& cell_file) {
-  if (!cell_file.empty()) return cell::read_cell_file(cell_file);
-  int robots = 0;
-  const auto declared = plan.find("cell");
-  if (declared != plan.end() && declared->is_object() && declared->contains("manipulators") &&
-      (*declared)["manipulators"].is_array()) {
-    for (const auto& m : (*declared)["manipulators"])
-      robots += m.is_object() && m.value("kind", nlohmann::json()) == "robot";
+RunCell plan_cell(const nlohmann::json& plan, const std::string& cell_file, int robots) {
+  if (!cell_file.empty()) return RunCell{cell::read_cell_file(cell_file), false};
+  if (robots <= 0) {
+    robots = 0;
+    const auto declared = plan.find("cell");
+    if (declared != plan.end() && declared->is_object() && declared->contains("manipulators") &&
+        (*declared)["manipulators"].is_array()) {
+      for (const auto& m : (*declared)["manipulators"])
+        robots += m.is_object() && m.value("kind", nlohmann::json()) == "robot";
+    }
+    robots = std::max(1, robots);
   }
-  return cell::default_cell_description(std::max(1, robots));
+  return RunCell{cell::default_cell_description(robots), robots > 1};
 }
 
 }  // namespace fabplan::app

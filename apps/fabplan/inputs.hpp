@@ -55,7 +55,14 @@ struct PlanScene {
 [[nodiscard]] PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
                                         const std::optional<std::string>& parts_file);
 
-// The cell a plan runs in: the file, or the default cell with as many robots as the plan's cell has.
-[[nodiscard]] cell::CellDescription plan_cell(const nlohmann::json& plan, const std::string& cell_file);
+// The cell a plan runs in: the file; else the built-in cell with `robots` robots (--robots), or
+// as many as the plan's cell has. The built-in cell is one cell whichever way its robot count is
+// given: with several robots each pick (and its place) goes to the robot that can start it first,
+// so `simulate --robots 2` and a plan made with `plan --robots 2` run alike.
+struct RunCell {
+  cell::CellDescription cell;
+  bool reassign = false;
+};
+[[nodiscard]] RunCell plan_cell(const nlohmann::json& plan, const std::string& cell_file, int robots = 0);
 
 }  // namespace fabplan::app

@@ -41,10 +41,10 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 int run_simulate(const SimulateArgs& a) {
   nlohmann::json plan = read_json_file(a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
-  const cell::CellDescription cell =
-      a.robots > 0 ? cell::default_cell_description(a.robots) : plan_cell(plan, a.cell_file);
+  const RunCell run_cell = plan_cell(plan, a.cell_file, a.robots);
+  const cell::CellDescription& cell = run_cell.cell;
   const sim::Simulation simulation =
-      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || a.robots > 0);
+      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || run_cell.reassign);
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const cell::Execution& e = simulation.execution;
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
@@ -83,8 +83,9 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--plan-out", args->plan_out, "write the plan with the schedule (start_s, end_s per step) here");
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
   auto* robots = sub->add_option("--robots", args->robots,
-                                 "run in the built-in cell with this many robots, each pick and its place going to "
-                                 "the robot that can start it first")
+                                 "run in the built-in cell with this many robots (default: as many as the plan's "
+                                 "cell has); with several, each pick and its place go to the robot that can start "
+                                 "it first")
                      ->check(CLI::Range(1, 8));
   robots->excludes(cell_option);
   sub->add_flag("--reassign", args->reassign,

@@ -1043,4 +1043,22 @@ TEST_F(Cli, SimulateTwoRobotsRenumbersFeederPartsInTheScheduledOrder) {
   }
 }
 
+// Issue 17.4: the built-in cell is one cell whichever way its robot count is given: a plan
+// made for two robots runs the same without --robots (the count from the plan's cell) as with
+// --robots 2, and so does the export's simulation.
+TEST_F(Cli, BuiltInCellIsTheSameWhicheverWayTheRobotCountIsGiven) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--robots", "2", "--json", "plan.json"}).status, kExitSolved);
+  const Result counted = fabplan({"simulate", path("plan.json"), "--json", "counted.json"});
+  ASSERT_EQ(counted.status, kExitSolved) << show(counted);
+  const Result given = fabplan({"simulate", path("plan.json"), "--robots", "2", "--json", "given.json"});
+  ASSERT_EQ(given.status, kExitSolved) << show(given);
+  const json a = read_json("counted.json");
+  const json b = read_json("given.json");
+  EXPECT_EQ(a["robots"].size(), 2u);
+  EXPECT_DOUBLE_EQ(a["cycle_time_s"].get<double>(), b["cycle_time_s"].get<double>());
+  EXPECT_DOUBLE_EQ(a["sequential_time_s"].get<double>(), b["sequential_time_s"].get<double>());
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_LT(a["cycle_time_s"].get<double>(), 0.8 * a["sequential_time_s"].get<double>()) << "both robots build";
+}
+
 }  // namespace
