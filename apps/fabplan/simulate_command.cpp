@@ -1,7 +1,8 @@
 // fabplan simulate: execute a plan in the robot cell and write the timeline
 // (docs/timeline-format.md): reach, joint limits and speeds, collisions of the
-// gripper and held parts with standing parts, the cycle time, and with
-// several robots the makespan of the parallel schedule.
+// gripper and held parts with standing parts, the cycle time (the end of the
+// last motion: with several robots the makespan of the parallel schedule) and
+// the sequential time (all steps one after the other).
 
 #include <fstream>
 #include <iomanip>
@@ -50,11 +51,17 @@ int run_simulate(const SimulateArgs& a) {
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
        << " robot(s)" << (a.cell_file.empty() ? " (built-in cell)" : " (cell " + a.cell_file + ")") << "\n";
   for (const cell::Issue& i : e.issues) text << "  step " << i.step << ": " << i.what << "\n";
-  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.cycle_time << " s (steps one after the other).\n";
-  if (cell.robots.size() > 1) {
-    text << "Makespan: " << e.makespan << " s with " << cell.robots.size() << " robots in parallel ("
-         << std::setprecision(3) << e.makespan / e.cycle_time << " of the cycle time).\n";
+  // One vocabulary with the timeline file: the cycle time is the end of the last motion (the
+  // makespan with several robots), the sequential time all steps one after the other.
+  const std::size_t robots = cell.robots.size();
+  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.makespan << " s (the end of the last motion";
+  if (robots > 1) {
+    text << "; with " << robots << " robots the makespan, " << std::setprecision(3) << e.makespan / e.cycle_time
+         << " of the sequential time" << std::setprecision(2);
   }
+  text << ").\n";
+  text << "Sequential time: " << e.cycle_time << " s (all steps one after the other, " << robots
+       << (robots > 1 ? " robots" : " robot") << ").\n";
   text << "Issues: " << e.issues.size() << ".\n";
   if (!a.json_path.empty()) {
     nlohmann::json timeline = sim::timeline_to_json(simulation, cell, a.plan, a.cell_file);

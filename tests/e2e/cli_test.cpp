@@ -850,7 +850,7 @@ TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
   const Result r =
       fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json", "--json", "timeline.json"});
   EXPECT_EQ(r.status, kExitSolved) << show(r);  // no collision, no step out of reach
-  EXPECT_NE(r.out.find("Makespan: "), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("with 2 robots the makespan"), std::string::npos) << show(r);
   const json plan = read_json("plan2.json");
   ASSERT_EQ(plan["steps"].size(), 52u);
   double last_start = 0;
@@ -1059,6 +1059,45 @@ TEST_F(Cli, BuiltInCellIsTheSameWhicheverWayTheRobotCountIsGiven) {
   EXPECT_DOUBLE_EQ(a["sequential_time_s"].get<double>(), b["sequential_time_s"].get<double>());
   EXPECT_EQ(a["steps"], b["steps"]);
   EXPECT_LT(a["cycle_time_s"].get<double>(), 0.8 * a["sequential_time_s"].get<double>()) << "both robots build";
+}
+
+// Issue 17.3: one vocabulary. simulate's text says what the timeline file says: the cycle time
+// is the end of the last motion (the makespan with several robots), the sequential time all
+// steps one after the other, and a ratio says against what; the figures are the file's.
+TEST_F(Cli, SimulateSaysCycleAndSequentialTimeAsTheTimelineDoes) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  for (const int robots : {1, 2}) {
+    const Result r =
+        fabplan({"simulate", path("plan.json"), "--robots", std::to_string(robots), "--json", "timeline.json"});
+    ASSERT_EQ(r.status, kExitSolved) << show(r);
+    const json tl = read_json("timeline.json");
+    char cycle[64];
+    char sequential[64];
+    std::snprintf(cycle, sizeof cycle, "%.2f", tl["cycle_time_s"].get<double>());
+    std::snprintf(sequential, sizeof sequential, "%.2f", tl["sequential_time_s"].get<double>());
+    const std::string n = std::to_string(robots);
+    if (robots == 1) {
+      EXPECT_NE(r.out.find("Cycle time: " + std::string(cycle) + " s (the end of the last motion).\n"),
+                std::string::npos)
+          << show(r);
+    } else {
+      char ratio[64];
+      std::snprintf(ratio, sizeof ratio, "%.3f",
+                    tl["cycle_time_s"].get<double>() / tl["sequential_time_s"].get<double>());
+      EXPECT_NE(r.out.find("Cycle time: " + std::string(cycle) +
+                           " s (the end of the last motion; with 2 robots the "
+                           "makespan, " +
+                           ratio + " of the sequential time).\n"),
+                std::string::npos)
+          << show(r);
+    }
+    EXPECT_NE(r.out.find("Sequential time: " + std::string(sequential) + " s (all steps one after the other, " + n +
+                         (robots == 1 ? " robot).\n" : " robots).\n")),
+              std::string::npos)
+        << show(r);
+    EXPECT_EQ(r.out.find("Makespan"), std::string::npos) << show(r);
+    EXPECT_EQ(r.out.find("of the cycle time"), std::string::npos) << show(r);
+  }
 }
 
 }  // namespace

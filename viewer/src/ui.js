@@ -81,8 +81,12 @@ export function buildPage(view, timeline, handlers) {
   ];
   if (timeline) {
     rows.push(['timeline', `${timeline.robots.length} robot(s)`]);
-    if (timeline.cycleTime !== null) rows.push(['cycle time', `${fmt(timeline.cycleTime, 1)} s`]);
-    if (timeline.sequentialTime !== null) rows.push(['one after another', `${fmt(timeline.sequentialTime, 1)} s`]);
+    // The timeline file's words: the cycle time is the end of the last motion (with several
+    // robots the makespan), the sequential time all steps one after the other.
+    if (timeline.cycleTime !== null) rows.push(['cycle time (end of the last motion)', `${fmt(timeline.cycleTime, 1)} s`]);
+    if (timeline.sequentialTime !== null) {
+      rows.push(['sequential time (steps one after the other)', `${fmt(timeline.sequentialTime, 1)} s`]);
+    }
   } else {
     rows.push(['timeline', 'none (one second per step)']);
   }
