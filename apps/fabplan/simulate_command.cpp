@@ -14,6 +14,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "sim/plan_checker.hpp"
 #include "sim/simulation.hpp"
 
 namespace fabplan::app {
@@ -71,6 +72,8 @@ int run_simulate(const SimulateArgs& a) {
   }
   if (!a.plan_out.empty()) {
     sim::add_schedule(plan, simulation, cell);
+    // The rules of plan-format.md on the scene (the goal is not simulate's to know).
+    sim::require_valid_plan_to_write(duplo::Layout{}, scene.scene, plan, scene.catalogue, a.plan_out);
     write_json(a.plan_out, plan);
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -765,6 +766,16 @@ CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, co
     result.message = std::string("malformed plan: ") + e.what();
   }
   return result;
+}
+
+void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+                                 const duplo::PartCatalogue& catalogue, const std::string& file,
+                                 const CheckOptions& options) {
+  const CheckResult check = check_plan(goal, scene, plan, catalogue, options);
+  if (!check.valid) {
+    throw std::logic_error(
+        file + ": the plan to write breaks a rule of the plan format, so it is not written: " + check.message);
+  }
 }
 
 }  // namespace fabplan::sim

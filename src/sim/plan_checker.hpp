@@ -35,4 +35,11 @@ struct CheckResult {
 [[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
                                      const duplo::PartCatalogue& catalogue, const CheckOptions& options = {});
 
+// A plan the program is about to write to `file` must pass the checker: one that does not is a
+// bug of the program, not bad input, so this throws std::logic_error naming the file and the
+// broken rule (the command line's exit 30) and nothing is written.
+void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+                                 const duplo::PartCatalogue& catalogue, const std::string& file,
+                                 const CheckOptions& options = {});
+
 }  // namespace fabplan::sim

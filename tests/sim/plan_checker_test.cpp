@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -525,6 +526,24 @@ TEST_F(Feeders, WrongIdentityAndUnknownFeeder) {
   p = plan;
   p["steps"][0]["feeder"] = "blue";
   expect_invalid(check(goal, scene, p), 1, "step 1: unknown feeder 'blue'");
+}
+
+// Issue 17.2: a plan the program is about to write must pass the checker; one that does not is
+// the program's bug (exit 30), named with the file and the broken rule. Here the feeder picks
+// taken in another order than their ids say, as simulate --plan-out wrote them before 17.1.
+TEST_F(Feeders, APlanToWriteThatBreaksARuleIsAnInternalError) {
+  EXPECT_NO_THROW(require_valid_plan_to_write(goal, scene, plan, test_catalogue(), "q.json"));
+  json swapped = plan;
+  std::swap(swapped["steps"][0], swapped["steps"][2]);
+  std::swap(swapped["steps"][1], swapped["steps"][3]);
+  try {
+    require_valid_plan_to_write(goal, scene, swapped, test_catalogue(), "q.json");
+    ADD_FAILURE() << "no error";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "q.json: the plan to write breaks a rule of the plan format, so it is not written: step 1: a feeder "
+                 "pick takes part red-2x4/1, the plan says ['red-2x4/2']");
+  }
 }
 
 // The diamond fixture through the real reader and layouts: yellow on the plate at
