@@ -1,5 +1,7 @@
 # One library per folder; dependencies point one way:
-# core <- search <- cell <- duplo <- sim <- view <- apps; robot (kinematics, Eigen only) <- cell.
+# core <- search <- cell <- duplo <- sim <- view <- apps; robot (kinematics, Eigen only) <- cell;
+# core <- plan (the plan file's document, reader and writer) <- sim. The plan checker, which
+# replays the DUPLO rules, is still in sim; when it moves to plan, plan sits above duplo.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -29,8 +31,11 @@ embed_text(fabplan_duplo example_house_scene_ldr "${PROJECT_SOURCE_DIR}/examples
 embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond.ldr")
 embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
+fabplan_library(fabplan_plan plan)
+target_link_libraries(fabplan_plan PUBLIC fabplan_core nlohmann_json::nlohmann_json)
+
 fabplan_library(fabplan_sim sim)
-target_link_libraries(fabplan_sim PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_duplo nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_view view)
 target_link_libraries(fabplan_view PUBLIC fabplan_sim fabplan_duplo nlohmann_json::nlohmann_json)

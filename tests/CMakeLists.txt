@@ -22,6 +22,7 @@ find_package(orocos_kdl REQUIRED)
 fabplan_test_suite(robot_tests robot fabplan_robot fabplan_cell ${orocos_kdl_LIBRARIES})
 target_include_directories(robot_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 fabplan_test_suite(duplo_tests duplo fabplan_duplo fabplan_sim)  # sim: its checker validates every plan
+fabplan_test_suite(plan_tests plan fabplan_plan fabplan_sim)  # sim: plans made by the planner to read back
 fabplan_test_suite(sim_tests sim fabplan_sim)
 fabplan_test_suite(view_tests view fabplan_view)
 fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "duplo/colours.hpp"
+#include "plan/plan_writer.hpp"
 
 namespace fabplan::sim {
 namespace {
@@ -15,23 +16,9 @@ using duplo::DuploParts;
 using duplo::DuploStep;
 using nlohmann::json;
 
-// Integral values are written as integers: poses stay as readable as LDraw lines.
-json number(double v) {
-  const double r = std::round(v);
-  if (std::abs(v - r) < 1e-9 && std::abs(r) < 1e15) return static_cast<long long>(r);
-  return v;
-}
-
-json pose_json(const DuploParts& parts, PartIndex p, const duplo::GridPose& pose) {
+plan::LdrawPartPose ldraw_pose(const DuploParts& parts, PartIndex p, const duplo::GridPose& pose) {
   const duplo::LdrawPose lp = duplo::to_ldraw_pose(parts.plate, *parts.parts[p].shape, pose);
-  json position = json::array();
-  for (double v : lp.position) position.push_back(number(v));
-  json matrix = json::array();
-  for (double v : lp.matrix) matrix.push_back(number(v));
-  json out = json::object();
-  out["position"] = std::move(position);
-  out["matrix"] = std::move(matrix);
-  return out;
+  return plan::LdrawPartPose{lp.position, lp.matrix};
 }
 
 const char* axis_name(int axis) { return axis == 0 ? "x" : "z"; }
@@ -56,104 +43,93 @@ std::string where(const duplo::GridPose& pose) {
 
 }  // namespace
 
-json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan, const PlanFileInfo& info) {
+plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
+                                      const PlanFileInfo& info) {
   const DuploParts& parts = problem.parts();
   const auto& cell = *problem.context().manipulators;
-  json out;
-  out["schema"] = "fabplan.plan/1";
-  out["goal_file"] = info.goal_file;
-  out["scene_file"] = info.scene_file ? json(*info.scene_file) : json(nullptr);
-  if (info.scene_ldraw) out["scene_ldraw"] = *info.scene_ldraw;
-  out["status"] = duplo::to_string(plan.status);
-  out["reason"] = plan.reason.empty() ? json(nullptr) : json(plan.reason);
-  out["config"] = plan.config;
-
-  json manipulators = json::array();
+  plan::PlanDocument out;
+  out.goal_file = info.goal_file;
+  out.scene_file = info.scene_file;
+  out.scene_ldraw = info.scene_ldraw;
+  switch (plan.status) {
+    case duplo::PlanStatus::kSolved:
+      out.status = plan::PlanStatus::kSolved;
+      break;
+    case duplo::PlanStatus::kNoPlan:
+      out.status = plan::PlanStatus::kNoPlan;
+      break;
+    case duplo::PlanStatus::kLimitReached:
+      out.status = plan::PlanStatus::kLimitReached;
+      break;
+  }
+  if (!plan.reason.empty()) out.reason = plan.reason;
+  out.config = plan.config;
   for (const Manipulator& m : cell) {
-    json j{{"name", m.name}, {"kind", to_string(m.kind)}};
-    if (m.mounted_on != kNoManipulator) j["mounted_on"] = cell[static_cast<std::size_t>(m.mounted_on)].name;
-    manipulators.push_back(std::move(j));
+    plan::PlanManipulator pm{m.name, m.kind, std::nullopt};
+    if (m.mounted_on != kNoManipulator) pm.mounted_on = cell[static_cast<std::size_t>(m.mounted_on)].name;
+    out.manipulators.push_back(std::move(pm));
   }
-  json feeders = json::array();
   for (const duplo::Feeder& f : parts.feeders) {
-    feeders.push_back(json{{"name", f.name},
-                           {"part", f.shape->file},
-                           {"color", f.colour},
-                           {"count", f.count ? json(*f.count) : json(nullptr)}});
+    out.feeders.push_back(plan::PlanFeeder{f.name, f.shape->file, f.colour, f.count});
   }
-  json cell_json = json::object();
-  cell_json["manipulators"] = std::move(manipulators);
-  cell_json["feeders"] = std::move(feeders);
-  out["cell"] = std::move(cell_json);
   const std::vector<std::string> id = part_ids(parts, plan);
 
   std::vector<char> moved(parts.parts.size(), 0);
   for (const DuploStep& s : plan.steps) {
     for (PartIndex p : s.parts) moved[static_cast<std::size_t>(p)] = 1;
   }
-  json part_list = json::array();
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
     if (!moved[p]) continue;
     const duplo::DuploPart& part = parts.parts[p];
-    json j = json::object();  // (assignments: initializer lists copy every value)
-    j["id"] = id[static_cast<std::size_t>(p)];
-    j["part"] = part.shape->file;
-    j["color"] = part.colour;
+    plan::PlanPart pp;
+    pp.id = id[static_cast<std::size_t>(p)];
+    pp.part = part.shape->file;
+    pp.colour = part.colour;
     if (part.goal_slot >= 0) {
       const duplo::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
-      j["goal_line"] = g.line;
-      j["goal_id"] = g.id;  // tells apart two uses of one MPD submodel, which share goal_line
-    } else {
-      j["goal_line"] = nullptr;
-      j["goal_id"] = nullptr;
+      pp.goal_line = g.line;
+      pp.goal_id = g.id;  // tells apart two uses of one MPD submodel, which share goal_line
     }
-    part_list.push_back(std::move(j));
+    out.parts.push_back(std::move(pp));
   }
-  out["parts"] = std::move(part_list);
 
-  json steps = json::array();
   for (const DuploStep& s : plan.steps) {
-    json j;
-    j["index"] = s.index;
-    j["action"] = s.kind == duplo::kActionPick ? "pick" : "place";
-    json names = json::array();
-    for (ManipulatorId m : s.manipulators) names.push_back(cell[static_cast<std::size_t>(m)].name);
-    j["manipulators"] = std::move(names);
-    json grip = json::object();
-    grip["part"] = id[static_cast<std::size_t>(s.grip_part)];
-    grip["axis"] = axis_name(s.axis);
-    j["grip"] = std::move(grip);
+    plan::PlanStep step;
+    step.index = s.index;
+    step.action = s.kind == duplo::kActionPick ? plan::PlanAction::kPick : plan::PlanAction::kPlace;
+    for (ManipulatorId m : s.manipulators) step.manipulators.push_back(cell[static_cast<std::size_t>(m)].name);
+    step.grip.part = id[static_cast<std::size_t>(s.grip_part)];
+    step.grip.axis = s.axis == 0 ? plan::JawAxis::kX : plan::JawAxis::kZ;
     if (s.from_feeder) {
-      j["feeder"] = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
+      step.feeder = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
     }
-    json ids = json::array();
-    for (PartIndex p : s.parts) ids.push_back(id[static_cast<std::size_t>(p)]);
-    j["parts"] = std::move(ids);
+    for (PartIndex p : s.parts) step.parts.push_back(id[static_cast<std::size_t>(p)]);
     if (s.kind == duplo::kActionPlace) {
-      j["target"] = s.to_goal ? "goal" : "intermediate";
-      json poses = json::object();
+      step.target = s.to_goal ? plan::PlaceTarget::kGoal : plan::PlaceTarget::kIntermediate;
       for (std::size_t k = 0; k < s.parts.size(); ++k) {
-        poses[id[static_cast<std::size_t>(s.parts[k])]] = pose_json(parts, s.parts[k], s.poses[k]);
+        step.poses[id[static_cast<std::size_t>(s.parts[k])]] = ldraw_pose(parts, s.parts[k], s.poses[k]);
       }
-      j["poses"] = std::move(poses);
     }
-    steps.push_back(std::move(j));
+    out.steps.push_back(std::move(step));
   }
-  out["steps"] = std::move(steps);
 
   const auto& st = plan.stats;
-  out["stats"] = json{{"expanded", st.expanded},
-                      {"generated", st.generated},
-                      {"pruned", st.pruned},
-                      {"duplicates", st.duplicates},
-                      {"reopened", st.reopened},
-                      {"initial_estimate", st.initial_estimate},
-                      {"best_estimate", st.best_estimate},
-                      {"peak_memory_bytes", st.peak_memory_bytes},
-                      {"search_ms", plan.search_ms},
-                      {"total_ms", plan.total_ms},
-                      {"parse_ms", info.parse_ms}};
+  out.stats.expanded = st.expanded;
+  out.stats.generated = st.generated;
+  out.stats.pruned = st.pruned;
+  out.stats.duplicates = st.duplicates;
+  out.stats.reopened = st.reopened;
+  out.stats.initial_estimate = st.initial_estimate;
+  out.stats.best_estimate = st.best_estimate;
+  out.stats.peak_memory_bytes = st.peak_memory_bytes;
+  out.stats.search_ms = plan.search_ms;
+  out.stats.total_ms = plan.total_ms;
+  out.stats.parse_ms = info.parse_ms;
   return out;
+}
+
+json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan, const PlanFileInfo& info) {
+  return plan::write_plan(make_plan_document(problem, plan, info));
 }
 
 std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan) {

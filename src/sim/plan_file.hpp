@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "duplo/duplo_plan.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::sim {
 
@@ -18,6 +19,11 @@ struct PlanFileInfo {
   double parse_ms = 0;                     // reading the LDraw files (reported apart from planning)
 };
 
+// The plan as the plan file's document (plan/plan_document.hpp).
+[[nodiscard]] plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
+                                                    const PlanFileInfo& info);
+
+// make_plan_document, written by plan::write_plan.
 [[nodiscard]] nlohmann::json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
                                           const PlanFileInfo& info);
 

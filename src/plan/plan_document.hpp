@@ -1,0 +1,114 @@
+#pragma once
+// The plan file (fabplan.plan/1, shared/design/plan-format.md, with fabplan's
+// additions in docs/plan-format.md) as one typed value: what the planner writes,
+// and what every reader of a plan file takes instead of the JSON. Read it with
+// plan/plan_reader.hpp (which checks every field once), write it with
+// plan/plan_writer.hpp.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/manipulator.hpp"
+
+namespace fabplan::plan {
+
+enum class PlanStatus { kSolved, kNoPlan, kLimitReached, kInvalidInput };
+enum class PlanAction { kPick, kPlace };
+enum class JawAxis { kX, kZ };                    // the scene axis along which the jaws close
+enum class PlaceTarget { kGoal, kIntermediate };  // every placed part in its goal pose, or not
+
+[[nodiscard]] const char* to_string(PlanStatus status);
+[[nodiscard]] const char* to_string(PlanAction action);
+[[nodiscard]] const char* to_string(JawAxis axis);
+[[nodiscard]] const char* to_string(PlaceTarget target);
+
+// An LDraw pose in the scene file's frame: position in LDU, rotation row-major
+// as on a type-1 line.
+struct LdrawPartPose {
+  std::array<double, 3> position{};
+  std::array<double, 9> matrix{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  friend bool operator==(const LdrawPartPose&, const LdrawPartPose&) = default;
+};
+
+struct PlanManipulator {
+  std::string name;
+  ManipulatorKind kind = ManipulatorKind::kRobot;
+  std::optional<std::string> mounted_on;  // a gripper's robot
+  friend bool operator==(const PlanManipulator&, const PlanManipulator&) = default;
+};
+
+struct PlanFeeder {
+  std::string name;
+  std::string part;          // LDraw part file, "3011.dat"
+  int colour = 16;           // "color" in the file
+  std::optional<int> count;  // nullopt = unlimited
+  friend bool operator==(const PlanFeeder&, const PlanFeeder&) = default;
+};
+
+// A scene part (or feeder part) that the plan moves.
+struct PlanPart {
+  std::string id;    // scene line chain "12", "40/3", or feeder part "NAME/K"
+  std::string part;  // LDraw part file
+  int colour = 16;
+  std::optional<int> goal_line;        // line in the goal file of the goal brick it fills
+  std::optional<std::string> goal_id;  // that goal brick's id (tells apart two uses of one submodel)
+  friend bool operator==(const PlanPart&, const PlanPart&) = default;
+};
+
+struct Grip {
+  std::string part;  // the part held between the jaws
+  JawAxis axis = JawAxis::kX;
+  friend bool operator==(const Grip&, const Grip&) = default;
+};
+
+struct PlanStep {
+  int index = 0;  // 1-based
+  PlanAction action = PlanAction::kPick;
+  std::vector<std::string> manipulators;
+  Grip grip;
+  std::optional<std::string> feeder;           // a pick from this feeder
+  std::vector<std::string> parts;              // pick: everything lifted; place: everything set down
+  std::optional<PlaceTarget> target;           // places only
+  std::map<std::string, LdrawPartPose> poses;  // places: part id -> its new pose
+  std::optional<double> start_s;               // when scheduled
+  std::optional<double> end_s;
+  friend bool operator==(const PlanStep&, const PlanStep&) = default;
+};
+
+// The search's figures, as the plan file's "stats" object.
+struct PlanStats {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t pruned = 0;
+  std::uint64_t duplicates = 0;
+  std::uint64_t reopened = 0;
+  std::int64_t initial_estimate = 0;
+  std::int64_t best_estimate = 0;
+  std::uint64_t peak_memory_bytes = 0;
+  double search_ms = 0;
+  double total_ms = 0;
+  double parse_ms = 0;
+  friend bool operator==(const PlanStats&, const PlanStats&) = default;
+};
+
+struct PlanDocument {
+  std::string schema = "fabplan.plan/1";
+  std::string goal_file;
+  std::optional<std::string> scene_file;   // null when the scene was generated
+  std::optional<std::string> scene_ldraw;  // the generated scene's LDraw text
+  PlanStatus status = PlanStatus::kSolved;
+  std::optional<std::string> reason;          // when not solved
+  std::string config;                         // the search configuration's name
+  std::vector<PlanManipulator> manipulators;  // "cell.manipulators"
+  std::vector<PlanFeeder> feeders;            // "cell.feeders"
+  std::vector<PlanPart> parts;
+  std::vector<PlanStep> steps;
+  PlanStats stats;
+  friend bool operator==(const PlanDocument&, const PlanDocument&) = default;
+};
+
+}  // namespace fabplan::plan

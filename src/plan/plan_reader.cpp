@@ -1,0 +1,301 @@
+#include "plan/plan_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/input_error.hpp"
+
+namespace fabplan::plan {
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kNoPlan:
+      return "no_plan";
+    case PlanStatus::kLimitReached:
+      return "limit_reached";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "?";
+}
+
+const char* to_string(PlanAction action) { return action == PlanAction::kPick ? "pick" : "place"; }
+const char* to_string(JawAxis axis) { return axis == JawAxis::kX ? "x" : "z"; }
+const char* to_string(PlaceTarget target) { return target == PlaceTarget::kGoal ? "goal" : "intermediate"; }
+
+namespace {
+
+using nlohmann::json;
+
+// Reads one file's fields; every failure names the field's path.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw InputError(file_, 0, where + ": " + what);
+  }
+
+  // Member `key` of the object at `where`; nullptr when absent.
+  static const json* find(const json& obj, const char* key) {
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+  }
+  const json& required(const json& obj, const char* key, const std::string& where) const {
+    const json* v = find(obj, key);
+    if (!v) fail(where.empty() ? key : where + "." + key, "missing");
+    return *v;
+  }
+  static std::string at(const std::string& where, const char* key) { return where.empty() ? key : where + "." + key; }
+
+  void object(const json& v, const std::string& where) const {
+    if (!v.is_object()) fail(where, "must be an object, not " + v.dump());
+  }
+  const json& list(const json& v, const std::string& where) const {
+    if (!v.is_array()) fail(where, "must be a list, not " + v.dump());
+    return v;
+  }
+  std::string text(const json& v, const std::string& where) const {
+    if (!v.is_string()) fail(where, "must be a string, not " + v.dump());
+    return v.get<std::string>();
+  }
+  std::optional<std::string> text_or_null(const json* v, const std::string& where) const {
+    if (!v || v->is_null()) return std::nullopt;
+    return text(*v, where);
+  }
+  std::vector<std::string> texts(const json& v, const std::string& where) const {
+    if (!v.is_array()) fail(where, "must be a list of strings, not " + v.dump());
+    std::vector<std::string> out;
+    for (const json& x : v) out.push_back(text(x, where));
+    return out;
+  }
+  int integer(const json& v, const std::string& where, const char* what = "an integer") const {
+    if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
+        v.get<long long>() > std::numeric_limits<int>::max())
+      fail(where, std::string("must be ") + what + ", not " + v.dump());
+    return v.get<int>();
+  }
+  std::uint64_t count(const json& v, const std::string& where) const {
+    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+      fail(where, "must be a whole number, not " + v.dump());
+    return v.get<std::uint64_t>();
+  }
+  double number(const json& v, const std::string& where) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(where, "must be a number, not " + v.dump());
+    return v.get<double>();
+  }
+  template <std::size_t N>
+  std::array<double, N> numbers(const json& v, const std::string& where) const {
+    if (!v.is_array() || v.size() != N)
+      fail(where, "must be a list of " + std::to_string(N) + " numbers, not " + v.dump());
+    std::array<double, N> out{};
+    for (std::size_t k = 0; k < N; ++k) out[k] = number(v[k], where + "[" + std::to_string(k) + "]");
+    return out;
+  }
+
+  PlanDocument read(const json& doc) const;
+
+ private:
+  PlanStep step(const json& s, const std::string& where) const;
+  std::string file_;
+};
+
+PlanStep Reader::step(const json& s, const std::string& where) const {
+  object(s, where);
+  PlanStep out;
+  out.index = integer(required(s, "index", where), at(where, "index"), "a step number");
+  if (out.index < 1) fail(at(where, "index"), "must be a step number, not " + s["index"].dump());
+  const std::string action = text(required(s, "action", where), at(where, "action"));
+  if (action == "pick") {
+    out.action = PlanAction::kPick;
+  } else if (action == "place") {
+    out.action = PlanAction::kPlace;
+  } else {
+    fail(at(where, "action"), "must be \"pick\" or \"place\", not " + s["action"].dump());
+  }
+  out.manipulators = texts(required(s, "manipulators", where), at(where, "manipulators"));
+  const json& grip = required(s, "grip", where);
+  const std::string gw = at(where, "grip");
+  object(grip, gw);
+  out.grip.part = text(required(grip, "part", gw), at(gw, "part"));
+  const std::string axis = text(required(grip, "axis", gw), at(gw, "axis"));
+  if (axis == "x") {
+    out.grip.axis = JawAxis::kX;
+  } else if (axis == "z") {
+    out.grip.axis = JawAxis::kZ;
+  } else {
+    fail(at(gw, "axis"), "must be \"x\" or \"z\", not " + grip["axis"].dump());
+  }
+  if (const json* f = find(s, "feeder")) {
+    if (out.action != PlanAction::kPick) fail(at(where, "feeder"), "only a pick takes from a feeder");
+    out.feeder = text(*f, at(where, "feeder"));
+  }
+  out.parts = texts(required(s, "parts", where), at(where, "parts"));
+  if (out.parts.empty()) fail(at(where, "parts"), "must name at least the gripped part");
+  if (out.action == PlanAction::kPlace) {
+    const std::string target = text(required(s, "target", where), at(where, "target"));
+    if (target == "goal") {
+      out.target = PlaceTarget::kGoal;
+    } else if (target == "intermediate") {
+      out.target = PlaceTarget::kIntermediate;
+    } else {
+      fail(at(where, "target"), "must be \"goal\" or \"intermediate\", not " + s["target"].dump());
+    }
+    const json& poses = required(s, "poses", where);
+    const std::string pw = at(where, "poses");
+    object(poses, pw);
+    for (const auto& [id, pose] : poses.items()) {
+      const std::string w = pw + "." + id;
+      object(pose, w);
+      LdrawPartPose p;
+      p.position = numbers<3>(required(pose, "position", w), w + ".position");
+      p.matrix = numbers<9>(required(pose, "matrix", w), w + ".matrix");
+      out.poses.emplace(id, p);
+    }
+  } else if (find(s, "target") || find(s, "poses")) {
+    fail(where, "a pick has no target and no poses");
+  }
+  if (const json* v = find(s, "start_s")) out.start_s = number(*v, at(where, "start_s"));
+  if (const json* v = find(s, "end_s")) out.end_s = number(*v, at(where, "end_s"));
+  if (out.start_s.has_value() != out.end_s.has_value()) fail(where, "start_s and end_s come together");
+  if (out.start_s && *out.end_s < *out.start_s) fail(at(where, "end_s"), "must not be before start_s");
+  return out;
+}
+
+PlanDocument Reader::read(const json& doc) const {
+  if (!doc.is_object()) fail("the file", "must hold a JSON object, not " + std::string(doc.type_name()));
+  PlanDocument out;
+  const json* schema = find(doc, "schema");
+  if (!schema || *schema != "fabplan.plan/1") fail("schema", "must be \"fabplan.plan/1\"");
+  out.goal_file = text(required(doc, "goal_file", ""), "goal_file");
+  out.scene_file = text_or_null(find(doc, "scene_file"), "scene_file");
+  out.scene_ldraw = text_or_null(find(doc, "scene_ldraw"), "scene_ldraw");
+  const std::string status = text(required(doc, "status", ""), "status");
+  bool known = false;
+  for (PlanStatus s :
+       {PlanStatus::kSolved, PlanStatus::kNoPlan, PlanStatus::kLimitReached, PlanStatus::kInvalidInput}) {
+    if (status == to_string(s)) {
+      out.status = s;
+      known = true;
+    }
+  }
+  if (!known) fail("status", "must be solved, no_plan, limit_reached or invalid_input, not " + doc["status"].dump());
+  out.reason = text_or_null(find(doc, "reason"), "reason");
+  if (const json* c = find(doc, "config")) out.config = text(*c, "config");
+
+  const json& cell = required(doc, "cell", "");
+  object(cell, "cell");
+  const json& mans = list(required(cell, "manipulators", "cell"), "cell.manipulators");
+  for (std::size_t k = 0; k < mans.size(); ++k) {
+    const std::string w = "cell.manipulators[" + std::to_string(k) + "]";
+    object(mans[k], w);
+    PlanManipulator m;
+    m.name = text(required(mans[k], "name", w), w + ".name");
+    const std::string kind = text(required(mans[k], "kind", w), w + ".kind");
+    if (kind == "robot") {
+      m.kind = ManipulatorKind::kRobot;
+    } else if (kind == "gripper") {
+      m.kind = ManipulatorKind::kGripper;
+    } else {
+      fail(w + ".kind", "must be \"robot\" or \"gripper\", not " + mans[k]["kind"].dump());
+    }
+    m.mounted_on = text_or_null(find(mans[k], "mounted_on"), w + ".mounted_on");
+    out.manipulators.push_back(std::move(m));
+  }
+  if (const json* feeders = find(cell, "feeders")) {
+    list(*feeders, "cell.feeders");
+    for (std::size_t k = 0; k < feeders->size(); ++k) {
+      const json& f = (*feeders)[k];
+      const std::string w = "cell.feeders[" + std::to_string(k) + "]";
+      object(f, w);
+      PlanFeeder feeder;
+      feeder.name = text(required(f, "name", w), w + ".name");
+      feeder.part = text(required(f, "part", w), w + ".part");
+      feeder.colour = integer(required(f, "color", w), w + ".color", "an LDraw colour code");
+      if (const json* n = find(f, "count"); n && !n->is_null()) {
+        feeder.count = integer(*n, w + ".count", "a whole number or null");
+        if (*feeder.count < 0) fail(w + ".count", "must be a whole number or null, not " + n->dump());
+      }
+      out.feeders.push_back(std::move(feeder));
+    }
+  }
+
+  if (const json* parts = find(doc, "parts")) {
+    list(*parts, "parts");
+    for (std::size_t k = 0; k < parts->size(); ++k) {
+      const json& p = (*parts)[k];
+      const std::string w = "parts[" + std::to_string(k) + "]";
+      object(p, w);
+      PlanPart part;
+      part.id = text(required(p, "id", w), w + ".id");
+      part.part = text(required(p, "part", w), w + ".part");
+      part.colour = integer(required(p, "color", w), w + ".color", "an LDraw colour code");
+      if (const json* g = find(p, "goal_line"); g && !g->is_null())
+        part.goal_line = integer(*g, w + ".goal_line", "a line number or null");
+      part.goal_id = text_or_null(find(p, "goal_id"), w + ".goal_id");
+      out.parts.push_back(std::move(part));
+    }
+  }
+
+  const json& steps = list(required(doc, "steps", ""), "steps");
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    out.steps.push_back(step(steps[k], "steps[" + std::to_string(k) + "]"));
+
+  if (const json* st = find(doc, "stats")) {
+    object(*st, "stats");
+    PlanStats& s = out.stats;
+    const auto whole = [&](const char* key, std::uint64_t& into) {
+      if (const json* v = find(*st, key)) into = count(*v, at("stats", key));
+    };
+    const auto signed_whole = [&](const char* key, std::int64_t& into) {
+      if (const json* v = find(*st, key)) {
+        if (!v->is_number_integer()) fail(at("stats", key), "must be an integer, not " + v->dump());
+        into = v->get<std::int64_t>();
+      }
+    };
+    const auto real = [&](const char* key, double& into) {
+      if (const json* v = find(*st, key)) into = number(*v, at("stats", key));
+    };
+    whole("expanded", s.expanded);
+    whole("generated", s.generated);
+    whole("pruned", s.pruned);
+    whole("duplicates", s.duplicates);
+    whole("reopened", s.reopened);
+    signed_whole("initial_estimate", s.initial_estimate);
+    signed_whole("best_estimate", s.best_estimate);
+    whole("peak_memory_bytes", s.peak_memory_bytes);
+    real("search_ms", s.search_ms);
+    real("total_ms", s.total_ms);
+    real("parse_ms", s.parse_ms);
+  }
+  return out;
+}
+
+}  // namespace
+
+PlanDocument read_plan(const json& plan, const std::string& file_name) { return Reader(file_name).read(plan); }
+
+PlanDocument read_plan_text(const std::string& text, const std::string& file_name) {
+  try {
+    return read_plan(json::parse(text), file_name);
+  } catch (const json::parse_error& e) {
+    int line = 1;
+    for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) line += text[k] == '\n';
+    throw InputError(file_name, line, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+PlanDocument read_plan_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return read_plan_text(s.str(), path);
+}
+
+}  // namespace fabplan::plan

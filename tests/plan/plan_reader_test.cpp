@@ -1,0 +1,176 @@
+// The plan file's one reader and one writer: a plan the planner makes reads back
+// to the same document and writes to the same JSON, and every malformed field is
+// bad input that names the field.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/input_error.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "plan/plan_reader.hpp"
+#include "plan/plan_writer.hpp"
+#include "search/search_config.hpp"
+#include "sim/plan_file.hpp"
+
+namespace fabplan::plan {
+namespace {
+
+using nlohmann::json;
+
+const std::string kExamples = FABPLAN_SOURCE_DIR "/examples/duplo/";
+
+// "red-2x4/1" as one token of a JSON pointer.
+std::string pointer_token(const std::string& id) {
+  std::string out;
+  for (char c : id) out += c == '/' ? std::string("~1") : std::string(1, c);
+  return out;
+}
+
+// The house planned from its scene, and from feeders onto an empty plate, as plan files.
+json house_plan(bool feeders) {
+  static const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(kExamples + "house-scene.ldr"), catalogue);
+  const duplo::Layout goal =
+      duplo::make_goal_layout(duplo::read_ldraw_file(kExamples + "house.ldr"), catalogue, scene.plate);
+  duplo::DuploOptions options;
+  if (feeders) {
+    scene.bricks.clear();
+    options.feeders = duplo::feeders_for(goal);
+  }
+  const auto run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
+  return sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", {}, 0.5});
+}
+
+TEST(PlanReader, RoundTripWriteReadWriteIsEqual) {
+  for (const bool feeders : {false, true}) {
+    const json written = house_plan(feeders);
+    const PlanDocument doc = read_plan(written, "plan.json");
+    EXPECT_EQ(doc.status, PlanStatus::kSolved);
+    ASSERT_EQ(doc.steps.size(), 52u);
+    EXPECT_EQ(doc.steps[0].action, PlanAction::kPick);
+    EXPECT_EQ(doc.steps[1].action, PlanAction::kPlace);
+    EXPECT_EQ(doc.steps[1].target, PlaceTarget::kGoal);
+    EXPECT_EQ(doc.steps[0].feeder.has_value(), feeders);
+    EXPECT_EQ(write_plan(doc), written);
+    EXPECT_EQ(read_plan_text(write_plan_text(doc), "plan.json"), doc);
+  }
+}
+
+TEST(PlanReader, IntegralNumbersAreWrittenAsIntegers) {
+  const json written = house_plan(false);
+  const json& pose = written["steps"][1]["poses"].begin().value();
+  for (const json& v : pose["position"]) EXPECT_TRUE(v.is_number_integer()) << pose;
+  for (const json& v : pose["matrix"]) EXPECT_TRUE(v.is_number_integer()) << pose;
+  EXPECT_TRUE(written["stats"]["expanded"].is_number_integer());
+}
+
+TEST(PlanReader, ScheduledStepsKeepTheirTimes) {
+  json written = house_plan(false);
+  written["steps"][0]["start_s"] = 0.0;
+  written["steps"][0]["end_s"] = 2.5;
+  const PlanDocument doc = read_plan(written, "plan.json");
+  EXPECT_EQ(doc.steps[0].start_s, 0.0);
+  EXPECT_EQ(doc.steps[0].end_s, 2.5);
+  EXPECT_EQ(write_plan(doc), written);
+}
+
+// Every malformed field is named, with what it must be.
+TEST(PlanReader, EveryMalformedFieldIsNamed) {
+  const json plan = house_plan(true);
+  struct Case {
+    std::string field, value, message;
+  };
+  const std::vector<Case> cases = {
+      {"/schema", "1", "schema: must be \"fabplan.plan/1\""},
+      {"/goal_file", "null", "goal_file: must be a string, not null"},
+      {"/scene_file", "3", "scene_file: must be a string, not 3"},
+      {"/status", "\"done\"", "status: must be solved, no_plan, limit_reached or invalid_input, not \"done\""},
+      {"/reason", "[]", "reason: must be a string, not []"},
+      {"/config", "false", "config: must be a string, not false"},
+      {"/cell", "[]", "cell: must be an object, not []"},
+      {"/cell/manipulators", "{}", "cell.manipulators: must be a list, not {}"},
+      {"/cell/manipulators/0/name", "1", "cell.manipulators[0].name: must be a string, not 1"},
+      {"/cell/manipulators/1/kind", "\"arm\"",
+       "cell.manipulators[1].kind: must be \"robot\" or \"gripper\", not \"arm\""},
+      {"/cell/manipulators/1/mounted_on", "2", "cell.manipulators[1].mounted_on: must be a string, not 2"},
+      {"/cell/feeders/0/part", "null", "cell.feeders[0].part: must be a string, not null"},
+      {"/cell/feeders/0/color", "\"red\"", "cell.feeders[0].color: must be an LDraw colour code, not \"red\""},
+      {"/cell/feeders/0/count", "-1", "cell.feeders[0].count: must be a whole number or null, not -1"},
+      {"/parts", "{}", "parts: must be a list, not {}"},
+      {"/parts/0/id", "7", "parts[0].id: must be a string, not 7"},
+      {"/parts/0/color", "1.5", "parts[0].color: must be an LDraw colour code, not 1.5"},
+      {"/parts/0/goal_line", "\"12\"", "parts[0].goal_line: must be a line number or null, not \"12\""},
+      {"/steps", "{}", "steps: must be a list, not {}"},
+      {"/steps/4/index", "\"5\"", "steps[4].index: must be a step number, not \"5\""},
+      {"/steps/4/index", "0", "steps[4].index: must be a step number, not 0"},
+      {"/steps/2/action", "\"drop\"", "steps[2].action: must be \"pick\" or \"place\", not \"drop\""},
+      {"/steps/1/manipulators", "true", "steps[1].manipulators: must be a list of strings, not true"},
+      {"/steps/1/manipulators/0", "true", "steps[1].manipulators: must be a string, not true"},
+      {"/steps/1/grip", "\"7\"", "steps[1].grip: must be an object, not \"7\""},
+      {"/steps/1/grip/part", "7", "steps[1].grip.part: must be a string, not 7"},
+      {"/steps/1/grip/axis", "\"y\"", "steps[1].grip.axis: must be \"x\" or \"z\", not \"y\""},
+      {"/steps/0/feeder", "1", "steps[0].feeder: must be a string, not 1"},
+      {"/steps/0/parts", "[]", "steps[0].parts: must name at least the gripped part"},
+      {"/steps/0/parts/0", "null", "steps[0].parts: must be a string, not null"},
+      {"/steps/1/target", "\"aside\"", "steps[1].target: must be \"goal\" or \"intermediate\", not \"aside\""},
+      {"/steps/1/poses", "[]", "steps[1].poses: must be an object, not []"},
+      {"/steps/3/start_s", "\"0\"", "steps[3].start_s: must be a number, not \"0\""},
+      {"/stats/expanded", "-3", "stats.expanded: must be a whole number, not -3"},
+      {"/stats/search_ms", "\"fast\"", "stats.search_ms: must be a number, not \"fast\""},
+  };
+  for (const Case& c : cases) {
+    json broken = plan;
+    broken[json::json_pointer(c.field)] = json::parse(c.value);
+    try {
+      static_cast<void>(read_plan(broken, "broken.json"));
+      ADD_FAILURE() << c.field << ": read without an error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "broken.json") << c.field;
+      EXPECT_EQ(e.reason(), c.message) << c.field;
+    }
+  }
+  // Missing fields, and a pose that is not one.
+  const std::string place_part = plan["steps"][1]["parts"][0].get<std::string>();
+  const std::vector<std::pair<std::string, std::string>> missing = {
+      {"/goal_file", "goal_file: missing"},
+      {"/steps/1/grip", "steps[1].grip: missing"},
+      {"/steps/1/target", "steps[1].target: missing"},
+      {"/steps/1/poses/" + pointer_token(place_part) + "/matrix", "steps[1].poses." + place_part + ".matrix: missing"},
+  };
+  for (const auto& [field, message] : missing) {
+    json broken = plan;
+    const json::json_pointer pointer(field);
+    broken[pointer.parent_pointer()].erase(pointer.back());
+    try {
+      static_cast<void>(read_plan(broken, "broken.json"));
+      ADD_FAILURE() << field << ": read without an error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.reason(), message) << field;
+    }
+  }
+  json broken = plan;
+  broken["steps"][1]["poses"][place_part]["position"] = json::array({1, 2});
+  EXPECT_THROW(static_cast<void>(read_plan(broken, "broken.json")), InputError);
+  try {
+    static_cast<void>(read_plan(broken, "broken.json"));
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "steps[1].poses." + place_part + ".position: must be a list of 3 numbers, not [1,2]");
+  }
+}
+
+TEST(PlanReader, NotJsonNamesTheLine) {
+  try {
+    static_cast<void>(read_plan_text("{\n\"schema\": \n}", "bad.json"));
+    ADD_FAILURE() << "read without an error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.json");
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+}  // namespace
+}  // namespace fabplan::plan
