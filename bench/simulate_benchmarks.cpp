@@ -37,8 +37,8 @@ void simulate_house(benchmark::State& state) {
     state.SkipWithError("no plan");
     return;
   }
-  const nlohmann::json plan =
-      sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", std::nullopt, 0});
+  const plan::PlanDocument plan = sim::make_plan_document(
+      *run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", std::nullopt, 0});
   const cell::CellDescription robot_cell = cell::default_cell_description(robots);
   double makespan = 0;
   std::size_t issues = 0;

@@ -12,6 +12,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_reader.hpp"
 #include "sim/simulation.hpp"
 
 namespace fabplan::app {
@@ -34,7 +35,7 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 
 int run_export(const ExportArgs& a) {
   if (a.krl_dir.empty() && a.urscript.empty()) throw InputError("export", 0, "give --krl DIR and/or --urscript FILE");
-  const nlohmann::json plan = read_json_file(a.plan);
+  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
   const RunCell run_cell = plan_cell(plan, a.cell_file);
   const cell::CellDescription& cell = run_cell.cell;

@@ -1,5 +1,6 @@
 #include "inputs.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -127,41 +128,34 @@ std::string file_named_in_plan(const std::string& name, const std::string& plan_
   return std::filesystem::exists(other) ? other.string() : name;
 }
 
-PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
+PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
                           const std::optional<std::string>& parts_file) {
-  if (!plan.is_object() || plan.value("schema", nlohmann::json()) != "fabplan.plan/1") {
-    throw InputError(plan_path, 0, "schema: must be \"fabplan.plan/1\"");
-  }
-  if (plan.value("status", nlohmann::json()) != "solved") {
+  if (plan.status != plan::PlanStatus::kSolved) {
     throw InputError(plan_path, 0,
-                     "status: the plan is not solved (" + plan.value("status", nlohmann::json()).dump() + ")");
+                     std::string("status: the plan is not solved (\"") + plan::to_string(plan.status) + "\")");
   }
   PlanScene out;
   out.catalogue = duplo::PartCatalogue::builtin();
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(read_text(*parts_file), *parts_file));
-  if (plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string()) {
-    out.scene = duplo::make_scene_layout(
-        duplo::parse_ldraw(plan["scene_ldraw"].get<std::string>(), plan_path + " (scene_ldraw)"), out.catalogue);
+  if (plan.scene_ldraw) {
+    out.scene =
+        duplo::make_scene_layout(duplo::parse_ldraw(*plan.scene_ldraw, plan_path + " (scene_ldraw)"), out.catalogue);
     return out;
   }
-  if (!plan.contains("scene_file") || !plan["scene_file"].is_string()) {
+  if (!plan.scene_file) {
     throw InputError(plan_path, 0, "scene_file: the plan names no scene and carries no scene_ldraw");
   }
-  const std::string scene = file_named_in_plan(plan["scene_file"].get<std::string>(), plan_path);
+  const std::string scene = file_named_in_plan(*plan.scene_file, plan_path);
   out.scene = duplo::make_scene_layout(read_model(scene), out.catalogue);
   return out;
 }
 
-RunCell plan_cell(const nlohmann::json& plan, const std::string& cell_file, int robots) {
+RunCell plan_cell(const plan::PlanDocument& plan, const std::string& cell_file, int robots) {
   if (!cell_file.empty()) return RunCell{cell::read_cell_file(cell_file), false};
   if (robots <= 0) {
-    robots = 0;
-    const auto declared = plan.find("cell");
-    if (declared != plan.end() && declared->is_object() && declared->contains("manipulators") &&
-        (*declared)["manipulators"].is_array()) {
-      for (const auto& m : (*declared)["manipulators"])
-        robots += m.is_object() && m.value("kind", nlohmann::json()) == "robot";
-    }
+    robots = static_cast<int>(
+        std::count_if(plan.manipulators.begin(), plan.manipulators.end(),
+                      [](const plan::PlanManipulator& m) { return m.kind == ManipulatorKind::kRobot; }));
     robots = std::max(1, robots);
   }
   return RunCell{cell::default_cell_description(robots), robots > 1};

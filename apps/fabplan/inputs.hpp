@@ -15,6 +15,7 @@
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::app {
 
@@ -52,7 +53,7 @@ struct PlanScene {
   duplo::PartCatalogue catalogue;
   duplo::Layout scene;
 };
-[[nodiscard]] PlanScene load_plan_scene(const nlohmann::json& plan, const std::string& plan_path,
+[[nodiscard]] PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
                                         const std::optional<std::string>& parts_file);
 
 // The cell a plan runs in: the file; else the built-in cell with `robots` robots (--robots), or
@@ -63,6 +64,6 @@ struct RunCell {
   cell::CellDescription cell;
   bool reassign = false;
 };
-[[nodiscard]] RunCell plan_cell(const nlohmann::json& plan, const std::string& cell_file, int robots = 0);
+[[nodiscard]] RunCell plan_cell(const plan::PlanDocument& plan, const std::string& cell_file, int robots = 0);
 
 }  // namespace fabplan::app

@@ -14,6 +14,8 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_reader.hpp"
+#include "plan/plan_writer.hpp"
 #include "sim/plan_checker.hpp"
 #include "sim/simulation.hpp"
 
@@ -41,7 +43,7 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 }
 
 int run_simulate(const SimulateArgs& a) {
-  nlohmann::json plan = read_json_file(a.plan);
+  plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
   const RunCell run_cell = plan_cell(plan, a.cell_file, a.robots);
   const cell::CellDescription& cell = run_cell.cell;
@@ -73,8 +75,9 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.plan_out.empty()) {
     sim::add_schedule(plan, simulation, cell);
     // The rules of plan-format.md on the scene (the goal is not simulate's to know).
-    sim::require_valid_plan_to_write(duplo::Layout{}, scene.scene, plan, scene.catalogue, a.plan_out);
-    write_json(a.plan_out, plan);
+    const nlohmann::json written = plan::write_plan(plan);
+    sim::require_valid_plan_to_write(duplo::Layout{}, scene.scene, written, scene.catalogue, a.plan_out);
+    write_json(a.plan_out, written);
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;
 }

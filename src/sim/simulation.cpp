@@ -6,6 +6,7 @@
 
 #include "core/input_error.hpp"
 #include "duplo/tool_poses.hpp"
+#include "plan/plan_writer.hpp"
 #include "sim/plan_checker.hpp"
 
 namespace fabplan::sim {
@@ -33,39 +34,8 @@ cell::Box body_box(const PartState& p, double shrink) {
   return b;
 }
 
-// Member `key` of the JSON object `in` (at `where` in plan file `name`), which must be there.
-const json& member(const json& in, const char* key, const std::string& where, const std::string& name) {
-  if (!in.is_object() || !in.contains(key)) throw InputError(name, 0, where + "." + key + ": missing");
-  return in[key];
-}
-
-std::string text(const json& v, const std::string& where, const std::string& name) {
-  if (!v.is_string()) throw InputError(name, 0, where + ": must be a string, not " + v.dump());
-  return v.get<std::string>();
-}
-
-std::vector<std::string> texts(const json& v, const std::string& where, const std::string& name) {
-  if (!v.is_array()) throw InputError(name, 0, where + ": must be a list of strings, not " + v.dump());
-  std::vector<std::string> out;
-  for (const json& x : v) out.push_back(text(x, where, name));
-  return out;
-}
-
-bool numbers(const json& v, std::size_t n) {
-  return v.is_array() && v.size() == n && std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); });
-}
-
-Eigen::Isometry3d read_ldraw_pose(const json& pose, const std::string& where, const std::string& name) {
-  const json& pos = member(pose, "position", where, name);
-  const json& mat = member(pose, "matrix", where, name);
-  if (!numbers(pos, 3) || !numbers(mat, 9)) {
-    throw InputError(name, 0, where + ": a pose needs a position of 3 and a matrix of 9 numbers");
-  }
-  std::array<double, 3> p{};
-  std::array<double, 9> m{};
-  for (std::size_t k = 0; k < 3; ++k) p[k] = pos[k].get<double>();
-  for (std::size_t k = 0; k < 9; ++k) m[k] = mat[k].get<double>();
-  return duplo::plate_frame_pose(p, m);
+Eigen::Isometry3d plate_pose(const plan::LdrawPartPose& pose) {
+  return duplo::plate_frame_pose(pose.position, pose.matrix);
 }
 
 json matrix_json(const Eigen::Isometry3d& t) {
@@ -81,10 +51,10 @@ json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v
 // The two contact poses of the jaws on `gripped` (the jaw axis either way round) and the held
 // parts relative to each.
 void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts, const std::string& gripped,
-                  const std::string& axis, double grip_depth) {
+                  plan::JawAxis axis, double grip_depth) {
   const PartState& g = parts.at(gripped);
   const Eigen::Vector3d extent = g.pose.linear().cwiseAbs() * body_box(g, 0).half;
-  const bool along_x = axis == "x";
+  const bool along_x = axis == plan::JawAxis::kX;
   job.grip_width = 2 * (along_x ? extent.x() : extent.y());
   const cell::ContactPoses contacts = duplo::contact_poses(*g.shape, g.pose, along_x, grip_depth);
   for (int c = 0; c < contacts.count; ++c) {
@@ -102,43 +72,39 @@ void add_contacts(cell::Job& job, const std::map<std::string, PartState>& parts,
 // A feeder's part NAME/K is the K-th taken from that feeder in the plan's order
 // (plan-format.md): after the steps were reordered, number the feeder picks again
 // in their new order, and rename those parts wherever the plan names them.
-void renumber_feeder_parts(json& plan) {
+void renumber_feeder_parts(plan::PlanDocument& plan) {
   std::map<std::string, std::string> renamed;  // old id -> new id
   std::map<std::string, int> taken;            // feeder -> parts taken so far
-  for (const json& step : plan.at("steps")) {
-    if (step.value("action", "") != "pick" || !step.contains("feeder")) continue;
-    const std::string feeder = step["feeder"].get<std::string>();
-    renamed[step.at("grip").at("part").get<std::string>()] = feeder + "/" + std::to_string(++taken[feeder]);
+  for (const plan::PlanStep& step : plan.steps) {
+    if (step.action != plan::PlanAction::kPick || !step.feeder) continue;
+    renamed[step.grip.part] = *step.feeder + "/" + std::to_string(++taken[*step.feeder]);
   }
-  const auto rename = [&](json& id) {
-    const auto it = renamed.find(id.get<std::string>());
+  const auto rename = [&](std::string& id) {
+    const auto it = renamed.find(id);
     if (it != renamed.end()) id = it->second;
   };
-  for (json& step : plan.at("steps")) {
-    rename(step.at("grip").at("part"));
-    for (json& id : step.at("parts")) rename(id);
-    if (step.contains("poses")) {
-      json poses = json::object();
-      for (auto& [id, pose] : step["poses"].items()) {
-        const auto it = renamed.find(id);
-        poses[it == renamed.end() ? id : it->second] = std::move(pose);
-      }
-      step["poses"] = std::move(poses);
+  for (plan::PlanStep& step : plan.steps) {
+    rename(step.grip.part);
+    for (std::string& id : step.parts) rename(id);
+    std::map<std::string, plan::LdrawPartPose> poses;
+    for (auto& [id, pose] : step.poses) {
+      std::string new_id = id;
+      rename(new_id);
+      poses.emplace(std::move(new_id), pose);
     }
+    step.poses = std::move(poses);
   }
-  if (plan.contains("parts")) {
-    for (json& part : plan["parts"]) rename(part.at("id"));
-  }
+  for (plan::PlanPart& part : plan.parts) rename(part.id);
 }
 
 }  // namespace
 
-Simulation simulate_plan(const json& plan, const std::string& name, const duplo::Layout& scene,
+Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name, const duplo::Layout& scene,
                          const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell, bool reassign) {
   // A plan that breaks a rule of plan-format.md on its scene (a part lifted twice, a brick
-  // set down in the air, a malformed step) is bad input: its motions would mean nothing. The
-  // goal plays no part in these rules, so an empty one is checked against.
-  const CheckResult check = check_plan(duplo::Layout{}, scene, plan, catalogue);
+  // set down in the air) is bad input: its motions would mean nothing. The goal plays no part
+  // in these rules, so an empty one is checked against.
+  const CheckResult check = check_plan(duplo::Layout{}, scene, plan::write_plan(plan), catalogue);
   if (!check.valid) throw InputError(name, 0, "the plan breaks a rule of the plan format: " + check.message);
   Simulation sim;
   const Eigen::Isometry3d plate = duplo::plate_frame_pose(scene.plate.position, scene.plate.matrix);
@@ -151,14 +117,8 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     parts[b.id] = PartState{b.shape, duplo::plate_frame_pose(pose.position, pose.matrix), true};
   }
   std::map<std::string, const duplo::PartShape*> shapes;
-  if (plan.contains("parts") && plan["parts"].is_array()) {
-    for (std::size_t k = 0; k < plan["parts"].size(); ++k) {
-      const json& p = plan["parts"][k];
-      const std::string where = "parts[" + std::to_string(k) + "]";
-      const std::string id = text(member(p, "id", where, name), where + ".id", name);
-      if (const duplo::PartShape* s = catalogue.find(text(member(p, "part", where, name), where + ".part", name)))
-        shapes[id] = s;
-    }
+  for (const plan::PlanPart& p : plan.parts) {
+    if (const duplo::PartShape* s = catalogue.find(p.part)) shapes[p.id] = s;
   }
   std::map<std::string, std::size_t> robot_of;
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {
@@ -170,25 +130,15 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
   plate_box.half = Eigen::Vector3d(scene.plate.nx * kHalfStud - kContactGap, scene.plate.nz * kHalfStud - kContactGap,
                                    0.005 - kContactGap);
 
-  const json& steps = member(plan, "steps", "plan", name);
   std::map<std::string, std::size_t> pick_of;  // gripped part -> job of its pick
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    const json& step = steps[k];
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const plan::PlanStep& step = plan.steps[k];
     const std::string where = "steps[" + std::to_string(k) + "]";
     cell::Job job;
-    const json number = step.value("index", json(static_cast<int>(k) + 1));
-    if (!number.is_number_integer() || number.get<long long>() < 1 || number.get<long long>() > (1LL << 30))
-      throw InputError(name, 0, where + ".index: must be a step number, not " + number.dump());
-    job.index = number.get<int>();
-    job.action = step.value("action", json()).is_string() ? step["action"].get<std::string>() : std::string();
-    if (job.action != "pick" && job.action != "place") {
-      throw InputError(name, 0,
-                       where + ".action: must be \"pick\" or \"place\", not " + step.value("action", json()).dump());
-    }
-    const std::vector<std::string> manipulators =
-        texts(member(step, "manipulators", where, name), where + ".manipulators", name);
+    job.index = step.index;
+    job.action = plan::to_string(step.action);
     bool assigned = false;
-    for (const std::string& m : manipulators) {
+    for (const std::string& m : step.manipulators) {
       const auto it = robot_of.find(m);
       if (it != robot_of.end()) {
         job.robot = it->second;
@@ -197,21 +147,20 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
       }
     }
     if (!assigned) {
-      throw InputError(name, 0,
-                       where + ".manipulators: none of " + step.at("manipulators").dump() +
-                           " is a robot or gripper of the cell (use --cell or --robots)");
+      std::string names;
+      for (const std::string& m : step.manipulators) names += (names.empty() ? "\"" : ",\"") + m + "\"";
+      throw InputError(
+          name, 0,
+          where + ".manipulators: none of [" + names + "] is a robot or gripper of the cell (use --cell or --robots)");
     }
-    const json& grip = member(step, "grip", where, name);
-    const std::string gripped = text(member(grip, "part", where + ".grip", name), where + ".grip.part", name);
-    const std::string axis = text(grip.value("axis", json("x")), where + ".grip.axis", name);
-    job.parts = texts(member(step, "parts", where, name), where + ".parts", name);
-    if (job.action == "pick" && step.contains("feeder")) {
+    const std::string& gripped = step.grip.part;
+    job.parts = step.parts;
+    if (step.action == plan::PlanAction::kPick && step.feeder) {
       // The feeder presents the part unturned at its pose (bottom centre).
-      const std::string feeder = text(step["feeder"], where + ".feeder", name);
       job.from_feeder = true;
       Eigen::Isometry3d at = plate_from_cell;
       std::size_t index = 0;
-      for (; index < cell.feeders.size() && cell.feeders[index].name != feeder; ++index) {
+      for (; index < cell.feeders.size() && cell.feeders[index].name != *step.feeder; ++index) {
       }
       if (index < cell.feeders.size()) {
         at = plate_from_cell * cell.feeders[index].pose;
@@ -230,21 +179,21 @@ Simulation simulate_plan(const json& plan, const std::string& name, const duplo:
     if (std::find(job.parts.begin(), job.parts.end(), gripped) == job.parts.end())
       throw InputError(name, 0, where + ".grip.part: part " + gripped + " is not among the step's parts");
     std::map<std::string, PartState> landed;  // by a place
-    if (job.action == "place") {
+    if (step.action == plan::PlanAction::kPlace) {
       if (!pick_of.count(gripped))
         throw InputError(name, 0, where + ": places part " + gripped + " that no pick holds");
       // The contact poses where the parts land (the step's axis tells how the jaws stand; a
       // square part's matrix does not show a quarter turn).
       for (const std::string& id : job.parts) {
+        const auto pose = step.poses.find(id);
+        if (pose == step.poses.end()) throw InputError(name, 0, where + ".poses." + id + ": missing");
         landed[id] = parts[id];
-        landed[id].pose =
-            read_ldraw_pose(member(member(step, "poses", where, name), id.c_str(), where + ".poses", name),
-                            where + ".poses." + id, name);
+        landed[id].pose = plate_pose(pose->second);
       }
-      add_contacts(job, landed, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
+      add_contacts(job, landed, gripped, step.grip.axis, cell.grippers[job.robot].fingers.grip_depth);
       job.pick_job = static_cast<int>(pick_of[gripped]);
     } else {
-      add_contacts(job, parts, gripped, axis, cell.grippers[job.robot].fingers.grip_depth);
+      add_contacts(job, parts, gripped, step.grip.axis, cell.grippers[job.robot].fingers.grip_depth);
       pick_of[gripped] = sim.jobs.size();
     }
     for (const std::string& id : job.parts) parts[id].standing = false;
@@ -386,27 +335,28 @@ void number_as_scheduled(json& timeline, const Simulation& sim, const std::strin
   }
 }
 
-void add_schedule(json& plan, const Simulation& sim, const cell::CellDescription& cell) {
-  json& steps = plan.at("steps");
-  json manipulators = json::array();
+void add_schedule(plan::PlanDocument& plan, const Simulation& sim, const cell::CellDescription& cell) {
+  std::vector<plan::PlanStep>& steps = plan.steps;
+  plan.manipulators.clear();
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {
-    manipulators.push_back({{"name", cell.robots[r].name}, {"kind", "robot"}});
-    manipulators.push_back({{"name", cell.grippers[r].name}, {"kind", "gripper"}, {"mounted_on", cell.robots[r].name}});
+    plan.manipulators.push_back(plan::PlanManipulator{cell.robots[r].name, ManipulatorKind::kRobot, std::nullopt});
+    plan.manipulators.push_back(
+        plan::PlanManipulator{cell.grippers[r].name, ManipulatorKind::kGripper, cell.robots[r].name});
   }
-  plan["cell"]["manipulators"] = manipulators;
   for (std::size_t k = 0; k < steps.size() && k < sim.execution.parallel.size(); ++k) {
     const std::size_t r = sim.execution.robot_of[k];
-    steps[k]["manipulators"] = json::array({cell.robots[r].name, cell.grippers[r].name});
-    steps[k]["start_s"] = sim.execution.parallel[k].start;
-    steps[k]["end_s"] = sim.execution.parallel[k].end;
+    steps[k].manipulators = {cell.robots[r].name, cell.grippers[r].name};
+    steps[k].start_s = sim.execution.parallel[k].start;
+    steps[k].end_s = sim.execution.parallel[k].end;
   }
   // Steps are in execution order (plan-format.md): the schedule's, which may take up steps that
   // commute ahead of the plan's order; the indices count again from 1.
   if (sim.execution.order.size() == steps.size()) {
-    json ordered = json::array();
+    std::vector<plan::PlanStep> ordered;
+    ordered.reserve(steps.size());
     for (std::size_t k : sim.execution.order) {
       ordered.push_back(std::move(steps[k]));
-      ordered.back()["index"] = ordered.size();
+      ordered.back().index = static_cast<int>(ordered.size());
     }
     steps = std::move(ordered);
     renumber_feeder_parts(plan);

@@ -12,6 +12,7 @@
 #include "cell/execution.hpp"
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::sim {
 
@@ -24,7 +25,7 @@ struct Simulation {
 // Throws InputError(plan_name, 0, reason) for a plan that breaks a rule of plan-format.md on the scene
 // (as sim::check_plan finds it, the goal aside), and for steps the cell cannot run
 // ("steps[3].manipulators: none of [\"robot2\"] is a robot or gripper of the cell").
-[[nodiscard]] Simulation simulate_plan(const nlohmann::json& plan, const std::string& plan_name,
+[[nodiscard]] Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& plan_name,
                                        const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
                                        const cell::CellDescription& cell, bool reassign = false);
 
@@ -32,8 +33,9 @@ struct Simulation {
                                               const std::string& plan_file, const std::string& cell_file);
 
 // The plan with "start_s" and "end_s" on every step from the parallel schedule, and the
-// manipulators that run it (the cell's, reassigned steps included).
-void add_schedule(nlohmann::json& plan, const Simulation& simulation, const cell::CellDescription& cell);
+// manipulators that run it (the cell's, reassigned steps included); the steps in the
+// schedule's order, numbered again from 1, and the feeder parts named again in that order.
+void add_schedule(plan::PlanDocument& plan, const Simulation& simulation, const cell::CellDescription& cell);
 
 // The timeline for the plan add_schedule wrote to `plan_file`: that plan lists
 // its steps in the schedule's order and numbers them again from 1, so the
