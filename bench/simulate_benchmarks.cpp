@@ -38,7 +38,7 @@ void simulate_house(benchmark::State& state) {
     return;
   }
   const plan::PlanDocument plan = sim::make_plan_document(
-      *run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", std::nullopt, 0});
+      *run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", std::nullopt, 0, {}});
   const cell::CellDescription robot_cell = cell::default_cell_description(robots);
   double makespan = 0;
   std::size_t issues = 0;

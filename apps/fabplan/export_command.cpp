@@ -36,8 +36,14 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 int run_export(const ExportArgs& a) {
   if (a.krl_dir.empty() && a.urscript.empty()) throw InputError("export", 0, "give --krl DIR and/or --urscript FILE");
   const plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
-  const RunCell run_cell = plan_cell(plan, a.cell_file);
+  // What the plan was made with (--parts, --cell), unless the command line says otherwise.
+  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
+  std::optional<std::string> parts_file = a.parts_file;
+  if (!parts_file && recorded.parts_file) parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
+  std::string cell_file = a.cell_file;
+  if (cell_file.empty() && recorded.cell_file) cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
+  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file);
+  const RunCell run_cell = plan_cell(plan, cell_file);
   const cell::CellDescription& cell = run_cell.cell;
   const sim::Simulation simulation =
       sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, run_cell.reassign);
@@ -65,7 +71,7 @@ int run_export(const ExportArgs& a) {
   }
   if (written == 0) {
     throw InputError(
-        a.cell_file.empty() ? "the built-in cell" : a.cell_file, 0,
+        cell_file.empty() ? "the built-in cell" : cell_file, 0,
         "no robot of the cell takes the requested program (--krl is for KUKA arms, --urscript for UR arms)");
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;
@@ -78,10 +84,11 @@ Command add_export_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "export", "robot programs for a plan: KUKA KRL (.src/.dat) and URScript, with the simulated poses");
   sub->add_option("plan", args->plan, "plan file (fabplan.plan/1)")->required();
-  sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1); default: the paper's cell");
+  sub->add_option("--cell", args->cell_file,
+                  "cell file (fabplan.cell/1); default: the plan's own (plan --cell), else the built-in cell");
   sub->add_option("--krl", args->krl_dir, "write ROBOT.src and ROBOT.dat for each KUKA arm into this folder");
   sub->add_option("--urscript", args->urscript, "write the URScript program of the UR arm here");
-  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
+  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
   return [args] { return run_export(*args); };
 }
 

@@ -125,7 +125,19 @@ int run_plan(PlanArgs& a) {
   duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
   const duplo::DuploPlan& plan = run.plan;
 
-  sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms};
+  sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms, std::nullopt};
+  // The options that change the problem travel with the plan (docs/plan-format.md).
+  plan::PlanOptions recorded;
+  recorded.at = a.input.at;
+  recorded.parts_file = a.input.parts_file;
+  recorded.grasp = a.grasp;
+  if (!a.feeders.empty()) recorded.feeders = a.feeders;
+  if (!a.cell_file.empty()) {
+    recorded.cell_file = a.cell_file;
+  } else {
+    recorded.robots = a.robots;
+  }
+  info.options = recorded;
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const std::string scene = in.scene_file          ? *in.scene_file
                             : a.input.scatter_seed ? "scattered scene " + std::to_string(*a.input.scatter_seed)

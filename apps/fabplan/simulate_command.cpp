@@ -44,15 +44,22 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 
 int run_simulate(const SimulateArgs& a) {
   plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
-  const RunCell run_cell = plan_cell(plan, a.cell_file, a.robots);
+  // What the plan was made with (--parts, --cell), unless the command line says otherwise.
+  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
+  std::optional<std::string> parts_file = a.parts_file;
+  if (!parts_file && recorded.parts_file) parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
+  std::string cell_file = a.cell_file;
+  if (cell_file.empty() && recorded.cell_file && a.robots == 0)
+    cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
+  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file);
+  const RunCell run_cell = plan_cell(plan, cell_file, a.robots);
   const cell::CellDescription& cell = run_cell.cell;
   const sim::Simulation simulation =
       sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || run_cell.reassign);
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const cell::Execution& e = simulation.execution;
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
-       << " robot(s)" << (a.cell_file.empty() ? " (built-in cell)" : " (cell " + a.cell_file + ")") << "\n";
+       << " robot(s)" << (cell_file.empty() ? " (built-in cell)" : " (cell " + cell_file + ")") << "\n";
   for (const cell::Issue& i : e.issues) text << "  step " << i.step << ": " << i.what << "\n";
   // One vocabulary with the timeline file: the cycle time is the end of the last motion (the
   // makespan with several robots), the sequential time all steps one after the other.
@@ -67,7 +74,7 @@ int run_simulate(const SimulateArgs& a) {
        << (robots > 1 ? " robots" : " robot") << ").\n";
   text << "Issues: " << e.issues.size() << ".\n";
   if (!a.json_path.empty()) {
-    nlohmann::json timeline = sim::timeline_to_json(simulation, cell, a.plan, a.cell_file);
+    nlohmann::json timeline = sim::timeline_to_json(simulation, cell, a.plan, cell_file);
     // Beside --plan-out it is that plan's timeline, numbered as it is.
     if (!a.plan_out.empty()) sim::number_as_scheduled(timeline, simulation, a.plan_out);
     write_json(a.json_path, timeline);
@@ -91,10 +98,11 @@ Command add_simulate_command(CLI::App& app) {
       "execute a plan in the robot cell: timeline, cycle time, reach and collision checks (exit 1 on issues)");
   sub->add_option("plan", args->plan, "plan file (fabplan.plan/1)")->required();
   auto* cell_option =
-      sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1); default: the paper's cell");
+      sub->add_option("--cell", args->cell_file,
+                      "cell file (fabplan.cell/1); default: the plan's own (plan --cell), else the built-in cell");
   sub->add_option("--json", args->json_path, "write the timeline (fabplan.timeline/1) here, '-' for standard output");
   sub->add_option("--plan-out", args->plan_out, "write the plan with the schedule (start_s, end_s per step) here");
-  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
+  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
   auto* robots = sub->add_option("--robots", args->robots,
                                  "run in the built-in cell with this many robots (default: as many as the plan's "
                                  "cell has); with several, each pick and its place go to the robot that can start "

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_reader.hpp"
 #include "sim/plan_checker.hpp"
 
 namespace fabplan::app {
@@ -20,13 +21,22 @@ struct ValidateArgs {
   std::string plan;
   bool single_grasp = false;
   std::optional<std::string> parts_file;
+  std::vector<int> at;
 };
 
 int run_validate(const ValidateArgs& a) {
   const nlohmann::json plan = read_json_file(a.plan);
+  // What the plan was made with, unless the command line says otherwise.
+  const plan::PlanOptions recorded = plan::read_plan_options(plan, a.plan).value_or(plan::PlanOptions{});
   InputOptions options;
   options.goal = a.goal;
   options.parts_file = a.parts_file;
+  if (!options.parts_file && recorded.parts_file) options.parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
+  if (a.at.size() == 2) {
+    options.at = std::array<int, 2>{a.at[0], a.at[1]};
+  } else {
+    options.at = recorded.at;
+  }
   if (a.scene == "-") {
     if (!plan.contains("scene_ldraw") || !plan["scene_ldraw"].is_string()) {
       throw InputError(a.plan, 0, "no scene file given ('-') and the plan carries no scene_ldraw");
@@ -37,7 +47,7 @@ int run_validate(const ValidateArgs& a) {
   }
   const Inputs in = load_inputs(options);
   sim::CheckOptions check;
-  check.single_grasp = a.single_grasp;
+  check.single_grasp = a.single_grasp || recorded.grasp == "single";
   const sim::CheckResult result = sim::check_plan(in.goal, in.scene, plan, in.catalogue, check);
   if (result.valid) {
     std::cout << result.message << "\n";
@@ -56,8 +66,13 @@ Command add_validate_command(CLI::App& app) {
   sub->add_option("goal", args->goal, "goal model (.ldr/.mpd or @house.ldr)")->required();
   sub->add_option("scene", args->scene, "initial scene, or '-' for the plan's own scene_ldraw")->required();
   sub->add_option("plan", args->plan, "plan file (fabplan.plan/1)")->required();
-  sub->add_flag("--single-grasp", args->single_grasp, "also require that every pick lifts exactly one part");
-  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
+  sub->add_flag("--single-grasp", args->single_grasp,
+                "also require that every pick lifts exactly one part (default: as the plan was made, --grasp)");
+  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
+  sub->add_option("--at", args->at,
+                  "stud cell I J of the minimum corner of a goal without a base plate; default: the plan's own options")
+      ->expected(2)
+      ->delimiter(',');
   return [args] { return run_validate(*args); };
 }
 

@@ -95,6 +95,19 @@ struct PlanStats {
   friend bool operator==(const PlanStats&, const PlanStats&) = default;
 };
 
+// The options of `fabplan plan` that change the problem, as the plan records them (the
+// top-level "options" object, docs/plan-format.md), so that the commands that read the plan
+// need not be told again. Files are named as they were given to `plan`.
+struct PlanOptions {
+  std::optional<std::array<int, 2>> at;   // --at I,J: stud cell of a plate-less goal's minimum corner
+  std::optional<std::string> parts_file;  // --parts FILE: extra catalogue rows
+  std::optional<std::string> grasp;       // --grasp single|multi
+  std::optional<std::string> feeders;     // --feeders auto
+  std::optional<std::string> cell_file;   // --cell FILE
+  std::optional<int> robots;              // --robots N (the built-in cell)
+  friend bool operator==(const PlanOptions&, const PlanOptions&) = default;
+};
+
 struct PlanDocument {
   std::string schema = "fabplan.plan/1";
   std::string goal_file;
@@ -108,6 +121,7 @@ struct PlanDocument {
   std::vector<PlanPart> parts;
   std::vector<PlanStep> steps;
   PlanStats stats;
+  std::optional<PlanOptions> options;  // absent in plans written before fabplan recorded them
   friend bool operator==(const PlanDocument&, const PlanDocument&) = default;
 };
 

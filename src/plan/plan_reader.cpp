@@ -99,6 +99,7 @@ class Reader {
   }
 
   PlanDocument read(const json& doc) const;
+  std::optional<PlanOptions> options(const json& doc) const;
 
  private:
   PlanStep step(const json& s, const std::string& where) const;
@@ -273,12 +274,49 @@ PlanDocument Reader::read(const json& doc) const {
     real("total_ms", s.total_ms);
     real("parse_ms", s.parse_ms);
   }
+  out.options = options(doc);
+  return out;
+}
+
+std::optional<PlanOptions> Reader::options(const json& doc) const {
+  if (!doc.is_object()) return std::nullopt;
+  const json* o = find(doc, "options");
+  if (!o) return std::nullopt;
+  object(*o, "options");
+  PlanOptions out;
+  for (const auto& [key, value] : o->items()) {
+    const std::string w = "options." + key;
+    if (key == "at") {
+      if (!value.is_array() || value.size() != 2) fail(w, "must be a stud cell [I, J], not " + value.dump());
+      out.at =
+          std::array<int, 2>{integer(value[0], w + "[0]", "a stud cell"), integer(value[1], w + "[1]", "a stud cell")};
+    } else if (key == "parts") {
+      out.parts_file = text(value, w);
+    } else if (key == "grasp") {
+      out.grasp = text(value, w);
+      if (*out.grasp != "single" && *out.grasp != "multi")
+        fail(w, "must be \"single\" or \"multi\", not " + value.dump());
+    } else if (key == "feeders") {
+      out.feeders = text(value, w);
+    } else if (key == "cell") {
+      out.cell_file = text(value, w);
+    } else if (key == "robots") {
+      out.robots = integer(value, w, "a robot count");
+      if (*out.robots < 1) fail(w, "must be a robot count, not " + value.dump());
+    } else {
+      fail(w, "unknown option (known: at, parts, grasp, feeders, cell, robots)");
+    }
+  }
   return out;
 }
 
 }  // namespace
 
 PlanDocument read_plan(const json& plan, const std::string& file_name) { return Reader(file_name).read(plan); }
+
+std::optional<PlanOptions> read_plan_options(const json& plan, const std::string& file_name) {
+  return Reader(file_name).options(plan);
+}
 
 PlanDocument read_plan_text(const std::string& text, const std::string& file_name) {
   try {

@@ -19,4 +19,8 @@ namespace fabplan::plan {
 [[nodiscard]] PlanDocument read_plan_text(const std::string& text, const std::string& file_name);
 [[nodiscard]] PlanDocument read_plan_file(const std::string& path);
 
+// Only the plan's "options" (nullopt when it records none), checked as read_plan checks them:
+// for commands that hand the rest of the file to the checker as it is.
+[[nodiscard]] std::optional<PlanOptions> read_plan_options(const nlohmann::json& plan, const std::string& file_name);
+
 }  // namespace fabplan::plan

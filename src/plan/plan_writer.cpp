@@ -117,6 +117,17 @@ json write_plan(const PlanDocument& plan) {
   stats["total_ms"] = st.total_ms;
   stats["parse_ms"] = st.parse_ms;
   out["stats"] = std::move(stats);
+  if (plan.options) {
+    const PlanOptions& o = *plan.options;
+    json options = json::object();
+    if (o.at) options["at"] = json::array({(*o.at)[0], (*o.at)[1]});
+    if (o.parts_file) options["parts"] = *o.parts_file;
+    if (o.grasp) options["grasp"] = *o.grasp;
+    if (o.feeders) options["feeders"] = *o.feeders;
+    if (o.cell_file) options["cell"] = *o.cell_file;
+    if (o.robots) options["robots"] = *o.robots;
+    out["options"] = std::move(options);
+  }
   return out;
 }
 

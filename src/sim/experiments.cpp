@@ -156,7 +156,8 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
     ++sum.runs;
     sum.peak_memory_bytes = std::max(sum.peak_memory_bytes, r.peak_memory_bytes);
     if (run.plan.status == duplo::PlanStatus::kSolved) {
-      const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{e.model, std::nullopt, text, 0});
+      const nlohmann::json plan =
+          plan_to_json(*run.problem, run.plan, PlanFileInfo{e.model, std::nullopt, text, 0, {}});
       CheckOptions check;
       check.single_grasp = !e.multi_grasp;
       const CheckResult verdict = check_plan(goal, scene, plan, catalogue(), check);
@@ -232,7 +233,7 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
                        run.plan.stats.expanded,
                        times[kScaleRepeats / 2]};
       if (run.plan.status == duplo::PlanStatus::kSolved) {
-        const nlohmann::json plan_file = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0});
+        const nlohmann::json plan_file = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0, {}});
         CheckOptions check;
         check.single_grasp = true;
         const CheckResult verdict = check_plan(goal, plate_only, plan_file, catalogue(), check);

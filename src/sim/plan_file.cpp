@@ -125,6 +125,7 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
   out.stats.search_ms = plan.search_ms;
   out.stats.total_ms = plan.total_ms;
   out.stats.parse_ms = info.parse_ms;
+  out.options = info.options;
   return out;
 }
 

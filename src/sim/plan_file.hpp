@@ -14,9 +14,10 @@ namespace fabplan::sim {
 
 struct PlanFileInfo {
   std::string goal_file;
-  std::optional<std::string> scene_file;   // null when the scene was generated
-  std::optional<std::string> scene_ldraw;  // the generated scene's text
-  double parse_ms = 0;                     // reading the LDraw files (reported apart from planning)
+  std::optional<std::string> scene_file;     // null when the scene was generated
+  std::optional<std::string> scene_ldraw;    // the generated scene's text
+  double parse_ms = 0;                       // reading the LDraw files (reported apart from planning)
+  std::optional<plan::PlanOptions> options;  // what `plan` was told that changes the problem
 };
 
 // The plan as the plan file's document (plan/plan_document.hpp).

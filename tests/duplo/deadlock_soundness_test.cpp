@@ -108,7 +108,7 @@ Verdicts solve_both_ways(const Layout& goal, const Layout& scene, bool set_aside
   // Every plan found is checked by the project's own replay checker.
   for (const PlanRun* run : {&with, &fast}) {
     if (run->plan.status != PlanStatus::kSolved) continue;
-    const auto json = sim::plan_to_json(*run->problem, run->plan, sim::PlanFileInfo{"goal", "scene", {}, 0});
+    const auto json = sim::plan_to_json(*run->problem, run->plan, sim::PlanFileInfo{"goal", "scene", {}, 0, {}});
     sim::CheckOptions check;
     check.single_grasp = true;
     const sim::CheckResult r = sim::check_plan(goal, scene, json, testing::test_catalogue(), check);

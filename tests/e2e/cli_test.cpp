@@ -1100,4 +1100,23 @@ TEST_F(Cli, SimulateSaysCycleAndSequentialTimeAsTheTimelineDoes) {
   }
 }
 
+// The plan records the options it was made with that change the problem (docs/plan-format.md),
+// so validate needs no --at for a goal without a base plate; a command-line option still wins.
+TEST_F(Cli, ThePlanRecordsItsOptionsAndValidateUsesThem) {
+  const std::string goal = kE2e + "/no_base_plate.ldr";
+  ASSERT_EQ(fabplan({"plan", goal, "--feeders", "auto", "--at", "3,4", "-q", "--json", "at.json"}).status, kExitSolved);
+  const json plan = read_json("at.json");
+  EXPECT_EQ(plan["options"]["at"], json::array({3, 4}));
+  EXPECT_EQ(plan["options"]["grasp"], "single");
+  EXPECT_EQ(plan["options"]["feeders"], "auto");
+  EXPECT_EQ(plan["options"]["robots"], 1);
+  const Result v = fabplan({"validate", goal, "-", path("at.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  const Result other = fabplan({"validate", goal, "-", path("at.json"), "--at", "0,0"});
+  EXPECT_EQ(other.status, kExitPlanInvalid) << show(other);
+  EXPECT_NE(other.out.find("is not filled"), std::string::npos) << show(other);
+  const Result sim = fabplan({"simulate", path("at.json")});
+  EXPECT_EQ(sim.status, kExitSolved) << show(sim);
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -42,7 +43,7 @@ json house_plan(bool feeders) {
   }
   const auto run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
-  return sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", {}, 0.5});
+  return sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", {}, 0.5, {}});
 }
 
 TEST(PlanReader, RoundTripWriteReadWriteIsEqual) {
@@ -57,6 +58,36 @@ TEST(PlanReader, RoundTripWriteReadWriteIsEqual) {
     EXPECT_EQ(doc.steps[0].feeder.has_value(), feeders);
     EXPECT_EQ(write_plan(doc), written);
     EXPECT_EQ(read_plan_text(write_plan_text(doc), "plan.json"), doc);
+  }
+}
+
+TEST(PlanReader, OptionsRoundTripAndAreChecked) {
+  json written = house_plan(false);
+  written["options"] = {{"at", {3, 4}}, {"parts", "extra.tsv"}, {"grasp", "multi"}, {"feeders", "auto"}, {"robots", 2}};
+  const PlanDocument doc = read_plan(written, "plan.json");
+  ASSERT_TRUE(doc.options.has_value());
+  EXPECT_EQ(doc.options->at, (std::array<int, 2>{3, 4}));
+  EXPECT_EQ(doc.options->parts_file, "extra.tsv");
+  EXPECT_EQ(doc.options->robots, 2);
+  EXPECT_EQ(write_plan(doc), written);
+  EXPECT_EQ(read_plan_options(written, "plan.json"), doc.options);
+  struct Case {
+    std::string field, value, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"/options/at", "[1]", "options.at: must be a stud cell [I, J], not [1]"},
+           {"/options/grasp", "\"both\"", "options.grasp: must be \"single\" or \"multi\", not \"both\""},
+           {"/options/robots", "0", "options.robots: must be a robot count, not 0"},
+           {"/options/speed", "1", "options.speed: unknown option (known: at, parts, grasp, feeders, cell, robots)"},
+       }) {
+    json broken = written;
+    broken[json::json_pointer(c.field)] = json::parse(c.value);
+    try {
+      static_cast<void>(read_plan(broken, "broken.json"));
+      ADD_FAILURE() << c.field << ": read without an error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.reason(), c.message) << c.field;
+    }
   }
 }
 

@@ -37,7 +37,7 @@ Model load(const std::string& name) {
 CheckResult plan_and_check(const Model& m, const std::string& config, duplo::DuploPlan* out = nullptr) {
   const auto run = duplo::plan_duplo(m.goal, m.scene, *search::find_config(config), search::SearchLimits{});
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0});
+  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   CheckOptions options;
   options.single_grasp = true;
   if (out) *out = run.plan;

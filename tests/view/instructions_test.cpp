@@ -37,7 +37,7 @@ Planned plan_model(const std::string& name) {
   p.goal = duplo::make_goal_layout(duplo::read_ldraw_file(kExamples + name + ".ldr"), catalogue(), p.scene.plate);
   const auto run = duplo::plan_duplo(p.goal, p.scene, *search::find_config("fast"), search::SearchLimits{});
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved);
-  p.plan = sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{name + ".ldr", name + "-scene.ldr", {}, 0});
+  p.plan = sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{name + ".ldr", name + "-scene.ldr", {}, 0, {}});
   ViewInput in;
   in.goal = &p.goal;
   in.scene = &p.scene;
