@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_reader.hpp"
 #include "view/view_model.hpp"
 #include "view_page.hpp"
 
@@ -66,10 +67,14 @@ Inputs load_plan_inputs(const nlohmann::json& plan, const std::string& plan_path
   if (!plan.is_object() || !plan.contains("goal_file") || !plan["goal_file"].is_string()) {
     throw InputError(plan_path, 0, "not a plan: goal_file is missing");
   }
+  // What the plan was made with (--at, --parts), unless the command line says otherwise.
+  const plan::PlanOptions recorded = plan::read_plan_options(plan, plan_path).value_or(plan::PlanOptions{});
   InputOptions options;
   options.goal = file_named_in_plan(plan["goal_file"].get<std::string>(), plan_path);
   options.parts_file = parts_file;
-  if (at.size() == 2) options.at = std::array<int, 2>{at[0], at[1]};
+  if (!options.parts_file && recorded.parts_file)
+    options.parts_file = file_named_in_plan(*recorded.parts_file, plan_path);
+  options.at = at.size() == 2 ? std::optional<std::array<int, 2>>(std::array<int, 2>{at[0], at[1]}) : recorded.at;
   if (plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string()) {
     options.scene_text = plan["scene_ldraw"].get<std::string>();
   } else if (plan.contains("scene_file") && plan["scene_file"].is_string()) {
@@ -82,10 +87,12 @@ Inputs load_plan_inputs(const nlohmann::json& plan, const std::string& plan_path
 
 void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
   sub.add_option("plan", args.plan, "plan file (fabplan.plan/1)")->required();
-  sub.add_option("--at", args.at, "as given to fabplan plan: stud cell I J of a plate-less goal's corner")
+  sub.add_option("--at", args.at,
+                 "stud cell I J of a plate-less goal's corner; default: as the plan records it (plan --at)")
       ->expected(2)
       ->delimiter(',');
-  sub.add_option("--parts", args.parts_file, "extra part catalogue rows (TSV), as given to fabplan plan");
+  sub.add_option("--parts", args.parts_file,
+                 "extra part catalogue rows (TSV); default: as the plan records it (plan --parts)");
 }
 
 nlohmann::json checked_view_model(const Inputs& in, const nlohmann::json& plan, const std::string& plan_source,

@@ -1117,6 +1117,13 @@ TEST_F(Cli, ThePlanRecordsItsOptionsAndValidateUsesThem) {
   EXPECT_NE(other.out.find("is not filled"), std::string::npos) << show(other);
   const Result sim = fabplan({"simulate", path("at.json")});
   EXPECT_EQ(sim.status, kExitSolved) << show(sim);
+  // instructions (and view) draw the goal where the plan put it, as with --at given again.
+  const Result recorded = fabplan({"instructions", path("at.json"), "-o", path("recorded")});
+  ASSERT_EQ(recorded.status, kExitSolved) << show(recorded);
+  const Result given = fabplan({"instructions", path("at.json"), "--at", "3,4", "-o", path("given")});
+  ASSERT_EQ(given.status, kExitSolved) << show(given);
+  EXPECT_EQ(read_file(dir_ / "recorded" / "step-01.svg"), read_file(dir_ / "given" / "step-01.svg"));
+  EXPECT_FALSE(read_file(dir_ / "recorded" / "step-01.svg").empty());
 }
 
 }  // namespace
