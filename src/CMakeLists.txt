@@ -1,7 +1,7 @@
 # One library per folder; dependencies point one way:
-# core <- search <- cell <- duplo <- sim <- view <- apps; robot (kinematics, Eigen only) <- cell;
-# core <- plan (the plan file's document, reader and writer) <- sim. The plan checker, which
-# replays the DUPLO rules, is still in sim; when it moves to plan, plan sits above duplo.
+# core <- search <- cell <- duplo <- plan <- sim <- view <- apps; robot (kinematics, Eigen only) <- cell;
+# duplo <- plan <- sim: plan holds the plan file's document, reader and writer, and the checker,
+# which replays plan-format.md's DUPLO rules on stud-grid layouts, so plan sits above duplo.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -32,7 +32,7 @@ embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/dup
 embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
 fabplan_library(fabplan_plan plan)
-target_link_libraries(fabplan_plan PUBLIC fabplan_core nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_plan PUBLIC fabplan_duplo fabplan_core nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_sim sim)
 target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_duplo nlohmann_json::nlohmann_json)

@@ -15,8 +15,8 @@
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "option_checks.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
 #include "view_page.hpp"
 
@@ -157,10 +157,10 @@ int run_plan(PlanArgs& a) {
   if (!a.json_path.empty() || !a.view_path.empty()) {
     const nlohmann::json plan_json = sim::plan_to_json(*run.problem, plan, info);
     if (plan.status == duplo::PlanStatus::kSolved) {
-      sim::CheckOptions check;
+      plan::CheckOptions check;
       check.single_grasp = !options.multi_grasp;
-      sim::require_valid_plan_to_write(in.goal, in.scene, plan_json, in.catalogue,
-                                       a.json_path.empty() ? a.view_path : a.json_path, check);
+      plan::require_valid_plan_to_write(in.goal, in.scene, plan_json, in.catalogue,
+                                        a.json_path.empty() ? a.view_path : a.json_path, check);
     }
     if (!a.json_path.empty()) {
       write_text_file(a.json_path, plan_json.dump(1) + "\n");

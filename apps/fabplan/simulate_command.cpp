@@ -14,9 +14,9 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/plan_writer.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/simulation.hpp"
 
 namespace fabplan::app {
@@ -83,7 +83,7 @@ int run_simulate(const SimulateArgs& a) {
     sim::add_schedule(plan, simulation, cell);
     // The rules of plan-format.md on the scene (the goal is not simulate's to know).
     const nlohmann::json written = plan::write_plan(plan);
-    sim::require_valid_plan_to_write(duplo::Layout{}, scene.scene, written, scene.catalogue, a.plan_out);
+    plan::require_valid_plan_to_write(duplo::Layout{}, scene.scene, written, scene.catalogue, a.plan_out);
     write_json(a.plan_out, written);
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;

@@ -9,8 +9,8 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
-#include "sim/plan_checker.hpp"
 
 namespace fabplan::app {
 namespace {
@@ -46,9 +46,9 @@ int run_validate(const ValidateArgs& a) {
     options.scene = a.scene;
   }
   const Inputs in = load_inputs(options);
-  sim::CheckOptions check;
+  plan::CheckOptions check;
   check.single_grasp = a.single_grasp || recorded.grasp == "single";
-  const sim::CheckResult result = sim::check_plan(in.goal, in.scene, plan, in.catalogue, check);
+  const plan::CheckResult result = plan::check_plan(in.goal, in.scene, plan, in.catalogue, check);
   if (result.valid) {
     std::cout << result.message << "\n";
     return kExitSolved;

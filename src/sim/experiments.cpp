@@ -12,11 +12,15 @@
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
 #include "duplo/structure_generators.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
 
 namespace fabplan::sim {
+
+using plan::check_plan;
+using plan::CheckOptions;
+using plan::CheckResult;
 
 const std::vector<Experiment>& paper_experiments() {
   // EXPERIMENTS.md, "The paper's figures".

@@ -6,10 +6,15 @@
 
 #include "core/input_error.hpp"
 #include "duplo/tool_poses.hpp"
+#include "plan/plan_checker.hpp"
 #include "plan/plan_writer.hpp"
-#include "sim/plan_checker.hpp"
 
 namespace fabplan::sim {
+
+using plan::check_plan;
+using plan::CheckOptions;
+using plan::CheckResult;
+
 namespace {
 
 using nlohmann::json;

@@ -23,7 +23,7 @@ struct Simulation {
 };
 
 // Throws InputError(plan_name, 0, reason) for a plan that breaks a rule of plan-format.md on the scene
-// (as sim::check_plan finds it, the goal aside), and for steps the cell cannot run
+// (as plan::check_plan finds it, the goal aside), and for steps the cell cannot run
 // ("steps[3].manipulators: none of [\"robot2\"] is a robot or gripper of the cell").
 [[nodiscard]] Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& plan_name,
                                        const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,

@@ -8,9 +8,9 @@
 
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/best_first_search.hpp"
 #include "search/search_config.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
 #include "structure_builder.hpp"
 
@@ -109,9 +109,9 @@ Verdicts solve_both_ways(const Layout& goal, const Layout& scene, bool set_aside
   for (const PlanRun* run : {&with, &fast}) {
     if (run->plan.status != PlanStatus::kSolved) continue;
     const auto json = sim::plan_to_json(*run->problem, run->plan, sim::PlanFileInfo{"goal", "scene", {}, 0, {}});
-    sim::CheckOptions check;
+    plan::CheckOptions check;
     check.single_grasp = true;
-    const sim::CheckResult r = sim::check_plan(goal, scene, json, testing::test_catalogue(), check);
+    const plan::CheckResult r = plan::check_plan(goal, scene, json, testing::test_catalogue(), check);
     EXPECT_TRUE(r.valid) << r.message;
   }
   // Without prediction, and without the up-front feasibility check either: the

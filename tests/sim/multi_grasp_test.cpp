@@ -8,11 +8,16 @@
 
 #include "duplo/duplo_plan.hpp"
 #include "duplo/grip_rules.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
 
 namespace fabplan::sim {
+
+using plan::check_plan;
+using plan::CheckOptions;
+using plan::CheckResult;
+
 namespace {
 
 const duplo::PartCatalogue& catalogue() {

@@ -14,7 +14,7 @@
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
 
-namespace fabplan::sim {
+namespace fabplan::plan {
 
 struct CheckOptions {
   bool single_grasp = false;  // also require that every pick lifts exactly one part
@@ -42,4 +42,4 @@ void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout&
                                  const duplo::PartCatalogue& catalogue, const std::string& file,
                                  const CheckOptions& options = {});
 
-}  // namespace fabplan::sim
+}  // namespace fabplan::plan

@@ -1,4 +1,4 @@
-#include "sim/plan_checker.hpp"
+#include "plan/plan_checker.hpp"
 
 // Replays a plan on boxes of stud cells. Every part, wherever it stands, takes a
 // box of cells (a footprint rectangle times a run of levels), so cell sets are
@@ -24,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace fabplan::sim {
+namespace fabplan::plan {
 namespace {
 
 using nlohmann::json;
@@ -778,4 +778,4 @@ void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout&
   }
 }
 
-}  // namespace fabplan::sim
+}  // namespace fabplan::plan

@@ -1,4 +1,4 @@
-#include "sim/plan_checker.hpp"
+#include "plan/plan_checker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
 
-namespace fabplan::sim {
+namespace fabplan::plan {
 namespace {
 
 using duplo::Brick;
@@ -579,4 +579,4 @@ TEST(Diamond, HandWrittenPlanIsValid) {
 }
 
 }  // namespace
-}  // namespace fabplan::sim
+}  // namespace fabplan::plan
