@@ -1,6 +1,8 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
-# core <- search <- duplo; core <- cell <- duplo <- sim <- apps; robot (kinematics, Eigen only) <- cell;
+# core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
 # cell, robot <- exec (the execution engine) <- sim, apps; duplo <- view <- apps (docs/architecture.md).
+# plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
+# DUPLO rules on stud-grid layouts: so plan sits above duplo.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -32,8 +34,11 @@ embed_text(fabplan_duplo example_house_scene_ldr "${PROJECT_SOURCE_DIR}/examples
 embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond.ldr")
 embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
+fabplan_library(fabplan_plan plan)
+target_link_libraries(fabplan_plan PUBLIC fabplan_duplo fabplan_core nlohmann_json::nlohmann_json)
+
 fabplan_library(fabplan_sim sim)
-target_link_libraries(fabplan_sim PUBLIC fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_view view)
 target_link_libraries(fabplan_view PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)

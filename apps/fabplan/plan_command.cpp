@@ -15,6 +15,7 @@
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "option_checks.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "view_page.hpp"
@@ -124,7 +125,19 @@ int run_plan(PlanArgs& a) {
   duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
   const duplo::DuploPlan& plan = run.plan;
 
-  sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms};
+  sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms, std::nullopt};
+  // The options that change the problem travel with the plan (docs/plan-format.md).
+  plan::PlanOptions recorded;
+  recorded.at = a.input.at;
+  recorded.parts_file = a.input.parts_file;
+  recorded.grasp = a.grasp;
+  if (!a.feeders.empty()) recorded.feeders = a.feeders;
+  if (!a.cell_file.empty()) {
+    recorded.cell_file = a.cell_file;
+  } else {
+    recorded.robots = a.robots;
+  }
+  info.options = recorded;
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const std::string scene = in.scene_file          ? *in.scene_file
                             : a.input.scatter_seed ? "scattered scene " + std::to_string(*a.input.scatter_seed)
@@ -143,6 +156,12 @@ int run_plan(PlanArgs& a) {
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty() || !a.view_path.empty()) {
     const nlohmann::json plan_json = sim::plan_to_json(*run.problem, plan, info);
+    if (plan.status == duplo::PlanStatus::kSolved) {
+      plan::CheckOptions check;
+      check.single_grasp = !options.multi_grasp;
+      plan::require_valid_plan_to_write(in.goal, in.scene, plan_json, in.catalogue,
+                                        a.json_path.empty() ? a.view_path : a.json_path, check);
+    }
     if (!a.json_path.empty()) {
       write_text_file(a.json_path, plan_json.dump(1) + "\n");
       if (a.json_path != "-") text << "Plan file: " << a.json_path << "\n";

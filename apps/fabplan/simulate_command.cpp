@@ -1,7 +1,8 @@
 // fabplan simulate: execute a plan in the robot cell and write the timeline
 // (docs/timeline-format.md): reach, joint limits and speeds, collisions of the
-// gripper and held parts with standing parts, the cycle time, and with
-// several robots the makespan of the parallel schedule.
+// gripper and held parts with standing parts, the cycle time (the end of the
+// last motion: with several robots the makespan of the parallel schedule) and
+// the sequential time (all steps one after the other).
 
 #include <fstream>
 #include <iomanip>
@@ -13,6 +14,9 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_checker.hpp"
+#include "plan/plan_reader.hpp"
+#include "plan/plan_writer.hpp"
 #include "sim/simulation.hpp"
 
 namespace fabplan::app {
@@ -39,32 +43,48 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 }
 
 int run_simulate(const SimulateArgs& a) {
-  nlohmann::json plan = read_json_file(a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, a.parts_file);
-  const cell::CellDescription cell =
-      a.robots > 0 ? cell::default_cell_description(a.robots) : plan_cell(plan, a.cell_file);
+  plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
+  // What the plan was made with (--parts, --cell), unless the command line says otherwise.
+  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
+  std::optional<std::string> parts_file = a.parts_file;
+  if (!parts_file && recorded.parts_file) parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
+  std::string cell_file = a.cell_file;
+  if (cell_file.empty() && recorded.cell_file && a.robots == 0)
+    cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
+  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file);
+  const RunCell run_cell = plan_cell(plan, cell_file, a.robots);
+  const cell::CellDescription& cell = run_cell.cell;
   const sim::Simulation simulation =
-      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || a.robots > 0);
+      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || run_cell.reassign);
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const exec::Execution& e = simulation.execution;
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
-       << " robot(s)" << (a.cell_file.empty() ? " (built-in cell)" : " (cell " + a.cell_file + ")") << "\n";
+       << " robot(s)" << (cell_file.empty() ? " (built-in cell)" : " (cell " + cell_file + ")") << "\n";
   for (const exec::Issue& i : e.issues) text << "  step " << i.step << ": " << i.what << "\n";
-  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.cycle_time << " s (steps one after the other).\n";
-  if (cell.robots.size() > 1) {
-    text << "Makespan: " << e.makespan << " s with " << cell.robots.size() << " robots in parallel ("
-         << std::setprecision(3) << e.makespan / e.cycle_time << " of the cycle time).\n";
+  // One vocabulary with the timeline file: the cycle time is the end of the last motion (the
+  // makespan with several robots), the sequential time all steps one after the other.
+  const std::size_t robots = cell.robots.size();
+  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.makespan << " s (the end of the last motion";
+  if (robots > 1) {
+    text << "; with " << robots << " robots the makespan, " << std::setprecision(3) << e.makespan / e.cycle_time
+         << " of the sequential time" << std::setprecision(2);
   }
+  text << ").\n";
+  text << "Sequential time: " << e.cycle_time << " s (all steps one after the other, " << robots
+       << (robots > 1 ? " robots" : " robot") << ").\n";
   text << "Issues: " << e.issues.size() << ".\n";
   if (!a.json_path.empty()) {
-    nlohmann::json timeline = sim::timeline_to_json(simulation, cell, a.plan, a.cell_file);
+    nlohmann::json timeline = sim::timeline_to_json(simulation, cell, a.plan, cell_file);
     // Beside --plan-out it is that plan's timeline, numbered as it is.
     if (!a.plan_out.empty()) sim::number_as_scheduled(timeline, simulation, a.plan_out);
     write_json(a.json_path, timeline);
   }
   if (!a.plan_out.empty()) {
     sim::add_schedule(plan, simulation, cell);
-    write_json(a.plan_out, plan);
+    // The rules of plan-format.md on the scene (the goal is not simulate's to know).
+    const nlohmann::json written = plan::write_plan(plan);
+    plan::require_valid_plan_to_write(duplo::Layout{}, scene.scene, written, scene.catalogue, a.plan_out);
+    write_json(a.plan_out, written);
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;
 }
@@ -78,13 +98,15 @@ Command add_simulate_command(CLI::App& app) {
       "execute a plan in the robot cell: timeline, cycle time, reach and collision checks (exit 1 on issues)");
   sub->add_option("plan", args->plan, "plan file (fabplan.plan/1)")->required();
   auto* cell_option =
-      sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1); default: the paper's cell");
+      sub->add_option("--cell", args->cell_file,
+                      "cell file (fabplan.cell/1); default: the plan's own (plan --cell), else the built-in cell");
   sub->add_option("--json", args->json_path, "write the timeline (fabplan.timeline/1) here, '-' for standard output");
   sub->add_option("--plan-out", args->plan_out, "write the plan with the schedule (start_s, end_s per step) here");
-  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV)");
+  sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
   auto* robots = sub->add_option("--robots", args->robots,
-                                 "run in the built-in cell with this many robots, each pick and its place going to "
-                                 "the robot that can start it first")
+                                 "run in the built-in cell with this many robots (default: as many as the plan's "
+                                 "cell has); with several, each pick and its place go to the robot that can start "
+                                 "it first")
                      ->check(CLI::Range(1, 8));
   robots->excludes(cell_option);
   sub->add_flag("--reassign", args->reassign,

@@ -8,16 +8,23 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "duplo/duplo_plan.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::sim {
 
 struct PlanFileInfo {
   std::string goal_file;
-  std::optional<std::string> scene_file;   // null when the scene was generated
-  std::optional<std::string> scene_ldraw;  // the generated scene's text
-  double parse_ms = 0;                     // reading the LDraw files (reported apart from planning)
+  std::optional<std::string> scene_file;     // null when the scene was generated
+  std::optional<std::string> scene_ldraw;    // the generated scene's text
+  double parse_ms = 0;                       // reading the LDraw files (reported apart from planning)
+  std::optional<plan::PlanOptions> options;  // what `plan` was told that changes the problem
 };
 
+// The plan as the plan file's document (plan/plan_document.hpp).
+[[nodiscard]] plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
+                                                    const PlanFileInfo& info);
+
+// make_plan_document, written by plan::write_plan.
 [[nodiscard]] nlohmann::json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
                                           const PlanFileInfo& info);
 

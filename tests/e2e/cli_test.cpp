@@ -868,7 +868,7 @@ TEST_F(Cli, SimulateTwoRobotsWritesAValidScheduledPlan) {
   const Result r =
       fabplan({"simulate", path("plan.json"), "--robots", "2", "--plan-out", "plan2.json", "--json", "timeline.json"});
   EXPECT_EQ(r.status, kExitSolved) << show(r);  // no collision, no step out of reach
-  EXPECT_NE(r.out.find("Makespan: "), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("with 2 robots the makespan"), std::string::npos) << show(r);
   const json plan = read_json("plan2.json");
   ASSERT_EQ(plan["steps"].size(), 52u);
   double last_start = 0;
@@ -1021,6 +1021,127 @@ TEST_F(Cli, ExportWritesKrlForTheKukaAndRefusesUrScript) {
   const Result ur = fabplan({"export", path("plan.json"), "--urscript", path("plan.script")});
   EXPECT_EQ(ur.status, kExitBadInput) << show(ur);
   EXPECT_NE(ur.err.find("--urscript for UR arms"), std::string::npos) << show(ur);
+}
+
+// Issue 17.1: two robots taking from the same feeders. The schedule's order takes the
+// feeders' parts in another order than the plan did; the plan it writes numbers them again
+// (NAME/K is the K-th part taken from NAME in the written order), so both checkers accept it.
+TEST_F(Cli, SimulateTwoRobotsRenumbersFeederPartsInTheScheduledOrder) {
+  ASSERT_EQ(fabplan({"plan", "@house.ldr", "--feeders", "auto", "-q", "--json", "p.json"}).status, kExitSolved);
+  const Result r = fabplan({"simulate", path("p.json"), "--robots", "2", "--plan-out", "q.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json before = read_json("p.json");
+  const json after = read_json("q.json");
+  ASSERT_EQ(after["steps"].size(), before["steps"].size());
+  std::map<std::string, int> taken;
+  int reordered = 0;
+  for (std::size_t k = 0; k < after["steps"].size(); ++k) {
+    const json& step = after["steps"][k];
+    reordered += step["parts"] != before["steps"][k]["parts"];
+    if (!step.contains("feeder")) continue;
+    const std::string id = step["feeder"].get<std::string>() + "/" + std::to_string(++taken[step["feeder"]]);
+    EXPECT_EQ(step["grip"]["part"], id) << "step " << k + 1;
+    EXPECT_EQ(step["parts"], json::array({id})) << "step " << k + 1;
+  }
+  EXPECT_GT(reordered, 0) << "the schedule kept the plan's order: nothing here is renumbered";
+  std::set<std::string> listed;
+  for (const json& p : after["parts"]) listed.insert(p["id"].get<std::string>());
+  for (const json& step : after["steps"]) {
+    for (const json& id : step["parts"]) EXPECT_TRUE(listed.count(id.get<std::string>())) << id;
+    if (step.contains("poses")) {
+      for (const json& id : step["parts"]) EXPECT_TRUE(step["poses"].contains(id.get<std::string>())) << id;
+    }
+  }
+  const Result v = fabplan({"validate", "@house.ldr", "-", path("q.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  EXPECT_NE(v.out.find("VALID"), std::string::npos) << show(v);
+  if (python_validator_available()) {
+    const Result p = python_validate({kExamples + "/house.ldr", "-", path("q.json")});
+    EXPECT_EQ(p.status, 0) << show(p);
+  }
+}
+
+// Issue 17.4: the built-in cell is one cell whichever way its robot count is given: a plan
+// made for two robots runs the same without --robots (the count from the plan's cell) as with
+// --robots 2, and so does the export's simulation.
+TEST_F(Cli, BuiltInCellIsTheSameWhicheverWayTheRobotCountIsGiven) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--robots", "2", "--json", "plan.json"}).status, kExitSolved);
+  const Result counted = fabplan({"simulate", path("plan.json"), "--json", "counted.json"});
+  ASSERT_EQ(counted.status, kExitSolved) << show(counted);
+  const Result given = fabplan({"simulate", path("plan.json"), "--robots", "2", "--json", "given.json"});
+  ASSERT_EQ(given.status, kExitSolved) << show(given);
+  const json a = read_json("counted.json");
+  const json b = read_json("given.json");
+  EXPECT_EQ(a["robots"].size(), 2u);
+  EXPECT_DOUBLE_EQ(a["cycle_time_s"].get<double>(), b["cycle_time_s"].get<double>());
+  EXPECT_DOUBLE_EQ(a["sequential_time_s"].get<double>(), b["sequential_time_s"].get<double>());
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_LT(a["cycle_time_s"].get<double>(), 0.8 * a["sequential_time_s"].get<double>()) << "both robots build";
+}
+
+// Issue 17.3: one vocabulary. simulate's text says what the timeline file says: the cycle time
+// is the end of the last motion (the makespan with several robots), the sequential time all
+// steps one after the other, and a ratio says against what; the figures are the file's.
+TEST_F(Cli, SimulateSaysCycleAndSequentialTimeAsTheTimelineDoes) {
+  ASSERT_EQ(fabplan({"plan", "-q", "--json", "plan.json"}).status, kExitSolved);
+  for (const int robots : {1, 2}) {
+    const Result r =
+        fabplan({"simulate", path("plan.json"), "--robots", std::to_string(robots), "--json", "timeline.json"});
+    ASSERT_EQ(r.status, kExitSolved) << show(r);
+    const json tl = read_json("timeline.json");
+    char cycle[64];
+    char sequential[64];
+    std::snprintf(cycle, sizeof cycle, "%.2f", tl["cycle_time_s"].get<double>());
+    std::snprintf(sequential, sizeof sequential, "%.2f", tl["sequential_time_s"].get<double>());
+    const std::string n = std::to_string(robots);
+    if (robots == 1) {
+      EXPECT_NE(r.out.find("Cycle time: " + std::string(cycle) + " s (the end of the last motion).\n"),
+                std::string::npos)
+          << show(r);
+    } else {
+      char ratio[64];
+      std::snprintf(ratio, sizeof ratio, "%.3f",
+                    tl["cycle_time_s"].get<double>() / tl["sequential_time_s"].get<double>());
+      EXPECT_NE(r.out.find("Cycle time: " + std::string(cycle) +
+                           " s (the end of the last motion; with 2 robots the "
+                           "makespan, " +
+                           ratio + " of the sequential time).\n"),
+                std::string::npos)
+          << show(r);
+    }
+    EXPECT_NE(r.out.find("Sequential time: " + std::string(sequential) + " s (all steps one after the other, " + n +
+                         (robots == 1 ? " robot).\n" : " robots).\n")),
+              std::string::npos)
+        << show(r);
+    EXPECT_EQ(r.out.find("Makespan"), std::string::npos) << show(r);
+    EXPECT_EQ(r.out.find("of the cycle time"), std::string::npos) << show(r);
+  }
+}
+
+// The plan records the options it was made with that change the problem (docs/plan-format.md),
+// so validate needs no --at for a goal without a base plate; a command-line option still wins.
+TEST_F(Cli, ThePlanRecordsItsOptionsAndValidateUsesThem) {
+  const std::string goal = kE2e + "/no_base_plate.ldr";
+  ASSERT_EQ(fabplan({"plan", goal, "--feeders", "auto", "--at", "3,4", "-q", "--json", "at.json"}).status, kExitSolved);
+  const json plan = read_json("at.json");
+  EXPECT_EQ(plan["options"]["at"], json::array({3, 4}));
+  EXPECT_EQ(plan["options"]["grasp"], "single");
+  EXPECT_EQ(plan["options"]["feeders"], "auto");
+  EXPECT_EQ(plan["options"]["robots"], 1);
+  const Result v = fabplan({"validate", goal, "-", path("at.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+  const Result other = fabplan({"validate", goal, "-", path("at.json"), "--at", "0,0"});
+  EXPECT_EQ(other.status, kExitPlanInvalid) << show(other);
+  EXPECT_NE(other.out.find("is not filled"), std::string::npos) << show(other);
+  const Result sim = fabplan({"simulate", path("at.json")});
+  EXPECT_EQ(sim.status, kExitSolved) << show(sim);
+  // instructions (and view) draw the goal where the plan put it, as with --at given again.
+  const Result recorded = fabplan({"instructions", path("at.json"), "-o", path("recorded")});
+  ASSERT_EQ(recorded.status, kExitSolved) << show(recorded);
+  const Result given = fabplan({"instructions", path("at.json"), "--at", "3,4", "-o", path("given")});
+  ASSERT_EQ(given.status, kExitSolved) << show(given);
+  EXPECT_EQ(read_file(dir_ / "recorded" / "step-01.svg"), read_file(dir_ / "given" / "step-01.svg"));
+  EXPECT_FALSE(read_file(dir_ / "recorded" / "step-01.svg").empty());
 }
 
 }  // namespace

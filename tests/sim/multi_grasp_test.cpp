@@ -8,12 +8,17 @@
 
 #include "duplo/duplo_plan.hpp"
 #include "duplo/grip_rules.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::sim {
+
+using plan::check_plan;
+using plan::CheckOptions;
+using plan::CheckResult;
+
 namespace {
 
 const duplo::PartCatalogue& catalogue() {
@@ -54,7 +59,7 @@ Outcome plan_case(const Case& c, const std::string& config, bool multi) {
   const auto run = duplo::plan_duplo(c.goal, c.scene, *search::find_config(config), search::SearchLimits{}, options);
   Outcome o;
   o.plan = run.plan;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0});
+  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   CheckOptions strict;
   strict.single_grasp = true;
   o.single = check_plan(c.goal, c.scene, plan, catalogue(), strict);
@@ -138,7 +143,7 @@ TEST(MultiGrasp, WithoutBottomUpTheDiamondIsBuiltAsideAndMovedWhole) {
   config.bottom_up = false;
   const auto run = duplo::plan_duplo(c.goal, c.scene, config, search::SearchLimits{}, options);
   ASSERT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0});
+  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   const CheckResult r = check_plan(c.goal, c.scene, plan, catalogue(), CheckOptions{});
   EXPECT_TRUE(r.valid) << r.message;
   std::size_t most = 0;

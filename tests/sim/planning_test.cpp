@@ -8,12 +8,17 @@
 
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
+#include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
-#include "sim/plan_checker.hpp"
 #include "sim/plan_file.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::sim {
+
+using plan::check_plan;
+using plan::CheckOptions;
+using plan::CheckResult;
+
 namespace {
 
 const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
@@ -38,7 +43,7 @@ Model load(const std::string& name) {
 CheckResult plan_and_check(const Model& m, const std::string& config, duplo::DuploPlan* out = nullptr) {
   const auto run = duplo::plan_duplo(m.goal, m.scene, *search::find_config(config), search::SearchLimits{});
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0});
+  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   CheckOptions options;
   options.single_grasp = true;
   if (out) *out = run.plan;

@@ -1,4 +1,4 @@
-#include "sim/plan_checker.hpp"
+#include "plan/plan_checker.hpp"
 
 // Replays a plan on boxes of stud cells. Every part, wherever it stands, takes a
 // box of cells (a footprint rectangle times a run of levels), so cell sets are
@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -23,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace fabplan::sim {
+namespace fabplan::plan {
 namespace {
 
 using nlohmann::json;
@@ -767,4 +768,14 @@ CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, co
   return result;
 }
 
-}  // namespace fabplan::sim
+void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+                                 const duplo::PartCatalogue& catalogue, const std::string& file,
+                                 const CheckOptions& options) {
+  const CheckResult check = check_plan(goal, scene, plan, catalogue, options);
+  if (!check.valid) {
+    throw std::logic_error(
+        file + ": the plan to write breaks a rule of the plan format, so it is not written: " + check.message);
+  }
+}
+
+}  // namespace fabplan::plan
