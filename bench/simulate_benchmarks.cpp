@@ -45,7 +45,7 @@ void simulate_house(benchmark::State& state) {
   std::size_t issues = 0;
   for (auto _ : state) {
     const sim::Simulation s = sim::simulate_plan(plan, "house-plan.json", scene, catalogue, robot_cell, robots > 1);
-    makespan = s.execution.makespan;
+    makespan = s.execution.cycle_time;
     issues = s.execution.issues.size();
     benchmark::DoNotOptimize(s);
   }

@@ -64,13 +64,13 @@ int run_simulate(const SimulateArgs& a) {
   // One vocabulary with the timeline file: the cycle time is the end of the last motion (the
   // makespan with several robots), the sequential time all steps one after the other.
   const std::size_t robots = cell.robots.size();
-  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.makespan << " s (the end of the last motion";
+  text << std::fixed << std::setprecision(2) << "Cycle time: " << e.cycle_time << " s (the end of the last motion";
   if (robots > 1) {
-    text << "; with " << robots << " robots the makespan, " << std::setprecision(3) << e.makespan / e.cycle_time
+    text << "; with " << robots << " robots the makespan, " << std::setprecision(3) << e.cycle_time / e.sequential_time
          << " of the sequential time" << std::setprecision(2);
   }
   text << ").\n";
-  text << "Sequential time: " << e.cycle_time << " s (all steps one after the other, " << robots
+  text << "Sequential time: " << e.sequential_time << " s (all steps one after the other, " << robots
        << (robots > 1 ? " robots" : " robot") << ").\n";
   text << "Issues: " << e.issues.size() << ".\n";
   if (!a.json_path.empty()) {

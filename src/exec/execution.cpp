@@ -12,7 +12,7 @@ namespace {
 
 // Fewer issues, then the shorter makespan.
 bool better(const Execution& a, const Execution& b) {
-  return std::tuple(a.issues.size(), a.makespan) < std::tuple(b.issues.size(), b.makespan);
+  return std::tuple(a.issues.size(), a.cycle_time) < std::tuple(b.issues.size(), b.cycle_time);
 }
 
 // With deferred picks, and where some were, also without: a robot that does not lift its part

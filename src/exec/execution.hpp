@@ -6,7 +6,7 @@
 // move up — timed with trapezoids, checked for reach, joint limits and joint
 // speeds along the straight moves, and for collisions of fingers, gripper body
 // and held parts with what is standing. Jobs are then scheduled: one after the
-// other (the cycle time), and with several robots in parallel (the makespan):
+// other (the sequential time), and with several robots in parallel (the cycle time is then the makespan):
 // the robots' shapes (links, gripper, held parts) keep a clearance from each
 // other along every motion, steps that do not commute keep the plan's order,
 // and steps that do may run ahead of it (and a pick that the plan has long before

@@ -14,8 +14,9 @@ void complete_execution(const Runner& runner, const cell::CellDescription& cell,
                    [&](std::size_t a, std::size_t b) { return out.parallel[a].start < out.parallel[b].start; });
   std::vector<StepMotion> homes;
   for (std::size_t r = 0; r < robots; ++r) homes.push_back(runner.home(r, at_end.q[r], at_end.opening[r]));
-  out.makespan = 0;
-  for (std::size_t r = 0; r < robots; ++r) out.makespan = std::max(out.makespan, at_end.free[r] + homes[r].duration);
+  out.cycle_time = 0;
+  for (std::size_t r = 0; r < robots; ++r)
+    out.cycle_time = std::max(out.cycle_time, at_end.free[r] + homes[r].duration);
 
   // One after the other.
   double t = 0;
@@ -27,7 +28,7 @@ void complete_execution(const Runner& runner, const cell::CellDescription& cell,
   }
   double home_time = 0;
   for (const StepMotion& h : homes) home_time = std::max(home_time, h.duration);
-  out.cycle_time = t + home_time;
+  out.sequential_time = t + home_time;
 
   // Tracks along the parallel schedule, each robot waiting in place between its steps.
   for (std::size_t r = 0; r < robots; ++r) {
@@ -42,7 +43,7 @@ void complete_execution(const Runner& runner, const cell::CellDescription& cell,
       append_track(track, motions[k], out.parallel[k].start, options.sample_period);
     }
     append_track(track, homes[r], at_end.free[r], options.sample_period);
-    hold_until(track, out.makespan);
+    hold_until(track, out.cycle_time);
     out.tracks.push_back(std::move(track));
   }
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Internal to the execution of a plan (exec/scheduler.cpp): once every step has
 // its robot, motion and start, what the execution reports: the order steps
-// start in, the makespan (each robot then goes home), the same steps one after
-// the other with the cycle time, and each robot's sampled track.
+// start in, the cycle time (the makespan: each robot then goes home), the same
+// steps one after the other with the sequential time, and each robot's sampled track.
 
 #include <cstddef>
 #include <vector>
@@ -20,7 +20,7 @@ struct RobotsAtTheEnd {
   std::vector<double> free;  // when each is done with its steps
 };
 
-// Fills out.order (sorted by start), makespan, sequential, cycle_time and tracks from
+// Fills out.order (sorted by start), cycle_time (the makespan), sequential, sequential_time and tracks from
 // out.parallel, out.robot_of and the steps' motions.
 void complete_execution(const Runner& runner, const cell::CellDescription& cell, const std::vector<Job>& jobs,
                         const std::vector<StepMotion>& motions, const RobotsAtTheEnd& at_end,

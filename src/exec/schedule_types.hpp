@@ -79,12 +79,12 @@ struct Execution {
   std::vector<StepTiming> sequential;  // steps one after the other
   std::vector<StepTiming> parallel;    // several robots at once (== sequential with one robot)
   std::vector<Track> tracks;           // sampled along the parallel schedule
-  double cycle_time = 0;
-  double makespan = 0;
-  std::vector<Issue> issues;          // unreachable poses, joint speeds, collisions
-  std::vector<Waypoints> waypoints;   // per job
-  std::vector<std::size_t> robot_of;  // per job: the robot that runs it (Job::robot unless reassigned)
-  std::vector<std::size_t> order;     // the jobs in the order the parallel schedule starts them
+  double cycle_time = 0;               // s, the end of the last motion (the makespan with several robots)
+  double sequential_time = 0;          // s, all steps one after the other, each robot then home
+  std::vector<Issue> issues;           // unreachable poses, joint speeds, collisions
+  std::vector<Waypoints> waypoints;    // per job
+  std::vector<std::size_t> robot_of;   // per job: the robot that runs it (Job::robot unless reassigned)
+  std::vector<std::size_t> order;      // the jobs in the order the parallel schedule starts them
 };
 
 // With several robots, where a robot that has let go of its parts waits while another robot has

@@ -227,8 +227,8 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
   out["schema"] = "fabplan.timeline/1";
   out["plan_file"] = plan_file;
   out["cell_file"] = cell_file.empty() ? json() : json(cell_file);
-  out["cycle_time_s"] = e.makespan;
-  out["sequential_time_s"] = e.cycle_time;
+  out["cycle_time_s"] = e.cycle_time;
+  out["sequential_time_s"] = e.sequential_time;
 
   std::vector<double> busy(cell.robots.size(), 0.0);
   for (const exec::StepTiming& s : e.parallel) busy[s.robot] += s.end - s.start;

@@ -59,8 +59,8 @@ TEST(Execution, PickAndPlaceInTheDefaultCell) {
   EXPECT_GT(e.sequential[0].grip, e.sequential[0].start);
   EXPECT_LT(e.sequential[0].grip, e.sequential[0].end);
   EXPECT_DOUBLE_EQ(e.sequential[1].start, e.sequential[0].end);
-  EXPECT_GT(e.cycle_time, e.sequential[1].end);  // and home
-  EXPECT_DOUBLE_EQ(e.makespan, e.cycle_time);
+  EXPECT_GT(e.sequential_time, e.sequential[1].end);  // and home
+  EXPECT_DOUBLE_EQ(e.cycle_time, e.sequential_time);
   ASSERT_EQ(e.tracks.size(), 1u);
   for (std::size_t k = 1; k < e.tracks[0].t.size(); ++k)
     EXPECT_LE(e.tracks[0].t[k] - e.tracks[0].t[k - 1], 0.04 + 1e-9);
@@ -238,7 +238,7 @@ TEST(Execution, TwoRobotsWorkAtOnceButNotInTheSameZone) {
   EXPECT_LT(e.parallel[2].start, e.parallel[1].end);  // ... at the same time as the first pair
   // The third place lands on the first brick: it starts only after that place has left the zone.
   EXPECT_GE(e.parallel[5].start, e.parallel[1].grip);
-  EXPECT_LT(e.makespan, e.cycle_time);
+  EXPECT_LT(e.cycle_time, e.sequential_time);
   // Steps of one robot never overlap.
   for (std::size_t a = 0; a < 6; ++a) {
     for (std::size_t b = a + 1; b < 6; ++b) {
@@ -284,12 +284,12 @@ TEST(Execution, TwoRobotsNeverComeCloseAndShareTheWork) {
   const Execution e = execute_reassigned(cell, jobs);
   ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
   ASSERT_EQ(e.order.size(), jobs.size());
-  EXPECT_LT(e.makespan, 0.9 * e.cycle_time);
+  EXPECT_LT(e.cycle_time, 0.9 * e.sequential_time);
   EXPECT_NE(std::count(e.robot_of.begin(), e.robot_of.end(), 0u), 0);
   EXPECT_NE(std::count(e.robot_of.begin(), e.robot_of.end(), 1u), 0);
   // Checked again here from the sampled tracks: the two shapes never overlap.
   ASSERT_EQ(e.tracks.size(), 2u);
-  for (double t = 0; t <= e.makespan; t += 0.01) {
+  for (double t = 0; t <= e.cycle_time; t += 0.01) {
     const RobotShape a = shape_on_track(cell, e.tracks[0], t);
     const RobotShape b = shape_on_track(cell, e.tracks[1], t);
     ASSERT_FALSE(touch(a, b, 0.0)) << "the robots touch at " << t << " s";
@@ -311,7 +311,7 @@ TEST(Execution, TheParallelScheduleIsTheSameRunAfterRun) {
     const Execution again = execute_reassigned(cell, jobs);
     ASSERT_EQ(again.order, first.order);
     EXPECT_EQ(again.robot_of, first.robot_of);
-    EXPECT_EQ(again.makespan, first.makespan);
+    EXPECT_EQ(again.cycle_time, first.cycle_time);
     for (std::size_t k = 0; k < jobs.size(); ++k) {
       EXPECT_EQ(again.parallel[k].start, first.parallel[k].start) << "step " << k;
       EXPECT_EQ(again.parallel[k].end, first.parallel[k].end) << "step " << k;
@@ -341,7 +341,7 @@ TEST(Execution, APickWhosePlaceComesLaterIsDeferredWhereItCommutes) {
   EXPECT_EQ(e.robot_of[5], 1u);
   EXPECT_GE(e.parallel[2].start, e.parallel[1].end - 1e-9);
   EXPECT_GE(e.parallel[4].start, e.parallel[3].end - 1e-9);
-  EXPECT_LT(e.makespan, e.cycle_time);
+  EXPECT_LT(e.cycle_time, e.sequential_time);
 }
 
 TEST(ProgramExport, TwoRobotProgramsFollowTheSchedule) {
@@ -566,10 +566,10 @@ TEST(Execution, ARobotThatHasLetGoWaitsAboveItsNextPick) {
   EXPECT_GT(above, 0);
   EXPECT_GT(from_there, 0);
   // The robots' motions take less time in all (the steps' durations, without the waits).
-  EXPECT_LT(near.cycle_time, home.cycle_time);
+  EXPECT_LT(near.sequential_time, home.sequential_time);
   // Left to choose, the schedule takes the best of the ways to wait.
   options.waiting = Waiting::kBest;
-  EXPECT_LE(execute(cell, cell.plate, jobs, options).makespan, std::min(near.makespan, home.makespan));
+  EXPECT_LE(execute(cell, cell.plate, jobs, options).cycle_time, std::min(near.cycle_time, home.cycle_time));
 }
 
 // A robot whose place must wait for the other to leave the middle may wait at its home or aside
