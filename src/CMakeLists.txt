@@ -1,6 +1,6 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
 # core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
-# cell, robot <- exec (the execution engine) <- sim, apps; duplo <- view <- apps (docs/architecture.md).
+# cell, robot <- exec (the execution engine) <- sim, apps; duplo <- plan <- view <- apps (docs/architecture.md).
 # plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
 # DUPLO rules on stud-grid layouts: so plan sits above duplo.
 function(fabplan_library name dir)
@@ -41,4 +41,4 @@ fabplan_library(fabplan_sim sim)
 target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_view view)
-target_link_libraries(fabplan_view PUBLIC fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_view PUBLIC fabplan_plan fabplan_duplo nlohmann_json::nlohmann_json)

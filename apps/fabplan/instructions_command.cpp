@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "plan/plan_reader.hpp"
 #include "view/instructions.hpp"
 #include "view_page.hpp"
 
@@ -30,16 +31,16 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 int run_instructions(const InstructionsArgs& a) {
-  const nlohmann::json plan = read_json_file(a.file.plan);
+  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.file.plan), a.file.plan);
   const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
   const nlohmann::json model = checked_view_model(in, plan, a.file.plan, nullptr, "");
-  const std::vector<view::InstructionPage> pages = view::make_instructions(model);
+  const std::vector<view::InstructionPage> pages = view::make_instructions(model, plan);
   std::error_code ec;
   std::filesystem::create_directories(a.dir, ec);
   if (ec) throw InputError(a.dir, 0, "cannot create the folder: " + ec.message());
   const std::filesystem::path dir(a.dir);
   for (const view::InstructionPage& page : pages) write_file(dir / page.file, page.svg);
-  write_file(dir / "index.html", view::make_instructions_index(model, pages));
+  write_file(dir / "index.html", view::make_instructions_index(model, plan, pages));
   std::cout << "Instructions: " << pages.size() << " pictures, " << (dir / "index.html").string() << "\n";
   return kExitSolved;
 }

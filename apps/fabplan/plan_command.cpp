@@ -16,6 +16,7 @@
 #include "inputs.hpp"
 #include "option_checks.hpp"
 #include "plan/plan_checker.hpp"
+#include "plan/plan_writer.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "view_page.hpp"
@@ -155,7 +156,8 @@ int run_plan(PlanArgs& a) {
   }
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty() || !a.view_path.empty()) {
-    const nlohmann::json plan_json = sim::plan_to_json(*run.problem, plan, info);
+    const plan::PlanDocument document = sim::make_plan_document(*run.problem, plan, info);
+    const nlohmann::json plan_json = plan::write_plan(document);
     if (plan.status == duplo::PlanStatus::kSolved) {
       plan::CheckOptions check;
       check.single_grasp = !options.multi_grasp;
@@ -171,7 +173,7 @@ int run_plan(PlanArgs& a) {
         std::cerr << "fabplan: " << viewer_missing_message() << "\n";
         return kExitNoViewer;
       }
-      write_view_page(in, plan_json, "the plan", nullptr, "", a.view_path);
+      write_view_page(in, document, "the plan", nullptr, "", a.view_path);
     }
   }
   const double process_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -51,7 +51,7 @@ int run_view(const ViewArgs& a) {
     std::cerr << "fabplan: " << viewer_missing_message() << "\n";
     return kExitNoViewer;
   }
-  const nlohmann::json plan = read_json_file(a.file.plan);
+  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.file.plan), a.file.plan);
   const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
   nlohmann::json timeline;
   if (!a.timeline.empty()) timeline = read_json_file(a.timeline);
@@ -62,23 +62,20 @@ int run_view(const ViewArgs& a) {
 
 }  // namespace
 
-Inputs load_plan_inputs(const nlohmann::json& plan, const std::string& plan_path, const std::vector<int>& at,
+Inputs load_plan_inputs(const plan::PlanDocument& plan, const std::string& plan_path, const std::vector<int>& at,
                         const std::optional<std::string>& parts_file) {
-  if (!plan.is_object() || !plan.contains("goal_file") || !plan["goal_file"].is_string()) {
-    throw InputError(plan_path, 0, "not a plan: goal_file is missing");
-  }
   // What the plan was made with (--at, --parts), unless the command line says otherwise.
-  const plan::PlanOptions recorded = plan::read_plan_options(plan, plan_path).value_or(plan::PlanOptions{});
+  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   InputOptions options;
-  options.goal = file_named_in_plan(plan["goal_file"].get<std::string>(), plan_path);
+  options.goal = file_named_in_plan(plan.goal_file, plan_path);
   options.parts_file = parts_file;
   if (!options.parts_file && recorded.parts_file)
     options.parts_file = file_named_in_plan(*recorded.parts_file, plan_path);
   options.at = at.size() == 2 ? std::optional<std::array<int, 2>>(std::array<int, 2>{at[0], at[1]}) : recorded.at;
-  if (plan.contains("scene_ldraw") && plan["scene_ldraw"].is_string()) {
-    options.scene_text = plan["scene_ldraw"].get<std::string>();
-  } else if (plan.contains("scene_file") && plan["scene_file"].is_string()) {
-    options.scene = file_named_in_plan(plan["scene_file"].get<std::string>(), plan_path);
+  if (plan.scene_ldraw) {
+    options.scene_text = *plan.scene_ldraw;
+  } else if (plan.scene_file) {
+    options.scene = file_named_in_plan(*plan.scene_file, plan_path);
   } else {
     throw InputError(plan_path, 0, "not a plan: neither scene_file nor scene_ldraw");
   }
@@ -95,7 +92,7 @@ void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
                  "extra part catalogue rows (TSV); default: as the plan records it (plan --parts)");
 }
 
-nlohmann::json checked_view_model(const Inputs& in, const nlohmann::json& plan, const std::string& plan_source,
+nlohmann::json checked_view_model(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
                                   const nlohmann::json* timeline, const std::string& timeline_source) {
   view::check_plan_for_view(plan, in.scene, in.catalogue, plan_source);
   if (timeline) view::check_timeline(*timeline, plan, timeline_source);
@@ -103,15 +100,14 @@ nlohmann::json checked_view_model(const Inputs& in, const nlohmann::json& plan, 
   vi.goal = &in.goal;
   vi.scene = &in.scene;
   vi.catalogue = &in.catalogue;
-  vi.plan = &plan;
   vi.timeline = timeline;
-  return view::make_view_model(vi);
+  return view::make_view_model(plan, vi);
 }
 
-void write_view_page(const Inputs& in, const nlohmann::json& plan, const std::string& plan_source,
+void write_view_page(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
                      const nlohmann::json* timeline, const std::string& timeline_source, const std::string& path) {
   const nlohmann::json model = checked_view_model(in, plan, plan_source, timeline, timeline_source);
-  const std::string title = "fabplan: " + plan.value("goal_file", std::string("plan"));
+  const std::string title = "fabplan: " + plan.goal_file;
   const std::string page = view::make_view_page(model, bundle(), title);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(path, 0, "cannot write the file");

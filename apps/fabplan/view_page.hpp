@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inputs.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::app {
 
@@ -17,7 +18,7 @@ namespace fabplan::app {
 
 // The goal and scene a plan file names (goal_file; scene_ldraw or scene_file, found
 // as given or beside the plan file), read as fabplan plan read them.
-[[nodiscard]] Inputs load_plan_inputs(const nlohmann::json& plan, const std::string& plan_path,
+[[nodiscard]] Inputs load_plan_inputs(const plan::PlanDocument& plan, const std::string& plan_path,
                                       const std::vector<int>& at, const std::optional<std::string>& parts_file);
 
 // The arguments of the commands that read a plan file (view, instructions).
@@ -29,13 +30,13 @@ struct PlanFileArgs {
 void add_plan_file_options(CLI::App& sub, PlanFileArgs& args);
 
 // The viewer's model of a plan (and a timeline, may be null), after checking both.
-[[nodiscard]] nlohmann::json checked_view_model(const Inputs& in, const nlohmann::json& plan,
+[[nodiscard]] nlohmann::json checked_view_model(const Inputs& in, const plan::PlanDocument& plan,
                                                 const std::string& plan_source, const nlohmann::json* timeline,
                                                 const std::string& timeline_source);
 
 // Writes the self-contained page for a plan (and a timeline, may be null) to path.
 // Throws InputError for a plan or timeline the viewer cannot show, or an unwritable path.
-void write_view_page(const Inputs& in, const nlohmann::json& plan, const std::string& plan_source,
+void write_view_page(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
                      const nlohmann::json* timeline, const std::string& timeline_source, const std::string& path);
 
 // The message for a program built without the viewer (exit kExitNoViewer).

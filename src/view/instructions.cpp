@@ -62,6 +62,10 @@ bool same_pose(const nlohmann::json& a, const nlohmann::json& b) {
   return true;
 }
 
+nlohmann::json pose_json(const plan::LdrawPartPose& pose) {
+  return {{"position", pose.position}, {"matrix", pose.matrix}};
+}
+
 struct Part {
   std::string part;
   int color = 0;
@@ -252,7 +256,7 @@ std::string render_svg(const std::vector<GridBox>& boxes, const std::string& cap
   return svg.str();
 }
 
-std::vector<InstructionPage> make_instructions(const nlohmann::json& model) {
+std::vector<InstructionPage> make_instructions(const nlohmann::json& model, const plan::PlanDocument& plan) {
   // The parts and where each rests (nullopt: held or not yet taken from a feeder).
   std::map<std::string, Part> parts;
   std::map<std::string, std::optional<nlohmann::json>> rest;
@@ -260,27 +264,20 @@ std::vector<InstructionPage> make_instructions(const nlohmann::json& model) {
     parts[s["id"].get<std::string>()] = {s["part"].get<std::string>(), s["color"].get<int>()};
     rest[s["id"].get<std::string>()] = nlohmann::json{{"position", s["position"]}, {"matrix", s["matrix"]}};
   }
-  const nlohmann::json& plan = model["plan"];
-  if (plan.contains("parts")) {
-    for (const nlohmann::json& p : plan["parts"]) {
-      const std::string id = p["id"].get<std::string>();
-      if (!parts.count(id)) parts[id] = {p["part"].get<std::string>(), p["color"].get<int>()};
-    }
+  for (const plan::PlanPart& p : plan.parts) {
+    if (!parts.count(p.id)) parts[p.id] = {p.part, p.colour};
   }
   const nlohmann::json& goal = model["goal"];
   std::vector<InstructionPage> pages;
   std::set<std::string> placed;  // parts the plan has put down so far
-  for (const nlohmann::json& step : plan["steps"]) {
-    const std::string action = step["action"].get<std::string>();
-    if (action == "pick") {
-      for (const nlohmann::json& id : step["parts"]) rest[id.get<std::string>()] = std::nullopt;
+  for (const plan::PlanStep& step : plan.steps) {
+    if (step.action == plan::PlanAction::kPick) {
+      for (const std::string& id : step.parts) rest[id] = std::nullopt;
       continue;
     }
-    if (action != "place") continue;
     std::set<std::string> fresh;
-    for (const nlohmann::json& id : step["parts"]) {
-      const std::string name = id.get<std::string>();
-      rest[name] = step["poses"][name];
+    for (const std::string& name : step.parts) {
+      rest[name] = pose_json(step.poses.at(name));  // check_plan_for_view: every placed part has a pose
       fresh.insert(name);
       placed.insert(name);
     }
@@ -315,26 +312,26 @@ std::vector<InstructionPage> make_instructions(const nlohmann::json& model) {
       boxes.push_back(box);
     }
     page.place_number = static_cast<int>(pages.size()) + 1;
-    page.step_index = step["index"].get<int>();
+    page.step_index = step.index;
     char file[32];
     std::snprintf(file, sizeof file, "step-%02d.svg", page.place_number);
     page.file = file;
-    const std::string grip = step.contains("grip") ? step["grip"]["part"].get<std::string>() : *fresh.begin();
+    const std::string& grip = step.grip.part;
     page.caption = std::to_string(page.place_number) + ". " + label_of(model, parts[grip]) + " [" + grip + "]";
     if (fresh.size() > 1) page.caption += " with " + std::to_string(fresh.size() - 1) + " more";
-    if (step.value("target", nlohmann::json()) == "intermediate") page.caption += " (set aside)";
+    if (step.target == plan::PlaceTarget::kIntermediate) page.caption += " (set aside)";
     page.svg = render_svg(boxes, page.caption);
     pages.push_back(std::move(page));
   }
   return pages;
 }
 
-std::string make_instructions_index(const nlohmann::json& model, const std::vector<InstructionPage>& pages) {
+std::string make_instructions_index(const nlohmann::json& model, const plan::PlanDocument& plan,
+                                    const std::vector<InstructionPage>& pages) {
   // The parts list: goal bricks by colour and shape.
   std::map<std::pair<std::string, int>, int> needed;
   for (const nlohmann::json& g : model["goal"]) ++needed[{g["part"].get<std::string>(), g["color"].get<int>()}];
-  const nlohmann::json& plan = model["plan"];
-  const std::string title = "Building instructions: " + plan.value("goal_file", std::string("plan"));
+  const std::string title = "Building instructions: " + plan.goal_file;
   std::ostringstream html;
   html << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
        << "</title>\n<style>\nbody { font: 14px/1.4 system-ui, sans-serif; margin: 24px; color: #1d2430; }\n"

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "plan/plan_document.hpp"
+
 namespace fabplan::view {
 
 // One box of stud cells and levels on the plate grid, in the plate's own frame.
@@ -42,11 +44,13 @@ struct InstructionPage {
   int ghost_bricks = 0;
 };
 
-// One page per place step of the model's plan.
-[[nodiscard]] std::vector<InstructionPage> make_instructions(const nlohmann::json& model);
+// One page per place step of the plan (checked by check_plan_for_view), drawn with the
+// plate, shapes, colours, scene and goal of its model.
+[[nodiscard]] std::vector<InstructionPage> make_instructions(const nlohmann::json& model,
+                                                             const plan::PlanDocument& plan);
 
 // The index page: the parts list and every picture in order.
-[[nodiscard]] std::string make_instructions_index(const nlohmann::json& model,
+[[nodiscard]] std::string make_instructions_index(const nlohmann::json& model, const plan::PlanDocument& plan,
                                                   const std::vector<InstructionPage>& pages);
 
 }  // namespace fabplan::view

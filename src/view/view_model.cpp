@@ -5,6 +5,7 @@
 
 #include "core/input_error.hpp"
 #include "duplo/colours.hpp"
+#include "plan/plan_writer.hpp"
 
 namespace fabplan::view {
 namespace {
@@ -25,128 +26,133 @@ nlohmann::json pose_json(const duplo::LdrawPose& pose) {
 
 }  // namespace
 
-void check_plan_for_view(const nlohmann::json& plan, const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
-                         const std::string& source) {
+void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& scene,
+                         const duplo::PartCatalogue& catalogue, const std::string& source) {
   auto fail = [&](const std::string& reason) { throw InputError(source, 0, reason); };
-  if (!plan.is_object()) fail("not a plan: the file holds no JSON object");
-  if (plan.value("schema", nlohmann::json()) != "fabplan.plan/1") fail("not a plan: schema is not \"fabplan.plan/1\"");
-  if (!plan.contains("steps") || !plan["steps"].is_array()) fail("steps: needs a list");
   std::set<std::string> known;
   for (const duplo::Brick& b : scene.bricks) known.insert(b.id);
-  if (plan.contains("parts")) {
-    if (!plan["parts"].is_array()) fail("parts: needs a list");
-    for (std::size_t k = 0; k < plan["parts"].size(); ++k) {
-      const nlohmann::json& p = plan["parts"][k];
-      const std::string where = "parts[" + std::to_string(k) + "]";
-      if (!p.is_object() || !p.contains("id") || !p["id"].is_string()) fail(where + ".id: needs a string");
-      if (!p.contains("part") || !p["part"].is_string() || !catalogue.find(p["part"].get<std::string>())) {
-        fail(where + ".part: needs a known DUPLO part file");
-      }
-      if (!p.contains("color") || !p["color"].is_number_integer()) fail(where + ".color: needs an LDraw colour code");
-      known.insert(p["id"].get<std::string>());
-    }
+  for (std::size_t k = 0; k < plan.parts.size(); ++k) {
+    const plan::PlanPart& p = plan.parts[k];
+    if (!catalogue.find(p.part)) fail("parts[" + std::to_string(k) + "].part: needs a known DUPLO part file");
+    known.insert(p.id);
   }
-  const nlohmann::json& steps = plan["steps"];
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    const nlohmann::json& s = steps[k];
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    const plan::PlanStep& s = plan.steps[k];
     const std::string where = step_name(k);
-    if (!s.is_object()) fail(where + ": needs an object");
-    if (!s.contains("index") || !s["index"].is_number_integer()) fail(where + ".index: needs an integer");
-    if (!s.contains("action") || !s["action"].is_string()) fail(where + ".action: needs a string");
-    if (!s.contains("parts") || !s["parts"].is_array() || s["parts"].empty()) fail(where + ".parts: needs a list");
-    for (const auto& id : s["parts"]) {
-      if (!id.is_string()) fail(where + ".parts: ids are strings");
-      if (!known.count(id.get<std::string>())) {
-        fail(where + ".parts: part " + id.get<std::string>() + " is neither in the scene nor in the plan's parts");
-      }
+    for (const std::string& id : s.parts) {
+      if (!known.count(id)) fail(where + ".parts: part " + id + " is neither in the scene nor in the plan's parts");
     }
-    if (s.contains("grip") &&
-        (!s["grip"].is_object() || !s["grip"].contains("part") || !s["grip"]["part"].is_string())) {
-      fail(where + ".grip.part: needs a part id");
-    }
-    if (s["action"] == "place") {
-      if (!s.contains("poses") || !s["poses"].is_object()) fail(where + ".poses: a place needs the parts' poses");
-      for (const auto& id : s["parts"]) {
-        const std::string name = id.get<std::string>();
-        if (!s["poses"].contains(name)) fail(where + ".poses: no pose for part " + name);
-        const nlohmann::json& pose = s["poses"][name];
-        if (!pose.is_object() || !is_number_array(pose.value("position", nlohmann::json()), 3) ||
-            !is_number_array(pose.value("matrix", nlohmann::json()), 9)) {
-          fail(where + ".poses." + name + ": needs position (3 numbers) and matrix (9 numbers)");
-        }
-      }
+    if (s.action != plan::PlanAction::kPlace) continue;
+    for (const std::string& id : s.parts) {
+      if (!s.poses.count(id)) fail(where + ".poses: no pose for part " + id);
     }
   }
 }
 
-void check_timeline(const nlohmann::json& timeline, const nlohmann::json& plan, const std::string& source) {
-  auto fail = [&](const std::string& reason) { throw InputError(source, 0, reason); };
-  if (!timeline.is_object()) fail("not a timeline: the file holds no JSON object");
-  if (timeline.value("schema", nlohmann::json()) != "fabplan.timeline/1") {
-    fail("not a timeline: schema is not \"fabplan.timeline/1\"");
+namespace {
+
+// A member of a JSON object, or nullptr (also when obj is no object).
+const nlohmann::json* member(const nlohmann::json& obj, const char* key) {
+  if (!obj.is_object()) return nullptr;
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+// Reads a fabplan.timeline/1 document part by part; every failure names the field.
+class TimelineChecker {
+ public:
+  explicit TimelineChecker(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& reason) const { throw InputError(source_, 0, reason); }
+
+  void check(const nlohmann::json& timeline, const plan::PlanDocument& plan) {
+    check_header(timeline);
+    check_robots(member(timeline, "robots"));
+    check_samples(member(timeline, "samples"));
+    check_plan_steps_timed(check_steps(member(timeline, "steps")), plan);
   }
-  if (!timeline.contains("plate") || !timeline["plate"].is_object() ||
-      !is_number_array(timeline["plate"].value("frame", nlohmann::json()), 16)) {
-    fail("plate.frame: needs 16 numbers");
+
+ private:
+  void check_header(const nlohmann::json& timeline) const {
+    if (!timeline.is_object()) fail("not a timeline: the file holds no JSON object");
+    if (timeline.value("schema", nlohmann::json()) != "fabplan.timeline/1") {
+      fail("not a timeline: schema is not \"fabplan.timeline/1\"");
+    }
+    const nlohmann::json* plate = member(timeline, "plate");
+    if (!plate || !plate->is_object() || !is_number_array(plate->value("frame", nlohmann::json()), 16)) {
+      fail("plate.frame: needs 16 numbers");
+    }
   }
-  if (!timeline.contains("robots") || !timeline["robots"].is_array() || timeline["robots"].empty()) {
-    fail("robots: needs at least one robot");
+
+  void check_robots(const nlohmann::json* robots) {
+    if (!robots || !robots->is_array() || robots->empty()) fail("robots: needs at least one robot");
+    for (std::size_t k = 0; k < robots->size(); ++k) check_robot((*robots)[k], "robots[" + std::to_string(k) + "]");
   }
-  std::map<std::string, std::size_t> joints;
-  for (std::size_t k = 0; k < timeline["robots"].size(); ++k) {
-    const nlohmann::json& r = timeline["robots"][k];
-    const std::string where = "robots[" + std::to_string(k) + "]";
+
+  void check_robot(const nlohmann::json& r, const std::string& where) {
     if (!r.is_object() || !r.contains("name") || !r["name"].is_string()) fail(where + ".name: needs a string");
     for (const char* key : {"base", "flange", "tcp"}) {
       if (!is_number_array(r.value(key, nlohmann::json()), 16)) fail(where + "." + key + ": needs 16 numbers");
     }
-    if (!r.contains("chain") || !r["chain"].is_array() || r["chain"].empty()) {
-      fail(where + ".chain: needs a list of joints");
-    }
-    if (r.contains("joints") && (!r["joints"].is_array() || r["joints"].size() != r["chain"].size())) {
+    const nlohmann::json* chain = member(r, "chain");
+    if (!chain || !chain->is_array() || chain->empty()) fail(where + ".chain: needs a list of joints");
+    if (const nlohmann::json* names = member(r, "joints");
+        names && (!names->is_array() || names->size() != chain->size())) {
       fail(where + ".joints: needs one name per joint of chain");
     }
-    for (std::size_t j = 0; j < r["chain"].size(); ++j) {
-      const nlohmann::json& joint = r["chain"][j];
-      const std::string jw = where + ".chain[" + std::to_string(j) + "]";
-      if (!joint.is_object()) fail(jw + ": needs an object");
-      if (!is_number_array(joint.value("origin_xyz", nlohmann::json()), 3)) fail(jw + ".origin_xyz: needs 3 numbers");
-      if (joint.contains("origin_rpy") && !is_number_array(joint["origin_rpy"], 3)) {
-        fail(jw + ".origin_rpy: needs 3 numbers");
-      }
-      if (!is_number_array(joint.value("axis", nlohmann::json()), 3)) fail(jw + ".axis: needs 3 numbers");
-    }
-    joints[r["name"].get<std::string>()] = r["chain"].size();
+    for (std::size_t j = 0; j < chain->size(); ++j)
+      check_joint((*chain)[j], where + ".chain[" + std::to_string(j) + "]");
+    joints_[r["name"].get<std::string>()] = chain->size();
   }
-  auto robot_of = [&](const nlohmann::json& e, const std::string& where) {
+
+  void check_joint(const nlohmann::json& joint, const std::string& where) const {
+    if (!joint.is_object()) fail(where + ": needs an object");
+    if (!is_number_array(joint.value("origin_xyz", nlohmann::json()), 3)) fail(where + ".origin_xyz: needs 3 numbers");
+    if (joint.contains("origin_rpy") && !is_number_array(joint["origin_rpy"], 3)) {
+      fail(where + ".origin_rpy: needs 3 numbers");
+    }
+    if (!is_number_array(joint.value("axis", nlohmann::json()), 3)) fail(where + ".axis: needs 3 numbers");
+  }
+
+  // The robot an entry names, which must be one of the timeline's robots.
+  std::string robot_of(const nlohmann::json& e, const std::string& where) const {
     if (!e.is_object() || !e.contains("robot") || !e["robot"].is_string() ||
-        !joints.count(e["robot"].get<std::string>())) {
+        !joints_.count(e["robot"].get<std::string>())) {
       fail(where + ".robot: needs the name of one of the robots");
     }
     return e["robot"].get<std::string>();
-  };
-  if (!timeline.contains("samples") || !timeline["samples"].is_array()) fail("samples: needs a list");
-  std::map<std::string, double> last_time;
-  for (std::size_t k = 0; k < timeline["samples"].size(); ++k) {
-    const nlohmann::json& s = timeline["samples"][k];
-    const std::string where = "samples[" + std::to_string(k) + "]";
-    const std::string robot = robot_of(s, where);
-    if (!s.contains("t") || !s["t"].is_number()) fail(where + ".t: needs a number");
-    const double t = s["t"].get<double>();
-    if (last_time.count(robot) && t < last_time[robot]) fail(where + ".t: times of " + robot + " must not decrease");
-    last_time[robot] = t;
-    if (!is_number_array(s.value("q", nlohmann::json()), joints[robot])) {
-      fail(where + ".q: needs " + std::to_string(joints[robot]) + " joint values");
-    }
-    if (s.contains("gripper_width_mm") && !s["gripper_width_mm"].is_number()) {
-      fail(where + ".gripper_width_mm: needs a number");
+  }
+
+  void check_samples(const nlohmann::json* samples) const {
+    if (!samples || !samples->is_array()) fail("samples: needs a list");
+    std::map<std::string, double> last_time;
+    for (std::size_t k = 0; k < samples->size(); ++k) {
+      const nlohmann::json& s = (*samples)[k];
+      const std::string where = "samples[" + std::to_string(k) + "]";
+      const std::string robot = robot_of(s, where);
+      if (!s.contains("t") || !s["t"].is_number()) fail(where + ".t: needs a number");
+      const double t = s["t"].get<double>();
+      if (last_time.count(robot) && t < last_time[robot]) fail(where + ".t: times of " + robot + " must not decrease");
+      last_time[robot] = t;
+      const std::size_t n = joints_.at(robot);
+      if (!is_number_array(s.value("q", nlohmann::json()), n)) {
+        fail(where + ".q: needs " + std::to_string(n) + " joint values");
+      }
+      if (s.contains("gripper_width_mm") && !s["gripper_width_mm"].is_number()) {
+        fail(where + ".gripper_width_mm: needs a number");
+      }
     }
   }
-  if (!timeline.contains("steps") || !timeline["steps"].is_array()) fail("steps: needs a list");
-  std::set<long long> timed;
-  for (std::size_t k = 0; k < timeline["steps"].size(); ++k) {
-    const nlohmann::json& s = timeline["steps"][k];
-    const std::string where = "steps[" + std::to_string(k) + "]";
+
+  // The plan step indices the timeline times.
+  std::set<long long> check_steps(const nlohmann::json* steps) const {
+    if (!steps || !steps->is_array()) fail("steps: needs a list");
+    std::set<long long> timed;
+    for (std::size_t k = 0; k < steps->size(); ++k) timed.insert(check_step((*steps)[k], step_name(k)));
+    return timed;
+  }
+
+  long long check_step(const nlohmann::json& s, const std::string& where) const {
     if (!s.is_object() || !s.contains("index") || !s["index"].is_number_integer()) {
       fail(where + ".index: needs an integer");
     }
@@ -158,17 +164,29 @@ void check_timeline(const nlohmann::json& timeline, const nlohmann::json& plan, 
     const double grip = s.contains("grip_s") && s["grip_s"].is_number() ? s["grip_s"].get<double>() : start;
     if (!(start <= grip && grip <= end)) fail(where + ": needs start_s <= grip_s <= end_s");
     static_cast<void>(robot_of(s, where));
-    timed.insert(s["index"].get<long long>());
+    return s["index"].get<long long>();
   }
-  for (const nlohmann::json& s : plan["steps"]) {
-    if (!timed.count(s["index"].get<long long>())) {
-      fail("steps: no timed step for plan step " + std::to_string(s["index"].get<long long>()) +
-           " (is this the timeline of another plan?)");
+
+  void check_plan_steps_timed(const std::set<long long>& timed, const plan::PlanDocument& plan) const {
+    for (const plan::PlanStep& s : plan.steps) {
+      if (!timed.count(s.index)) {
+        fail("steps: no timed step for plan step " + std::to_string(s.index) +
+             " (is this the timeline of another plan?)");
+      }
     }
   }
+
+  std::string source_;
+  std::map<std::string, std::size_t> joints_;  // robot name -> joints in its chain
+};
+
+}  // namespace
+
+void check_timeline(const nlohmann::json& timeline, const plan::PlanDocument& plan, const std::string& source) {
+  TimelineChecker(source).check(timeline, plan);
 }
 
-nlohmann::json make_view_model(const ViewInput& in) {
+nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& in) {
   const duplo::Plate& plate = in.scene->plate;
   nlohmann::json model;
   model["schema"] = "fabplan.view/1";
@@ -208,18 +226,11 @@ nlohmann::json make_view_model(const ViewInput& in) {
     colours.insert(b.colour);
     goal.push_back(std::move(e));
   }
-  const nlohmann::json& plan = *in.plan;
-  if (plan.contains("parts")) {
-    for (const nlohmann::json& p : plan["parts"]) {
-      add_shape(p["part"].get<std::string>());
-      colours.insert(p["color"].get<int>());
-    }
+  for (const plan::PlanPart& p : plan.parts) {
+    add_shape(p.part);
+    colours.insert(p.colour);
   }
-  if (plan.contains("cell") && plan["cell"].contains("feeders") && plan["cell"]["feeders"].is_array()) {
-    for (const nlohmann::json& f : plan["cell"]["feeders"]) {
-      if (f.contains("part") && f["part"].is_string()) add_shape(f["part"].get<std::string>());
-    }
-  }
+  for (const plan::PlanFeeder& f : plan.feeders) add_shape(f.part);
   nlohmann::json colour_table = nlohmann::json::object();
   for (int code : colours) {
     const duplo::LdrawColour& c = duplo::ldraw_colour(code);
@@ -229,7 +240,7 @@ nlohmann::json make_view_model(const ViewInput& in) {
   model["colours"] = std::move(colour_table);
   model["scene"] = std::move(scene);
   model["goal"] = std::move(goal);
-  model["plan"] = plan;
+  model["plan"] = plan::write_plan(plan);
   model["timeline"] = in.timeline ? *in.timeline : nlohmann::json();
   return model;
 }

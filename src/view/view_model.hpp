@@ -12,29 +12,31 @@
 
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::view {
 
-// Checks that a plan file has what the viewer reads (schema, steps with their
-// parts, a pose for every placed part, known parts and shapes). Throws
+// Checks that a plan (as plan::read_plan read it: the format is already checked)
+// has what the viewer needs: every part it moves is in the scene or the plan's
+// parts, every part file is known, every placed part has a pose. Throws
 // InputError(source, 0, reason) naming the first problem.
-void check_plan_for_view(const nlohmann::json& plan, const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
-                         const std::string& source);
+void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& scene,
+                         const duplo::PartCatalogue& catalogue, const std::string& source);
 
 // Checks a fabplan.timeline/1 document against docs/timeline-format.md and the
 // plan (every plan step has its timed step). Throws InputError(source, 0, reason).
-void check_timeline(const nlohmann::json& timeline, const nlohmann::json& plan, const std::string& source);
+void check_timeline(const nlohmann::json& timeline, const plan::PlanDocument& plan, const std::string& source);
 
 struct ViewInput {
   const duplo::Layout* goal = nullptr;
   const duplo::Layout* scene = nullptr;
   const duplo::PartCatalogue* catalogue = nullptr;
-  const nlohmann::json* plan = nullptr;
   const nlohmann::json* timeline = nullptr;  // optional
   int plate_colour = 71;                     // LDraw colour of the base plate
 };
 
-[[nodiscard]] nlohmann::json make_view_model(const ViewInput& in);
+// The page embeds the plan as plan::write_plan writes it: the viewer reads the plan file's format.
+[[nodiscard]] nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& in);
 
 // The self-contained page: the data as JSON in a script element and the viewer's
 // bundle inlined after it.

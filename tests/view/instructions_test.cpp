@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "duplo/duplo_plan.hpp"
+#include "plan/plan_writer.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "test_paths.hpp"
@@ -28,7 +29,7 @@ const duplo::PartCatalogue& catalogue() {
 struct Planned {
   duplo::Layout scene;
   duplo::Layout goal;
-  nlohmann::json plan;
+  plan::PlanDocument plan;
   nlohmann::json model;
 };
 
@@ -38,13 +39,13 @@ Planned plan_model(const std::string& name) {
   p.goal = duplo::make_goal_layout(duplo::read_ldraw_file(kExamples + name + ".ldr"), catalogue(), p.scene.plate);
   const auto run = duplo::plan_duplo(p.goal, p.scene, *search::find_config("fast"), search::SearchLimits{});
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved);
-  p.plan = sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{name + ".ldr", name + "-scene.ldr", {}, 0, {}});
+  p.plan =
+      sim::make_plan_document(*run.problem, run.plan, sim::PlanFileInfo{name + ".ldr", name + "-scene.ldr", {}, 0, {}});
   ViewInput in;
   in.goal = &p.goal;
   in.scene = &p.scene;
   in.catalogue = &catalogue();
-  in.plan = &p.plan;
-  p.model = make_view_model(in);
+  p.model = make_view_model(p.plan, in);
   return p;
 }
 
@@ -59,7 +60,7 @@ TEST(ViewModel, HoldsTheSceneTheGoalAndTheColoursOfTheHouse) {
   EXPECT_EQ(p.model["schema"], "fabplan.view/1");
   EXPECT_EQ(p.model["scene"].size(), p.scene.bricks.size());
   EXPECT_EQ(p.model["goal"].size(), p.goal.bricks.size());
-  EXPECT_EQ(p.model["plan"], p.plan);
+  EXPECT_EQ(p.model["plan"], plan::write_plan(p.plan));
   EXPECT_TRUE(p.model["timeline"].is_null());
   for (const nlohmann::json& b : p.model["scene"]) {
     EXPECT_TRUE(p.model["colours"].contains(std::to_string(b["color"].get<int>())));
@@ -128,9 +129,9 @@ TEST(RenderSvg, DrawsFarBoxesFirstAndBoxesOnTopLast) {
 
 TEST(Instructions, OnePicturePerPlacementWithNewBuiltAndComingBricks) {
   const Planned p = plan_model("house");
-  const std::vector<InstructionPage> pages = make_instructions(p.model);
+  const std::vector<InstructionPage> pages = make_instructions(p.model, p.plan);
   std::size_t places = 0;
-  for (const nlohmann::json& s : p.plan["steps"]) places += s["action"] == "place" ? 1 : 0;
+  for (const plan::PlanStep& s : p.plan.steps) places += s.action == plan::PlanAction::kPlace ? 1 : 0;
   ASSERT_EQ(pages.size(), places);
   const int goal = static_cast<int>(p.goal.bricks.size());
   for (std::size_t k = 0; k < pages.size(); ++k) {
@@ -147,7 +148,7 @@ TEST(Instructions, OnePicturePerPlacementWithNewBuiltAndComingBricks) {
   EXPECT_EQ(pages.front().file, "step-01.svg");
   EXPECT_TRUE(std::regex_search(pages.front().caption, std::regex("^1\\. (yellow|red) 2x[24] brick \\[[0-9]+\\]$")))
       << pages.front().caption;
-  const std::string index = make_instructions_index(p.model, pages);
+  const std::string index = make_instructions_index(p.model, p.plan, pages);
   for (const InstructionPage& page : pages) EXPECT_NE(index.find("src=\"" + page.file + "\""), std::string::npos);
   EXPECT_NE(index.find("x yellow 2x2 brick"), std::string::npos) << "the parts list";
 }
