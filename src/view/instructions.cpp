@@ -117,13 +117,17 @@ GridBox grid_box(const nlohmann::json& model, const std::string& part, const nlo
   return box;
 }
 
-std::string render_svg(const std::vector<GridBox>& boxes, const std::string& caption) {
-  // Unit cells of every box, drawn far to near: a cell can only hide cells with
-  // smaller i, j or level, so increasing i + j + level is a valid painter's order.
-  struct Cell {
-    int i, j, level;
-    std::size_t box;
-  };
+namespace {
+
+// One unit cell (a stud cell at one level) of a box.
+struct Cell {
+  int i, j, level;
+  std::size_t box;
+};
+
+// Unit cells of every box, far to near: a cell can only hide cells with
+// smaller i, j or level, so increasing i + j + level is a valid painter's order.
+std::vector<Cell> painter_cells(const std::vector<GridBox>& boxes) {
   std::vector<Cell> cells;
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     const GridBox& g = boxes[b];
@@ -139,18 +143,11 @@ std::string render_svg(const std::vector<GridBox>& boxes, const std::string& cap
     if (ka != kb) return ka < kb;
     return a.level < b.level;
   });
-  double min_x = 1e18;
-  double min_y = 1e18;
-  double max_x = -1e18;
-  double max_y = -1e18;
-  auto see = [&](Point q) {
-    min_x = std::min(min_x, q.x);
-    max_x = std::max(max_x, q.x);
-    min_y = std::min(min_y, q.y);
-    max_y = std::max(max_y, q.y);
-  };
-  std::ostringstream body;
-  // The plate under the boxes' footprint, with a margin of a stud.
+  return cells;
+}
+
+// The plate under the boxes' footprint, with a margin of a stud.
+std::vector<Point> plate_outline(const std::vector<GridBox>& boxes) {
   int i0 = 0;
   int j0 = 0;
   int i1 = 1;
@@ -169,13 +166,55 @@ std::string render_svg(const std::vector<GridBox>& boxes, const std::string& cap
   --j0;
   ++i1;
   ++j1;
-  const std::vector<Point> plate = {project(i0 * kCell, 0, j0 * kCell), project(i1 * kCell, 0, j0 * kCell),
-                                    project(i1 * kCell, 0, j1 * kCell), project(i0 * kCell, 0, j1 * kCell)};
-  for (const Point& q : plate) see(q);
-  body << "<polygon class=\"plate\" points=\"" << polygon(plate)
-       << "\" fill=\"#D9DDE3\" stroke=\"#AEB4BD\" stroke-width=\"1\"/>\n";
-  for (const Cell& c : cells) {
-    const GridBox& g = boxes[c.box];
+  return {project(i0 * kCell, 0, j0 * kCell), project(i1 * kCell, 0, j0 * kCell), project(i1 * kCell, 0, j1 * kCell),
+          project(i0 * kCell, 0, j1 * kCell)};
+}
+
+// How a box's faces are drawn: its class, outline colour and width, ghosts translucent.
+struct FaceStyle {
+  bool ghost = false;
+  std::string cls;
+  std::string line;
+  std::string width;
+  std::string opacity;
+};
+
+FaceStyle face_style(GridBox::Style style) {
+  FaceStyle f;
+  f.ghost = style == GridBox::Style::kGhost;
+  f.cls = f.ghost ? "ghost" : style == GridBox::Style::kNew ? "new" : "built";
+  f.line = style == GridBox::Style::kNew ? "#E0007A" : f.ghost ? "#9AA1AB" : "#1D2430";
+  f.width = style == GridBox::Style::kNew ? "3" : "1";
+  f.opacity = f.ghost ? " fill-opacity=\"0.12\"" : "";
+  return f;
+}
+
+// What a picture covers, in projected LDU.
+struct Extent {
+  double min_x = 1e18;
+  double min_y = 1e18;
+  double max_x = -1e18;
+  double max_y = -1e18;
+  void see(Point q) {
+    min_x = std::min(min_x, q.x);
+    max_x = std::max(max_x, q.x);
+    min_y = std::min(min_y, q.y);
+    max_y = std::max(max_y, q.y);
+  }
+};
+
+// The picture's elements, in drawing order, and the extent of what they cover.
+class PictureBody {
+ public:
+  void plate(const std::vector<Point>& outline) {
+    for (const Point& q : outline) see(q);
+    body_ << "<polygon class=\"plate\" points=\"" << polygon(outline)
+          << "\" fill=\"#D9DDE3\" stroke=\"#AEB4BD\" stroke-width=\"1\"/>\n";
+  }
+
+  // The visible faces of one unit cell (+X, +Z, top) and the stud on a top face.
+  void cell(const Cell& c, const GridBox& g) {
+    const FaceStyle style = face_style(g.style);
     const double x0 = c.i * kCell;
     const double x1 = x0 + kCell;
     const double z0 = c.j * kCell;
@@ -185,75 +224,97 @@ std::string render_svg(const std::vector<GridBox>& boxes, const std::string& cap
     const bool top = c.level == g.level + g.height - 1;
     const bool face_x = c.i == g.i + g.size_i - 1;
     const bool face_z = c.j == g.j + g.size_j - 1;
-    const bool ghost = g.style == GridBox::Style::kGhost;
-    const std::string cls = ghost ? "ghost" : g.style == GridBox::Style::kNew ? "new" : "built";
-    const std::string line = g.style == GridBox::Style::kNew ? "#E0007A" : ghost ? "#9AA1AB" : "#1D2430";
-    const std::string width = g.style == GridBox::Style::kNew ? "3" : "1";
-    const std::string opacity = ghost ? " fill-opacity=\"0.12\"" : "";
-    // A face: filled without seams, its outline only along the box's boundary.
-    auto face = [&](const std::vector<Point>& pts, const std::string& fill, const std::vector<bool>& edges) {
-      for (const Point& q : pts) see(q);
-      // Built faces get a hairline of their own colour against seams; translucent ghosts get none.
-      body << "<polygon class=\"" << cls << "\" points=\"" << polygon(pts) << "\" fill=\"" << fill << "\""
-           << (ghost ? std::string(" stroke=\"none\"") : " stroke=\"" + fill + "\" stroke-width=\"0.6\"") << opacity
-           << "/>\n";
-      for (std::size_t e = 0; e < pts.size(); ++e) {
-        if (!edges[e]) continue;
-        const Point& a = pts[e];
-        const Point& b = pts[(e + 1) % pts.size()];
-        body << "<line x1=\"" << fmt(a.x) << "\" y1=\"" << fmt(a.y) << "\" x2=\"" << fmt(b.x) << "\" y2=\"" << fmt(b.y)
-             << "\" stroke=\"" << line << "\" stroke-width=\"" << width << "\" stroke-linecap=\"round\""
-             << (ghost ? " stroke-opacity=\"0.6\" stroke-dasharray=\"3 3\"" : "") << "/>\n";
-      }
-    };
     const bool lo_i = c.i == g.i;
     const bool lo_j = c.j == g.j;
     const bool lo_l = c.level == g.level;
     if (face_x) {
-      face({project(x1, ybot, z0), project(x1, ytop, z0), project(x1, ytop, z1), project(x1, ybot, z1)},
+      face(style, {project(x1, ybot, z0), project(x1, ytop, z0), project(x1, ytop, z1), project(x1, ybot, z1)},
            shade(g.rgb, 0.78), {lo_j, top, face_z, lo_l});
     }
     if (face_z) {
-      face({project(x0, ybot, z1), project(x1, ybot, z1), project(x1, ytop, z1), project(x0, ytop, z1)},
+      face(style, {project(x0, ybot, z1), project(x1, ybot, z1), project(x1, ytop, z1), project(x0, ytop, z1)},
            shade(g.rgb, 0.62), {lo_l, face_x, top, lo_i});
     }
-    if (top) {
-      face({project(x0, ytop, z0), project(x1, ytop, z0), project(x1, ytop, z1), project(x0, ytop, z1)}, g.rgb,
-           {lo_j, face_x, face_z, lo_i});
-      if (!ghost) {
-        // A stud: its side (darker), then its top, as ellipses of the projected circle.
-        const Point base = project(x0 + 20, ytop, z0 + 20);
-        const Point lid = project(x0 + 20, ytop - 11, z0 + 20);
-        const double rx = 11.7 * std::sqrt(2.0) * kCos30;
-        const double ry = 11.7 * std::sqrt(2.0) * 0.5;
-        body << "<path class=\"stud\" d=\"M" << fmt(base.x - rx) << "," << fmt(base.y) << " A" << fmt(rx) << ","
-             << fmt(ry) << " 0 0 0 " << fmt(base.x + rx) << "," << fmt(base.y) << " L" << fmt(lid.x + rx) << ","
-             << fmt(lid.y) << " L" << fmt(lid.x - rx) << "," << fmt(lid.y) << " Z\" fill=\"" << shade(g.rgb, 0.8)
-             << "\"/>\n";
-        body << "<ellipse cx=\"" << fmt(lid.x) << "\" cy=\"" << fmt(lid.y) << "\" rx=\"" << fmt(rx) << "\" ry=\""
-             << fmt(ry) << "\" fill=\"" << shade(g.rgb, 1.08) << "\" stroke=\"" << shade(g.rgb, 0.7)
-             << "\" stroke-width=\"0.6\"/>\n";
-        see({lid.x, lid.y - ry});
-      }
+    if (!top) return;
+    face(style, {project(x0, ytop, z0), project(x1, ytop, z0), project(x1, ytop, z1), project(x0, ytop, z1)}, g.rgb,
+         {lo_j, face_x, face_z, lo_i});
+    if (!style.ghost) stud(x0, ytop, z0, g.rgb);
+  }
+
+  [[nodiscard]] std::string text() const { return body_.str(); }
+  [[nodiscard]] const Extent& extent() const { return extent_; }
+
+ private:
+  void see(Point q) { extent_.see(q); }
+
+  // A face: filled without seams, its outline only along the box's boundary.
+  void face(const FaceStyle& style, const std::vector<Point>& pts, const std::string& fill,
+            const std::vector<bool>& edges) {
+    for (const Point& q : pts) see(q);
+    // Built faces get a hairline of their own colour against seams; translucent ghosts get none.
+    body_ << "<polygon class=\"" << style.cls << "\" points=\"" << polygon(pts) << "\" fill=\"" << fill << "\""
+          << (style.ghost ? std::string(" stroke=\"none\"") : " stroke=\"" + fill + "\" stroke-width=\"0.6\"")
+          << style.opacity << "/>\n";
+    for (std::size_t e = 0; e < pts.size(); ++e) {
+      if (!edges[e]) continue;
+      const Point& a = pts[e];
+      const Point& b = pts[(e + 1) % pts.size()];
+      body_ << "<line x1=\"" << fmt(a.x) << "\" y1=\"" << fmt(a.y) << "\" x2=\"" << fmt(b.x) << "\" y2=\"" << fmt(b.y)
+            << "\" stroke=\"" << style.line << "\" stroke-width=\"" << style.width << "\" stroke-linecap=\"round\""
+            << (style.ghost ? " stroke-opacity=\"0.6\" stroke-dasharray=\"3 3\"" : "") << "/>\n";
     }
   }
+
+  // A stud on the top face of the cell at (x0, z0): its side (darker), then its top,
+  // as ellipses of the projected circle.
+  void stud(double x0, double ytop, double z0, const std::string& rgb) {
+    const Point base = project(x0 + 20, ytop, z0 + 20);
+    const Point lid = project(x0 + 20, ytop - 11, z0 + 20);
+    const double rx = 11.7 * std::sqrt(2.0) * kCos30;
+    const double ry = 11.7 * std::sqrt(2.0) * 0.5;
+    body_ << "<path class=\"stud\" d=\"M" << fmt(base.x - rx) << "," << fmt(base.y) << " A" << fmt(rx) << "," << fmt(ry)
+          << " 0 0 0 " << fmt(base.x + rx) << "," << fmt(base.y) << " L" << fmt(lid.x + rx) << "," << fmt(lid.y) << " L"
+          << fmt(lid.x - rx) << "," << fmt(lid.y) << " Z\" fill=\"" << shade(rgb, 0.8) << "\"/>\n";
+    body_ << "<ellipse cx=\"" << fmt(lid.x) << "\" cy=\"" << fmt(lid.y) << "\" rx=\"" << fmt(rx) << "\" ry=\""
+          << fmt(ry) << "\" fill=\"" << shade(rgb, 1.08) << "\" stroke=\"" << shade(rgb, 0.7)
+          << "\" stroke-width=\"0.6\"/>\n";
+    see({lid.x, lid.y - ry});
+  }
+
+  std::ostringstream body_;
+  Extent extent_;
+};
+
+// The SVG element around a picture's body: white background, caption above.
+std::string svg_document(const PictureBody& body, const std::string& caption) {
+  const Extent& e = body.extent();
   const double margin = 16;
   const double caption_h = caption.empty() ? 0 : 28;
-  const double w = max_x - min_x + 2 * margin;
-  const double h = max_y - min_y + 2 * margin + caption_h;
+  const double w = e.max_x - e.min_x + 2 * margin;
+  const double h = e.max_y - e.min_y + 2 * margin + caption_h;
+  const double x = e.min_x - margin;
+  const double y = e.min_y - margin - caption_h;
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << fmt(min_x - margin) << " "
-      << fmt(min_y - margin - caption_h) << " " << fmt(w) << " " << fmt(h) << "\" width=\"" << fmt(w) << "\" height=\""
-      << fmt(h) << "\">\n";
-  svg << "<rect x=\"" << fmt(min_x - margin) << "\" y=\"" << fmt(min_y - margin - caption_h) << "\" width=\"" << fmt(w)
-      << "\" height=\"" << fmt(h) << "\" fill=\"#FFFFFF\"/>\n";
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << fmt(x) << " " << fmt(y) << " " << fmt(w) << " "
+      << fmt(h) << "\" width=\"" << fmt(w) << "\" height=\"" << fmt(h) << "\">\n";
+  svg << "<rect x=\"" << fmt(x) << "\" y=\"" << fmt(y) << "\" width=\"" << fmt(w) << "\" height=\"" << fmt(h)
+      << "\" fill=\"#FFFFFF\"/>\n";
   if (!caption.empty()) {
-    svg << "<text x=\"" << fmt(min_x) << "\" y=\"" << fmt(min_y - margin)
+    svg << "<text x=\"" << fmt(e.min_x) << "\" y=\"" << fmt(e.min_y - margin)
         << "\" font-family=\"sans-serif\" font-size=\"18\""
         << " fill=\"#1D2430\">" << html_escape(caption) << "</text>\n";
   }
-  svg << body.str() << "</svg>\n";
+  svg << body.text() << "</svg>\n";
   return svg.str();
+}
+
+}  // namespace
+
+std::string render_svg(const std::vector<GridBox>& boxes, const std::string& caption) {
+  PictureBody body;
+  body.plate(plate_outline(boxes));
+  for (const Cell& c : painter_cells(boxes)) body.cell(c, boxes[c.box]);
+  return svg_document(body, caption);
 }
 
 std::vector<InstructionPage> make_instructions(const nlohmann::json& model, const plan::PlanDocument& plan) {
