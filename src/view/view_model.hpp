@@ -1,7 +1,8 @@
 #pragma once
 // What the viewer page shows, as one JSON document (fabplan.view/1): the plate,
 // the scene's bricks with their poses, the goal (drawn as a ghost), the part
-// shapes and LDraw colours the page needs, the plan and the timeline as given.
+// shapes and LDraw colours the page needs, the plan (as plan::write_plan writes
+// it) and the timeline as given.
 // The page (viewer/src) computes every motion from this.
 
 #include <optional>
