@@ -16,6 +16,7 @@
 #include "inputs.hpp"
 #include "option_checks.hpp"
 #include "plan/plan_checker.hpp"
+#include "plan/plan_writer.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "view_page.hpp"
@@ -155,13 +156,14 @@ int run_plan(PlanArgs& a) {
   }
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty() || !a.view_path.empty()) {
-    const nlohmann::json plan_json = sim::plan_to_json(*run.problem, plan, info);
+    const plan::PlanDocument document = sim::make_plan_document(*run.problem, plan, info);
     if (plan.status == duplo::PlanStatus::kSolved) {
       plan::CheckOptions check;
       check.single_grasp = !options.multi_grasp;
-      plan::require_valid_plan_to_write(in.goal, in.scene, plan_json, in.catalogue,
+      plan::require_valid_plan_to_write(in.goal, in.scene, document, in.catalogue,
                                         a.json_path.empty() ? a.view_path : a.json_path, check);
     }
+    const nlohmann::json plan_json = plan::write_plan(document);
     if (!a.json_path.empty()) {
       write_text_file(a.json_path, plan_json.dump(1) + "\n");
       if (a.json_path != "-") text << "Plan file: " << a.json_path << "\n";

@@ -25,9 +25,10 @@ struct ValidateArgs {
 };
 
 int run_validate(const ValidateArgs& a) {
-  const nlohmann::json plan = read_json_file(a.plan);
+  // The file's shape is the reader's (exit 20 naming the field); the rules on the scene are the checker's.
+  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
   // What the plan was made with, unless the command line says otherwise.
-  const plan::PlanOptions recorded = plan::read_plan_options(plan, a.plan).value_or(plan::PlanOptions{});
+  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   InputOptions options;
   options.goal = a.goal;
   options.parts_file = a.parts_file;
@@ -38,10 +39,8 @@ int run_validate(const ValidateArgs& a) {
     options.at = recorded.at;
   }
   if (a.scene == "-") {
-    if (!plan.contains("scene_ldraw") || !plan["scene_ldraw"].is_string()) {
-      throw InputError(a.plan, 0, "no scene file given ('-') and the plan carries no scene_ldraw");
-    }
-    options.scene_text = plan["scene_ldraw"].get<std::string>();
+    if (!plan.scene_ldraw) throw InputError(a.plan, 0, "no scene file given ('-') and the plan carries no scene_ldraw");
+    options.scene_text = *plan.scene_ldraw;
   } else {
     options.scene = a.scene;
   }

@@ -1,6 +1,6 @@
 #include "plan/plan_checker.hpp"
 
-// Replays a plan on boxes of stud cells. Every part, wherever it stands, takes a
+// Replays a plan's typed steps on boxes of stud cells. Every part, wherever it stands, takes a
 // box of cells (a footprint rectangle times a run of levels), so cell sets are
 // kept as boxes and the world as columns: stud cell (x, z) -> the standing parts
 // that have cells in it. The rules and their order follow
@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <map>
 #include <optional>
 #include <set>
@@ -22,12 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 namespace fabplan::plan {
 namespace {
-
-using nlohmann::json;
 
 constexpr double kLevelLdu = 24.0;   // LDU per level
 constexpr double kStudPitch = 40.0;  // LDU per stud cell
@@ -85,25 +80,6 @@ using Cell = std::tuple<int, int, int>;
   return out;
 }
 
-// str() of a JSON value as Python would print it after json.load.
-[[nodiscard]] std::string py_str(const json& v) {
-  if (v.is_null()) return "None";
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "True" : "False";
-  return v.dump();
-}
-
-// repr() of a JSON value.
-[[nodiscard]] std::string py_repr(const json& v) {
-  if (v.is_string()) return py_repr(v.get<std::string>());
-  if (v.is_array()) {
-    std::string out = "[";
-    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + py_repr(v[k]);
-    return out + "]";
-  }
-  return py_str(v);
-}
-
 template <typename Range>
 [[nodiscard]] std::string py_list(const Range& ids) {
   std::string out = "[";
@@ -113,29 +89,6 @@ template <typename Range>
     first = false;
   }
   return out + "]";
-}
-
-// ---- JSON access that never throws ----
-
-[[nodiscard]] const json* member(const json& obj, const char* key) {
-  if (!obj.is_object()) return nullptr;
-  const auto it = obj.find(key);
-  return it == obj.end() ? nullptr : &*it;
-}
-
-// The value's str() or "None" when absent.
-[[nodiscard]] std::string member_str(const json& obj, const char* key) {
-  const json* v = member(obj, key);
-  return v ? py_str(*v) : "None";
-}
-
-[[nodiscard]] bool read_numbers(const json* v, std::size_t n, double* out) {
-  if (!v || !v->is_array() || v->size() != n) return false;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!(*v)[k].is_number()) return false;
-    out[k] = (*v)[k].get<double>();
-  }
-  return true;
 }
 
 // ---- the world ----
@@ -175,7 +128,7 @@ class Replay {
     studless_corners_ = scene.plate.shape != nullptr && scene.plate.shape->studless_corners;
   }
 
-  std::optional<Failure> run(const duplo::Layout& goal, const json& plan, CheckResult& result);
+  std::optional<Failure> run(const duplo::Layout& goal, const PlanDocument& plan, CheckResult& result);
 
  private:
   // -- geometry --
@@ -195,7 +148,7 @@ class Replay {
   }
   // validate_plan.py's Grid.cells: an LDraw pose in the scene frame to a box, or
   // the reason it is not one.
-  [[nodiscard]] std::optional<Box> pose_box(const PartState& part, const json& pose, std::string& why) const;
+  [[nodiscard]] std::optional<Box> pose_box(const PartState& part, const LdrawPartPose& pose, std::string& why) const;
 
   // -- columns of standing parts --
   void add(int p) {
@@ -240,7 +193,7 @@ class Replay {
   // A standing part (not excluded) with a cell above the lowest of `boxes` in a column.
   [[nodiscard]] int part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const;
   // nullopt when free, else the reason; `rank` orders candidate blockers.
-  [[nodiscard]] std::optional<std::string> fingers_blocked(const Box& grip, const json* axis,
+  [[nodiscard]] std::optional<std::string> fingers_blocked(const Box& grip, JawAxis axis,
                                                            const std::vector<int>& rank) const;
   // Standing parts (among those `member` says) not connected to the plate, sorted by id.
   [[nodiscard]] std::set<std::string> unsupported(const std::vector<char>& member) const;
@@ -271,21 +224,9 @@ class Replay {
   std::unordered_map<std::uint64_t, std::vector<int>> columns_;
 };
 
-std::optional<Box> Replay::pose_box(const PartState& part, const json& pose, std::string& why) const {
-  if (!pose.is_object()) {
-    why = "the pose is not an object";
-    return std::nullopt;
-  }
-  double pos[3];
-  double mat[9];
-  if (!read_numbers(member(pose, "position"), 3, pos)) {
-    why = "position is not a list of 3 numbers";
-    return std::nullopt;
-  }
-  if (!read_numbers(member(pose, "matrix"), 9, mat)) {
-    why = "matrix is not a list of 9 numbers";
-    return std::nullopt;
-  }
+std::optional<Box> Replay::pose_box(const PartState& part, const LdrawPartPose& pose, std::string& why) const {
+  const auto& pos = pose.position;
+  const auto& mat = pose.matrix;
   const auto& pp = scene_.plate.position;
   const double d[3] = {pos[0] - pp[0], pos[1] - pp[1], pos[2] - pp[2]};
   double lp[3];
@@ -359,21 +300,18 @@ int Replay::part_above(const std::vector<Box>& boxes, const std::vector<char>& e
   return best;
 }
 
-std::optional<std::string> Replay::fingers_blocked(const Box& g, const json* axis, const std::vector<int>& rank) const {
+std::optional<std::string> Replay::fingers_blocked(const Box& g, JawAxis axis, const std::vector<int>& rank) const {
   std::vector<std::pair<int, int>> strip;
-  const std::string ax = (axis && axis->is_string()) ? axis->get<std::string>() : std::string();
-  if (axis && axis->is_string() && ax == "x") {
+  if (axis == JawAxis::kX) {
     for (int z = g.z0; z < g.z0 + g.ez; ++z) {
       strip.emplace_back(g.x0 - 1, z);
       strip.emplace_back(g.x0 + g.ex, z);
     }
-  } else if (axis && axis->is_string() && ax == "z") {
+  } else {
     for (int x = g.x0; x < g.x0 + g.ex; ++x) {
       strip.emplace_back(x, g.z0 - 1);
       strip.emplace_back(x, g.z0 + g.ez);
     }
-  } else {
-    return "unknown grip axis " + (axis ? py_repr(*axis) : std::string("None"));
   }
   int best = -1;
   for (const auto& [x, z] : strip)
@@ -411,15 +349,13 @@ std::set<std::string> Replay::unsupported(const std::vector<char>& member) const
   return loose;
 }
 
-std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, CheckResult& result) {
+std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument& plan, CheckResult& result) {
   const auto fail0 = [](std::string m) { return Failure{0, std::move(m)}; };
-  if (!plan.is_object()) return fail0("the plan is not a JSON object");
-  const json* schema = member(plan, "schema");
-  if (!schema || !schema->is_string() || schema->get<std::string>() != "fabplan.plan/1")
-    return fail0("schema is not fabplan.plan/1");
-  const json* status = member(plan, "status");
-  if (!status || !status->is_string() || status->get<std::string>() != "solved")
-    return fail0("status " + member_str(plan, "status") + ": " + member_str(plan, "reason"));
+  // The schema and every field's type are the reader's (plan_reader.hpp); a document built in
+  // memory has the schema it was given.
+  if (plan.schema != "fabplan.plan/1") return fail0("schema is not fabplan.plan/1");
+  if (plan.status != PlanStatus::kSolved)
+    return fail0(std::string("status ") + to_string(plan.status) + ": " + plan.reason.value_or("None"));
 
   // The scene as the replay's start.
   for (const duplo::Brick& b : scene_.bricks) {
@@ -467,98 +403,47 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
         {b.shape->canonical.empty() ? b.shape->file : b.shape->canonical, b.colour, box_of(*b.shape, b.pose)});
   }
 
-  static const json kEmptyObject = json::object();
-  static const json kEmptyArray = json::array();
-  const json* cell = member(plan, "cell");
-  if (cell && !cell->is_object()) cell = nullptr;
   std::set<std::string> grippers;
-  if (cell)
-    if (const json* mans = member(*cell, "manipulators"); mans && mans->is_array())
-      for (const json& m : *mans) {
-        const json* kind = member(m, "kind");
-        const json* name = member(m, "name");
-        if (kind && kind->is_string() && kind->get<std::string>() == "gripper") {
-          if (!name || !name->is_string()) return fail0("cell lists a gripper without a name");
-          grippers.insert(name->get<std::string>());
-        }
-      }
+  for (const PlanManipulator& m : plan.manipulators)
+    if (m.kind == ManipulatorKind::kGripper) grippers.insert(m.name);
   if (grippers.empty()) return fail0("cell lists no gripper");
 
-  const json* steps_json = member(plan, "steps");
-  if (steps_json && !steps_json->is_array()) return fail0("steps is not a list");
-  const json& steps = steps_json ? *steps_json : kEmptyArray;
-  result.steps = static_cast<int>(steps.size());
+  result.steps = static_cast<int>(plan.steps.size());
 
   std::map<std::string, Held> held;
   std::set<std::string> moved;
   std::map<std::string, int> fed;
 
   int k = 0;
-  for (const json& st : steps) {
-    ++k;
+  for (const PlanStep& st : plan.steps) {
+    ++k;  // the step's place in the list, as validate_plan.py counts (not its "index")
     const auto fail = [k](std::string m) { return Failure{k, "step " + std::to_string(k) + ": " + std::move(m)}; };
-    if (!st.is_object()) return fail("the step is not an object");
-    const json* act = member(st, "action");
-    const json* mans = member(st, "manipulators");
-    if (mans && !mans->is_array()) return fail("manipulators is not a list");
     std::vector<std::string> g;
-    if (mans)
-      for (const json& m : *mans)
-        if (m.is_string() && grippers.count(m.get<std::string>())) g.push_back(m.get<std::string>());
-    if (g.size() != 1) return fail("expected one gripper among " + py_repr(mans ? *mans : kEmptyArray));
+    for (const std::string& m : st.manipulators)
+      if (grippers.count(m)) g.push_back(m);
+    if (g.size() != 1) return fail("expected one gripper among " + py_list(st.manipulators));
     const std::string gripper = g.front();
-    const json* grip = member(st, "grip");
-    if (grip && !grip->is_object()) return fail("grip is not an object");
-    if (!grip) grip = &kEmptyObject;
-    const json* gpart_json = member(*grip, "part");
-    const json* axis = member(*grip, "axis");
-    const std::optional<std::string> gpart = (gpart_json && gpart_json->is_string())
-                                                 ? std::optional<std::string>(gpart_json->get<std::string>())
-                                                 : std::nullopt;
-    const std::string gpart_text = gpart_json ? py_str(*gpart_json) : "None";
-    const json* parts_json = member(st, "parts");
-    std::set<std::string> parts;
-    if (parts_json) {
-      if (!parts_json->is_array()) return fail("parts is not a list of part ids");
-      for (const json& p : *parts_json) {
-        if (!p.is_string()) return fail("parts is not a list of part ids");
-        parts.insert(p.get<std::string>());
-      }
-    }
-    const std::string action = (act && act->is_string()) ? act->get<std::string>() : std::string();
-    const bool is_pick = act && act->is_string() && action == "pick";
-    const bool is_place = act && act->is_string() && action == "place";
+    const std::string& gpart = st.grip.part;
+    const JawAxis axis = st.grip.axis;
+    const std::set<std::string> parts(st.parts.begin(), st.parts.end());
 
-    if (is_pick && member(st, "feeder")) {
+    if (st.action == PlanAction::kPick && st.feeder) {
       ++result.picks;
-      const json& fname_json = *member(st, "feeder");
-      const json* feeders = cell ? member(*cell, "feeders") : nullptr;
-      const json* feeder = nullptr;
-      if (feeders && feeders->is_array())
-        for (const json& f : *feeders) {
-          const json* n = member(f, "name");
-          if (n && *n == fname_json) feeder = &f;  // the last of that name, as a dict would keep
-        }
-      if (!feeder) return fail("unknown feeder " + py_repr(fname_json));
-      const std::string fname = py_str(fname_json);
+      const std::string& fname = *st.feeder;
+      const PlanFeeder* feeder = nullptr;
+      for (const PlanFeeder& f : plan.feeders)
+        if (f.name == fname) feeder = &f;  // the last of that name, as a dict would keep
+      if (!feeder) return fail("unknown feeder " + py_repr(fname));
       const int taken = ++fed[fname];
-      const json* count = member(*feeder, "count");
-      if (count && !count->is_null()) {
-        if (!count->is_number()) return fail("feeder " + fname + " has a count that is not a number");
-        if (static_cast<double>(taken) > count->get<double>()) return fail("feeder " + fname + " is empty");
-      }
+      if (feeder->count && taken > *feeder->count) return fail("feeder " + fname + " is empty");
       const std::string pid = fname + "/" + std::to_string(taken);
       if (held.count(gripper)) return fail("gripper " + gripper + " already holds parts");
       if (parts != std::set<std::string>{pid} || gpart != pid)
         return fail("a feeder pick takes part " + pid + ", the plan says " + py_list(parts));
-      const json* fpart = member(*feeder, "part");
-      if (!fpart || !fpart->is_string()) return fail("feeder " + fname + " names no part");
-      const duplo::PartShape* shape = catalogue_.find(fpart->get<std::string>());
-      if (shape == nullptr) return fail("feeder part " + fpart->get<std::string>() + " unknown to this checker");
+      const duplo::PartShape* shape = catalogue_.find(feeder->part);
+      if (shape == nullptr) return fail("feeder part " + feeder->part + " unknown to this checker");
       if (!shape->canonical.empty() && shape->canonical != shape->file)
         if (const duplo::PartShape* canon = catalogue_.find(shape->canonical)) shape = canon;
-      const json* fcolour = member(*feeder, "color");
-      if (!fcolour || !fcolour->is_number_integer()) return fail("feeder " + fname + " has no integer color");
       int p = part_index(pid);
       if (p < 0) {
         p = static_cast<int>(parts_.size());
@@ -570,7 +455,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       PartState& s = parts_[static_cast<std::size_t>(p)];
       s.id = pid;
       s.canonical = shape->canonical.empty() ? shape->file : shape->canonical;
-      s.colour = fcolour->get<int>();
+      s.colour = feeder->colour;
       s.sx = shape->studs_x;
       s.sz = shape->studs_z;
       s.h = shape->height_levels;
@@ -578,12 +463,12 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       // A fresh part in the jaws, in its own frame: only its shape matters.
       held[gripper] = Held{p, {p}, {Box{0, 0, 0, s.sx, s.sz, s.h}}};
       moved.insert(pid);
-    } else if (is_pick) {
+    } else if (st.action == PlanAction::kPick) {
       ++result.picks;
       if (held.count(gripper)) return fail("gripper " + gripper + " already holds parts");
-      const int gp = gpart ? part_index(*gpart) : -1;
+      const int gp = part_index(gpart);
       if (gp < 0 || !parts_[static_cast<std::size_t>(gp)].standing)
-        return fail("grip part " + gpart_text + " is not standing");
+        return fail("grip part " + gpart + " is not standing");
       // What comes up: the component of the gripped part once its lower connections are cut.
       std::vector<char> in_comp(parts_.size(), 0);
       std::vector<int> comp{gp};
@@ -604,7 +489,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       for (const std::string& id : comp_ids) {  // in id order
         const int a = part_index(id);
         if (a != gp && on_plate_studs(parts_[static_cast<std::size_t>(a)].box))
-          return fail("lifting " + *gpart + " would tear part " + id + " off the base plate");
+          return fail("lifting " + gpart + " would tear part " + id + " off the base plate");
       }
       if (parts != comp_ids) return fail("pick lifts " + py_list(comp_ids) + " but the plan says " + py_list(parts));
       if (options_.single_grasp && comp.size() != 1)
@@ -615,7 +500,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       if (const int blk = part_above(lifted, in_comp); blk >= 0)
         return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the lifted parts");
       if (auto why = fingers_blocked(parts_[static_cast<std::size_t>(gp)].box, axis, where_rank()))
-        return fail("pick " + *gpart + ": " + *why);
+        return fail("pick " + gpart + ": " + *why);
       std::vector<char> rest = standing_mask();
       for (int a : comp) rest[static_cast<std::size_t>(a)] = 0;
       if (auto loose = unsupported(rest); !loose.empty())
@@ -630,7 +515,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
         moved.insert(id);
       }
       held[gripper] = std::move(h);
-    } else if (is_place) {
+    } else {  // a place
       ++result.places;
       const auto hit = held.find(gripper);
       if (hit == held.end()) return fail("gripper " + gripper + " holds nothing");
@@ -639,16 +524,14 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       for (int a : h.parts) comp_ids.insert(parts_[static_cast<std::size_t>(a)].id);
       if (parts != comp_ids) return fail("place of " + py_list(parts) + " but the gripper holds " + py_list(comp_ids));
       const std::string& hpart = parts_[static_cast<std::size_t>(h.grip_part)].id;
-      if (gpart != hpart) return fail("grip part " + gpart_text + " differs from the picked " + hpart);
-      const json* poses = member(st, "poses");
-      if (poses && !poses->is_object()) return fail("poses is not an object");
+      if (gpart != hpart) return fail("grip part " + gpart + " differs from the picked " + hpart);
       std::vector<Box> fresh;
       for (int a : h.parts) {  // sorted by id
         const PartState& s = parts_[static_cast<std::size_t>(a)];
-        const json* pose = poses ? member(*poses, s.id.c_str()) : nullptr;
-        if (!pose) return fail("no pose for part " + s.id);
+        const auto pose = st.poses.find(s.id);
+        if (pose == st.poses.end()) return fail("no pose for part " + s.id);
         std::string why;
-        const auto box = pose_box(s, *pose, why);
+        const auto box = pose_box(s, pose->second, why);
         if (!box) return fail("part " + s.id + ": bad pose (" + why + ")");
         fresh.push_back(*box);
       }
@@ -703,8 +586,6 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
       if (auto loose = unsupported(standing_mask()); !loose.empty())
         return fail("parts " + py_list(loose) + " stand unconnected to the plate");
       held.erase(hit);
-    } else {
-      return fail("unknown action " + (act ? py_repr(*act) : std::string("None")));
     }
   }
 
@@ -744,31 +625,26 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const json& plan, 
 
 }  // namespace
 
-CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
                        const duplo::PartCatalogue& catalogue, const CheckOptions& options) {
   CheckResult result;
-  try {
-    Replay replay(scene, catalogue, options);
-    if (auto failure = replay.run(goal, plan, result)) {
-      result.valid = false;
-      result.step = failure->step;
-      result.message = std::move(failure->message);
-      return result;
-    }
-    result.valid = true;
-    result.step = 0;
-    std::ostringstream out;
-    out << "VALID steps=" << result.steps << " picks=" << result.picks << " places=" << result.places
-        << " moved=" << result.moved;
-    result.message = out.str();
-  } catch (const std::exception& e) {  // a safety net: malformed input must not escape as an exception
+  Replay replay(scene, catalogue, options);
+  if (auto failure = replay.run(goal, plan, result)) {
     result.valid = false;
-    result.message = std::string("malformed plan: ") + e.what();
+    result.step = failure->step;
+    result.message = std::move(failure->message);
+    return result;
   }
+  result.valid = true;
+  result.step = 0;
+  std::ostringstream out;
+  out << "VALID steps=" << result.steps << " picks=" << result.picks << " places=" << result.places
+      << " moved=" << result.moved;
+  result.message = out.str();
   return result;
 }
 
-void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
                                  const duplo::PartCatalogue& catalogue, const std::string& file,
                                  const CheckOptions& options) {
   const CheckResult check = check_plan(goal, scene, plan, catalogue, options);

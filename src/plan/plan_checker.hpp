@@ -1,7 +1,8 @@
 #pragma once
-// The project's own plan checker: replays a fabplan.plan/1 file on a world model
-// of stud cells built from the goal and scene layouts, and reports the first rule
-// of plan-format.md ("What makes a plan valid") that a step breaks.
+// The project's own plan checker: replays a plan (the typed document that
+// plan/plan_reader.hpp reads, which has already checked every field's type) on a
+// world model of stud cells built from the goal and scene layouts, and reports
+// the first rule of plan-format.md ("What makes a plan valid") that a step breaks.
 //
 // Written independently of the planner's skills on purpose: it is the second,
 // simpler implementation of the same rules, so a bug in the fast search code
@@ -9,10 +10,9 @@
 
 #include <string>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
+#include "plan/plan_document.hpp"
 
 namespace fabplan::plan {
 
@@ -32,13 +32,13 @@ struct CheckResult {
 
 // `goal` must be mapped onto the scene's plate (make_goal_layout). Parts taken
 // from feeders are looked up in `catalogue` by the feeder's part name.
-[[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+[[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
                                      const duplo::PartCatalogue& catalogue, const CheckOptions& options = {});
 
 // A plan the program is about to write to `file` must pass the checker: one that does not is a
 // bug of the program, not bad input, so this throws std::logic_error naming the file and the
 // broken rule (the command line's exit 30) and nothing is written.
-void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const nlohmann::json& plan,
+void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
                                  const duplo::PartCatalogue& catalogue, const std::string& file,
                                  const CheckOptions& options = {});
 

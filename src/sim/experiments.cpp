@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -160,8 +159,8 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
     ++sum.runs;
     sum.peak_memory_bytes = std::max(sum.peak_memory_bytes, r.peak_memory_bytes);
     if (run.plan.status == duplo::PlanStatus::kSolved) {
-      const nlohmann::json plan =
-          plan_to_json(*run.problem, run.plan, PlanFileInfo{e.model, std::nullopt, text, 0, {}});
+      const plan::PlanDocument plan =
+          make_plan_document(*run.problem, run.plan, PlanFileInfo{e.model, std::nullopt, text, 0, {}});
       CheckOptions check;
       check.single_grasp = !e.multi_grasp;
       const CheckResult verdict = check_plan(goal, scene, plan, catalogue(), check);
@@ -237,7 +236,8 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
                        run.plan.stats.expanded,
                        times[kScaleRepeats / 2]};
       if (run.plan.status == duplo::PlanStatus::kSolved) {
-        const nlohmann::json plan_file = plan_to_json(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0, {}});
+        const plan::PlanDocument plan_file =
+            make_plan_document(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0, {}});
         CheckOptions check;
         check.single_grasp = true;
         const CheckResult verdict = check_plan(goal, plate_only, plan_file, catalogue(), check);

@@ -7,7 +7,6 @@
 #include "core/input_error.hpp"
 #include "duplo/tool_poses.hpp"
 #include "plan/plan_checker.hpp"
-#include "plan/plan_writer.hpp"
 
 namespace fabplan::sim {
 
@@ -109,7 +108,7 @@ Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name
   // A plan that breaks a rule of plan-format.md on its scene (a part lifted twice, a brick
   // set down in the air) is bad input: its motions would mean nothing. The goal plays no part
   // in these rules, so an empty one is checked against.
-  const CheckResult check = check_plan(duplo::Layout{}, scene, plan::write_plan(plan), catalogue);
+  const CheckResult check = check_plan(duplo::Layout{}, scene, plan, catalogue);
   if (!check.valid) throw InputError(name, 0, "the plan breaks a rule of the plan format: " + check.message);
   Simulation sim;
   const Eigen::Isometry3d plate = duplo::plate_frame_pose(scene.plate.position, scene.plate.matrix);

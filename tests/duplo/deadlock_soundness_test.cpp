@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
@@ -108,10 +107,11 @@ Verdicts solve_both_ways(const Layout& goal, const Layout& scene, bool set_aside
   // Every plan found is checked by the project's own replay checker.
   for (const PlanRun* run : {&with, &fast}) {
     if (run->plan.status != PlanStatus::kSolved) continue;
-    const auto json = sim::plan_to_json(*run->problem, run->plan, sim::PlanFileInfo{"goal", "scene", {}, 0, {}});
+    const plan::PlanDocument document =
+        sim::make_plan_document(*run->problem, run->plan, sim::PlanFileInfo{"goal", "scene", {}, 0, {}});
     plan::CheckOptions check;
     check.single_grasp = true;
-    const plan::CheckResult r = plan::check_plan(goal, scene, json, testing::test_catalogue(), check);
+    const plan::CheckResult r = plan::check_plan(goal, scene, document, testing::test_catalogue(), check);
     EXPECT_TRUE(r.valid) << r.message;
   }
   // Without prediction, and without the up-front feasibility check either: the

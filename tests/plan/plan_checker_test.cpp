@@ -14,6 +14,7 @@
 
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
+#include "plan/plan_reader.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::plan {
@@ -168,8 +169,12 @@ void dump_case(const Layout& goal, const Layout& scene, const json& plan, const 
                                         << (r.valid ? "" : "INVALID: ") << r.message << "\n";
 }
 
+// The cases are written as plan files, read by the one reader (which checks their shape,
+// tests/plan/plan_reader_test.cpp) and then checked against the rules.
+PlanDocument read(const json& plan) { return read_plan(plan, "plan.json"); }
+
 CheckResult check(const Layout& goal, const Layout& scene, const json& plan, const CheckOptions& options = {}) {
-  const CheckResult r = check_plan(goal, scene, plan, test_catalogue(), options);
+  const CheckResult r = check_plan(goal, scene, read(plan), test_catalogue(), options);
   dump_case(goal, scene, plan, options, r);
   return r;
 }
@@ -233,14 +238,10 @@ TEST_F(TwoBricks, StatusAndSchema) {
   p["status"] = "no_plan";
   p["reason"] = "search exhausted";
   expect_invalid(check(goal, scene, p), 0, "status no_plan: search exhausted");
-  p = plan;
-  p["schema"] = "fabplan.plan/0";
-  expect_invalid(check(goal, scene, p), 0, "schema is not fabplan.plan/1");
-}
-
-TEST_F(TwoBricks, UnknownAction) {
-  plan["steps"][2]["action"] = "push";
-  expect_invalid(check(goal, scene, plan), 3, "step 3: unknown action 'push'");
+  // A file with another schema does not read; a document built in memory may still say one.
+  PlanDocument doc = read(plan);
+  doc.schema = "fabplan.plan/0";
+  expect_invalid(check_plan(goal, scene, doc, test_catalogue()), 0, "schema is not fabplan.plan/1");
 }
 
 TEST_F(TwoBricks, PickOfANonStandingPart) {
@@ -293,39 +294,17 @@ TEST_F(TwoBricks, BadPoseOffGridAndBelowThePlate) {
   expect_invalid(check(goal, scene, p), 2, "step 2: part 2: bad pose (below the plate)");
 }
 
-TEST_F(TwoBricks, MalformedFieldsGiveMessagesNotExceptions) {
+// Well-formed fields that break a rule (the malformed ones are the reader's, plan_reader_test.cpp).
+TEST_F(TwoBricks, WellFormedFieldsThatBreakARule) {
   json p = plan;
-  p["steps"][1]["poses"]["2"].erase("position");
-  expect_invalid(check(goal, scene, p), 2, "step 2: part 2: bad pose (position is not a list of 3 numbers)");
-  p = plan;
-  p["steps"][1]["poses"]["2"]["matrix"] = "identity";
-  expect_invalid(check(goal, scene, p), 2, "step 2: part 2: bad pose (matrix is not a list of 9 numbers)");
-  p = plan;
-  p["steps"][1].erase("poses");
+  p["steps"][1]["poses"] = json::object();
   expect_invalid(check(goal, scene, p), 2, "step 2: no pose for part 2");
-  p = plan;
-  p["steps"][0]["parts"] = 7;
-  expect_invalid(check(goal, scene, p), 1, "step 1: parts is not a list of part ids");
   p = plan;
   p["steps"][0]["manipulators"] = json::array({"robot1"});
   expect_invalid(check(goal, scene, p), 1, "step 1: expected one gripper among ['robot1']");
   p = plan;
-  p["steps"][0]["grip"] = 3;
-  expect_invalid(check(goal, scene, p), 1, "step 1: grip is not an object");
-  p = plan;
-  p["steps"][0]["grip"].erase("axis");
-  expect_invalid(check(goal, scene, p), 1, "step 1: pick 2: unknown grip axis None");
-  p = plan;
-  p["steps"] = "none";
-  expect_invalid(check(goal, scene, p), 0, "steps is not a list");
-  p = plan;
-  p["cell"] = nullptr;
+  p["cell"]["manipulators"].erase(1);
   expect_invalid(check(goal, scene, p), 0, "cell lists no gripper");
-  p = plan;
-  p["steps"][0] = 5;
-  expect_invalid(check(goal, scene, p), 1, "step 1: the step is not an object");
-  expect_invalid(check(goal, scene, json::array()), 0, "the plan is not a JSON object");
-  expect_invalid(check(goal, scene, json()), 0, "the plan is not a JSON object");
 }
 
 // A tower of 2x2s on the plate: 2 on the plate, 3 on 2, 4 on 3.
@@ -533,12 +512,12 @@ TEST_F(Feeders, WrongIdentityAndUnknownFeeder) {
 // the program's bug (exit 30), named with the file and the broken rule. Here the feeder picks
 // taken in another order than their ids say, as simulate --plan-out wrote them before 17.1.
 TEST_F(Feeders, APlanToWriteThatBreaksARuleIsAnInternalError) {
-  EXPECT_NO_THROW(require_valid_plan_to_write(goal, scene, plan, test_catalogue(), "q.json"));
+  EXPECT_NO_THROW(require_valid_plan_to_write(goal, scene, read(plan), test_catalogue(), "q.json"));
   json swapped = plan;
   std::swap(swapped["steps"][0], swapped["steps"][2]);
   std::swap(swapped["steps"][1], swapped["steps"][3]);
   try {
-    require_valid_plan_to_write(goal, scene, swapped, test_catalogue(), "q.json");
+    require_valid_plan_to_write(goal, scene, read(swapped), test_catalogue(), "q.json");
     ADD_FAILURE() << "no error";
   } catch (const std::logic_error& e) {
     EXPECT_STREQ(e.what(),
@@ -569,12 +548,12 @@ TEST(Diamond, HandWrittenPlanIsValid) {
   add_place(plan, "10", "z", {{"10", at(40, -96, 0)}});
   add_pick(plan, "11", "x", {"11"});  // green
   add_place(plan, "11", "x", {{"11", at(0, -144, 0)}});
-  const auto r = check_plan(goal, scene, plan, catalogue);
+  const auto r = check_plan(goal, scene, read(plan), catalogue);
   EXPECT_TRUE(r.valid) << r.message;
   EXPECT_EQ(r.message, "VALID steps=8 picks=4 places=4 moved=4");
 
   plan["steps"][5]["grip"]["axis"] = "x";
-  const auto blocked = check_plan(goal, scene, plan, catalogue);
+  const auto blocked = check_plan(goal, scene, read(plan), catalogue);
   EXPECT_EQ(blocked.step, 6);
   EXPECT_EQ(blocked.message, "step 6: place 10: finger strip blocked by part 9");
 }

@@ -124,6 +124,7 @@ TEST(PlanReader, EveryMalformedFieldIsNamed) {
       {"/reason", "[]", "reason: must be a string, not []"},
       {"/config", "false", "config: must be a string, not false"},
       {"/cell", "[]", "cell: must be an object, not []"},
+      {"/cell", "null", "cell: must be an object, not null"},
       {"/cell/manipulators", "{}", "cell.manipulators: must be a list, not {}"},
       {"/cell/manipulators/0/name", "1", "cell.manipulators[0].name: must be a string, not 1"},
       {"/cell/manipulators/1/kind", "\"arm\"",
@@ -137,6 +138,8 @@ TEST(PlanReader, EveryMalformedFieldIsNamed) {
       {"/parts/0/color", "1.5", "parts[0].color: must be an LDraw colour code, not 1.5"},
       {"/parts/0/goal_line", "\"12\"", "parts[0].goal_line: must be a line number or null, not \"12\""},
       {"/steps", "{}", "steps: must be a list, not {}"},
+      {"/steps", "\"none\"", "steps: must be a list, not \"none\""},
+      {"/steps/0", "5", "steps[0]: must be an object, not 5"},
       {"/steps/4/index", "\"5\"", "steps[4].index: must be a step number, not \"5\""},
       {"/steps/4/index", "0", "steps[4].index: must be a step number, not 0"},
       {"/steps/2/action", "\"drop\"", "steps[2].action: must be \"pick\" or \"place\", not \"drop\""},
@@ -147,6 +150,7 @@ TEST(PlanReader, EveryMalformedFieldIsNamed) {
       {"/steps/1/grip/axis", "\"y\"", "steps[1].grip.axis: must be \"x\" or \"z\", not \"y\""},
       {"/steps/0/feeder", "1", "steps[0].feeder: must be a string, not 1"},
       {"/steps/0/parts", "[]", "steps[0].parts: must name at least the gripped part"},
+      {"/steps/0/parts", "7", "steps[0].parts: must be a list of strings, not 7"},
       {"/steps/0/parts/0", "null", "steps[0].parts: must be a string, not null"},
       {"/steps/1/target", "\"aside\"", "steps[1].target: must be \"goal\" or \"intermediate\", not \"aside\""},
       {"/steps/1/poses", "[]", "steps[1].poses: must be an object, not []"},
@@ -170,6 +174,10 @@ TEST(PlanReader, EveryMalformedFieldIsNamed) {
   const std::vector<std::pair<std::string, std::string>> missing = {
       {"/goal_file", "goal_file: missing"},
       {"/steps/1/grip", "steps[1].grip: missing"},
+      {"/steps/0/grip/axis", "steps[0].grip.axis: missing"},
+      {"/steps/1/poses", "steps[1].poses: missing"},
+      {"/steps/1/poses/" + pointer_token(place_part) + "/position",
+       "steps[1].poses." + place_part + ".position: missing"},
       {"/steps/1/target", "steps[1].target: missing"},
       {"/steps/1/poses/" + pointer_token(place_part) + "/matrix", "steps[1].poses." + place_part + ".matrix: missing"},
   };
@@ -191,6 +199,25 @@ TEST(PlanReader, EveryMalformedFieldIsNamed) {
     static_cast<void>(read_plan(broken, "broken.json"));
   } catch (const InputError& e) {
     EXPECT_EQ(e.reason(), "steps[1].poses." + place_part + ".position: must be a list of 3 numbers, not [1,2]");
+  }
+  broken = plan;
+  broken["steps"][1]["poses"][place_part]["matrix"] = "identity";
+  try {
+    static_cast<void>(read_plan(broken, "broken.json"));
+    ADD_FAILURE() << "a matrix \"identity\" read without an error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "steps[1].poses." + place_part + ".matrix: must be a list of 9 numbers, not \"identity\"");
+  }
+  // Not a plan at all.
+  for (const auto& [doc, message] :
+       std::vector<std::pair<json, std::string>>{{json::array(), "the file: must hold a JSON object, not array"},
+                                                 {json(), "the file: must hold a JSON object, not null"}}) {
+    try {
+      static_cast<void>(read_plan(doc, "broken.json"));
+      ADD_FAILURE() << doc << " read without an error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.reason(), message);
+    }
   }
 }
 

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include "duplo/duplo_plan.hpp"
 #include "duplo/grip_rules.hpp"
 #include "plan/plan_checker.hpp"
@@ -59,7 +57,8 @@ Outcome plan_case(const Case& c, const std::string& config, bool multi) {
   const auto run = duplo::plan_duplo(c.goal, c.scene, *search::find_config(config), search::SearchLimits{}, options);
   Outcome o;
   o.plan = run.plan;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
+  const plan::PlanDocument plan =
+      make_plan_document(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   CheckOptions strict;
   strict.single_grasp = true;
   o.single = check_plan(c.goal, c.scene, plan, catalogue(), strict);
@@ -143,7 +142,8 @@ TEST(MultiGrasp, WithoutBottomUpTheDiamondIsBuiltAsideAndMovedWhole) {
   config.bottom_up = false;
   const auto run = duplo::plan_duplo(c.goal, c.scene, config, search::SearchLimits{}, options);
   ASSERT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
+  const plan::PlanDocument plan =
+      make_plan_document(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   const CheckResult r = check_plan(c.goal, c.scene, plan, catalogue(), CheckOptions{});
   EXPECT_TRUE(r.valid) << r.message;
   std::size_t most = 0;

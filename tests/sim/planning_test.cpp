@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include "duplo/duplo_plan.hpp"
 #include "duplo/scatter.hpp"
 #include "plan/plan_checker.hpp"
@@ -43,7 +41,8 @@ Model load(const std::string& name) {
 CheckResult plan_and_check(const Model& m, const std::string& config, duplo::DuploPlan* out = nullptr) {
   const auto run = duplo::plan_duplo(m.goal, m.scene, *search::find_config(config), search::SearchLimits{});
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
-  const nlohmann::json plan = plan_to_json(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
+  const plan::PlanDocument plan =
+      make_plan_document(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   CheckOptions options;
   options.single_grasp = true;
   if (out) *out = run.plan;
