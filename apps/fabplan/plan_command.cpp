@@ -157,13 +157,13 @@ int run_plan(PlanArgs& a) {
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty() || !a.view_path.empty()) {
     const plan::PlanDocument document = sim::make_plan_document(*run.problem, plan, info);
-    const nlohmann::json plan_json = plan::write_plan(document);
     if (plan.status == duplo::PlanStatus::kSolved) {
       plan::CheckOptions check;
       check.single_grasp = !options.multi_grasp;
-      plan::require_valid_plan_to_write(in.goal, in.scene, plan_json, in.catalogue,
+      plan::require_valid_plan_to_write(in.goal, in.scene, document, in.catalogue,
                                         a.json_path.empty() ? a.view_path : a.json_path, check);
     }
+    const nlohmann::json plan_json = plan::write_plan(document);
     if (!a.json_path.empty()) {
       write_text_file(a.json_path, plan_json.dump(1) + "\n");
       if (a.json_path != "-") text << "Plan file: " << a.json_path << "\n";
