@@ -1,15 +1,12 @@
 #include "core/manipulator.hpp"
 
+#include "core/enum_names.hpp"
+
 namespace fabplan {
 
-const char* to_string(ManipulatorKind kind) {
-  switch (kind) {
-    case ManipulatorKind::kRobot:
-      return "robot";
-    case ManipulatorKind::kGripper:
-      return "gripper";
-  }
-  return "?";
-}
+constexpr std::array kManipulatorKindNames{"robot", "gripper"};
+static_assert(names_cover(kManipulatorKindNames, ManipulatorKind::kGripper));
+
+const char* to_string(ManipulatorKind kind) { return enum_name(kind, kManipulatorKindNames); }
 
 }  // namespace fabplan

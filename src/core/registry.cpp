@@ -2,23 +2,14 @@
 
 #include <stdexcept>
 
+#include "core/enum_names.hpp"
+
 namespace fabplan {
 
-const char* to_string(ModuleRole role) {
-  switch (role) {
-    case ModuleRole::kAnalyzer:
-      return "analyzer";
-    case ModuleRole::kSkill:
-      return "skill";
-    case ModuleRole::kManipulator:
-      return "manipulator";
-    case ModuleRole::kFilter:
-      return "filter";
-    case ModuleRole::kWorldModel:
-      return "world model";
-  }
-  return "?";
-}
+constexpr std::array kModuleRoleNames{"analyzer", "skill", "manipulator", "filter", "world model"};
+static_assert(names_cover(kModuleRoleNames, ModuleRole::kWorldModel));
+
+const char* to_string(ModuleRole role) { return enum_name(role, kModuleRoleNames); }
 
 void Registry::add(DomainInfo domain) {
   if (find(domain.name)) throw std::invalid_argument("domain " + domain.name + " is registered twice");

@@ -6,18 +6,6 @@
 
 namespace fabplan::duplo {
 
-const char* to_string(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kSolved:
-      return "solved";
-    case PlanStatus::kNoPlan:
-      return "no_plan";
-    case PlanStatus::kLimitReached:
-      return "limit_reached";
-  }
-  return "?";
-}
-
 DuploStep describe_step(DuploProblem& problem, const search::PlanStep& s, int index) {
   const DuploParts& parts = problem.parts();
   DuploWorld& world = *problem.context().world;
@@ -59,17 +47,15 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
   const search::SearchResult result = search::best_first_search(problem.problem(), config, limits);
   plan.stats = result.stats;
   plan.search_ms = result.stats.search_ms;
+  plan.status = result.status;
   switch (result.status) {
     case search::SearchStatus::kSolved:
-      plan.status = PlanStatus::kSolved;
       break;
     case search::SearchStatus::kNoPlan:
-      plan.status = PlanStatus::kNoPlan;
       plan.reason = "the search explored every reachable situation (" + std::to_string(result.stats.expanded) +
                     " expanded) without reaching the goal";
       break;
     case search::SearchStatus::kLimitReached:
-      plan.status = PlanStatus::kLimitReached;
       plan.reason = std::string("stopped at the ") + search::to_string(result.stop) + " limit after " +
                     std::to_string(result.stats.expanded) + " situations expanded; best cost estimate reached " +
                     std::to_string(result.stats.best_estimate) + " of " +

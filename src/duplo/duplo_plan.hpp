@@ -10,8 +10,9 @@
 
 namespace fabplan::duplo {
 
-enum class PlanStatus { kSolved, kNoPlan, kLimitReached };
-[[nodiscard]] const char* to_string(PlanStatus status);
+// A DUPLO plan's outcome is the search's (solved, no plan, a limit reached).
+using PlanStatus = search::SearchStatus;
+using search::to_string;
 
 struct DuploStep {
   int index = 0;  // 1-based

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/enum_names.hpp"
 #include "duplo/scatter.hpp"
 
 namespace fabplan::duplo {
@@ -100,19 +101,10 @@ void random_stable(int n, std::uint64_t seed, std::vector<Placed>& out) {
 
 }  // namespace
 
-const char* to_string(StructureKind kind) {
-  switch (kind) {
-    case StructureKind::kWalls:
-      return "walls";
-    case StructureKind::kTowers:
-      return "towers";
-    case StructureKind::kPyramids:
-      return "pyramids";
-    case StructureKind::kRandom:
-      return "random";
-  }
-  return "?";
-}
+constexpr std::array kStructureKindNames{"walls", "towers", "pyramids", "random"};
+static_assert(names_cover(kStructureKindNames, StructureKind::kRandom));
+
+const char* to_string(StructureKind kind) { return enum_name(kind, kStructureKindNames); }
 
 const std::vector<StructureKind>& all_structure_kinds() {
   static const std::vector<StructureKind> kinds = {StructureKind::kWalls, StructureKind::kTowers,

@@ -6,23 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/enum_names.hpp"
 #include "core/input_error.hpp"
 
 namespace fabplan::plan {
 
-const char* to_string(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kSolved:
-      return "solved";
-    case PlanStatus::kNoPlan:
-      return "no_plan";
-    case PlanStatus::kLimitReached:
-      return "limit_reached";
-    case PlanStatus::kInvalidInput:
-      return "invalid_input";
-  }
-  return "?";
-}
+constexpr std::array kPlanStatusNames{"solved", "no_plan", "limit_reached", "invalid_input"};
+static_assert(names_cover(kPlanStatusNames, PlanStatus::kInvalidInput));
+
+const char* to_string(PlanStatus status) { return enum_name(status, kPlanStatusNames); }
 
 const char* to_string(PlanAction action) { return action == PlanAction::kPick ? "pick" : "place"; }
 const char* to_string(JawAxis axis) { return axis == JawAxis::kX ? "x" : "z"; }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "search/block_vector.hpp"
 #include "search/cost_model.hpp"
 #include "search/situation_index.hpp"
@@ -124,17 +125,10 @@ std::vector<PlanStep> path_to(NodeIndex last, const Situation& goal, const Block
 
 }  // namespace
 
-const char* to_string(SearchStatus status) {
-  switch (status) {
-    case SearchStatus::kSolved:
-      return "solved";
-    case SearchStatus::kNoPlan:
-      return "no_plan";
-    case SearchStatus::kLimitReached:
-      return "limit_reached";
-  }
-  return "?";
-}
+constexpr std::array kSearchStatusNames{"solved", "no_plan", "limit_reached"};
+static_assert(names_cover(kSearchStatusNames, SearchStatus::kLimitReached));
+
+const char* to_string(SearchStatus status) { return enum_name(status, kSearchStatusNames); }
 
 SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& config, const SearchLimits& limits) {
   const auto start = Clock::now();

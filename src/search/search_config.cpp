@@ -1,5 +1,6 @@
 #include "search/search_config.hpp"
 
+#include "core/enum_names.hpp"
 #include "search/limits.hpp"
 #include "search/statistics.hpp"
 
@@ -26,19 +27,10 @@ const SearchConfig* find_config(const std::string& name) {
   return nullptr;
 }
 
-const char* to_string(StopReason reason) {
-  switch (reason) {
-    case StopReason::kNone:
-      return "none";
-    case StopReason::kMaxStates:
-      return "max-states";
-    case StopReason::kTimeLimit:
-      return "time-limit";
-    case StopReason::kMemoryLimit:
-      return "max-memory";
-  }
-  return "?";
-}
+constexpr std::array kStopReasonNames{"none", "max-states", "time-limit", "max-memory"};
+static_assert(names_cover(kStopReasonNames, StopReason::kMemoryLimit));
+
+const char* to_string(StopReason reason) { return enum_name(reason, kStopReasonNames); }
 
 std::string to_text(const SearchStatistics& stats) {
   char buffer[256];
