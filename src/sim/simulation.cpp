@@ -11,7 +11,6 @@
 namespace fabplan::sim {
 
 using plan::check_plan;
-using plan::CheckOptions;
 using plan::CheckResult;
 
 namespace {
