@@ -20,6 +20,7 @@ namespace {
 using cell::CellDescription;
 using cell::default_cell_description;
 using cell::parse_cell;
+using fixtures::a_pick_long_before_its_place;
 using fixtures::append_pair;
 using fixtures::box_at;
 using fixtures::pairs_across_the_middle;
@@ -324,15 +325,7 @@ TEST(Execution, TheParallelScheduleIsTheSameRunAfterRun) {
 // never waits aside holding the brick, and the steps of the pairs still come in order.
 TEST(Execution, APickWhosePlaceComesLaterIsDeferredWhereItCommutes) {
   const CellDescription cell = default_cell_description(2);
-  std::vector<Job> jobs = pick_and_place({0.1, 0.15, 0.0096}, {0.1, 0.05, 0.0096});
-  Job held_place = jobs[1];
-  jobs.pop_back();
-  append_pair(jobs, {-0.12, -0.15, 0.0096}, {-0.12, -0.05, 0.0096});
-  append_pair(jobs, {-0.05, -0.15, 0.0096}, {-0.05, -0.05, 0.0096});
-  held_place.index = static_cast<int>(jobs.size()) + 1;
-  held_place.pick_job = 0;
-  jobs.push_back(held_place);
-  for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].robot = k == 0 || k + 1 == jobs.size() ? 1 : 0;
+  const std::vector<Job> jobs = a_pick_long_before_its_place();
   const Execution e = execute(cell, cell.plate, jobs);
   ASSERT_TRUE(e.issues.empty()) << e.issues.front().what;
   EXPECT_FALSE(e.waypoints[0].parks) << "robot 2 waited aside holding the brick";

@@ -57,6 +57,20 @@ std::vector<Job> pairs_from_both_sides(int count, Pick pick, Place place) {
 
 // Six pairs, picks on both sides, all placed in a row across the middle: the robots'
 // arms would cross if both went for the middle at once.
+// Robot 2 lifts a brick first and places it last; robot 1 does two pairs far from it between.
+inline std::vector<Job> a_pick_long_before_its_place() {
+  std::vector<Job> jobs = pick_and_place({0.1, 0.15, 0.0096}, {0.1, 0.05, 0.0096});
+  Job held_place = jobs[1];
+  jobs.pop_back();
+  append_pair(jobs, {-0.12, -0.15, 0.0096}, {-0.12, -0.05, 0.0096});
+  append_pair(jobs, {-0.05, -0.15, 0.0096}, {-0.05, -0.05, 0.0096});
+  held_place.index = static_cast<int>(jobs.size()) + 1;
+  held_place.pick_job = 0;
+  jobs.push_back(held_place);
+  for (std::size_t k = 0; k < jobs.size(); ++k) jobs[k].robot = k == 0 || k + 1 == jobs.size() ? 1 : 0;
+  return jobs;
+}
+
 inline std::vector<Job> pairs_across_the_middle() {
   return pairs_from_both_sides(
       6, [](int n, double side) { return Eigen::Vector3d(side * 0.15, -0.15 + 0.06 * n, 0.0096); },
