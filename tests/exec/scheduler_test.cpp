@@ -16,7 +16,6 @@ namespace {
 using cell::CellDescription;
 using cell::default_cell_description;
 using fixtures::a_pick_long_before_its_place;
-using fixtures::append_pair;
 using fixtures::pairs_across_the_middle;
 using fixtures::pick_and_place;
 
