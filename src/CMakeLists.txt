@@ -12,6 +12,10 @@ endfunction()
 
 fabplan_library(fabplan_core core)
 
+# io: reading and writing files safely (regular files only, size and depth caps, checked and whole writes).
+fabplan_library(fabplan_io io)
+target_link_libraries(fabplan_io PUBLIC fabplan_core nlohmann_json::nlohmann_json)
+
 fabplan_library(fabplan_search search)
 target_link_libraries(fabplan_search PUBLIC fabplan_core)
 
