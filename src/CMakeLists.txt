@@ -1,5 +1,6 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
 # core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
+# core <- io (safe file reading and writing) <- cell, duplo, plan, apps;
 # cell, robot <- exec (the execution engine) <- sim, apps; duplo <- plan <- view <- apps (docs/architecture.md).
 # plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
 # DUPLO rules on stud-grid layouts: so plan sits above duplo.
@@ -23,13 +24,13 @@ fabplan_library(fabplan_robot robot)
 target_link_libraries(fabplan_robot PUBLIC Eigen3::Eigen)
 
 fabplan_library(fabplan_cell cell)
-target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_core PRIVATE fabplan_io nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_exec exec)
 target_link_libraries(fabplan_exec PUBLIC fabplan_cell fabplan_robot PRIVATE Threads::Threads)
 
 fabplan_library(fabplan_duplo duplo)
-target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE Eigen3::Eigen)
+target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE fabplan_io Eigen3::Eigen)
 embed_text(fabplan_duplo duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
 embed_text(fabplan_duplo ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
 # The case-study models travel with the program: `fabplan plan` with no model plans @house.ldr.
@@ -39,7 +40,7 @@ embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/dup
 embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
 fabplan_library(fabplan_plan plan)
-target_link_libraries(fabplan_plan PUBLIC fabplan_duplo fabplan_core nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_plan PUBLIC fabplan_duplo fabplan_core nlohmann_json::nlohmann_json PRIVATE fabplan_io)
 
 fabplan_library(fabplan_sim sim)
 target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@ function(fabplan_test_suite name dir)
 endfunction()
 
 fabplan_test_suite(core_tests core fabplan_core)
+fabplan_test_suite(io_tests io fabplan_io)
 fabplan_test_suite(search_tests search fabplan_cell fabplan_search)
 fabplan_test_suite(cell_tests cell fabplan_cell)
 fabplan_test_suite(exec_tests exec fabplan_exec)

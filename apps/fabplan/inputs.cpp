@@ -3,27 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
 #include "duplo/builtin_models.hpp"
 #include "duplo/scatter.hpp"
+#include "io/file_read.hpp"
+#include "io/json_input.hpp"
 
 namespace fabplan::app {
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // "dir/house.ldr" -> "dir/house-scene.ldr" when that file exists.
 std::optional<std::string> sibling_scene(const std::string& goal) {
@@ -46,27 +36,14 @@ duplo::LdrawModel read_model(const std::string& path) {
   return duplo::read_ldraw_file(path);
 }
 
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the offset of the error; turn it into a line for the message.
-    std::ifstream again(path, std::ios::binary);
-    int line = 1;
-    std::size_t offset = 0;
-    for (char c; offset + 1 < e.byte && again.get(c); ++offset) line += c == '\n';
-    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
-  }
-}
+nlohmann::json read_json_file(const std::string& path) { return io::read_json_file(path); }
 
 Inputs load_inputs(const InputOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Inputs in;
   in.catalogue = duplo::PartCatalogue::builtin();
   if (options.parts_file) {
-    in.catalogue.merge(duplo::PartCatalogue::from_tsv(read_text(*options.parts_file), *options.parts_file));
+    in.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*options.parts_file), *options.parts_file));
   }
   in.goal_file = options.goal;
   const duplo::LdrawModel goal_model = read_model(options.goal);
@@ -136,7 +113,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   }
   PlanScene out;
   out.catalogue = duplo::PartCatalogue::builtin();
-  if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(read_text(*parts_file), *parts_file));
+  if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene =
         duplo::make_scene_layout(duplo::parse_ldraw(*plan.scene_ldraw, plan_path + " (scene_ldraw)"), out.catalogue);

@@ -1,12 +1,13 @@
 #include "cell/cell_file.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "io/file_read.hpp"
+#include "io/json_input.hpp"
 
 namespace fabplan::cell {
 namespace {
@@ -167,16 +168,6 @@ class NameSet {
   std::set<std::string> names_;
 };
 
-json parse_json(const std::string& text, const std::string& name) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    int line = 1;
-    for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) line += text[k] == '\n';
-    throw InputError(name, line, std::string("not valid JSON: ") + e.what());
-  }
-}
-
 void read_overrides(const Reader& r, const json& o, MotionSettings& motion) {
   if (!o.is_object()) r.fail("overrides", "must be an object");
   r.known_keys(o, "overrides", {"lin_speed", "lin_acceleration", "approach", "clearance"});
@@ -271,7 +262,7 @@ FeederSpec read_feeder(const Reader& r, const json& f, std::size_t k, const Eige
 }  // namespace
 
 CellDescription parse_cell(const std::string& text, const std::string& name) {
-  const json doc = parse_json(text, name);
+  const json doc = io::parse_json_text(text, name);
   const Reader r(name);
   if (!doc.is_object()) r.fail("the file", "must be a JSON object");
   r.known_keys(doc, "the file", {"schema", "robots", "feeders", "plate", "homes", "overrides"});
@@ -318,12 +309,6 @@ CellDescription default_cell_description(int robots) {
   return parse_cell(text + "]}", "the built-in cell");
 }
 
-CellDescription read_cell_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_cell(s.str(), path);
-}
+CellDescription read_cell_file(const std::string& path) { return parse_cell(io::read_input_file(path), path); }
 
 }  // namespace fabplan::cell

@@ -4,13 +4,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
+#include <unordered_map>
 
 #include "core/input_error.hpp"
 #include "duplo/catalogue.hpp"
 #include "duplo/ldraw_pose_math.hpp"
+#include "io/file_read.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -132,16 +132,56 @@ Type1 parse_type1(std::string_view text, const std::string& file, int line) {
   return out;
 }
 
+// True for lines the reader never needs again: blank lines, comments and meta commands (type 0),
+// and geometry (types 2-5). Everything else (type 1, and lines to report as unrecognised) is kept.
+bool is_ignored_line(std::string_view t) {
+  if (t.empty()) return true;
+  const bool known_type = t[0] == '0' || (t[0] >= '2' && t[0] <= '5');
+  return known_type && (t.size() == 1 || is_space(t[1]));
+}
+
+// "0 FILE name" -> name.
+std::optional<std::string_view> file_block_name(std::string_view line) {
+  std::string_view t = trim(line);
+  if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return std::nullopt;
+  t = trim(t.substr(1));
+  if (t.size() < 5 || lower(t.substr(0, 4)) != "file" || !is_space(t[4])) return std::nullopt;
+  return trim(t.substr(5));
+}
+
+bool is_nofile(std::string_view line) {
+  std::string_view t = trim(line);
+  if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return false;
+  return lower(trim(t.substr(1))) == "nofile";
+}
+
+// Calls visit(line_number, text) for each line, without its line break (\n or \r\n).
+template <typename Visit>
+void for_each_line(std::string_view text, Visit&& visit) {
+  int number = 0;
+  while (true) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    visit(++number, line);
+    if (end == std::string_view::npos) return;
+    text.remove_prefix(end + 1);
+  }
+}
+
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& path) : path_(path) { split_blocks(text); }
+  Reader(std::string_view text, const std::string& path, const LdrawReadOptions& options)
+      : path_(path), options_(options) {
+    split_blocks(text);
+  }
 
   LdrawModel read() {
     LdrawModel model;
     model.path = path_;
     if (!blocks_.empty()) {
-      std::vector<std::string> stack;
-      expand(0, Vec3{}, kIdentity, 16, "", 0, stack, model.parts);
+      on_stack_.assign(blocks_.size(), false);
+      expand(0, Vec3{}, kIdentity, 16, "", 0, model.parts);
     }
     return model;
   }
@@ -149,80 +189,68 @@ class Reader {
  private:
   void split_blocks(std::string_view text) {
     if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
-    std::vector<std::string_view> lines;
-    while (true) {
-      const std::size_t end = text.find('\n');
-      std::string_view line = text.substr(0, end);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      lines.push_back(line);
-      if (end == std::string_view::npos) break;
-      text.remove_prefix(end + 1);
-    }
-    const auto file_name = [](std::string_view line) -> std::optional<std::string_view> {
-      std::string_view t = trim(line);
-      if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return std::nullopt;
-      t = trim(t.substr(1));
-      if (t.size() < 5 || lower(t.substr(0, 4)) != "file" || !is_space(t[4])) return std::nullopt;
-      return trim(t.substr(5));
-    };
-    const auto is_nofile = [](std::string_view line) {
-      std::string_view t = trim(line);
-      if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return false;
-      return lower(trim(t.substr(1))) == "nofile";
-    };
-    const bool mpd =
-        std::any_of(lines.begin(), lines.end(), [&](std::string_view l) { return file_name(l).has_value(); });
+    bool mpd = false;
+    for_each_line(text, [&](int, std::string_view line) { mpd = mpd || file_block_name(line).has_value(); });
     if (!mpd) {
-      Block block;
-      block.name = path_;
-      for (std::size_t k = 0; k < lines.size(); ++k) {
-        const int n = static_cast<int>(k) + 1;
-        block.lines.push_back({n, n, lines[k]});
-      }
-      blocks_.push_back(std::move(block));
+      blocks_.push_back(Block{path_, {}});
+      for_each_line(text, [&](int n, std::string_view line) { keep(blocks_.back(), n, n, line); });
       return;
     }
-    Block* current = nullptr;
+    constexpr std::size_t kNone = static_cast<std::size_t>(-1);  // lines outside any block
+    std::size_t current = kNone;
     int start = 0;
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-      const int n = static_cast<int>(k) + 1;
-      if (auto name = file_name(lines[k])) {
+    for_each_line(text, [&](int n, std::string_view line) {
+      if (auto name = file_block_name(line)) {
+        current = blocks_.size();
         blocks_.push_back(Block{std::string(*name), {}});
-        current = &blocks_.back();
+        index_.try_emplace(submodel_key(*name), current);  // the first block of a name is the one used
         start = n;
-        continue;
+      } else if (is_nofile(line)) {
+        current = kNone;
+      } else if (current != kNone) {
+        keep(blocks_[current], n, n - start + 1, line);
       }
-      if (is_nofile(lines[k])) {
-        current = nullptr;
-        continue;
-      }
-      if (current != nullptr) current->lines.push_back({n, n - start + 1, lines[k]});
+    });
+  }
+
+  static void keep(Block& block, int file_line, int block_line, std::string_view line) {
+    if (!is_ignored_line(trim(line))) block.lines.push_back({file_line, block_line, line});
+  }
+
+  std::optional<std::size_t> find_block(std::string_view name) const {
+    const auto it = index_.find(submodel_key(name));
+    if (it == index_.end()) return std::nullopt;
+    return it->second;
+  }
+
+  // The expansion is counted as it goes, before memory is spent: a small file whose submodels
+  // use each other many times over would otherwise expand to billions of parts.
+  void count_expanded(int line) {
+    if (++expanded_ > options_.max_parts) {
+      throw InputError(path_, line,
+                       "the model expands to more than " + std::to_string(options_.max_parts) +
+                           " parts and submodel references (submodels used many times over); raise the cap with "
+                           "--max-parts N");
     }
   }
 
-  const Block* find_block(std::string_view name) const {
-    const std::string key = submodel_key(name);
-    for (const Block& block : blocks_) {
-      if (submodel_key(block.name) == key) return &block;
-    }
-    return nullptr;
+  [[noreturn]] void fail_cycle(std::size_t sub, int line) const {
+    std::string chain;
+    for (std::size_t k : stack_) chain += blocks_[k].name + " -> ";
+    throw InputError(path_, line, "submodel cycle: " + chain + blocks_[sub].name);
   }
 
   void expand(std::size_t block_index, const Vec3& position, const Mat3& matrix, int colour, const std::string& prefix,
-              int depth, std::vector<std::string>& stack, std::vector<LdrawPart>& out) {
+              int depth, std::vector<LdrawPart>& out) {
     const Block& block = blocks_[block_index];
-    stack.push_back(block.name);
+    on_stack_[block_index] = true;
+    stack_.push_back(block_index);
     for (const SourceLine& line : block.lines) {
       const std::string_view t = trim(line.text);
-      if (t.empty()) continue;
-      const char type = t[0];
-      if (t.size() > 1 && !is_space(t[1])) {
+      if (t[0] != '1' || (t.size() > 1 && !is_space(t[1]))) {
         throw InputError(path_, line.file_line, "unrecognised line (an LDraw line starts with its type 0-5)");
       }
-      if (type == '0' || (type >= '2' && type <= '5')) continue;  // comments, meta commands, geometry
-      if (type != '1') {
-        throw InputError(path_, line.file_line, "unrecognised line (an LDraw line starts with its type 0-5)");
-      }
+      count_expanded(line.file_line);
       const Type1 ref = parse_type1(t, path_, line.file_line);
       const int world_colour = ref.colour == 16 ? colour : ref.colour;
       Vec3 world_position = transform(matrix, ref.position, position);
@@ -231,19 +259,13 @@ class Reader {
       for (double& v : world_matrix) v = snap_matrix(v);
       const std::string id = prefix + std::to_string(line.block_line);
 
-      if (const Block* sub = find_block(ref.name)) {
-        const std::string key = submodel_key(sub->name);
-        if (std::any_of(stack.begin(), stack.end(), [&](const std::string& s) { return submodel_key(s) == key; })) {
-          std::string chain;
-          for (const std::string& s : stack) chain += s + " -> ";
-          throw InputError(path_, line.file_line, "submodel cycle: " + chain + sub->name);
-        }
+      if (const auto sub = find_block(ref.name)) {
+        if (on_stack_[*sub]) fail_cycle(*sub, line.file_line);
         if (depth + 1 > kMaxDepth) {
           throw InputError(path_, line.file_line,
                            "submodels nested deeper than " + std::to_string(kMaxDepth) + " levels");
         }
-        expand(static_cast<std::size_t>(sub - blocks_.data()), world_position, world_matrix, world_colour, id + "/",
-               depth + 1, stack, out);
+        expand(*sub, world_position, world_matrix, world_colour, id + "/", depth + 1, out);
         continue;
       }
       const std::string lowered = lower(ref.name);
@@ -261,11 +283,17 @@ class Reader {
       part.matrix = world_matrix;
       out.push_back(std::move(part));
     }
-    stack.pop_back();
+    stack_.pop_back();
+    on_stack_[block_index] = false;
   }
 
   std::string path_;
+  LdrawReadOptions options_;
   std::vector<Block> blocks_;  // the first is the main model
+  std::unordered_map<std::string, std::size_t> index_;  // submodel key -> block
+  std::vector<bool> on_stack_;                          // blocks being expanded (a cycle's test)
+  std::vector<std::size_t> stack_;                      // the same, in order (the cycle's message)
+  std::size_t expanded_ = 0;
 };
 
 std::string format_number(double v) {
@@ -281,17 +309,12 @@ std::string format_number(double v) {
 
 }  // namespace
 
-LdrawModel read_ldraw_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read the file");
-  return parse_ldraw(buffer.str(), path);
+LdrawModel read_ldraw_file(const std::string& path, const LdrawReadOptions& options) {
+  return parse_ldraw(io::read_input_file(path), path, options);
 }
 
-LdrawModel parse_ldraw(std::string_view text, const std::string& display_name) {
-  Reader reader(text, display_name);
+LdrawModel parse_ldraw(std::string_view text, const std::string& display_name, const LdrawReadOptions& options) {
+  Reader reader(text, display_name, options);
   return reader.read();
 }
 

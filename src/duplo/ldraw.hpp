@@ -5,6 +5,7 @@
 // model down ("40/3"), as plan-format.md defines.
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,11 +27,19 @@ struct LdrawModel {
   std::vector<LdrawPart> parts;  // in file order (depth-first through submodels)
 };
 
-// Reads a file from disk. Throws InputError(path, line, reason) for unreadable
-// files, malformed lines, missing submodels and recursion.
-[[nodiscard]] LdrawModel read_ldraw_file(const std::string& path);
+// Caps on what one file may expand to. A model's parts are counted as its submodels expand, so a
+// small file that uses its submodels many times over is refused before it takes the memory.
+inline constexpr std::size_t kDefaultMaxParts = 100000;
+struct LdrawReadOptions {
+  std::size_t max_parts = kDefaultMaxParts;  // parts and submodel references, expanded (--max-parts)
+};
+
+// Reads a file from disk (a regular file, under io's size cap). Throws InputError(path, line,
+// reason) for unreadable files, malformed lines, missing submodels, recursion and the caps.
+[[nodiscard]] LdrawModel read_ldraw_file(const std::string& path, const LdrawReadOptions& options = {});
 // Parses text already in memory; display_name is used in messages.
-[[nodiscard]] LdrawModel parse_ldraw(std::string_view text, const std::string& display_name);
+[[nodiscard]] LdrawModel parse_ldraw(std::string_view text, const std::string& display_name,
+                                     const LdrawReadOptions& options = {});
 
 // LDraw text for a list of parts (type-1 lines, with a header comment), used to
 // carry generated scenes in plan files.

@@ -1,13 +1,13 @@
 #include "plan/plan_reader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/enum_names.hpp"
 #include "core/input_error.hpp"
+#include "io/file_read.hpp"
+#include "io/json_input.hpp"
 
 namespace fabplan::plan {
 
@@ -67,13 +67,15 @@ class Reader {
     return out;
   }
   int integer(const json& v, const std::string& where, const char* what = "an integer") const {
-    if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
-        v.get<long long>() > std::numeric_limits<int>::max())
-      fail(where, std::string("must be ") + what + ", not " + v.dump());
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                          : v.is_number_integer() && v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) fail(where, std::string("must be ") + what + ", not " + v.dump());
     return v.get<int>();
   }
   std::uint64_t count(const json& v, const std::string& where) const {
-    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
       fail(where, "must be a whole number, not " + v.dump());
     return v.get<std::uint64_t>();
   }
@@ -311,21 +313,9 @@ std::optional<PlanOptions> read_plan_options(const json& plan, const std::string
 }
 
 PlanDocument read_plan_text(const std::string& text, const std::string& file_name) {
-  try {
-    return read_plan(json::parse(text), file_name);
-  } catch (const json::parse_error& e) {
-    int line = 1;
-    for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) line += text[k] == '\n';
-    throw InputError(file_name, line, std::string("not valid JSON: ") + e.what());
-  }
+  return read_plan(io::parse_json_text(text, file_name), file_name);
 }
 
-PlanDocument read_plan_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return read_plan_text(s.str(), path);
-}
+PlanDocument read_plan_file(const std::string& path) { return read_plan_text(io::read_input_file(path), path); }
 
 }  // namespace fabplan::plan

@@ -169,7 +169,7 @@ TEST(Ldraw, UnreadableFile) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 0);
-    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("No such file"), std::string::npos);
   }
 }
 
@@ -194,6 +194,53 @@ TEST(Ldraw, WriteRoundTrips) {
   part.position = {-80, -48, 40.5};
   part.matrix = kTurn1;
   EXPECT_NE(write_ldraw({part}, "t").find("\n1 14 -80 -48 40.5 0 0 1 0 1 0 -1 0 0 3437.dat\n"), std::string::npos);
+}
+
+// Submodel k uses submodel k+1 ten times; the last holds one brick: 10^levels parts in a few KB.
+std::string mpd_bomb(int levels) {
+  std::string text;
+  for (int k = 0; k < levels; ++k) {
+    text += "0 FILE m" + std::to_string(k) + ".ldr\n";
+    for (int use = 0; use < 10; ++use) text += "1 16 0 0 0 1 0 0 0 1 0 0 0 1 m" + std::to_string(k + 1) + ".ldr\n";
+  }
+  return text + "0 FILE m" + std::to_string(levels) + ".ldr\n1 4 0 0 0 1 0 0 0 1 0 0 0 1 3011.dat\n";
+}
+
+TEST(Ldraw, ExpansionIsCappedAsItExpandsNotAfter) {
+  const InputError e = parse_error(mpd_bomb(9));  // 10^9 parts if nothing stopped it
+  EXPECT_NE(std::string(e.what()).find("expands to more than 100000 parts"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("--max-parts"), std::string::npos) << e.what();
+  EXPECT_GT(e.line(), 0);
+}
+
+TEST(Ldraw, ExpansionCapIsAnOption) {
+  EXPECT_EQ(parse_ldraw(mpd_bomb(3), "x.mpd").parts.size(), 1000U);
+  LdrawReadOptions tight;
+  tight.max_parts = 500;
+  EXPECT_THROW((void)parse_ldraw(mpd_bomb(3), "x.mpd", tight), InputError);
+}
+
+TEST(Ldraw, ManySubmodelsAreFoundByName) {
+  // 20,000 submodels, each used once by the main model: a lookup by hash, not a scan per use.
+  constexpr int kSubmodels = 20000;
+  std::string text = "0 FILE main.ldr\n";
+  for (int k = 0; k < kSubmodels; ++k) text += "1 16 0 0 0 1 0 0 0 1 0 0 0 1 S" + std::to_string(k) + ".ldr\n";
+  for (int k = 0; k < kSubmodels; ++k) {
+    text += "0 FILE s" + std::to_string(k) + ".LDR\n1 4 0 " + std::to_string(-24 * k) +
+            " 0 1 0 0 0 1 0 0 0 1 3011.dat\n";
+  }
+  const LdrawModel model = parse_ldraw(text, "many.mpd");
+  ASSERT_EQ(model.parts.size(), static_cast<std::size_t>(kSubmodels));
+  EXPECT_EQ(model.parts.back().position[1], -24.0 * (kSubmodels - 1));
+}
+
+TEST(Ldraw, ADirectoryIsRefusedByName) {
+  try {
+    (void)read_ldraw_file(kData);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory, not a file"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
