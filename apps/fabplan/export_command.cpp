@@ -12,6 +12,7 @@
 #include "exec/program_export.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "run_limits.hpp"
 #include "plan/plan_reader.hpp"
 #include "sim/simulation.hpp"
 
@@ -19,6 +20,7 @@ namespace fabplan::app {
 namespace {
 
 struct ExportArgs {
+  RunLimits limits;
   std::string plan;
   std::string cell_file;
   std::string krl_dir;
@@ -89,7 +91,11 @@ Command add_export_command(CLI::App& app) {
   sub->add_option("--krl", args->krl_dir, "write ROBOT.src and ROBOT.dat for each KUKA arm into this folder");
   sub->add_option("--urscript", args->urscript, "write the URScript program of the UR arm here");
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
-  return [args] { return run_export(*args); };
+  add_run_limit_options(*sub, args->limits);
+  return [args] {
+    enforce_run_limits(args->limits);
+    return run_export(*args);
+  };
 }
 
 }  // namespace fabplan::app

@@ -11,6 +11,7 @@
 #include "duplo/scatter.hpp"
 #include "io/file_read.hpp"
 #include "io/json_input.hpp"
+#include "run_limits.hpp"
 
 namespace fabplan::app {
 namespace {
@@ -29,11 +30,11 @@ std::optional<std::string> sibling_scene(const std::string& goal) {
 }  // namespace
 
 duplo::LdrawModel read_model(const std::string& path) {
-  if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path)) return duplo::parse_ldraw(b->text, path);
+  if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path)) return duplo::parse_ldraw(b->text, path, ldraw_read_options());
   if (!path.empty() && path[0] == '@') {
     throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
-  return duplo::read_ldraw_file(path);
+  return duplo::read_ldraw_file(path, ldraw_read_options());
 }
 
 nlohmann::json read_json_file(const std::string& path) { return io::read_json_file(path); }
@@ -75,7 +76,7 @@ Inputs load_inputs(const InputOptions& options) {
   } else {
     duplo::LdrawModel scene_model;
     if (options.scene_text) {
-      scene_model = duplo::parse_ldraw(*options.scene_text, "scene_ldraw");
+      scene_model = duplo::parse_ldraw(*options.scene_text, options.scene_text_name, ldraw_read_options());
     } else {
       std::string scene = options.scene.value_or("");
       if (scene.empty()) {
@@ -100,10 +101,15 @@ Inputs load_inputs(const InputOptions& options) {
 }
 
 std::string file_named_in_plan(const std::string& name, const std::string& plan_path) {
-  if (name.empty() || name.front() == '@' || std::filesystem::exists(name)) return name;
+  // error_code: a name the system cannot take (too long, say) is then not found, and reading it
+  // says why; it is not an internal error.
+  std::error_code ec;
+  if (name.empty() || name.front() == '@' || std::filesystem::exists(name, ec)) return name;
   const std::filesystem::path other = std::filesystem::path(plan_path).parent_path() / name;
-  return std::filesystem::exists(other) ? other.string() : name;
+  return std::filesystem::exists(other, ec) ? other.string() : name;
 }
+
+std::string scene_ldraw_name(const std::string& plan_path) { return plan_path + " (scene_ldraw)"; }
 
 PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
                           const std::optional<std::string>& parts_file) {
@@ -116,7 +122,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene =
-        duplo::make_scene_layout(duplo::parse_ldraw(*plan.scene_ldraw, plan_path + " (scene_ldraw)"), out.catalogue);
+        duplo::make_scene_layout(duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), ldraw_read_options()), out.catalogue);
     return out;
   }
   if (!plan.scene_file) {

@@ -23,6 +23,7 @@ struct InputOptions {
   std::string goal = "@house.ldr";
   std::optional<std::string> scene;       // default: the goal's bundled scene for built-ins
   std::optional<std::string> scene_text;  // scene given as LDraw text (a plan's scene_ldraw)
+  std::string scene_text_name = "scene_ldraw";  // names it in messages
   std::optional<std::uint64_t> scatter_seed;
   bool empty_scene = false;  // the goal's plate with nothing on it (parts come from feeders)
   bool scatter_anywhere = false;
@@ -46,6 +47,8 @@ struct Inputs {
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
 // A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
 [[nodiscard]] std::string file_named_in_plan(const std::string& name, const std::string& plan_path);
+// How messages name a plan's scene_ldraw: "plan.json (scene_ldraw)", with the line inside it.
+[[nodiscard]] std::string scene_ldraw_name(const std::string& plan_path);
 
 // The scene a plan file starts from (the plan's own scene_ldraw when it carries
 // one; a relative scene_file from the working folder, else from the plan's).

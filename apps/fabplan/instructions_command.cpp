@@ -53,7 +53,10 @@ Command add_instructions_command(CLI::App& app) {
       "instructions", "write building instructions: one SVG picture per placement step and an index.html");
   add_plan_file_options(*sub, args->file);
   sub->add_option("-o,--output", args->dir, "the folder to write (created when missing)")->required();
-  return [args] { return run_instructions(*args); };
+  return [args] {
+    enforce_run_limits(args->file.limits);
+    return run_instructions(*args);
+  };
 }
 
 }  // namespace fabplan::app

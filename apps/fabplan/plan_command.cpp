@@ -17,6 +17,7 @@
 #include "option_checks.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_writer.hpp"
+#include "run_limits.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "view_page.hpp"
@@ -31,8 +32,7 @@ struct PlanArgs {
   std::string view_path;
   std::string write_scene;
   std::uint64_t max_states = 0;
-  double time_limit_s = 0;
-  double max_memory_mb = 4096;
+  RunLimits limits;
   int robots = 1;
   bool no_deadlock_prediction = false;
   bool no_bottom_up = false;
@@ -95,8 +95,6 @@ int run_plan(PlanArgs& a) {
   if (a.no_bottom_up) config.bottom_up = false;
   search::SearchLimits limits;
   if (a.max_states > 0) limits.max_states = a.max_states;
-  if (a.time_limit_s > 0) limits.time_limit_s = a.time_limit_s;
-  limits.max_memory_bytes = static_cast<std::size_t>(a.max_memory_mb * 1024.0 * 1024.0);
   if (a.at.size() == 2) a.input.at = std::array<int, 2>{a.at[0], a.at[1]};
   if (a.scatter >= 0) a.input.scatter_seed = static_cast<std::uint64_t>(a.scatter);
   if (!a.feeders.empty() && a.feeders != "auto") {
@@ -108,6 +106,7 @@ int run_plan(PlanArgs& a) {
   const bool any_feeders = !a.feeders.empty() || (cell_description && !cell_description->feeders.empty());
   if (any_feeders && !a.input.scene && !a.input.scatter_seed) a.input.empty_scene = true;
 
+  set_phase("reading the inputs");
   const Inputs in = load_inputs(a.input);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
 
@@ -123,7 +122,8 @@ int run_plan(PlanArgs& a) {
   const cell::CellDescription robot_cell =
       cell_description ? *cell_description : cell::default_cell_description(a.robots);
   if (reach) options.robot_cell = &robot_cell;
-  duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, limits, options);
+  set_phase("searching");
+  duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, search_limits_within(a.limits, limits), options);
   const duplo::DuploPlan& plan = run.plan;
 
   sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms, std::nullopt};
@@ -214,10 +214,7 @@ Command add_plan_command(CLI::App& app) {
   sub->add_option("--view", args->view_path, "also write the viewer page (as fabplan view does) here");
   sub->add_option("--max-states", args->max_states, "stop after expanding this many situations (exit 11)")
       ->check(whole_number_up_to(UINT64_MAX));
-  sub->add_option("--time-limit", args->time_limit_s, "stop after this many seconds (exit 11)")->check(kPositiveNumber);
-  sub->add_option("--max-memory", args->max_memory_mb, "stop when the search holds this many MiB (exit 11)")
-      ->check(kPositiveNumber)
-      ->capture_default_str();
+  add_run_limit_options(*sub, args->limits);
   auto* cell_option =
       sub->add_option("--cell", args->cell_file, "cell file (fabplan.cell/1): robots with their grippers, feeders");
   sub->add_option("--robots", args->robots, "robots in the default cell, each with a WSG 50 gripper")
@@ -240,7 +237,10 @@ Command add_plan_command(CLI::App& app) {
                 "assign only robots that reach the action (inverse kinematics of the built-in cell; "
                 "always on with --cell)");
   sub->add_flag("--no-reach", args->no_reach, "with --cell: ignore the robots' reach");
-  return [args] { return run_plan(*args); };
+  return [args] {
+    enforce_run_limits(args->limits);
+    return run_plan(*args);
+  };
 }
 
 }  // namespace fabplan::app

@@ -14,6 +14,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "run_limits.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/plan_writer.hpp"
@@ -23,6 +24,7 @@ namespace fabplan::app {
 namespace {
 
 struct SimulateArgs {
+  RunLimits limits;
   std::string plan;
   std::string cell_file;
   std::string json_path;
@@ -110,7 +112,11 @@ Command add_simulate_command(CLI::App& app) {
   robots->excludes(cell_option);
   sub->add_flag("--reassign", args->reassign,
                 "give each pick (and its place) to the free robot of the cell that can start it first");
-  return [args] { return run_simulate(*args); };
+  add_run_limit_options(*sub, args->limits);
+  return [args] {
+    enforce_run_limits(args->limits);
+    return run_simulate(*args);
+  };
 }
 
 }  // namespace fabplan::app

@@ -9,6 +9,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "run_limits.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
 
@@ -16,6 +17,7 @@ namespace fabplan::app {
 namespace {
 
 struct ValidateArgs {
+  RunLimits limits;
   std::string goal;
   std::string scene;
   std::string plan;
@@ -41,6 +43,7 @@ int run_validate(const ValidateArgs& a) {
   if (a.scene == "-") {
     if (!plan.scene_ldraw) throw InputError(a.plan, 0, "no scene file given ('-') and the plan carries no scene_ldraw");
     options.scene_text = *plan.scene_ldraw;
+    options.scene_text_name = scene_ldraw_name(a.plan);
   } else {
     options.scene = a.scene;
   }
@@ -72,7 +75,11 @@ Command add_validate_command(CLI::App& app) {
                   "stud cell I J of the minimum corner of a goal without a base plate; default: the plan's own options")
       ->expected(2)
       ->delimiter(',');
-  return [args] { return run_validate(*args); };
+  add_run_limit_options(*sub, args->limits);
+  return [args] {
+    enforce_run_limits(args->limits);
+    return run_validate(*args);
+  };
 }
 
 }  // namespace fabplan::app

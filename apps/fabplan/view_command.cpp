@@ -74,6 +74,7 @@ Inputs load_plan_inputs(const plan::PlanDocument& plan, const std::string& plan_
   options.at = at.size() == 2 ? std::optional<std::array<int, 2>>(std::array<int, 2>{at[0], at[1]}) : recorded.at;
   if (plan.scene_ldraw) {
     options.scene_text = *plan.scene_ldraw;
+    options.scene_text_name = scene_ldraw_name(plan_path);
   } else if (plan.scene_file) {
     options.scene = file_named_in_plan(*plan.scene_file, plan_path);
   } else {
@@ -90,6 +91,7 @@ void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
       ->delimiter(',');
   sub.add_option("--parts", args.parts_file,
                  "extra part catalogue rows (TSV); default: as the plan records it (plan --parts)");
+  add_run_limit_options(sub, args.limits);
 }
 
 nlohmann::json checked_view_model(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
@@ -122,7 +124,10 @@ Command add_view_command(CLI::App& app) {
   add_plan_file_options(*sub, args->file);
   sub->add_option("--timeline", args->timeline, "timeline file (fabplan.timeline/1) whose robots drive the parts");
   sub->add_option("-o,--output", args->out, "the page to write (.html)")->required();
-  return [args] { return run_view(*args); };
+  return [args] {
+    enforce_run_limits(args->file.limits);
+    return run_view(*args);
+  };
 }
 
 }  // namespace fabplan::app

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inputs.hpp"
+#include "run_limits.hpp"
 #include "plan/plan_document.hpp"
 
 namespace fabplan::app {
@@ -24,6 +25,7 @@ namespace fabplan::app {
 // The arguments of the commands that read a plan file (view, instructions).
 struct PlanFileArgs {
   std::string plan;
+  RunLimits limits;
   std::vector<int> at;
   std::optional<std::string> parts_file;
 };

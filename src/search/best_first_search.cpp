@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
 
 #include "core/enum_names.hpp"
+#include "core/process_memory.hpp"
 #include "search/block_vector.hpp"
 #include "search/cost_model.hpp"
 #include "search/situation_index.hpp"
@@ -22,6 +24,27 @@ using NodeIndex = std::uint32_t;
 constexpr NodeIndex kRoot = 0xffffffffu;
 
 constexpr std::uint32_t kNoSituation = 0xffffffffu;
+
+// When to ask the system for the process's resident memory: every 64 expansions, and whenever
+// the search's own count has grown by a 64th of the limit since it last asked, so the limit is
+// not overrun by more than that between two questions.
+class ResidentCheck {
+ public:
+  explicit ResidentCheck(std::size_t limit)
+      : active_(limit != std::numeric_limits<std::size_t>::max()), step_(limit / 64) {}
+  bool due(std::size_t counted) {
+    if (!active_) return false;
+    if (++calls_ % 64 != 0 && counted < last_counted_ + step_) return false;
+    last_counted_ = counted;
+    return true;
+  }
+
+ private:
+  bool active_;
+  std::size_t step_;
+  std::size_t calls_ = 0;
+  std::size_t last_counted_ = 0;
+};
 
 // What the search keeps of every situation it has met. The situation itself is
 // held only while the node is open, in the pool of open situations; a closed
@@ -181,6 +204,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   open.push(OpenEntry{w * root_h, root_h, seq++, 0});
 
   std::vector<Successor> successors;
+  ResidentCheck resident_check(limits.max_resident_bytes);
   auto finish = [&](SearchStatus status, StopReason stop) {
     result.status = status;
     result.stop = stop;
@@ -253,6 +277,9 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     }
     peak_memory = std::max(peak_memory, memory());
     if (peak_memory > limits.max_memory_bytes) return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
+    if (resident_check.due(memory()) && resident_bytes() > limits.max_resident_bytes) {
+      return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
+    }
   }
   return finish(SearchStatus::kNoPlan, StopReason::kNone);
 }
