@@ -1,5 +1,6 @@
 // fabplan plan: set up, search, print and write the plan.
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -86,6 +87,25 @@ void apply_cell(const cell::CellDescription& cell, const std::string& path, cons
   }
 }
 
+// `--feeders auto`: an unlimited magazine per shape and colour of the goal, besides the cell's
+// feeders. A kind an unlimited cell feeder supplies needs none; a name a cell feeder has gets
+// "-auto", because the plan names a feeder (and its parts NAME/K) by name alone.
+void add_auto_feeders(const duplo::Layout& goal, std::vector<duplo::Feeder>& feeders) {
+  const auto taken = [&](const std::string& name) {
+    return std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& f) { return f.name == name; });
+  };
+  for (duplo::Feeder& f : duplo::feeders_for(goal)) {
+    const bool supplied = std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& c) {
+      return !c.count && c.colour == f.colour && c.shape->canonical == f.shape->canonical;
+    });
+    if (supplied) continue;
+    const std::string base = f.name;
+    if (taken(f.name)) f.name = base + "-auto";
+    for (int k = 2; taken(f.name); ++k) f.name = base + "-auto-" + std::to_string(k);
+    feeders.push_back(std::move(f));
+  }
+}
+
 int run_plan(PlanArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   const search::SearchConfig* base = search::find_config(a.config);
@@ -115,9 +135,7 @@ int run_plan(PlanArgs& a) {
   options.multi_grasp = a.grasp == "multi";
   options.cell = cell::default_cell(a.robots);
   if (cell_description) apply_cell(*cell_description, a.cell_file, in.catalogue, options);
-  if (a.feeders == "auto") {
-    for (duplo::Feeder& f : duplo::feeders_for(in.goal)) options.feeders.push_back(std::move(f));
-  }
+  if (a.feeders == "auto") add_auto_feeders(in.goal, options.feeders);
   // Reachability: on with a cell file (its kinematics), with --reach for the built-in cell.
   const bool reach = a.cell_file.empty() ? a.reach : !a.no_reach;
   const cell::CellDescription robot_cell =

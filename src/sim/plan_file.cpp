@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "duplo/colours.hpp"
@@ -70,6 +71,10 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
     out.manipulators.push_back(std::move(pm));
   }
   for (const duplo::Feeder& f : parts.feeders) {
+    // The plan names a feeder, and its parts NAME/K, by name alone: two of one name cannot be told apart.
+    for (const plan::PlanFeeder& known : out.feeders) {
+      if (known.name == f.name) throw std::logic_error("two feeders are named " + f.name);
+    }
     out.feeders.push_back(plan::PlanFeeder{f.name, f.shape->file, f.colour, f.count});
   }
   const std::vector<std::string> id = part_ids(parts, plan);
