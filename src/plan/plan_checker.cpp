@@ -197,6 +197,14 @@ class Replay {
                                                            const std::vector<int>& rank) const;
   // Standing parts (among those `member` says) not connected to the plate, sorted by id.
   [[nodiscard]] std::set<std::string> unsupported(const std::vector<char>& member) const;
+  // The same answers for one step, searched from the parts the step changes alone. They hold
+  // while every standing part is connected to the plate before the step (all_connected_).
+  // A pick: of the `rest` once `lifted` is gone, those cut off (only a neighbour of a lifted part
+  // can be: its way to the plate may have passed through the lifted ones).
+  [[nodiscard]] std::set<std::string> cut_off_by(const std::vector<int>& lifted, const std::vector<char>& rest) const;
+  // A place: of the standing `placed` parts, those connected neither to the plate nor, through
+  // the others placed, to a part that stood before (which is connected).
+  [[nodiscard]] std::set<std::string> unconnected_placed(const std::vector<int>& placed) const;
 
   [[nodiscard]] std::vector<int> where_rank() const {
     std::vector<int> r(parts_.size());
@@ -222,6 +230,9 @@ class Replay {
   std::vector<PartState> parts_;  // in validate_plan.py's `where` order
   std::unordered_map<std::string, int> index_;
   std::unordered_map<std::uint64_t, std::vector<int>> columns_;
+  // Every standing part is connected to the plate: true once a support check found none loose
+  // (the scene need not be), false again when a part leaves unchecked (a feeder id reused).
+  bool all_connected_ = false;
 };
 
 std::optional<Box> Replay::pose_box(const PartState& part, const LdrawPartPose& pose, std::string& why) const {
@@ -281,15 +292,16 @@ std::optional<Box> Replay::pose_box(const PartState& part, const LdrawPartPose& 
 }
 
 int Replay::part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const {
-  std::unordered_map<std::uint64_t, int> lowest;  // column -> lowest level of `boxes`
+  // (column, lowest level of `boxes` in it), sorted: a few cells, so a vector, not a hash map.
+  std::vector<std::pair<std::uint64_t, int>> lowest;
   for (const Box& b : boxes)
     for (int x = b.x0; x < b.x0 + b.ex; ++x)
-      for (int z = b.z0; z < b.z0 + b.ez; ++z) {
-        auto [it, fresh] = lowest.emplace(column_key(x, z), b.l0);
-        if (!fresh) it->second = std::min(it->second, b.l0);
-      }
+      for (int z = b.z0; z < b.z0 + b.ez; ++z) lowest.emplace_back(column_key(x, z), b.l0);
+  std::sort(lowest.begin(), lowest.end());
   int best = -1;
-  for (const auto& [key, low] : lowest) {
+  for (std::size_t q = 0; q < lowest.size(); ++q) {
+    if (q > 0 && lowest[q].first == lowest[q - 1].first) continue;  // the first of a column is its lowest
+    const auto [key, low] = lowest[q];
     const auto it = columns_.find(key);
     if (it == columns_.end()) continue;
     for (int p : it->second) {
@@ -349,6 +361,87 @@ std::set<std::string> Replay::unsupported(const std::vector<char>& member) const
   return loose;
 }
 
+std::set<std::string> Replay::cut_off_by(const std::vector<int>& lifted, const std::vector<char>& rest) const {
+  enum : char { kUnknown, kSearching, kConnected, kLoose };
+  std::vector<char> state(parts_.size(), kUnknown);
+  std::vector<int> seeds;
+  for (int a : lifted)
+    for_each_neighbour(a, [&](int p, bool) {
+      if (rest[static_cast<std::size_t>(p)]) seeds.push_back(p);
+    });
+  std::set<std::string> loose;
+  std::vector<int> seen;
+  std::vector<int> stack;
+  std::vector<int> below;
+  for (int seed : seeds) {
+    if (state[static_cast<std::size_t>(seed)] != kUnknown) continue;
+    // Depth first, downward first: the way to the plate is usually the short one. The search
+    // stops at the plate or at a part found connected; a loose seed's whole component is seen.
+    seen.assign(1, seed);
+    stack.assign(1, seed);
+    state[static_cast<std::size_t>(seed)] = kSearching;
+    bool connected = false;
+    while (!stack.empty() && !connected) {
+      const int a = stack.back();
+      stack.pop_back();
+      if (on_plate_studs(parts_[static_cast<std::size_t>(a)].box)) {
+        connected = true;
+        break;
+      }
+      below.clear();
+      for_each_neighbour(a, [&](int p, bool above) {
+        const auto u = static_cast<std::size_t>(p);
+        if (!rest[u]) return;
+        connected = connected || state[u] == kConnected;
+        if (state[u] != kUnknown) return;
+        state[u] = kSearching;
+        seen.push_back(p);
+        (above ? stack : below).push_back(p);
+      });
+      stack.insert(stack.end(), below.begin(), below.end());
+    }
+    for (int p : seen) {
+      state[static_cast<std::size_t>(p)] = connected ? kConnected : kLoose;
+      if (!connected) loose.insert(parts_[static_cast<std::size_t>(p)].id);
+    }
+  }
+  return loose;
+}
+
+std::set<std::string> Replay::unconnected_placed(const std::vector<int>& placed) const {
+  std::vector<char> is_placed(parts_.size(), 0);
+  for (int a : placed) is_placed[static_cast<std::size_t>(a)] = 1;
+  std::vector<char> connected(parts_.size(), 0);
+  std::vector<int> frontier;
+  for (int a : placed) {
+    bool anchored = on_plate_studs(parts_[static_cast<std::size_t>(a)].box);
+    for_each_neighbour(a, [&](int p, bool) {
+      const auto u = static_cast<std::size_t>(p);
+      anchored = anchored || (parts_[u].standing && !is_placed[u]);
+    });
+    if (anchored) {
+      connected[static_cast<std::size_t>(a)] = 1;
+      frontier.push_back(a);
+    }
+  }
+  if (placed.size() == 1) frontier.clear();  // a part alone: nothing more to reach
+  while (!frontier.empty()) {
+    const int a = frontier.back();
+    frontier.pop_back();
+    for_each_neighbour(a, [&](int p, bool) {
+      const auto u = static_cast<std::size_t>(p);
+      if (is_placed[u] && !connected[u]) {
+        connected[u] = 1;
+        frontier.push_back(p);
+      }
+    });
+  }
+  std::set<std::string> loose;
+  for (int a : placed)
+    if (!connected[static_cast<std::size_t>(a)]) loose.insert(parts_[static_cast<std::size_t>(a)].id);
+  return loose;
+}
+
 std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument& plan, CheckResult& result) {
   const auto fail0 = [](std::string m) { return Failure{0, std::move(m)}; };
   // The schema and every field's type are the reader's (plan_reader.hpp); a document built in
@@ -390,6 +483,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
     }
   }
   for (std::size_t k = 0; k < parts_.size(); ++k) add(static_cast<int>(k));
+  all_connected_ = unsupported(standing_mask()).empty();
 
   struct GoalBrick {
     std::string canonical;
@@ -451,6 +545,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
         index_.emplace(pid, p);
       } else if (parts_[static_cast<std::size_t>(p)].standing) {
         remove(p);
+        all_connected_ = false;  // what stood on it was not checked
       }
       PartState& s = parts_[static_cast<std::size_t>(p)];
       s.id = pid;
@@ -503,8 +598,9 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
         return fail("pick " + gpart + ": " + *why);
       std::vector<char> rest = standing_mask();
       for (int a : comp) rest[static_cast<std::size_t>(a)] = 0;
-      if (auto loose = unsupported(rest); !loose.empty())
+      if (auto loose = all_connected_ ? cut_off_by(comp, rest) : unsupported(rest); !loose.empty())
         return fail("parts " + py_list(loose) + " lose their connection to the plate");
+      all_connected_ = true;
       Held h;
       h.grip_part = gp;
       for (const std::string& id : comp_ids) {
@@ -583,8 +679,9 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
         if (a == h.grip_part) grip_box = fresh[q];
       }
       if (auto why = fingers_blocked(grip_box, axis, rank)) return fail("place " + hpart + ": " + *why);
-      if (auto loose = unsupported(standing_mask()); !loose.empty())
+      if (auto loose = all_connected_ ? unconnected_placed(h.parts) : unsupported(standing_mask()); !loose.empty())
         return fail("parts " + py_list(loose) + " stand unconnected to the plate");
+      all_connected_ = true;
       held.erase(hit);
     }
   }

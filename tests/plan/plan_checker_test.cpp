@@ -358,6 +358,37 @@ TEST_F(Tower, PartsLosingConnectionToThePlate) {
   expect_invalid(check(goal, s, plan), 1, "step 1: parts ['5'] lose their connection to the plate");
 }
 
+// The support check after a pick searches from the parts left below the lifted ones: here the
+// way to the plate goes up and down again. 5 stands on 4, a 2x4 off the plate, which holds up
+// the 2x4 3 (on 4 and on 2, at the plate's edge). Lifting 5 leaves 4 hanging from 3.
+TEST_F(Tower, PickLeavesAPartConnectedTheLongWayRound) {
+  Layout s = make_layout({brick("2", kBrick2x2, 1, 0, 10, 0), brick("4", kBrick2x4, 4, -4, 10, 0),
+                          brick("3", kBrick2x4, 4, -2, 10, 2), brick("5", kBrick2x2, 1, -4, 10, 2)});
+  add_pick(plan, "5", "z", {"5"});
+  add_place(plan, "5", "z", {{"5", pose(kBrick2x2, 12, 12, 0)}}, "intermediate");
+  const auto r = check(goal, s, plan);
+  EXPECT_TRUE(r.valid) << r.message;
+  // Without 2 nothing holds them up: the scene itself stands unconnected (a scene need not be
+  // connected), and the first support check names every loose part, not only those near the pick.
+  Layout loose = make_layout(
+      {brick("4", kBrick2x4, 4, -4, 10, 0), brick("3", kBrick2x4, 4, -2, 10, 2), brick("5", kBrick2x2, 1, -4, 10, 2)});
+  expect_invalid(check(goal, loose, plan), 1, "step 1: parts ['3', '4'] lose their connection to the plate");
+}
+
+// A scene part floating from the start is reported by the first support check, wherever the step is.
+TEST_F(Tower, APartLooseInTheSceneIsReportedByTheFirstStep) {
+  Layout s = make_layout({brick("2", kBrick2x2, 1, 5, 5, 0), brick("9", kBrick2x2, 4, 15, 15, 4)});
+  add_pick(plan, "2", "x", {"2"});
+  expect_invalid(check(goal, s, plan), 1, "step 1: parts ['9'] lose their connection to the plate");
+}
+
+// Parts placed together are connected through each other, or not at all.
+TEST_F(Tower, MultiPartPlaceInTheAirIsUnconnected) {
+  add_pick(plan, "3", "x", {"3", "4"});
+  add_place(plan, "3", "x", {{"3", pose(kBrick2x2, 12, 12, 6)}, {"4", pose(kBrick2x2, 12, 12, 8)}}, "intermediate");
+  expect_invalid(check(goal, scene, plan), 2, "step 2: parts ['3', '4'] stand unconnected to the plate");
+}
+
 TEST_F(Tower, SingleGraspRejectsAMultiPartPick) {
   add_pick(plan, "3", "x", {"3", "4"});
   CheckOptions single;
@@ -506,6 +537,18 @@ TEST_F(Feeders, WrongIdentityAndUnknownFeeder) {
   p = plan;
   p["steps"][0]["feeder"] = "blue";
   expect_invalid(check(goal, scene, p), 1, "step 1: unknown feeder 'blue'");
+}
+
+// A feeder part whose id a standing scene part has takes that part's place unchecked: what
+// stood on it is found loose by the next support check.
+TEST_F(Feeders, AFeederIdOfAStandingPartLeavesWhatStoodOnItLoose) {
+  Layout s = make_layout(
+      {brick("2", kBrick2x2, 1, 5, 5, 0), brick("3/1", kBrick2x2, 1, 5, 5, 2), brick("4", kBrick2x2, 1, 5, 5, 4)});
+  json p = base_plan();
+  p["cell"]["feeders"] = json::array({{{"name", "3"}, {"part", "3437.dat"}, {"color", 1}, {"count", nullptr}}});
+  add_feeder_pick(p, "3", "3/1");
+  add_place(p, "3/1", "x", {{"3/1", pose(kBrick2x2, 12, 12, 0)}}, "intermediate");
+  expect_invalid(check(make_layout({}), s, p), 2, "step 2: parts ['4'] stand unconnected to the plate");
 }
 
 // Issue 17.2: a plan the program is about to write must pass the checker; one that does not is
