@@ -269,15 +269,35 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
-std::string make_view_page(const nlohmann::json& model, std::string_view bundle, const std::string& title) {
-  // In a script element only "</" can end the element early; "<\/" means the same in JSON.
-  std::string data = model.dump();
+std::string json_for_script(const nlohmann::json& value) {
+  // In a script element "</script" ends it and "<!--" with "<script" makes a later "</script>" not
+  // end it (the HTML script-data states): the JSON has no "<" at all. The others are as
+  // careful: "&", ">", and U+2028/2029 (line ends to old JavaScript). In JSON they can only be in
+  // strings, where the \u escapes mean the same characters.
+  const std::string data = value.dump();
   std::string safe;
-  safe.reserve(data.size());
+  safe.reserve(data.size() + data.size() / 8);
   for (std::size_t k = 0; k < data.size(); ++k) {
-    safe += data[k];
-    if (data[k] == '<' && k + 1 < data.size() && data[k + 1] == '/') safe += '\\';
+    const char c = data[k];
+    if (c == '<') {
+      safe += "\\u003c";
+    } else if (c == '>') {
+      safe += "\\u003e";
+    } else if (c == '&') {
+      safe += "\\u0026";
+    } else if (c == '\xE2' && k + 2 < data.size() && data[k + 1] == '\x80' &&
+               (data[k + 2] == '\xA8' || data[k + 2] == '\xA9')) {
+      safe += data[k + 2] == '\xA8' ? "\\u2028" : "\\u2029";
+      k += 2;
+    } else {
+      safe += c;
+    }
   }
+  return safe;
+}
+
+std::string make_view_page(const nlohmann::json& model, std::string_view bundle, const std::string& title) {
+  const std::string safe = json_for_script(model);
   std::string page;
   page.reserve(safe.size() + bundle.size() + 512);
   page += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";

@@ -44,6 +44,9 @@ struct ViewInput {
 [[nodiscard]] std::string make_view_page(const nlohmann::json& model, std::string_view bundle,
                                          const std::string& title);
 
+// JSON text to put in a script element: no "<", ">", "&", U+2028 or U+2029 left raw (as \u escapes).
+[[nodiscard]] std::string json_for_script(const nlohmann::json& value);
+
 // Escapes text for HTML element content and attribute values.
 [[nodiscard]] std::string html_escape(std::string_view text);
 

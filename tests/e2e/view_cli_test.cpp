@@ -116,6 +116,34 @@ TEST_F(ViewCli, PlanWithViewWritesOneSelfContainedPageAndEndsWithItsPath) {
   EXPECT_EQ(data["shapes"]["3437.dat"]["studs_x"], 2);
 }
 
+// Strings from the plan go into the page's script element as JSON: none may end the element or
+// turn it into a comment ("<!--<script>" makes a later "</script>" not end it, and the page is blank).
+TEST_F(ViewCli, HostileStringsInThePlanStayInsideTheScriptElement) {
+  ASSERT_EQ(fabplan("plan -q --scatter 1 --json plan.json").status, 0);
+  const std::string hostile = "a<!--<script>b</script>c & d > e \xE2\x80\xA8 f \xE2\x80\xA9 g";
+  json plan = json::parse(read("plan.json"));
+  plan["scene_file"] = hostile + ".ldr";
+  plan["scene_ldraw"] = plan["scene_ldraw"].get<std::string>() + "0 " + hostile + "\n";  // a comment line
+  write("hostile.json", plan.dump(1));
+  const Outcome r = fabplan("view hostile.json -o page.html");
+  ASSERT_EQ(r.status, 0) << r.text;
+  const std::string page = read("page.html");
+  const std::string start = "<script type=\"application/json\" id=\"fabplan-data\">";
+  const std::size_t a = page.find(start);
+  ASSERT_NE(a, std::string::npos);
+  const std::size_t from = a + start.size();
+  const std::string text = page.substr(from, page.find("</script>", from) - from);
+  for (const char* raw : {"<", ">", "&", "\xE2\x80\xA8", "\xE2\x80\xA9"}) {
+    EXPECT_EQ(text.find(raw), std::string::npos) << "raw " << raw << " in the embedded JSON";
+  }
+  const json data = json::parse(text);  // the element holds all the JSON, intact
+  EXPECT_EQ(data["plan"]["scene_file"], hostile + ".ldr");
+  EXPECT_NE(data["plan"]["scene_ldraw"].get<std::string>().find("0 " + hostile + "\n"), std::string::npos);
+  EXPECT_EQ(data["plan"], plan);
+  // The viewer's own script follows the data element.
+  EXPECT_NE(page.find("</script>\n<script>", from), std::string::npos);
+}
+
 TEST_F(ViewCli, ViewReadsThePlanAndTheTimeline) {
   make_plan();
   write("timeline.json", timeline().dump());
