@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "core/heap_tuning.hpp"
 #include "core/input_error.hpp"
+#include "core/printable.hpp"
 #include "exit_codes.hpp"
 
 int main(int argc, char** argv) {
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "fabplan: " << e.what() << "\n(run 'fabplan --help' for usage)\n";
+    std::cerr << "fabplan: " << fabplan::printable(e.what()) << "\n(run 'fabplan --help' for usage)\n";
     return kExitBadInput;
   }
   try {
@@ -49,13 +50,13 @@ int main(int argc, char** argv) {
     }
     return kExitBadInput;
   } catch (const fabplan::InputError& e) {
-    std::cerr << "fabplan: error: " << e.what() << "\n";
+    std::cerr << "fabplan: error: " << fabplan::printable(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "fabplan: internal error: out of memory (lower --max-memory)\n";
     return kExitInternal;
   } catch (const std::exception& e) {
-    std::cerr << "fabplan: internal error: " << e.what() << "\n";
+    std::cerr << "fabplan: internal error: " << fabplan::printable(e.what()) << "\n";
     return kExitInternal;
   }
 }
