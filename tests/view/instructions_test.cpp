@@ -75,9 +75,18 @@ TEST(ViewModel, PageEscapesTheDataAndInlinesTheBundle) {
   nlohmann::json model = {{"text", "</script><script>alert(1)</script>"}};
   const std::string page = make_view_page(model, "console.log('bundle')", "a <b> title");
   EXPECT_EQ(count(page, "</script>"), 2U) << "only the two script elements end";
-  EXPECT_NE(page.find("<\\/script>"), std::string::npos);
+  EXPECT_NE(page.find("\\u003c/script\\u003e"), std::string::npos);
   EXPECT_NE(page.find("<title>a &lt;b&gt; title</title>"), std::string::npos);
   EXPECT_NE(page.find("<script>console.log('bundle')</script>"), std::string::npos);
+}
+
+// The JSON in the page has no character that means something to HTML or old JavaScript, and
+// parses back to the same value.
+TEST(ViewModel, JsonForScriptEscapesWhatHtmlReads) {
+  const nlohmann::json value = {{"s", "<!--<script>&</script> \xE2\x80\xA8\xE2\x80\xA9 \xC3\xA4"}};
+  const std::string text = json_for_script(value);
+  EXPECT_EQ(text, "{\"s\":\"\\u003c!--\\u003cscript\\u003e\\u0026\\u003c/script\\u003e \\u2028\\u2029 \xC3\xA4\"}");
+  EXPECT_EQ(nlohmann::json::parse(text), value);
 }
 
 TEST(GridBox, InvertsTheLayoutsPoseOnAnyPlate) {
