@@ -118,7 +118,7 @@ search::SearchLimits search_limits_within(const RunLimits& limits, search::Searc
   const auto budget = static_cast<std::size_t>(limits.max_memory_mib * 1024 * 1024);
   search.max_memory_bytes = std::min(search.max_memory_bytes, budget);
   // What the system counts; a margin for what comes after the search (the plan, its check).
-  search.max_resident_bytes = budget / 10 * 9;
+  search.max_process_bytes = budget / 20 * 19;
   return search;
 }
 

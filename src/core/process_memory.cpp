@@ -7,10 +7,12 @@
 
 namespace fabplan {
 
-std::size_t resident_bytes() {
+namespace {
+
+// Field `index` (0-based) of /proc/self/statm, "size resident shared text lib data dt", in
+// bytes. A raw read: no allocation, so it is safe to call near a memory limit.
+std::size_t statm_field(int index) {
 #if defined(__linux__)
-  // /proc/self/statm: "size resident shared text lib data dt", in pages. A raw read: no
-  // allocation, so it is safe to call near a memory limit.
   const int fd = ::open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
   if (fd < 0) return 0;
   char buffer[128];
@@ -18,12 +20,25 @@ std::size_t resident_bytes() {
   ::close(fd);
   if (n <= 0) return 0;
   buffer[n] = '\0';
-  char* rest = nullptr;
-  (void)std::strtoull(buffer, &rest, 10);              // size
-  const unsigned long long pages = std::strtoull(rest, nullptr, 10);  // resident
+  char* at = buffer;
+  unsigned long long pages = 0;
+  for (int k = 0; k <= index; ++k) pages = std::strtoull(at, &at, 10);
   return static_cast<std::size_t>(pages) * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 #else
+  (void)index;
   return 0;
+#endif
+}
+
+}  // namespace
+
+std::size_t resident_bytes() { return statm_field(1); }
+
+std::size_t memory_in_use_bytes() {
+#if defined(__SANITIZE_ADDRESS__)
+  return resident_bytes();
+#else
+  return statm_field(5);
 #endif
 }
 

@@ -115,6 +115,12 @@ struct OpenOrder {
   }
 };
 
+// The open list, which says what its storage holds: it grows by doubling.
+class OpenList : public std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> {
+ public:
+  [[nodiscard]] std::size_t capacity_bytes() const { return c.capacity() * sizeof(OpenEntry); }
+};
+
 // The steps from the root to node `last`, each with the situation it starts
 // from. A closed node keeps its fingerprint but not its situation (that memory
 // goes to new ones), so the path's situations are derived once more from the
@@ -165,7 +171,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   OpenSituations situations;
   // Situations are stored once, in the pool; the index finds their nodes by hash.
   SituationIndex index;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
+  OpenList open;
   std::uint64_t seq = 0;
   std::size_t ids_memory = 0;  // ids now held: expanded situations give theirs back
   std::size_t peak_memory = 0;
@@ -204,7 +210,7 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
   open.push(OpenEntry{w * root_h, root_h, seq++, 0});
 
   std::vector<Successor> successors;
-  ResidentCheck resident_check(limits.max_resident_bytes);
+  ResidentCheck resident_check(limits.max_process_bytes);
   auto finish = [&](SearchStatus status, StopReason stop) {
     result.status = status;
     result.stop = stop;
@@ -277,7 +283,10 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     }
     peak_memory = std::max(peak_memory, memory());
     if (peak_memory > limits.max_memory_bytes) return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
-    if (resident_check.due(memory()) && resident_bytes() > limits.max_resident_bytes) {
+    // The tables grow by doubling: the next growth of the index (old and new table at once) and
+    // of the open list must fit too, or the system's limit would stop the program mid-growth.
+    const std::size_t next_growth = 2 * index.memory_bytes() + 2 * open.capacity_bytes();
+    if (resident_check.due(memory()) && memory_in_use_bytes() + next_growth > limits.max_process_bytes) {
       return finish(SearchStatus::kLimitReached, StopReason::kMemoryLimit);
     }
   }

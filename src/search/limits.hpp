@@ -11,9 +11,9 @@ struct SearchLimits {
   std::uint64_t max_states = std::numeric_limits<std::uint64_t>::max();  // situations expanded
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::size_t max_memory_bytes = std::size_t{4} << 30;  // search memory (nodes, situations, index)
-  // The whole process's resident memory, as the system counts it: the search stops (with its
-  // statistics) before a whole-command limit (--max-memory) is reached.
-  std::size_t max_resident_bytes = std::numeric_limits<std::size_t>::max();
+  // The whole process's memory, as the system counts it (core/process_memory.hpp): the search
+  // stops, with its statistics, before a whole-command limit (--max-memory) stops the program.
+  std::size_t max_process_bytes = std::numeric_limits<std::size_t>::max();
 };
 
 enum class StopReason { kNone, kMaxStates, kTimeLimit, kMemoryLimit };

@@ -582,9 +582,18 @@ TEST_F(Cli, MaxStatesLimitExitsEleven) {
   EXPECT_FALSE(plan["reason"].get<std::string>().empty());
 }
 
-TEST_F(Cli, TimeLimitExitsEleven) {
-  const Result r = fabplan({"plan", kExamples + "/house.ldr", "--scene", kExamples + "/house-scene.ldr", "--config",
-                            "paper", "--time-limit", "0.000001", "--json", "plan.json"});
+// A search that runs for a minute and takes gigabytes without the limits: the paper's
+// configuration without its deadlock prediction and bottom-up preference, on a scattered house.
+const std::vector<std::string> kLongSearch = {"plan",     "--config",   "paper", "--no-deadlock-prediction",
+                                              "--no-bottom-up", "--scatter", "1"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+TEST_F(Cli, TimeLimitStopsTheSearchWithThePlanSoFar) {
+  const Result r = fabplan(with(kLongSearch, {"--time-limit", "0.5", "--json", "plan.json"}));
   EXPECT_EQ(r.status, kExitLimit) << show(r);
   const json plan = read_json("plan.json");
   EXPECT_EQ(plan.value("status", ""), "limit_reached");
@@ -592,10 +601,19 @@ TEST_F(Cli, TimeLimitExitsEleven) {
   EXPECT_FALSE(plan["reason"].get<std::string>().empty());
 }
 
-TEST_F(Cli, TimeLimitWithFastConfigExitsEleven) {
+TEST_F(Cli, TimeLimitHoldsFromTheFirstByteRead) {
+  // Over before the search begins: the command stops where it is, saying so, and writes nothing.
   const Result r = fabplan({"plan", "@house.ldr", "--time-limit", "0.000001", "--json", "plan.json"});
   EXPECT_EQ(r.status, kExitLimit) << show(r);
+  EXPECT_NE(r.err.find("time limit of 1e-06 s reached (exit 11, while "), std::string::npos) << show(r);
+  EXPECT_FALSE(std::filesystem::exists("plan.json"));
+}
+
+TEST_F(Cli, MemoryLimitStopsTheSearchWithinTheLimit) {
+  const Result r = fabplan(with(kLongSearch, {"--max-memory", "100", "--json", "plan.json"}));
+  EXPECT_EQ(r.status, kExitLimit) << show(r);
   EXPECT_EQ(read_json("plan.json").value("status", ""), "limit_reached");
+  EXPECT_NE(r.out.find("memory"), std::string::npos) << show(r);
 }
 
 // ---------------------------------------------------------------------------
