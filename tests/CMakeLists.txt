@@ -16,6 +16,7 @@ fabplan_test_suite(core_tests core fabplan_core)
 fabplan_test_suite(search_tests search fabplan_cell fabplan_search)
 fabplan_test_suite(cell_tests cell fabplan_cell)
 fabplan_test_suite(exec_tests exec fabplan_exec)
+fabplan_test_suite(io_tests io fabplan_io)
 # The kinematics are cross-checked against orocos-KDL (tests only; the library needs Eigen alone).
 find_package(orocos_kdl REQUIRED)
 fabplan_test_suite(robot_tests robot fabplan_robot ${orocos_kdl_LIBRARIES})
