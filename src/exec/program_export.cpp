@@ -5,7 +5,9 @@
 #include <cctype>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,6 +17,54 @@ namespace fabplan::exec {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
+
+bool ascii_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+bool ascii_word_character(char c) { return ascii_letter(c) || (c >= '0' && c <= '9') || c == '_'; }
+
+std::string upper(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// KRL (KSS 8) keywords, data types and the names its programs here declare themselves.
+const std::set<std::string, std::less<>>& krl_reserved() {
+  static const std::set<std::string, std::less<>> names{
+      "AND", "ANIN", "ANOUT", "AXIS", "B_AND", "B_EXOR", "B_NOT", "B_OR", "BAS", "BOOL", "BRAKE", "CASE", "CHAR",
+      "CIRC", "CIRC_REL", "CONST", "CONTINUE", "DECL", "DEF", "DEFAULT", "DEFDAT", "DEFFCT", "DELAY", "DO", "E6AXIS",
+      "E6POS", "ELSE", "END", "ENDDAT", "ENDFCT", "ENDFOR", "ENDIF", "ENDLOOP", "ENDSPLINE", "ENDSWITCH", "ENDWHILE",
+      "ENUM", "EXIT", "EXOR", "EXT", "EXTFCT", "FALSE", "FOR", "FRAME", "GLOBAL", "GOTO", "HALT", "IF", "IMPORT", "INT",
+      "INTERRUPT", "IS", "LIN", "LIN_REL", "LOOP", "MAXIMUM", "MINIMUM", "NOT", "OR", "POS", "PRIO", "PTP", "PTP_REL",
+      "PUBLIC", "REAL", "REPEAT", "RESUME", "RETURN", "SCIRC", "SEC", "SIGNAL", "SLIN", "SPLINE", "SPTP", "STRUC",
+      "SWITCH", "THEN", "TO", "TRIGGER", "TRUE", "UNTIL", "WAIT", "WHEN", "WHILE",
+      // the programs' own names (besides XA1.., FP_*, WSG_*: reserved by pattern)
+      "XHOME", "GRAY_IN", "G", "N"};
+  return names;
+}
+
+// URScript keywords and the functions and variables its programs here use, upper case.
+const std::set<std::string, std::less<>>& urscript_reserved() {
+  static const std::set<std::string, std::less<>> names{
+      "AND", "BREAK", "CONTINUE", "DEF", "ELIF", "ELSE", "END", "FALSE", "FOR", "GLOBAL", "HALT", "IF", "JOIN", "KILL",
+      "LOCAL", "NONE", "NOT", "OR", "RETURN", "RUN", "SEC", "THREAD", "TRUE", "WHILE", "XOR",
+      // what the programs call and declare
+      "MOVEJ", "MOVEL", "SET_TCP", "SET_DIGITAL_OUT", "SET_CONFIGURABLE_DIGITAL_OUT", "GET_CONFIGURABLE_DIGITAL_IN",
+      "SLEEP", "SYNC", "FP_PARTNER_COUNT", "N", "BIT", "I"};
+  return names;
+}
+
+// XA1, XC2, XU3, XP4: the taught poses of the KRL programs.
+bool krl_pose_name(std::string_view upper_name) {
+  return upper_name.size() > 2 && upper_name[0] == 'X' &&
+         std::string_view("ACUP").find(upper_name[1]) != std::string_view::npos &&
+         std::all_of(upper_name.begin() + 2, upper_name.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool reserved(std::string_view name, ProgramLanguage language) {
+  const std::string u = upper(name);
+  if (language == ProgramLanguage::kUrScript) return urscript_reserved().contains(u);
+  return krl_reserved().contains(u) || krl_pose_name(u) || u.starts_with("FP_") || u.starts_with("WSG_");
+}
 
 // Where a step that makes room for the other robots leaves its robot (not home) ...
 std::string park_place(const Waypoints& w) {
@@ -29,13 +79,6 @@ std::string park_note(const Waypoints& w, bool pick) {
 // The comment on a move home that makes room for the other robots.
 std::string home_note(bool pick) {
   return pick ? "wait at home holding the part(s) until their place" : "leave the plate to the other robots";
-}
-
-std::string identifier(const std::string& name) {
-  std::string out;
-  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "r_" + out;
-  return out.substr(0, 24);  // KRL names: at most 24 characters
 }
 
 std::string e6axis(const robot::Joints& q) {
@@ -91,12 +134,16 @@ constexpr int kUrCountBits = 8;
 // The handshake counts a robot's steps on `bits` outputs: all of them must fit.
 void require_countable(const cell::RobotSpec& spec, std::size_t steps, int bits) {
   if (steps >= (std::size_t{1} << bits)) {
-    throw std::invalid_argument(spec.name + " has more steps than its " + std::to_string(bits) +
+    throw std::invalid_argument("robot " + shown_name(spec.name) + " has more steps than its " + std::to_string(bits) +
                                 "-bit step count can show");
   }
 }
 
-std::string partner_name(const cell::CellDescription& cell, std::size_t o) { return identifier(cell.robots[o].name); }
+// A partner's program name (in its own language: that is the name its programmer sees).
+std::string partner_name(const cell::CellDescription& cell, std::size_t o) {
+  const cell::RobotSpec& partner = cell.robots[o];
+  return program_name(partner.name, partner.model.opw ? ProgramLanguage::kKrl : ProgramLanguage::kUrScript);
+}
 
 // The partners of robot r in index order: slot s of r's partner inputs holds robot partners[s].
 std::vector<std::size_t> partners_of(const cell::CellDescription& cell, std::size_t r) {
@@ -111,6 +158,13 @@ std::size_t slot_of(const std::vector<std::size_t>& partners, std::size_t o) {
   return static_cast<std::size_t>(std::find(partners.begin(), partners.end(), o) - partners.begin());
 }
 
+// What the program is: the plan, the robot, its model and gripper.
+std::string program_about(const cell::CellDescription& cell, std::size_t robot, const std::string& plan_file) {
+  const cell::RobotSpec& spec = cell.robots[robot];
+  return plan_file + " on " + spec.name + " (" + spec.model.type + " with " + cell.grippers[robot].type +
+         "), generated by fabplan export";
+}
+
 std::string step_comment(const Job& job) {
   std::string parts;
   for (const std::string& p : job.parts) parts += (parts.empty() ? "" : " ") + p;
@@ -118,6 +172,39 @@ std::string step_comment(const Job& job) {
 }
 
 }  // namespace
+
+std::string program_name(std::string_view robot_name, ProgramLanguage language) {
+  std::string out;
+  for (const char c : robot_name.substr(0, kMaxProgramNameLength)) out += ascii_word_character(c) ? c : '_';
+  if (out.empty() || !ascii_letter(out[0]) || reserved(out, language)) out = "r_" + out;
+  return out.substr(0, kMaxProgramNameLength);
+}
+
+std::string comment_text(std::string_view text) {
+  std::string out;
+  for (const char c : text) out += c >= ' ' && c <= '~' ? c : '?';
+  if (out.size() > kMaxCommentLength) out = out.substr(0, kMaxCommentLength - 3) + "...";
+  return out;
+}
+
+std::string shown_name(std::string_view robot_name) { return "\"" + comment_text(robot_name) + "\""; }
+
+std::optional<std::string> program_name_clash(const cell::CellDescription& cell, ProgramLanguage language) {
+  const bool krl = language == ProgramLanguage::kKrl;
+  std::map<std::string, std::size_t> first_with;  // upper-case program name -> robot
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    const cell::RobotSpec& robot = cell.robots[r];
+    if (robot.model.opw.has_value() != krl) continue;
+    const std::string name = program_name(robot.name, language);
+    const auto [at, fresh] = first_with.emplace(upper(name), r);
+    if (fresh) continue;
+    return "robots " + shown_name(cell.robots[at->second].name) + " and " + shown_name(robot.name) + " both get the " +
+           (krl ? "KRL" : "URScript") + " program name " + name +
+           " (letters, digits and '_' are kept, case is ignored, other characters become '_', at most " +
+           std::to_string(kMaxProgramNameLength) + " are kept): give them names that differ there";
+  }
+  return std::nullopt;
+}
 
 Eigen::Vector3d kuka_abc_deg(const Eigen::Matrix3d& r) {
   const double b = std::atan2(-r(2, 0), std::hypot(r(0, 0), r(1, 0)));
@@ -144,8 +231,7 @@ class KrlWriter {
   void header(const std::string& name, const Eigen::Isometry3d& base_from_plate, const std::string& plan_file) {
     data_header(name, plan_file);
     src_ << "&ACCESS RVP\n&REL 1\nDEF " << name << "()\n"
-         << "  ; " << plan_file << " on " << spec_.name << " (" << spec_.model.type << " with "
-         << cell_.grippers[robot_].type << "), generated by fabplan export\n"
+         << "  ; " << comment_text(program_about(cell_, robot_, plan_file)) << "\n"
          << "  BAS(#INITMOV, 0)\n"
          << "  $TOOL = " << frame(cell_.grippers[robot_].tcp()) << "  ; TCP between the jaws, in the flange frame\n"
          << "  $BASE = " << frame(base_from_plate) << "  ; plate frame in $ROBROOT\n";
@@ -162,7 +248,7 @@ class KrlWriter {
   // Step s of the robot's steps, job k: its waits for the partners, its moves, its count.
   void step(std::size_t s, const Job& job, std::size_t k, const std::vector<PartnerWait>& waits) {
     const Waypoints& w = execution_.waypoints[k];
-    src_ << "  ; " << step_comment(job) << schedule_note(execution_, k) << "\n";
+    src_ << "  ; " << comment_text(step_comment(job) + schedule_note(execution_, k)) << "\n";
     for (const PartnerWait& wait : waits) {
       // Reading the inputs stops the advance run: the robot waits where the last step left it.
       src_ << "  WHILE FP_COUNT(FP_PARTNER" << slot_of(partners_, wait.partner) + 1 << ") < " << wait.finished
@@ -190,8 +276,10 @@ class KrlWriter {
  private:
   void data_header(const std::string& name, const std::string& plan_file) {
     dat_ << "&ACCESS RVP\n&REL 1\nDEFDAT " << name << "\n"
-         << "  ; taught poses of " << plan_file
-         << " (fabplan simulate), joint values in degrees, poses in BASE (mm, deg)\n"
+         << "  ; "
+         << comment_text("taught poses of " + plan_file +
+                         " (fabplan simulate), joint values in degrees, poses in BASE (mm, deg)")
+         << "\n"
          << "  SIGNAL WSG_GRASP $OUT[1]  ; WSG 50: close on the part\n"
          << "  SIGNAL WSG_RELEASE $OUT[2]  ; WSG 50: open\n";
     if (handshake_) {
@@ -211,7 +299,8 @@ class KrlWriter {
   void moves(const Job& job, const Waypoints& w) {
     ++taught_;
     const int n = taught_;
-    dat_ << "  DECL E6AXIS XA" << n << "=" << e6axis(w.above_q) << "  ; " << step_comment(job) << ", above\n"
+    dat_ << "  DECL E6AXIS XA" << n << "=" << e6axis(w.above_q) << "  ; " << comment_text(step_comment(job) + ", above")
+         << "\n"
          << "  DECL POS XC" << n << "=" << frame(w.contact) << "  ; contact\n"
          << "  DECL POS XU" << n << "=" << frame(w.above) << "  ; above, straight up\n";
     const bool pick = job.action == StepAction::kPick;
@@ -270,8 +359,7 @@ class UrWriter {
 
   void header(const std::string& name, const std::string& plan_file, std::size_t steps) {
     s_ << std::fixed << std::setprecision(4) << "def " << name << "():\n"
-       << "  # " << plan_file << " on " << spec_.name << " (" << spec_.model.type << " with "
-       << cell_.grippers[robot_].type << "), generated by fabplan export\n"
+       << "  # " << comment_text(program_about(cell_, robot_, plan_file)) << "\n"
        << "  # digital out 0: WSG 50 close on the part; digital out 1: open\n"
        << "  set_tcp(" << ur_pose(cell_.grippers[robot_].tcp()) << ")\n";
     if (handshake_) handshake_header(steps);
@@ -281,7 +369,7 @@ class UrWriter {
   void step(std::size_t step, const Job& job, std::size_t k, const std::vector<PartnerWait>& waits,
             const Eigen::Isometry3d& base_from_plate) {
     const Waypoints& w = execution_.waypoints[k];
-    s_ << "  # " << step_comment(job) << schedule_note(execution_, k) << "\n";
+    s_ << "  # " << comment_text(step_comment(job) + schedule_note(execution_, k)) << "\n";
     for (const PartnerWait& wait : waits) {
       s_ << "  while fp_partner_count() < " << wait.finished << ":  # until " << partner_name(cell_, wait.partner)
          << " has finished " << wait.finished << " step(s)\n"
@@ -310,8 +398,12 @@ class UrWriter {
  private:
   void handshake_header(std::size_t steps) {
     if (cell_.robots.size() > 2) {
-      throw std::invalid_argument(spec_.name + ": the URScript handshake wires one partner robot, the cell has " +
-                                  std::to_string(cell_.robots.size() - 1));
+      throw std::invalid_argument(
+          "robot " + shown_name(spec_.name) +
+          ": a URScript program keeps in step with one other robot (its configurable inputs 0-7 read that "
+          "robot's step count), and the cell has " +
+          std::to_string(cell_.robots.size() - 1) +
+          " others: a UR arm's program can be exported from a plan for a cell of at most two robots");
     }
     require_countable(spec_, steps, kUrCountBits);
     const std::string partner = partner_name(cell_, partners_of(cell_, robot_).front());
@@ -365,8 +457,9 @@ class UrWriter {
 RobotProgram krl_program(const cell::CellDescription& cell, std::size_t robot, const Eigen::Isometry3d& cell_from_plate,
                          const std::vector<Job>& jobs, const Execution& execution, const std::string& plan_file) {
   const cell::RobotSpec& spec = cell.robots[robot];
-  if (!spec.model.opw) throw std::invalid_argument(spec.name + " is a " + spec.model.type + ", not a KUKA arm");
-  const std::string name = identifier(spec.name);
+  if (!spec.model.opw)
+    throw std::invalid_argument("robot " + shown_name(spec.name) + " is a " + spec.model.type + ", not a KUKA arm");
+  const std::string name = program_name(spec.name, ProgramLanguage::kKrl);
   KrlWriter krl(cell, robot, execution);
   krl.header(name, spec.base.inverse() * cell_from_plate, plan_file);
   const std::vector<std::size_t> steps = robot_steps(robot, jobs, execution);
@@ -380,8 +473,9 @@ RobotProgram urscript_program(const cell::CellDescription& cell, std::size_t rob
                               const Eigen::Isometry3d& cell_from_plate, const std::vector<Job>& jobs,
                               const Execution& execution, const std::string& plan_file) {
   const cell::RobotSpec& spec = cell.robots[robot];
-  if (spec.model.opw) throw std::invalid_argument(spec.name + " is a " + spec.model.type + ", not a UR arm");
-  const std::string name = identifier(spec.name);
+  if (spec.model.opw)
+    throw std::invalid_argument("robot " + shown_name(spec.name) + " is a " + spec.model.type + ", not a UR arm");
+  const std::string name = program_name(spec.name, ProgramLanguage::kUrScript);
   const std::vector<std::size_t> steps = robot_steps(robot, jobs, execution);
   UrWriter ur(cell, robot, execution);
   ur.header(name, plan_file, steps.size());

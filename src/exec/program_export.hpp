@@ -21,15 +21,47 @@
 // on, partners in cell order); UR counts on configurable outputs 0-7 and reads
 // its one partner on configurable inputs 0-7. Counts are Gray-coded.
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "cell/cell_file.hpp"
 #include "exec/schedule_types.hpp"
 
 namespace fabplan::exec {
 
+// What the programs are made of, so that no input can add a line of robot code:
+//  - names (programs, partners): program_name, letters, digits and '_' only;
+//  - comments: comment_text, printable ASCII on one line;
+//  - everything else: numbers and the writer's own fixed words.
+enum class ProgramLanguage { kKrl, kUrScript };
+
+// KRL: a name has at most 24 characters; URScript has no such limit, the same one keeps its names short.
+inline constexpr std::size_t kMaxProgramNameLength = 24;
+inline constexpr std::size_t kMaxCommentLength = 200;
+
+// The program name of a robot: each character that is not an ASCII letter, digit or '_' becomes
+// '_' (a UTF-8 letter takes one per byte), at most 24 characters; "r_" in front when it would
+// not start with a letter or would be a keyword or a name the programs use themselves
+// (KRL: DEF, END, XHOME, XA1, FP_DONE, WSG_GRASP, ...; URScript: def, True, movej, ...).
+// Keywords are compared ignoring case (KRL ignores it). The programs' file names derive from it.
+[[nodiscard]] std::string program_name(std::string_view robot_name, ProgramLanguage language);
+
+// Text for a one-line comment: printable ASCII kept, every other byte (line breaks, tabs,
+// control characters, UTF-8) becomes '?'; longer than kMaxCommentLength, it is cut with "...".
+[[nodiscard]] std::string comment_text(std::string_view text);
+
+// Which robots of the language's kind (KUKA arms for KRL, UR arms for URScript) would get the
+// same program name, ignoring case (KRL and many file systems ignore it): a reason naming both
+// robots, or nothing when every name is its own.
+[[nodiscard]] std::optional<std::string> program_name_clash(const cell::CellDescription& cell,
+                                                            ProgramLanguage language);
+
+// A robot's name as a message shows it: quoted, in comment_text's characters.
+[[nodiscard]] std::string shown_name(std::string_view robot_name);
+
 struct RobotProgram {
-  std::string name;    // program name (the robot's name, made a valid identifier)
+  std::string name;    // program name (program_name of the robot's name)
   std::string source;  // .src or .script
   std::string data;    // .dat (KRL only)
 };
