@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
+#include "io/file_write.hpp"
 #include "option_checks.hpp"
 #include "sim/experiments.hpp"
 
@@ -96,11 +97,10 @@ int run_bench(const BenchArgs& a) {
     throw InputError("--config", 0, "unknown configuration '" + a.config + "' (known: fast, paper, both)");
   }
 
-  std::ofstream jsonl;
-  if (!a.jsonl.empty()) {
-    jsonl.open(a.jsonl);
-    if (!jsonl) throw InputError(a.jsonl, 0, "cannot write the file");
-  }
+  // Opened before the first run (a place that cannot be written fails at once), put in place
+  // whole when all runs are done.
+  std::optional<io::OutputFile> jsonl;
+  if (!a.jsonl.empty()) jsonl.emplace(a.jsonl);
   const std::string cpu = cpu_name();
   const std::string host = host_name();
   sim::BenchOptions options;
@@ -122,7 +122,7 @@ int run_bench(const BenchArgs& a) {
                              {"fabplan_version", "0.1.0"},
                              {"host", host},
                              {"cpu", cpu}};
-      jsonl << j.dump() << "\n";
+      jsonl->append(j.dump() + "\n");
     }
     progress(r, done, total);
   };
@@ -135,6 +135,7 @@ int run_bench(const BenchArgs& a) {
       invalid += summaries.back().invalid;
     }
   }
+  if (jsonl) jsonl->commit();
   std::cout << "fabplan bench on " << cpu << " (" << host << "); time = analysis + search + plan extraction per run;"
             << " paper: Java on an i7-7600U 2.8 GHz\n";
   std::cout << sim::summaries_to_table(summaries);

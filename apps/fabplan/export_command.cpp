@@ -2,8 +2,8 @@
 // KUKA KRL (.src + .dat per robot) and URScript.
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +12,7 @@
 #include "exec/program_export.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/file_write.hpp"
 #include "plan/plan_reader.hpp"
 #include "sim/simulation.hpp"
 
@@ -24,13 +25,98 @@ struct ExportArgs {
   std::string krl_dir;
   std::string urscript;
   std::optional<std::string> parts_file;
+  bool force = false;
 };
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path.string(), 0, "cannot write the file");
-  out << text;
-  std::cout << "Wrote " << path.string() << "\n";
+// One file of a robot's program, made before any is written.
+struct ProgramFile {
+  std::filesystem::path path;
+  std::string text;
+  std::size_t robot;
+};
+
+struct ExportScene {
+  const cell::CellDescription& cell;
+  const sim::Simulation& simulation;
+  const std::string& plan_file;
+  std::string cell_name;  // for messages: the cell file, or "the built-in cell"
+};
+
+// The robot's files for the requested languages (none when it takes neither).
+void add_program_files(const ExportArgs& a, const ExportScene& s, std::size_t r, std::vector<ProgramFile>& files) {
+  const cell::CellDescription& cell = s.cell;
+  const sim::Simulation& sim = s.simulation;
+  const bool kuka = cell.robots[r].model.opw.has_value();
+  if (kuka && !a.krl_dir.empty()) {
+    const exec::RobotProgram p = exec::krl_program(cell, r, sim.cell_from_plate, sim.jobs, sim.execution, s.plan_file);
+    files.push_back({std::filesystem::path(a.krl_dir) / (p.name + ".src"), p.source, r});
+    files.push_back({std::filesystem::path(a.krl_dir) / (p.name + ".dat"), p.data, r});
+  }
+  if (!kuka && !a.urscript.empty()) {
+    const exec::RobotProgram p =
+        exec::urscript_program(cell, r, sim.cell_from_plate, sim.jobs, sim.execution, s.plan_file);
+    std::filesystem::path file(a.urscript);
+    if (cell.robots.size() > 1) file.replace_filename(file.stem().string() + "-" + p.name + file.extension().string());
+    files.push_back({file, p.source, r});
+  }
+}
+
+// Every program made, or none: a cell the programs cannot serve is bad input, said before any file is written.
+std::vector<ProgramFile> make_program_files(const ExportArgs& a, const ExportScene& s) {
+  const auto clash = [&](exec::ProgramLanguage language) {
+    if (auto reason = exec::program_name_clash(s.cell, language)) throw InputError(s.cell_name, 0, *reason);
+  };
+  if (!a.krl_dir.empty()) clash(exec::ProgramLanguage::kKrl);
+  if (!a.urscript.empty()) clash(exec::ProgramLanguage::kUrScript);
+  std::vector<ProgramFile> files;
+  try {
+    for (std::size_t r = 0; r < s.cell.robots.size(); ++r) add_program_files(a, s, r, files);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(s.cell_name, 0, e.what());
+  }
+  return files;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Two robots' programs never share a file, not even on a file system that ignores case
+// (say --urscript DIR/r.src beside --krl DIR and a KUKA arm named r).
+void require_distinct_files(const std::vector<ProgramFile>& files, const ExportScene& s) {
+  std::map<std::string, const ProgramFile*> seen;
+  for (const ProgramFile& f : files) {
+    const auto [at, fresh] = seen.emplace(lower(f.path.lexically_normal().string()), &f);
+    if (fresh) continue;
+    throw InputError(s.cell_name, 0,
+                     "robots " + exec::shown_name(s.cell.robots[at->second->robot].name) + " and " +
+                         exec::shown_name(s.cell.robots[f.robot].name) + " would both write " + f.path.string() +
+                         ": give them names that differ in letters or digits, or --urscript another folder");
+  }
+}
+
+// The KRL folder, made when missing; it must be a folder.
+void make_folder(const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw InputError(dir, 0, "is not a folder (--krl names the folder the programs go into)");
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw io::WriteError(dir, ec.message());
+}
+
+// All targets are checked before the first is written: a refused one leaves every file as it was.
+void write_program_files(const std::vector<ProgramFile>& files, const ExportArgs& a) {
+  io::WriteOptions options;
+  options.overwrite = a.force;
+  options.how_to_overwrite = "give --force to replace it";
+  for (const ProgramFile& f : files) io::check_target(f.path.string(), options);
+  if (!a.krl_dir.empty() && !files.empty()) make_folder(a.krl_dir);
+  for (const ProgramFile& f : files) {
+    io::write_file(f.path.string(), f.text, options);
+    std::cout << "Wrote " << f.path.string() << "\n";
+  }
 }
 
 int run_export(const ExportArgs& a) {
@@ -49,31 +135,15 @@ int run_export(const ExportArgs& a) {
       sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, run_cell.reassign);
   const exec::Execution& e = simulation.execution;
   for (const exec::Issue& i : e.issues) std::cerr << "fabplan: warning: step " << i.step << ": " << i.what << "\n";
-  int written = 0;
-  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
-    const bool kuka = cell.robots[r].model.opw.has_value();
-    if (kuka && !a.krl_dir.empty()) {
-      const exec::RobotProgram p = exec::krl_program(cell, r, simulation.cell_from_plate, simulation.jobs, e, a.plan);
-      std::filesystem::create_directories(a.krl_dir);
-      write_text(std::filesystem::path(a.krl_dir) / (p.name + ".src"), p.source);
-      write_text(std::filesystem::path(a.krl_dir) / (p.name + ".dat"), p.data);
-      ++written;
-    }
-    if (!kuka && !a.urscript.empty()) {
-      const exec::RobotProgram p =
-          exec::urscript_program(cell, r, simulation.cell_from_plate, simulation.jobs, e, a.plan);
-      std::filesystem::path file(a.urscript);
-      if (cell.robots.size() > 1)
-        file.replace_filename(file.stem().string() + "-" + p.name + file.extension().string());
-      write_text(file, p.source);
-      ++written;
-    }
-  }
-  if (written == 0) {
+  const ExportScene export_scene{cell, simulation, a.plan, cell_file.empty() ? "the built-in cell" : cell_file};
+  const std::vector<ProgramFile> files = make_program_files(a, export_scene);
+  if (files.empty()) {
     throw InputError(
-        cell_file.empty() ? "the built-in cell" : cell_file, 0,
+        export_scene.cell_name, 0,
         "no robot of the cell takes the requested program (--krl is for KUKA arms, --urscript for UR arms)");
   }
+  require_distinct_files(files, export_scene);
+  write_program_files(files, a);
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;
 }
 
@@ -89,6 +159,7 @@ Command add_export_command(CLI::App& app) {
   sub->add_option("--krl", args->krl_dir, "write ROBOT.src and ROBOT.dat for each KUKA arm into this folder");
   sub->add_option("--urscript", args->urscript, "write the URScript program of the UR arm here");
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
+  sub->add_flag("--force", args->force, "replace program files that exist already (without it they are refused)");
   return [args] { return run_export(*args); };
 }
 

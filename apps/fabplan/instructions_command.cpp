@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/file_write.hpp"
 #include "plan/plan_reader.hpp"
 #include "view/instructions.hpp"
 #include "view_page.hpp"
@@ -23,12 +24,8 @@ struct InstructionsArgs {
   std::string dir;
 };
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path.string(), 0, "cannot write the file");
-  out << text;
-  if (!out) throw InputError(path.string(), 0, "cannot write the file");
-}
+// Each file whole or not at all, never through a link; the folder's old pictures are replaced.
+void write_file(const std::filesystem::path& path, const std::string& text) { io::write_file(path.string(), text); }
 
 int run_instructions(const InstructionsArgs& a) {
   const plan::PlanDocument plan = plan::read_plan(read_json_file(a.file.plan), a.file.plan);
@@ -37,7 +34,7 @@ int run_instructions(const InstructionsArgs& a) {
   const std::vector<view::InstructionPage> pages = view::make_instructions(model, plan);
   std::error_code ec;
   std::filesystem::create_directories(a.dir, ec);
-  if (ec) throw InputError(a.dir, 0, "cannot create the folder: " + ec.message());
+  if (ec) throw io::WriteError(a.dir, ec.message());  // exit 30, as any write that fails
   const std::filesystem::path dir(a.dir);
   for (const view::InstructionPage& page : pages) write_file(dir / page.file, page.svg);
   write_file(dir / "index.html", view::make_instructions_index(model, plan, pages));

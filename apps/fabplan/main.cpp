@@ -9,6 +9,7 @@
 #include "core/heap_tuning.hpp"
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
+#include "io/file_write.hpp"
 
 int main(int argc, char** argv) {
   using namespace fabplan::app;
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const fabplan::InputError& e) {
     std::cerr << "fabplan: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const fabplan::io::WriteError& e) {
+    std::cerr << "fabplan: error: " << e.what() << "\n";  // a full disk, no permission: not a bug
+    return kExitInternal;
   } catch (const std::bad_alloc&) {
     std::cerr << "fabplan: internal error: out of memory (lower --max-memory)\n";
     return kExitInternal;

@@ -14,6 +14,7 @@
 #include "duplo/tool_poses.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/file_write.hpp"
 #include "option_checks.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_writer.hpp"
@@ -46,14 +47,14 @@ struct PlanArgs {
   std::int64_t scatter = -1;
 };
 
+// "-" is standard output; a file is written whole or not at all, never through a link, and
+// replaced when it exists (the user named it).
 void write_text_file(const std::string& path, const std::string& text) {
-  if (path == "-") {
-    std::cout << text;
+  if (path == io::kStandardOutput) {
+    io::write_standard_output(text);
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, 0, "cannot write the file");
-  out << text;
+  io::write_file(path, text);
 }
 
 // The cell file's robots, grippers and feeders into the domain's options.

@@ -14,6 +14,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/file_write.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/plan_writer.hpp"
@@ -32,14 +33,14 @@ struct SimulateArgs {
   bool reassign = false;
 };
 
+// "-" is standard output; a file is written whole or not at all, never through a link, and
+// replaced when it exists (the user named it).
 void write_json(const std::string& path, const nlohmann::json& doc) {
-  if (path == "-") {
-    std::cout << doc.dump() << "\n";
+  if (path == io::kStandardOutput) {
+    io::write_standard_output(doc.dump() + "\n");
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, 0, "cannot write the file");
-  out << doc.dump() << "\n";
+  io::write_file(path, doc.dump() + "\n");
 }
 
 int run_simulate(const SimulateArgs& a) {

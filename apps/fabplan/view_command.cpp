@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/file_write.hpp"
 #include "plan/plan_reader.hpp"
 #include "view/view_model.hpp"
 #include "view_page.hpp"
@@ -109,10 +110,7 @@ void write_view_page(const Inputs& in, const plan::PlanDocument& plan, const std
   const nlohmann::json model = checked_view_model(in, plan, plan_source, timeline, timeline_source);
   const std::string title = "fabplan: " + plan.goal_file;
   const std::string page = view::make_view_page(model, bundle(), title);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, 0, "cannot write the file");
-  out << page;
-  if (!out) throw InputError(path, 0, "cannot write the file");
+  io::write_file(path, page);  // whole or not at all, never through a link
 }
 
 Command add_view_command(CLI::App& app) {
