@@ -1,6 +1,7 @@
 // fabplan export: robot programs for a plan, from its simulation in the cell:
 // KUKA KRL (.src + .dat per robot) and URScript.
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -33,6 +34,7 @@ struct ProgramFile {
   std::filesystem::path path;
   std::string text;
   std::size_t robot;
+  bool in_krl_folder = false;
 };
 
 struct ExportScene {
@@ -49,8 +51,8 @@ void add_program_files(const ExportArgs& a, const ExportScene& s, std::size_t r,
   const bool kuka = cell.robots[r].model.opw.has_value();
   if (kuka && !a.krl_dir.empty()) {
     const exec::RobotProgram p = exec::krl_program(cell, r, sim.cell_from_plate, sim.jobs, sim.execution, s.plan_file);
-    files.push_back({std::filesystem::path(a.krl_dir) / (p.name + ".src"), p.source, r});
-    files.push_back({std::filesystem::path(a.krl_dir) / (p.name + ".dat"), p.data, r});
+    files.push_back({std::filesystem::path(a.krl_dir) / (p.name + ".src"), p.source, r, true});
+    files.push_back({std::filesystem::path(a.krl_dir) / (p.name + ".dat"), p.data, r, true});
   }
   if (!kuka && !a.urscript.empty()) {
     const exec::RobotProgram p =
@@ -96,23 +98,16 @@ void require_distinct_files(const std::vector<ProgramFile>& files, const ExportS
   }
 }
 
-// The KRL folder, made when missing; it must be a folder.
-void make_folder(const std::string& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw InputError(dir, 0, "is not a folder (--krl names the folder the programs go into)");
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw io::WriteError(dir, ec.message());
-}
-
-// All targets are checked before the first is written: a refused one leaves every file as it was.
+// All targets are checked before the first is written: a refused one leaves every file as it was
+// (the KRL folder may have been made).
 void write_program_files(const std::vector<ProgramFile>& files, const ExportArgs& a) {
   io::WriteOptions options;
   options.overwrite = a.force;
   options.how_to_overwrite = "give --force to replace it";
+  if (std::any_of(files.begin(), files.end(), [](const ProgramFile& f) { return f.in_krl_folder; })) {
+    io::make_folder(a.krl_dir);
+  }
   for (const ProgramFile& f : files) io::check_target(f.path.string(), options);
-  if (!a.krl_dir.empty() && !files.empty()) make_folder(a.krl_dir);
   for (const ProgramFile& f : files) {
     io::write_file(f.path.string(), f.text, options);
     std::cout << "Wrote " << f.path.string() << "\n";

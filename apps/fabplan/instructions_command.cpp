@@ -32,9 +32,7 @@ int run_instructions(const InstructionsArgs& a) {
   const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
   const nlohmann::json model = checked_view_model(in, plan, a.file.plan, nullptr, "");
   const std::vector<view::InstructionPage> pages = view::make_instructions(model, plan);
-  std::error_code ec;
-  std::filesystem::create_directories(a.dir, ec);
-  if (ec) throw io::WriteError(a.dir, ec.message());  // exit 30, as any write that fails
+  io::make_folder(a.dir);
   const std::filesystem::path dir(a.dir);
   for (const view::InstructionPage& page : pages) write_file(dir / page.file, page.svg);
   write_file(dir / "index.html", view::make_instructions_index(model, plan, pages));

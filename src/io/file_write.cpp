@@ -19,12 +19,23 @@ namespace {
 
 std::string system_reason() { return std::strerror(errno); }
 
+// A failure of the system call just made: a path that names no place (a missing folder, a file
+// where a folder should be) is bad input; anything else (no space, no permission, a read-only
+// file system, an I/O error) is a write that failed.
+[[noreturn]] void fail(const std::string& path) {
+  const int error = errno;
+  if (error == ENOENT || error == ENOTDIR || error == ENAMETOOLONG || error == ELOOP) {
+    throw InputError(path, 0, std::string("cannot write the file: ") + std::strerror(error));
+  }
+  throw WriteError(path, std::strerror(error));
+}
+
 // What lstat says of `path`: its mode, or nothing when there is no such file.
 std::optional<mode_t> target_mode(const std::string& path) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) == 0) return st.st_mode;
   if (errno == ENOENT) return std::nullopt;
-  throw WriteError(path, system_reason());
+  fail(path);
 }
 
 bool written_directly(mode_t mode) { return S_ISCHR(mode) || S_ISFIFO(mode); }
@@ -93,12 +104,12 @@ OutputFile::OutputFile(std::string path, const WriteOptions& options) : path_(st
   const bool exists = ::lstat(path_.c_str(), &st) == 0;
   if (exists && written_directly(st.st_mode)) {
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-    if (fd_ < 0) throw WriteError(path_, system_reason());
+    if (fd_ < 0) fail(path_);
     return;
   }
   std::string pattern = temporary_pattern(path_);
   fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
-  if (fd_ < 0) throw WriteError(path_, system_reason());
+  if (fd_ < 0) fail(path_);
   temporary_ = pattern;
   // The file keeps the mode of the one it replaces; a new one gets what open() would give it.
   const mode_t mode = exists && S_ISREG(st.st_mode) ? (st.st_mode & 07777) : new_file_mode();
@@ -123,6 +134,18 @@ void OutputFile::commit() {
   if (::close(fd) != 0) throw WriteError(path_, system_reason());
   if (!temporary_.empty()) move_into_place(temporary_, path_, options_);
   committed_ = true;
+}
+
+void make_folder(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_directory(status)) {
+    throw InputError(path, 0, "is not a folder");
+  }
+  std::filesystem::create_directories(path, ec);
+  if (!ec) return;
+  errno = ec.value();
+  fail(path);
 }
 
 void write_file(const std::string& path, std::string_view text, const WriteOptions& options) {

@@ -6,8 +6,9 @@
 // /dev/full the write fails.
 //
 // Two kinds of failure: the target is one fabplan refuses (a link, a directory, an existing file
-// it may not replace): InputError(path, 0, reason), bad input; the system fails the write (a full
-// disk, no permission): WriteError, with the path and strerror.
+// it may not replace) or names no place (a missing folder, a file where a folder should be):
+// InputError(path, 0, reason), bad input; the system fails the write (a full disk, no
+// permission, a read-only file system): WriteError, with the path and strerror.
 
 #include <stdexcept>
 #include <string>
@@ -65,6 +66,9 @@ class OutputFile {
   int fd_ = -1;
   bool committed_ = false;
 };
+
+// The folder and the ones above it, made when missing (a file on the way is bad input).
+void make_folder(const std::string& path);
 
 // The whole file at once (check_target, then an OutputFile).
 void write_file(const std::string& path, std::string_view text, const WriteOptions& options = {});

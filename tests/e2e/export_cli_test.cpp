@@ -107,7 +107,7 @@ TEST_F(ExportCli, TwoRobotsWhoseProgramNamesClashAreRefusedByName) {
   EXPECT_EQ(r.status, kExitBadInput) << show(r);
   EXPECT_NE(r.err.find("\"a-b\""), std::string::npos) << show(r);
   EXPECT_NE(r.err.find("\"a_b\""), std::string::npos) << show(r);
-  EXPECT_TRUE(files_in(dir_ / "krl").empty()) << "a program was written before the clash was found";
+  EXPECT_FALSE(fs::exists(dir_ / "krl")) << "a program was written before the clash was found";
 }
 
 TEST_F(ExportCli, AnExistingProgramIsReplacedOnlyWithForce) {
@@ -141,13 +141,18 @@ TEST_F(ExportCli, AProgramIsNeverWrittenThroughASymbolicLink) {
   }
 }
 
-TEST_F(ExportCli, AFolderThatCannotBeWrittenIsExit30WithTheReason) {
+// A place that cannot be (a file where the folder should be) is bad input, as view's page.
+TEST_F(ExportCli, AFileWhereTheFolderShouldBeIsBadInput) {
   plan_builtin();
   write_file(dir_ / "file", "x");
   const Result krl = fabplan({"export", "plan.json", "--krl", "file/krl"});
-  EXPECT_EQ(krl.status, kExitInternal) << show(krl);
-  EXPECT_NE(krl.err.find("cannot write file/krl"), std::string::npos) << show(krl);
-  EXPECT_NE(krl.err.find(": Not a directory"), std::string::npos) << show(krl);
+  EXPECT_EQ(krl.status, kExitBadInput) << show(krl);
+  EXPECT_NE(krl.err.find("file/krl"), std::string::npos) << show(krl);
+  EXPECT_NE(krl.err.find("Not a directory"), std::string::npos) << show(krl);
+  const Result onto = fabplan({"export", "plan.json", "--krl", "file"});
+  EXPECT_EQ(onto.status, kExitBadInput) << show(onto);
+  EXPECT_NE(onto.err.find("file: is not a folder"), std::string::npos) << show(onto);
+  EXPECT_EQ(read_file(dir_ / "file"), "x");
 }
 
 TEST_F(ExportCli, AReadOnlyFolderIsExit30WithTheReason) {

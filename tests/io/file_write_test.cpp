@@ -131,15 +131,26 @@ TEST_F(FileWrite, AFullDeviceFailsWithTheSystemsReason) {
   write_file("/dev/null", "x");  // a device that takes it
 }
 
-TEST_F(FileWrite, AFolderThatIsNotOneFailsWithTheReasonAndLeavesNothing) {
+// A path that names no place is bad input, not a failed write.
+TEST_F(FileWrite, AFolderThatIsNotOneIsBadInputAndLeavesNothing) {
   write_file(path("file"), "x");
   try {
     write_file(path("file") + "/out.txt", "y");
     FAIL();
-  } catch (const WriteError& e) {
-    EXPECT_EQ(e.reason(), "Not a directory");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "cannot write the file: Not a directory");
   }
-  EXPECT_THROW(write_file(path("missing") + "/out.txt", "y"), WriteError);
+  EXPECT_THROW(write_file(path("missing") + "/out.txt", "y"), InputError);
+  EXPECT_THROW(make_folder(path("file") + "/sub"), InputError);
+  try {
+    make_folder(path("file"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "is not a folder");
+  }
+  make_folder(path("a/b/c"));
+  EXPECT_TRUE(fs::is_directory(path("a/b/c")));
+  fs::remove_all(path("a"));
   expect_only({"file"});
 }
 
@@ -152,6 +163,7 @@ TEST_F(FileWrite, AReadOnlyFolderFailsWithTheReason) {
   } catch (const WriteError& e) {
     EXPECT_STREQ(e.what(), ("cannot write " + path("a.txt") + ": Permission denied").c_str());
   }
+  EXPECT_THROW(make_folder(path("sub")), WriteError);
 }
 
 TEST_F(FileWrite, AnUncommittedFileLeavesTheTargetAsItWas) {
