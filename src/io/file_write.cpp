@@ -113,7 +113,12 @@ OutputFile::OutputFile(std::string path, const WriteOptions& options) : path_(st
   temporary_ = pattern;
   // The file keeps the mode of the one it replaces; a new one gets what open() would give it.
   const mode_t mode = exists && S_ISREG(st.st_mode) ? (st.st_mode & 07777) : new_file_mode();
-  if (::fchmod(fd_, mode) != 0) throw WriteError(path_, system_reason());
+  if (::fchmod(fd_, mode) != 0) {
+    const std::string reason = system_reason();
+    ::close(fd_);  // the destructor does not run for a constructor that throws
+    ::unlink(temporary_.c_str());
+    throw WriteError(path_, reason);
+  }
 }
 
 OutputFile::~OutputFile() {

@@ -190,7 +190,7 @@ TEST_F(ExportCli, AFullDiskIsNoticed) {
 TEST_F(ExportCli, ThePlanFileIsReplacedButNotThroughALink) {
   write_file(dir_ / "plan.json", "old");
   plan_builtin();
-  EXPECT_EQ(read_file(dir_ / "plan.json").rfind("{", 0), 0u);
+  EXPECT_TRUE(read_file(dir_ / "plan.json").starts_with('{'));
   write_file(dir_ / "precious.txt", "precious\n");
   fs::create_symlink(dir_ / "precious.txt", dir_ / "link.json");
   const Result r = fabplan({"plan", "-q", "--json", "link.json"});

@@ -28,8 +28,7 @@ const std::vector<std::string>& hostile_names() {
       "a;b\n$OUT[1]=TRUE\n",
       "$OUT[1]=TRUE",
       "x\n  socket_open(\"10.0.0.1\", 30002)\n",
-      "r\xc3\xb6"
-      "bot \xe2\x80\xa8 \xf0\x9f\xa4\x96",  // UTF-8, a line separator, an emoji
+      std::string("r\xc3\xb6") + "bot \xe2\x80\xa8 \xf0\x9f\xa4\x96",  // UTF-8, a line separator, an emoji
       std::string(300, 'a'),
       "",
       "END",
@@ -146,10 +145,7 @@ TEST(ProgramNames, AreIdentifiersFromTheWhitelist) {
   EXPECT_EQ(program_name("_x", ProgramLanguage::kUrScript), "r__x");
   EXPECT_EQ(program_name("$OUT[1]=TRUE", ProgramLanguage::kKrl), "r__OUT_1__TRUE");
   EXPECT_EQ(program_name("left\nHALT", ProgramLanguage::kKrl), "left_HALT");
-  EXPECT_EQ(program_name("r\xc3\xb6"
-                         "bot",
-                         ProgramLanguage::kKrl),
-            "r__bot");
+  EXPECT_EQ(program_name(std::string("r\xc3\xb6") + "bot", ProgramLanguage::kKrl), "r__bot");
   EXPECT_EQ(program_name(std::string(300, 'a'), ProgramLanguage::kKrl), std::string(24, 'a'));
   EXPECT_EQ(program_name("r" + std::string(30, 'b'), ProgramLanguage::kKrl).size(), 24u);
   // Keywords and the programs' own names, in any case.
