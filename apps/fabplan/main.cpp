@@ -10,6 +10,7 @@
 #include "core/input_error.hpp"
 #include "core/printable.hpp"
 #include "exit_codes.hpp"
+#include "io/file_write.hpp"
 
 int main(int argc, char** argv) {
   using namespace fabplan::app;
@@ -52,6 +53,9 @@ int main(int argc, char** argv) {
   } catch (const fabplan::InputError& e) {
     std::cerr << "fabplan: error: " << fabplan::printable(e.what()) << "\n";
     return kExitBadInput;
+  } catch (const fabplan::io::WriteError& e) {
+    std::cerr << "fabplan: error: " << e.what() << "\n";  // a full disk, no permission: not a bug
+    return kExitInternal;
   } catch (const std::bad_alloc&) {
     std::cerr << "fabplan: internal error: out of memory (lower --max-memory)\n";
     return kExitInternal;

@@ -14,6 +14,7 @@
 
 #include "exit_codes.hpp"
 #include "io/file_read.hpp"
+#include "io/file_write.hpp"
 #include "option_checks.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -29,7 +30,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::atomic<const char*> g_phase{"starting"};
+std::atomic<const char*> g_phase{"reading the inputs"};
 duplo::LdrawReadOptions g_ldraw;
 Clock::time_point g_deadline = Clock::time_point::max();
 // The messages are made before they are needed: a signal handler and an allocator that has just
@@ -39,6 +40,7 @@ char g_memory_message[160];
 
 // Only async-signal-safe calls from here on: write and _exit.
 void say_and_exit(const char* message) {
+  io::remove_unfinished_file();
   const char* phase = g_phase.load();
   (void)!::write(STDERR_FILENO, message, std::strlen(message));
   (void)!::write(STDERR_FILENO, phase, std::strlen(phase));

@@ -14,6 +14,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/file_write.hpp"
 #include "run_limits.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
@@ -34,14 +35,14 @@ struct SimulateArgs {
   bool reassign = false;
 };
 
+// "-" is standard output; a file is written whole or not at all, never through a link, and
+// replaced when it exists (the user named it).
 void write_json(const std::string& path, const nlohmann::json& doc) {
-  if (path == "-") {
-    std::cout << doc.dump() << "\n";
+  if (path == io::kStandardOutput) {
+    io::write_standard_output(doc.dump() + "\n");
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, 0, "cannot write the file");
-  out << doc.dump() << "\n";
+  io::write_file(path, doc.dump() + "\n");
 }
 
 int run_simulate(const SimulateArgs& a) {
@@ -56,8 +57,10 @@ int run_simulate(const SimulateArgs& a) {
   const PlanScene scene = load_plan_scene(plan, a.plan, parts_file);
   const RunCell run_cell = plan_cell(plan, cell_file, a.robots);
   const cell::CellDescription& cell = run_cell.cell;
+  set_phase("simulating");
   const sim::Simulation simulation =
       sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || run_cell.reassign);
+  set_phase("writing the results");
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const exec::Execution& e = simulation.execution;
   text << "fabplan: simulated " << a.plan << ": " << simulation.jobs.size() << " step(s) on " << cell.robots.size()
