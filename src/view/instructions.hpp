@@ -1,10 +1,19 @@
 #pragma once
-// Building instructions like a LEGO manual: one isometric SVG picture per
-// placement step (the bricks placed in that step highlighted, the part of the
-// structure already built in full colour, the goal bricks still to come as faint
-// outlines) and an index page. Drawn from the viewer's model (view_model.hpp),
-// so pictures and page show the same thing.
+// Building instructions like a LEGO manual: one isometric picture per placement
+// step (the bricks placed in that step highlighted, the part of the structure
+// already built in full colour, the goal bricks still to come as faint outlines)
+// on one index page. Drawn from the viewer's model (view_model.hpp), so pictures
+// and page show the same thing.
+//
+// The page is linear in the plan's size: every picture shows everything that
+// stands, but by reference. The cell drawings are shared <defs>, the goal's faint
+// outlines are one shared backdrop, and a step adds only a small patch (its new
+// bricks and the built cells in front of them, clipped to their region) to the
+// picture of the step before; pictures refer to those patches through a binary
+// counter of merged groups, so each refers to O(log n) groups and the nesting
+// stays O(log n) deep (picture_chain.hpp).
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -30,27 +39,23 @@ struct GridBox {
 // The box a part takes at an LDraw pose, from the model's plate and shapes.
 [[nodiscard]] GridBox grid_box(const nlohmann::json& model, const std::string& part, const nlohmann::json& pose);
 
-// An isometric picture of boxes (painter's algorithm over unit cells, studs on top faces).
+// A stand-alone isometric picture of boxes (painter's algorithm over unit cells, studs on top faces).
 [[nodiscard]] std::string render_svg(const std::vector<GridBox>& boxes, const std::string& caption);
 
-struct InstructionPage {
+struct InstructionStep {
   int place_number = 0;  // 1 for the first placement
   int step_index = 0;    // the plan step's index
-  std::string file;      // "step-01.svg"
+  std::string id;        // "step-1": the picture's figure in index.html
   std::string caption;   // "1. red 2x4 brick [12]"
-  std::string svg;
   int new_bricks = 0;
   int built_bricks = 0;  // in full colour, new ones included
   int ghost_bricks = 0;
 };
 
-// One page per place step of the plan (checked by check_plan_for_view), drawn with the
-// plate, shapes, colours, scene and goal of its model.
-[[nodiscard]] std::vector<InstructionPage> make_instructions(const nlohmann::json& model,
-                                                             const plan::PlanDocument& plan);
-
-// The index page: the parts list and every picture in order.
-[[nodiscard]] std::string make_instructions_index(const nlohmann::json& model, const plan::PlanDocument& plan,
-                                                  const std::vector<InstructionPage>& pages);
+// Writes the instructions page (index.html): the parts list and one picture per
+// place step of the plan (checked by check_plan_for_view), drawn with the plate,
+// shapes, colours, scene and goal of its model. Written in pieces as it goes.
+std::vector<InstructionStep> write_instructions(std::ostream& out, const nlohmann::json& model,
+                                                const plan::PlanDocument& plan);
 
 }  // namespace fabplan::view
