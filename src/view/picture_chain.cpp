@@ -17,6 +17,16 @@ long long painter_key(int i, int j, int level) {
   return static_cast<long long>(i + j + level + 1'000'000) * 2'000'000 + level + 1'000'000;
 }
 
+// Calls visit(i, j, level) for each unit cell of a box.
+template <class Visit>
+void each_cell(const GridBox& g, Visit visit) {
+  for (int di = 0; di < g.size_i; ++di) {
+    for (int dj = 0; dj < g.size_j; ++dj) {
+      for (int dl = 0; dl < g.height; ++dl) visit(g.i + di, g.j + dj, g.level + dl);
+    }
+  }
+}
+
 const double kColumn = iso::kCell * std::sqrt(3.0) / 2.0;  // projected x per unit of i - j
 
 std::string clip_path(const std::string& id, const iso::Extent& e) {
@@ -46,16 +56,9 @@ PictureChain::PictureChain(std::ostream& defs, const std::vector<GridBox>& goal,
   }
   std::vector<Draw> ghosts;
   for (const GridBox& g : goal) {
-    for (int di = 0; di < g.size_i; ++di) {
-      for (int dj = 0; dj < g.size_j; ++dj) {
-        for (int dl = 0; dl < g.height; ++dl) {
-          const int i = g.i + di;
-          const int j = g.j + dj;
-          const int l = g.level + dl;
-          ghosts.push_back({painter_key(i, j, l), i, j, l, &g, GridBox::Style::kGhost});
-        }
-      }
-    }
+    each_cell(g, [&](int i, int j, int l) {
+      ghosts.push_back({painter_key(i, j, l), i, j, l, &g, GridBox::Style::kGhost});
+    });
   }
   const std::string body = draws_text(ghosts);
   defs_ << "<g id=\"backdrop\">\n" << plate << body << "</g>\n";
@@ -84,31 +87,31 @@ std::string PictureChain::draws_text(std::vector<Draw>& draws) {
 }
 
 void PictureChain::occupy(std::uint32_t handle, bool on) {
-  const GridBox& g = bricks_[handle];
-  for (int di = 0; di < g.size_i; ++di) {
-    for (int dj = 0; dj < g.size_j; ++dj) {
-      for (int dl = 0; dl < g.height; ++dl) {
-        std::vector<std::uint32_t>& at = occupied_[cell_key(g.i + di, g.j + dj, g.level + dl)];
-        if (on) {
-          at.push_back(handle);
-        } else {
-          at.erase(std::remove(at.begin(), at.end(), handle), at.end());
-        }
-      }
+  each_cell(bricks_[handle], [&](int i, int j, int l) {
+    std::vector<std::uint32_t>& at = occupied_[cell_key(i, j, l)];
+    if (on) {
+      at.push_back(handle);
+    } else {
+      at.erase(std::remove(at.begin(), at.end(), handle), at.end());
     }
-  }
+  });
   standing_[handle] = on;
 }
 
-std::uint32_t PictureChain::add_built(const GridBox& box) {
+std::uint32_t PictureChain::stand(const GridBox& box) {
   const auto handle = static_cast<std::uint32_t>(bricks_.size());
   bricks_.push_back(box);
+  bricks_.back().style = GridBox::Style::kBuilt;
   standing_.push_back(false);
   occupy(handle, true);
   min_level_ = std::min(min_level_, box.level);
   max_level_ = std::max(max_level_, box.level + box.height - 1);
-  stale_ = true;  // not in any patch: the next picture draws it in a new base
   return handle;
+}
+
+std::uint32_t PictureChain::add_built(const GridBox& box) {
+  stale_ = true;  // in no patch: the next picture draws it in a new base
+  return stand(box);
 }
 
 void PictureChain::remove_built(std::uint32_t handle) {
@@ -148,16 +151,7 @@ void PictureChain::rebase() {
   for (std::uint32_t h = 0; h < bricks_.size(); ++h) {
     if (!standing_[h]) continue;
     const GridBox& g = bricks_[h];
-    for (int di = 0; di < g.size_i; ++di) {
-      for (int dj = 0; dj < g.size_j; ++dj) {
-        for (int dl = 0; dl < g.height; ++dl) {
-          const int i = g.i + di;
-          const int j = g.j + dj;
-          const int l = g.level + dl;
-          draws.push_back({painter_key(i, j, l), i, j, l, &g});
-        }
-      }
-    }
+    each_cell(g, [&](int i, int j, int l) { draws.push_back({painter_key(i, j, l), i, j, l, &g}); });
   }
   base_ = new_id('b');
   const std::string body = draws_text(draws);
@@ -186,28 +180,22 @@ StepPicture PictureChain::picture(const std::vector<FreshBrick>& fresh) {
   long long min_key = painter_key(1 << 20, 0, 0);
   for (const FreshBrick& f : fresh) {
     const GridBox& g = f.box;
-    for (int di = 0; di < g.size_i; ++di) {
-      for (int dj = 0; dj < g.size_j; ++dj) {
-        for (int dl = 0; dl < g.height; ++dl) {
-          const int i = g.i + di;
-          const int j = g.j + dj;
-          const int l = g.level + dl;
-          added.push_back({painter_key(i, j, l), i, j, l, &f.box, GridBox::Style::kNew});
-          clip.see(iso::cell_extent(i, j, l));
-          min_key = std::min(min_key, painter_key(i, j, l));
-        }
-      }
-    }
+    each_cell(g, [&](int i, int j, int l) {
+      added.push_back({painter_key(i, j, l), i, j, l, &f.box, GridBox::Style::kNew});
+      clip.see(iso::cell_extent(i, j, l));
+      min_key = std::min(min_key, painter_key(i, j, l));
+    });
   }
-  const std::vector<Draw> in_front = built_in_front(clip, min_key);
   StepPicture out;
+  out.layers = "backdrop" + (base_.empty() ? "" : " " + base_);
+  for (const auto& [id, count] : chunks_) out.layers += " " + id;
+  if (added.empty()) return out;  // nothing drawable was put down
+  const std::vector<Draw> in_front = built_in_front(clip, min_key);
   const std::string clip_id = new_id('k');
   defs_ << clip_path(clip_id, clip);
   std::vector<Draw> shown = added;
   shown.insert(shown.end(), in_front.begin(), in_front.end());
   const std::string step_patch = new_id('s');
-  out.layers = "backdrop" + (base_.empty() ? "" : " " + base_);
-  for (const auto& [id, count] : chunks_) out.layers += " " + id;
   out.layers += " " + step_patch;
   const std::string patch = draws_text(shown);
   defs_ << "<g id=\"" << step_patch << "\" clip-path=\"url(#" << clip_id << ")\">\n" << patch << "</g>\n";
@@ -215,25 +203,9 @@ StepPicture PictureChain::picture(const std::vector<FreshBrick>& fresh) {
   std::vector<Draw> staying = in_front;
   for (const FreshBrick& f : fresh) {
     if (!f.stays) continue;
-    const auto handle = static_cast<std::uint32_t>(bricks_.size());
-    bricks_.push_back(f.box);
-    bricks_.back().style = GridBox::Style::kBuilt;
-    standing_.push_back(false);
-    occupy(handle, true);
-    min_level_ = std::min(min_level_, f.box.level);
-    max_level_ = std::max(max_level_, f.box.level + f.box.height - 1);
-    out.handles.push_back(handle);
+    out.handles.push_back(stand(f.box));
     const GridBox& g = bricks_.back();
-    for (int di = 0; di < g.size_i; ++di) {
-      for (int dj = 0; dj < g.size_j; ++dj) {
-        for (int dl = 0; dl < g.height; ++dl) {
-          const int i = g.i + di;
-          const int j = g.j + dj;
-          const int l = g.level + dl;
-          staying.push_back({painter_key(i, j, l), i, j, l, &g});
-        }
-      }
-    }
+    each_cell(g, [&](int i, int j, int l) { staying.push_back({painter_key(i, j, l), i, j, l, &g}); });
   }
   if (out.handles.empty()) return out;
   const std::string id = new_id('d');

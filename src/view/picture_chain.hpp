@@ -62,6 +62,7 @@ class PictureChain {
  private:
   struct Draw;
   void rebase();
+  std::uint32_t stand(const GridBox& box);
   std::string use_cell(const GridBox& box, GridBox::Style style, int i, int j, int level);
   std::vector<Draw> built_in_front(const iso::Extent& clip, long long min_key) const;
   std::string draws_text(std::vector<Draw>& draws);

@@ -1140,8 +1140,8 @@ TEST_F(Cli, ThePlanRecordsItsOptionsAndValidateUsesThem) {
   ASSERT_EQ(recorded.status, kExitSolved) << show(recorded);
   const Result given = fabplan({"instructions", path("at.json"), "--at", "3,4", "-o", path("given")});
   ASSERT_EQ(given.status, kExitSolved) << show(given);
-  EXPECT_EQ(read_file(dir_ / "recorded" / "step-01.svg"), read_file(dir_ / "given" / "step-01.svg"));
-  EXPECT_FALSE(read_file(dir_ / "recorded" / "step-01.svg").empty());
+  EXPECT_EQ(read_file(dir_ / "recorded" / "index.html"), read_file(dir_ / "given" / "index.html"));
+  EXPECT_FALSE(read_file(dir_ / "recorded" / "index.html").empty());
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -200,14 +201,14 @@ TEST_F(ViewCli, InstructionsWriteAPicturePerPlacementAndAnIndex) {
   const Outcome r = fabplan("instructions plan.json -o manual");
   ASSERT_EQ(r.status, 0) << r.text;
   EXPECT_NE(r.text.find("26 pictures"), std::string::npos) << r.text;
+  // One page: the pictures share their drawings (src/view/picture_chain.hpp).
+  const std::string index = read("manual/index.html");
   for (int k = 1; k <= 26; ++k) {
-    const std::string name = std::string("manual/step-") + (k < 10 ? "0" : "") + std::to_string(k) + ".svg";
-    const std::string svg = read(name);
-    ASSERT_EQ(svg.rfind("<svg", 0), 0U) << name;
-    EXPECT_NE(svg.find("class=\"new\""), std::string::npos) << name;
+    EXPECT_NE(index.find("<figure id=\"step-" + std::to_string(k) + "\"><svg "), std::string::npos) << k;
   }
-  EXPECT_FALSE(fs::exists(dir_ / "manual/step-27.svg"));
-  EXPECT_NE(read("manual/index.html").find("src=\"step-26.svg\""), std::string::npos);
+  EXPECT_EQ(index.find("<figure id=\"step-27\""), std::string::npos);
+  EXPECT_NE(index.find("class=\"new\""), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "manual"), fs::directory_iterator{}), 1) << "index.html alone";
   EXPECT_EQ(fabplan("instructions missing.json -o manual").status, kExitBadInput);
   write("blocker", "a file where the folder should be");
   const Outcome blocked = fabplan("instructions plan.json -o blocker/manual");

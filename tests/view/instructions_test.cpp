@@ -6,14 +6,19 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 
 #include "duplo/duplo_plan.hpp"
 #include "plan/plan_writer.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "test_paths.hpp"
+#include "view/iso_picture.hpp"
 #include "view/view_model.hpp"
 
 namespace fabplan::view {
@@ -47,6 +52,12 @@ Planned plan_model(const std::string& name) {
   in.catalogue = &catalogue();
   p.model = make_view_model(p.plan, in);
   return p;
+}
+
+std::vector<GridBox> goal_boxes(const nlohmann::json& model) {
+  std::vector<GridBox> boxes;
+  for (const nlohmann::json& g : model["goal"]) boxes.push_back(grid_box(model, g["part"].get<std::string>(), g));
+  return boxes;
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -127,30 +138,194 @@ TEST(RenderSvg, DrawsFarBoxesFirstAndBoxesOnTopLast) {
   EXPECT_NE(one.find("</svg>"), std::string::npos);
 }
 
+// The page's pictures taken apart: groups, merged groups, clips and each figure's layers.
+struct ParsedPage {
+  std::map<std::string, std::string> groups;           // drawn groups: id -> their elements
+  std::map<std::string, std::string> group_clip;       // drawn group -> its clip's id
+  std::map<std::string, std::vector<std::string>> of;  // merged group -> its parts
+  std::map<std::string, std::array<double, 4>> clips;  // x, y, width, height
+  std::vector<std::vector<std::string>> layers;        // per figure, in order
+};
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+ParsedPage parse_page(const std::string& page) {
+  ParsedPage p;
+  const std::regex group("<g id=\"(\\w+)\"(?: clip-path=\"url\\(#(\\w+)\\)\")?>\\n([^]*?)</g>\\n");
+  for (std::sregex_iterator m(page.begin(), page.end(), group), end; m != end; ++m) {
+    p.groups[(*m)[1]] = (*m)[3];
+    if ((*m)[2].matched) p.group_clip[(*m)[1]] = (*m)[2];
+  }
+  const std::regex merged("<g id=\"(\\w+)\" data-of=\"([^\"]*)\"/>");
+  for (std::sregex_iterator m(page.begin(), page.end(), merged), end; m != end; ++m) p.of[(*m)[1]] = words((*m)[2]);
+  const std::regex clip(
+      "<clipPath id=\"(\\w+)\"><rect x=\"([-0-9.]+)\" y=\"([-0-9.]+)\" width=\"([0-9.]+)\" height=\"([0-9.]+)\"/>");
+  for (std::sregex_iterator m(page.begin(), page.end(), clip), end; m != end; ++m) {
+    p.clips[(*m)[1]] = {std::stod((*m)[2]), std::stod((*m)[3]), std::stod((*m)[4]), std::stod((*m)[5])};
+  }
+  const std::regex figure("<figure id=\"step-[0-9]+\"><svg [^>]*data-layers=\"([^\"]*)\"></svg>");
+  for (std::sregex_iterator m(page.begin(), page.end(), figure), end; m != end; ++m) p.layers.push_back(words((*m)[1]));
+  return p;
+}
+
+// One placed cell drawing of a picture, flattened: where it is and the clip it is drawn in.
+struct Placed {
+  double x = 0;
+  double y = 0;
+  const std::array<double, 4>* clip = nullptr;
+};
+
+void flatten(const ParsedPage& p, const std::string& id, std::vector<Placed>& out) {
+  if (const auto m = p.of.find(id); m != p.of.end()) {
+    for (const std::string& part : m->second) flatten(p, part, out);
+    return;
+  }
+  ASSERT_TRUE(p.groups.count(id)) << id;
+  const auto c = p.group_clip.find(id);
+  const std::array<double, 4>* clip = c == p.group_clip.end() ? nullptr : &p.clips.at(c->second);
+  const std::string& body = p.groups.at(id);
+  const std::regex use("<use href=\"#c[0-9]+\" x=\"([-0-9.]+)\" y=\"([-0-9.]+)\"/>");
+  for (std::sregex_iterator m(body.begin(), body.end(), use), end; m != end; ++m) {
+    out.push_back({std::stod((*m)[1]), std::stod((*m)[2]), clip});
+  }
+}
+
+// Whether a point lies inside the projected cube of the cell drawn at origin (x, y).
+bool in_cell(double x, double y, double px, double py) {
+  const double w = 40.0 * std::sqrt(3.0) / 2.0;
+  const double hex[6][2] = {{w, 20}, {0, 40}, {-w, 20}, {-w, -4}, {0, -24}, {w, -4}};
+  for (int k = 0; k < 6; ++k) {
+    const double* a = hex[k];
+    const double* b = hex[(k + 1) % 6];
+    if ((b[0] - a[0]) * (py - y - a[1]) - (b[1] - a[1]) * (px - x - a[0]) < 0) return false;
+  }
+  return true;
+}
+
+bool in_clip(const std::array<double, 4>* clip, double px, double py) {
+  return !clip ||
+         (px >= (*clip)[0] && px <= (*clip)[0] + (*clip)[2] && py >= (*clip)[1] && py <= (*clip)[1] + (*clip)[3]);
+}
+
+struct StandingCell {
+  long long key = 0;  // painter's order: i + j + level, then level
+  iso::Point origin;
+};
+
+std::vector<StandingCell> cells_of(const std::vector<GridBox>& boxes) {
+  std::vector<StandingCell> out;
+  for (const GridBox& g : boxes) {
+    for (int i = g.i; i < g.i + g.size_i; ++i) {
+      for (int j = g.j; j < g.j + g.size_j; ++j) {
+        for (int l = g.level; l < g.level + g.height; ++l) {
+          out.push_back({(i + j + l) * 1000LL + l, iso::cell_origin(i, j, l)});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// At points all over the standing cells, the last drawing of the picture that covers the
+// point must be the cell a full painter's drawing puts on top there.
+void expect_painted_in_order(const std::vector<Placed>& drawn, const std::vector<StandingCell>& standing,
+                             const std::string& what) {
+  const double offsets[][2] = {{1.3, 8.7}, {17.9, 4.1}, {-19.3, 11.2}, {2.2, -13.1}, {-3.7, 29.3}, {24.1, 17.6}};
+  int checked = 0;
+  for (const StandingCell& c : standing) {
+    for (const auto& o : offsets) {
+      const double px = c.origin.x + o[0];
+      const double py = c.origin.y + o[1];
+      const StandingCell* top = nullptr;
+      for (const StandingCell& s : standing) {
+        if (in_cell(s.origin.x, s.origin.y, px, py) && (!top || s.key > top->key)) top = &s;
+      }
+      const Placed* last = nullptr;
+      for (const Placed& d : drawn) {
+        if (in_cell(d.x, d.y, px, py) && in_clip(d.clip, px, py)) last = &d;
+      }
+      ASSERT_TRUE(top && last) << what;
+      EXPECT_NEAR(last->x, top->origin.x, 0.06) << what << " at " << px << "," << py;
+      EXPECT_NEAR(last->y, top->origin.y, 0.06) << what << " at " << px << "," << py;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
 TEST(Instructions, OnePicturePerPlacementWithNewBuiltAndComingBricks) {
   const Planned p = plan_model("house");
-  const std::vector<InstructionPage> pages = make_instructions(p.model, p.plan);
+  std::ostringstream out;
+  const std::vector<InstructionStep> pages = write_instructions(out, p.model, p.plan);
   std::size_t places = 0;
   for (const plan::PlanStep& s : p.plan.steps) places += s.action == plan::PlanAction::kPlace ? 1 : 0;
   ASSERT_EQ(pages.size(), places);
   const int goal = static_cast<int>(p.goal.bricks.size());
   for (std::size_t k = 0; k < pages.size(); ++k) {
-    const InstructionPage& page = pages[k];
+    const InstructionStep& page = pages[k];
     EXPECT_EQ(page.place_number, static_cast<int>(k) + 1);
     EXPECT_EQ(page.new_bricks, 1) << page.caption;
     // The house's plan puts every brick straight into its goal pose, one per placement.
     EXPECT_EQ(page.built_bricks, static_cast<int>(k) + 1) << page.caption;
     EXPECT_EQ(page.ghost_bricks, goal - page.built_bricks) << page.caption;
-    EXPECT_EQ(page.svg.find("class=\"new\"") != std::string::npos, true);
   }
   EXPECT_EQ(pages.back().ghost_bricks, 0);
-  EXPECT_EQ(count(pages.back().svg, "class=\"ghost\""), 0U);
-  EXPECT_EQ(pages.front().file, "step-01.svg");
+  EXPECT_EQ(pages.front().id, "step-1");
   EXPECT_TRUE(std::regex_search(pages.front().caption, std::regex("^1\\. (yellow|red) 2x[24] brick \\[[0-9]+\\]$")))
       << pages.front().caption;
-  const std::string index = make_instructions_index(p.model, p.plan, pages);
-  for (const InstructionPage& page : pages) EXPECT_NE(index.find("src=\"" + page.file + "\""), std::string::npos);
+  const std::string index = out.str();
+  EXPECT_EQ(index.rfind("<!doctype html>", 0), 0U);
+  for (const InstructionStep& page : pages) EXPECT_NE(index.find("<figure id=\"" + page.id + "\""), std::string::npos);
   EXPECT_NE(index.find("x yellow 2x2 brick"), std::string::npos) << "the parts list";
+  EXPECT_NE(index.find("class=\"new\""), std::string::npos);
+  EXPECT_NE(index.find("class=\"ghost\""), std::string::npos);
+}
+
+TEST(Instructions, EachPictureShowsWhatStandsInPaintersOrder) {
+  const Planned p = plan_model("house");
+  std::ostringstream out;
+  const std::vector<InstructionStep> pages = write_instructions(out, p.model, p.plan);
+  const ParsedPage parsed = parse_page(out.str());
+  ASSERT_EQ(parsed.layers.size(), pages.size());
+  std::vector<GridBox> standing;
+  std::size_t picture = 0;
+  for (const plan::PlanStep& step : p.plan.steps) {
+    if (step.action != plan::PlanAction::kPlace) continue;
+    for (const std::string& id : step.parts) {
+      std::string part;
+      for (const plan::PlanPart& pp : p.plan.parts) part = pp.id == id ? pp.part : part;
+      const plan::LdrawPartPose& pose = step.poses.at(id);
+      standing.push_back(grid_box(p.model, part, {{"position", pose.position}, {"matrix", pose.matrix}}));
+    }
+    const std::vector<std::string>& layers = parsed.layers[picture];
+    ASSERT_FALSE(layers.empty());
+    EXPECT_EQ(layers.front(), "backdrop") << "the goal's outlines lie under every picture";
+    std::vector<Placed> drawn;
+    for (std::size_t k = 1; k < layers.size(); ++k) flatten(parsed, layers[k], drawn);
+    expect_painted_in_order(drawn, cells_of(standing), pages[picture].caption);
+    ++picture;
+  }
+  EXPECT_EQ(picture, pages.size());
+}
+
+TEST(Instructions, ThePageGrowsWithTheBricksNotWithStepsTimesBricks) {
+  const Planned p = plan_model("house");
+  std::ostringstream out;
+  (void)write_instructions(out, p.model, p.plan);
+  const std::string page = out.str();
+  std::size_t cells = 0;
+  for (const GridBox& g : goal_boxes(p.model)) cells += static_cast<std::size_t>(g.size_i * g.size_j * g.height);
+  // A copy of everything per step would place about steps / 2 = 13 drawings per cell.
+  EXPECT_LT(count(page, "<use href=\"#c"), 8 * cells);
+  const ParsedPage parsed = parse_page(page);
+  for (const std::vector<std::string>& layers : parsed.layers) {
+    EXPECT_LE(layers.size(), 2 + 1 + 5U + 1) << "backdrop, base, a merged group per bit of 26, the step";
+  }
 }
 
 }  // namespace
