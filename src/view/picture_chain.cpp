@@ -106,6 +106,8 @@ std::uint32_t PictureChain::stand(const GridBox& box) {
   occupy(handle, true);
   min_level_ = std::min(min_level_, box.level);
   max_level_ = std::max(max_level_, box.level + box.height - 1);
+  min_sum_ = std::min(min_sum_, box.i + box.j);
+  max_sum_ = std::max(max_sum_, box.i + box.j + box.size_i + box.size_j - 2);
   return handle;
 }
 
@@ -127,7 +129,12 @@ std::vector<PictureChain::Draw> PictureChain::built_in_front(const iso::Extent& 
   std::vector<Draw> found;
   const int c0 = static_cast<int>(std::floor(clip.min_x / kColumn)) - 2;
   const int c1 = static_cast<int>(std::ceil(clip.max_x / kColumn)) + 2;
-  for (int level = min_level_; level <= max_level_; ++level) {
+  // A cell's drawing spans y in [20 s - 24 (level + 1), 20 s + 40 - 24 level] (s = i + j), and the
+  // built cells' s lie in [min_sum_, max_sum_]: so only a band of levels, as wide as the plate
+  // allows and not as tall as the structure, can reach the clip.
+  const int low = std::max(min_level_, static_cast<int>(std::floor((20.0 * min_sum_ - 24 - clip.max_y - 2) / 24)));
+  const int high = std::min(max_level_, static_cast<int>(std::ceil((20.0 * max_sum_ + 42 - clip.min_y) / 24)));
+  for (int level = low; level <= high; ++level) {
     const int s0 = static_cast<int>(std::floor((clip.min_y - 44 + iso::kLevel * level) / 20.0)) - 1;
     const int s1 = static_cast<int>(std::ceil((clip.max_y + 4 + iso::kLevel * (level + 1)) / 20.0)) + 1;
     for (int c = c0; c <= c1; ++c) {

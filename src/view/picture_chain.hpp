@@ -78,6 +78,8 @@ class PictureChain {
   std::unordered_map<long long, std::vector<std::uint32_t>> occupied_;  // built cells -> bricks
   int min_level_ = 0;
   int max_level_ = 0;
+  int min_sum_ = 1 << 20;  // of i + j over the built cells
+  int max_sum_ = -(1 << 20);
   std::string base_;                                 // full drawing the chain starts on ("" = none)
   std::vector<std::pair<std::string, int>> chunks_;  // merged patches: id, count
   bool stale_ = false;                               // a built brick went away since base_
