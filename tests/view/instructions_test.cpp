@@ -1,6 +1,9 @@
 // The viewer's model and the building instructions drawn from it: grid boxes
 // from LDraw poses, the painter's order of the pictures, and one picture per
-// placement with the right bricks new, built and still to come.
+// placement with the right bricks new, built and still to come. The page's
+// pictures are layers of shared groups (picture_chain.hpp): the tests expand
+// them as the page's script does and compare what ends on top at points all
+// over the bricks with a full painter's drawing.
 
 #include "view/instructions.hpp"
 
@@ -19,6 +22,7 @@
 #include "sim/plan_file.hpp"
 #include "test_paths.hpp"
 #include "view/iso_picture.hpp"
+#include "view/picture_chain.hpp"
 #include "view/view_model.hpp"
 
 namespace fabplan::view {
@@ -325,6 +329,46 @@ TEST(Instructions, ThePageGrowsWithTheBricksNotWithStepsTimesBricks) {
   const ParsedPage parsed = parse_page(page);
   for (const std::vector<std::string>& layers : parsed.layers) {
     EXPECT_LE(layers.size(), 2 + 1 + 5U + 1) << "backdrop, base, a merged group per bit of 26, the step";
+  }
+}
+
+std::vector<Placed> drawn_by(const ParsedPage& page, const StepPicture& picture) {
+  std::vector<Placed> drawn;
+  const std::vector<std::string> layers = words(picture.layers);
+  for (std::size_t k = 1; k < layers.size(); ++k) flatten(page, layers[k], drawn);  // [0]: the backdrop
+  return drawn;
+}
+
+TEST(PictureChain, TakingABuiltBrickAwayStartsANewBaseAndSetAsideBricksDoNotStay) {
+  const GridBox a{0, 0, 0, 2, 2, 2, "#111111"};
+  const GridBox b{4, 0, 0, 2, 2, 2, "#222222"};
+  const GridBox on_a{0, 0, 2, 2, 2, 2, "#333333"};
+  const GridBox aside{10, 10, 0, 2, 2, 2, "#444444"};
+  std::ostringstream defs;
+  PictureChain chain(defs, {a, b, on_a}, {a, b, on_a, aside});
+  (void)chain.add_built(a);
+  const std::uint32_t b_handle = chain.add_built(b);
+  const StepPicture first = chain.picture({{on_a, true}});
+  ASSERT_EQ(first.handles.size(), 1U);
+  chain.remove_built(b_handle);
+  const StepPicture second = chain.picture({{aside, false}});
+  EXPECT_TRUE(second.handles.empty());
+  const StepPicture third = chain.picture({});
+  const ParsedPage page = parse_page(defs.str());
+  const std::vector<std::string> first_layers = words(first.layers);
+  const std::vector<std::string> second_layers = words(second.layers);
+  ASSERT_GE(first_layers.size(), 2U);
+  ASSERT_GE(second_layers.size(), 2U);
+  EXPECT_EQ(first_layers[1][0], 'b');
+  EXPECT_EQ(second_layers[1][0], 'b');
+  EXPECT_NE(first_layers[1], second_layers[1]) << "a new full drawing once b is gone";
+  expect_painted_in_order(drawn_by(page, first), cells_of({a, b, on_a}), "first");
+  expect_painted_in_order(drawn_by(page, second), cells_of({a, on_a, aside}), "second");
+  expect_painted_in_order(drawn_by(page, third), cells_of({a, on_a}), "third");
+  for (const Placed& d : drawn_by(page, third)) {
+    for (const StandingCell& gone : cells_of({b, aside})) {
+      EXPECT_FALSE(std::abs(d.x - gone.origin.x) < 0.06 && std::abs(d.y - gone.origin.y) < 0.06) << "drawn again";
+    }
   }
 }
 
