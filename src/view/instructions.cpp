@@ -265,7 +265,7 @@ constexpr const char* kAttachScript = R"(<script>
   const hide = (svg) => svg.replaceChildren();
   const pictures = document.querySelectorAll("svg[data-layers]");
   const seen = new IntersectionObserver((es) => es.forEach((e) => (e.isIntersecting ? show : hide)(e.target)),
-                                        { rootMargin: "800px" });
+                                        { rootMargin: "300px" });
   pictures.forEach((svg) => seen.observe(svg));
   addEventListener("beforeprint", () => pictures.forEach(show));
 })();
