@@ -2,10 +2,11 @@
 // picture per placement step and an index page.
 
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 #include "core/input_error.hpp"
@@ -13,6 +14,7 @@
 #include "inputs.hpp"
 #include "io/file_write.hpp"
 #include "plan/plan_reader.hpp"
+#include "run_limits.hpp"
 #include "view/instructions.hpp"
 #include "view_page.hpp"
 
@@ -24,19 +26,25 @@ struct InstructionsArgs {
   std::string dir;
 };
 
-// Each file whole or not at all, never through a link; the folder's old pictures are replaced.
-void write_file(const std::filesystem::path& path, const std::string& text) { io::write_file(path.string(), text); }
+// The page is made into memory (linear in the plan), then written whole or not at all, never
+// through a link.
+void write_file(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
+  std::ostringstream out;
+  write(out);
+  io::write_file(path.string(), out.view());
+}
 
 int run_instructions(const InstructionsArgs& a) {
   const plan::PlanDocument plan = plan::read_plan(read_json_file(a.file.plan), a.file.plan);
   const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
   const nlohmann::json model = checked_view_model(in, plan, a.file.plan, nullptr, "");
-  const std::vector<view::InstructionPage> pages = view::make_instructions(model, plan);
+  set_phase("drawing the instructions");
   io::make_folder(a.dir);
   const std::filesystem::path dir(a.dir);
-  for (const view::InstructionPage& page : pages) write_file(dir / page.file, page.svg);
-  write_file(dir / "index.html", view::make_instructions_index(model, plan, pages));
-  std::cout << "Instructions: " << pages.size() << " pictures, " << (dir / "index.html").string() << "\n";
+  std::size_t pictures = 0;
+  write_file(dir / "index.html",
+             [&](std::ostream& out) { pictures = view::write_instructions(out, model, plan).size(); });
+  std::cout << "Instructions: " << pictures << " pictures, " << (dir / "index.html").string() << "\n";
   return kExitSolved;
 }
 
@@ -44,8 +52,8 @@ int run_instructions(const InstructionsArgs& a) {
 
 Command add_instructions_command(CLI::App& app) {
   auto args = std::make_shared<InstructionsArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "instructions", "write building instructions: one SVG picture per placement step and an index.html");
+  CLI::App* sub =
+      app.add_subcommand("instructions", "write building instructions: index.html with one picture per placement step");
   add_plan_file_options(*sub, args->file);
   sub->add_option("-o,--output", args->dir, "the folder to write (created when missing)")->required();
   return [args] {
