@@ -11,6 +11,7 @@ option(FABPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(FABPLAN_TESTS "Build the tests" ON)
 option(FABPLAN_BENCH "Build the benchmarks" ON)
 option(FABPLAN_VIEWER_TESTS "Run the viewer's JavaScript and browser tests with the others" ON)
+option(FABPLAN_FUZZ "Build the libFuzzer targets of fuzz/ (clang; everything built with ASan + UBSan)" OFF)
 
 # A compiler cache where one is installed (scripts/setup.sh installs ccache): a clean clone, CI's
 # or another work tree's, reuses what compiled before. Paths under the source folder are hashed
@@ -36,6 +37,16 @@ if(FABPLAN_SANITIZE)
   target_compile_options(fabplan_warnings INTERFACE -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(FABPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FABPLAN_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+  endif()
+  # Every library is instrumented for libFuzzer's coverage and the sanitizers; the targets in
+  # fuzz/ link libFuzzer itself (-fsanitize=fuzzer). UB stops the run, so libFuzzer saves it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -46,6 +57,9 @@ include(cmake/embed_text.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps/fabplan)
+if(FABPLAN_FUZZ OR FABPLAN_TESTS)
+  add_subdirectory(fuzz)  # the fuzz entries; the fuzz targets with FABPLAN_FUZZ
+endif()
 if(FABPLAN_TESTS OR FABPLAN_BENCH)
   # Where tests and benchmarks find the sources, their data and the program (test_paths.hpp): one
   # generated file instead of compile definitions, so a clone in another folder compiles the same

@@ -24,6 +24,9 @@ fabplan_test_suite(duplo_tests duplo fabplan_duplo fabplan_sim)  # sim: its chec
 fabplan_test_suite(plan_tests plan fabplan_plan fabplan_sim)  # sim: plans made by the planner to read back
 fabplan_test_suite(sim_tests sim fabplan_sim)
 fabplan_test_suite(view_tests view fabplan_view fabplan_sim)  # sim: the tests read plan files
+# The fuzz targets' entry functions (fuzz/fuzz_entries.hpp, built without libFuzzer here) on every
+# saved finding and corpus seed of fuzz/.
+fabplan_test_suite(fuzz_tests fuzz fabplan_fuzz_entries)
 fabplan_test_suite(e2e_tests e2e fabplan_sim nlohmann_json::nlohmann_json)
 if(TARGET e2e_tests)
   add_dependencies(e2e_tests fabplan)

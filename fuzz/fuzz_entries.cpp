@@ -1,0 +1,291 @@
+#include "fuzz_entries.hpp"
+
+#include <array>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "cell/cell_file.hpp"
+#include "cell/robot_gripper_module.hpp"
+#include "core/input_error.hpp"
+#include "duplo/builtin_models.hpp"
+#include "duplo/catalogue.hpp"
+#include "duplo/duplo_plan.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/ldraw.hpp"
+#include "plan/plan_checker.hpp"
+#include "plan/plan_reader.hpp"
+#include "plan/plan_writer.hpp"
+#include "search/search_config.hpp"
+#include "sim/plan_file.hpp"
+#include "view/view_model.hpp"
+
+namespace fabplan::fuzz {
+namespace {
+
+constexpr const char* kLdrawName = "fuzz.ldr";
+constexpr const char* kJsonName = "fuzz.json";
+
+// InputError is the readers' clean answer to bad input; everything else propagates.
+template <typename Body>
+Outcome guarded(Body&& body) {
+  try {
+    std::forward<Body>(body)();
+    return Outcome::kAccepted;
+  } catch (const InputError&) {
+    return Outcome::kRejected;
+  }
+}
+
+// A broken invariant: a finding, not bad input.
+[[noreturn]] void finding(const std::string& what) { throw std::logic_error("fuzz finding: " + what); }
+
+const duplo::PartCatalogue& catalogue() {
+  static const duplo::PartCatalogue instance = duplo::PartCatalogue::builtin();
+  return instance;
+}
+
+duplo::LdrawModel builtin_model(std::string_view name) {
+  const duplo::BuiltinModel* model = duplo::find_builtin_model(name);
+  if (!model) finding("no built-in model " + std::string(name));
+  return duplo::parse_ldraw(model->text, std::string(name));
+}
+
+const duplo::Layout& house_scene() {
+  static const duplo::Layout instance = duplo::make_scene_layout(builtin_model("@house-scene.ldr"), catalogue());
+  return instance;
+}
+
+// The plate a goal with a base plate of its own starts on, as `plan --feeders auto` without a
+// scene makes it (apps/fabplan/inputs.cpp): that plate part, with nothing on it.
+duplo::LdrawPart empty_plate_part(const duplo::LdrawModel& goal) {
+  duplo::LdrawPart plate;
+  plate.part = "4268.dat";
+  for (const duplo::LdrawPart& p : goal.parts) {
+    const duplo::PartShape* shape = catalogue().find(p.part);
+    if (shape && shape->kind == duplo::PartKind::kBaseplate) plate.part = shape->file;
+  }
+  plate.colour = 71;
+  plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return plate;
+}
+
+bool has_base_plate(const duplo::LdrawModel& model) {
+  for (const duplo::LdrawPart& p : model.parts) {
+    const duplo::PartShape* shape = catalogue().find(p.part);
+    if (shape && shape->kind == duplo::PartKind::kBaseplate) return true;
+  }
+  return false;
+}
+
+void check_ldraw_round_trip(const duplo::LdrawModel& model) {
+  try {
+    const duplo::LdrawModel again = duplo::parse_ldraw(duplo::write_ldraw(model.parts, "fuzz"), "written.ldr");
+    if (again.parts.size() != model.parts.size()) finding("write_ldraw then parse_ldraw changed the part count");
+  } catch (const InputError& e) {
+    finding(std::string("parse_ldraw refused what write_ldraw wrote: ") + e.what());
+  }
+}
+
+}  // namespace
+
+Outcome run_ldraw_reader(std::string_view input) {
+  return guarded([&] {
+    const duplo::LdrawModel model = duplo::parse_ldraw(input, kLdrawName);
+    check_ldraw_round_trip(model);
+    // A model may be a good goal and a bad scene, or the reverse: try each on its own.
+    static_cast<void>(guarded([&] {
+      const duplo::Layout scene = duplo::make_scene_layout(model, catalogue());
+      static_cast<void>(duplo::make_goal_layout(model, catalogue(), scene.plate));
+    }));
+    static_cast<void>(
+        guarded([&] { static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate)); }));
+    static_cast<void>(guarded([&] {
+      static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate, std::array<int, 2>{3, 5}));
+    }));
+  });
+}
+
+namespace {
+
+// A goal, the scene it is planned on and its plan, as `fabplan plan` makes them.
+struct PlanJob {
+  duplo::Layout goal;
+  duplo::Layout scene;
+  std::optional<plan::PlanDocument> document;  // when solved
+};
+
+constexpr std::uint64_t kPipelineMaxStates = 2000;
+constexpr double kPipelineTimeLimitS = 1.0;
+
+// A goal with its own base plate is planned on that plate, empty, with feeders; one without
+// on the house scene's plate, with feeders for what the scene lacks (`plan --feeders auto`).
+PlanJob plan_job(const duplo::LdrawModel& goal_model) {
+  PlanJob job;
+  sim::PlanFileInfo info;
+  info.goal_file = goal_model.path;
+  if (has_base_plate(goal_model)) {
+    const duplo::LdrawPart plate = empty_plate_part(goal_model);
+    job.scene = duplo::make_scene_layout(duplo::LdrawModel{"empty plate", {plate}}, catalogue());
+    info.scene_ldraw = duplo::write_ldraw({plate}, "empty plate for " + goal_model.path);
+  } else {
+    job.scene = house_scene();
+    info.scene_file = "@house-scene.ldr";
+  }
+  job.goal = duplo::make_goal_layout(goal_model, catalogue(), job.scene.plate);
+  duplo::DuploOptions options;
+  options.cell = cell::default_cell(1);
+  options.feeders = duplo::feeders_for(job.goal);
+  search::SearchLimits limits;
+  limits.max_states = kPipelineMaxStates;
+  limits.time_limit_s = kPipelineTimeLimitS;
+  limits.max_memory_bytes = std::size_t{256} << 20;
+  const duplo::PlanRun run = duplo::plan_duplo(job.goal, job.scene, *search::find_config("fast"), limits, options);
+  if (run.plan.status != duplo::PlanStatus::kSolved) return job;
+  info.options = plan::PlanOptions{std::nullopt, std::nullopt, "single", "auto", std::nullopt, 1};
+  job.document = sim::make_plan_document(*run.problem, run.plan, info);
+  return job;
+}
+
+// What `plan --json` writes, read back as `validate` reads it: the same document, and valid.
+void check_written_plan(const PlanJob& job) {
+  plan::CheckOptions single;
+  single.single_grasp = true;
+  plan::require_valid_plan_to_write(job.goal, job.scene, *job.document, catalogue(), kJsonName, single);
+  const std::string text = plan::write_plan_text(*job.document);
+  plan::PlanDocument back;
+  try {
+    back = plan::read_plan_text(text, kJsonName);
+  } catch (const InputError& e) {
+    finding(std::string("the plan reader refused a plan the writer wrote: ") + e.what());
+  }
+  if (plan::write_plan_text(back) != text) finding("a written plan read back writes differently");
+  const plan::CheckResult check = plan::check_plan(job.goal, job.scene, back, catalogue(), single);
+  if (!check.valid) finding("a plan read back fails the checker: " + check.message);
+}
+
+}  // namespace
+
+Outcome run_plan_pipeline(std::string_view input) {
+  if (input.size() > kMaxPipelineBytes) return Outcome::kRejected;
+  return guarded([&] {
+    const duplo::LdrawModel model = duplo::parse_ldraw(input, kLdrawName);
+    if (model.parts.size() > kMaxPipelineParts) return;
+    const PlanJob job = plan_job(model);
+    if (job.document) check_written_plan(job);
+  });
+}
+
+namespace {
+
+// The goal and scene a plan file names, as `validate` and `view` load them: a built-in goal
+// (else the house), the plan's own scene_ldraw, else the goal's built-in scene (else the house's).
+struct PlanScene {
+  duplo::Layout goal;
+  duplo::Layout scene;
+};
+
+PlanScene plan_scene(const plan::PlanDocument& document) {
+  const duplo::BuiltinModel* builtin = duplo::find_builtin_model(document.goal_file);
+  const std::string goal_name = builtin && !builtin->scene.empty() ? document.goal_file : "@house.ldr";
+  const duplo::BuiltinModel* goal = duplo::find_builtin_model(goal_name);
+  PlanScene out;
+  if (document.scene_ldraw) {
+    out.scene = duplo::make_scene_layout(duplo::parse_ldraw(*document.scene_ldraw, "scene_ldraw"), catalogue());
+  } else {
+    out.scene = duplo::make_scene_layout(builtin_model(goal->scene), catalogue());
+  }
+  const std::optional<std::array<int, 2>> at = document.options ? document.options->at : std::nullopt;
+  out.goal = duplo::make_goal_layout(builtin_model(goal_name), catalogue(), out.scene.plate, at);
+  return out;
+}
+
+void check_plan_round_trip(const plan::PlanDocument& document) {
+  const std::string text = plan::write_plan_text(document);
+  try {
+    if (!(plan::read_plan_text(text, "written.json") == document)) finding("a plan read, written and read changed");
+  } catch (const InputError& e) {
+    finding(std::string("the plan reader refused what the writer wrote of a plan it read: ") + e.what());
+  }
+}
+
+nlohmann::json view_model(const plan::PlanDocument& document, const PlanScene& scene, const nlohmann::json* timeline) {
+  view::ViewInput in;
+  in.goal = &scene.goal;
+  in.scene = &scene.scene;
+  in.catalogue = &catalogue();
+  in.timeline = timeline;
+  return view::make_view_model(document, in);
+}
+
+}  // namespace
+
+Outcome run_plan_reader(std::string_view input) {
+  return guarded([&] {
+    const plan::PlanDocument document = plan::read_plan_text(std::string(input), kJsonName);
+    check_plan_round_trip(document);
+    const PlanScene scene = plan_scene(document);
+    static_cast<void>(plan::check_plan(scene.goal, scene.scene, document, catalogue()));
+    view::check_plan_for_view(document, scene.scene, catalogue(), kJsonName);
+    static_cast<void>(view_model(document, scene, nullptr).dump());
+  });
+}
+
+Outcome run_cell_reader(std::string_view input) {
+  return guarded([&] {
+    const cell::CellDescription cell = cell::parse_cell(std::string(input), kJsonName);
+    if (cell.robots.size() != cell.grippers.size()) finding("a cell's robots and grippers differ in number");
+    for (const cell::GripperSpec& gripper : cell.grippers) static_cast<void>(gripper.tcp());
+  });
+}
+
+namespace {
+
+// The plan the timelines of fuzz/corpus/timeline_reader/ were simulated from: the built-in
+// diamond on an empty plate with feeders, planned as run_plan_pipeline plans.
+struct TimelinePlan {
+  PlanJob job;
+  PlanScene scene;
+};
+
+const TimelinePlan& timeline_plan() {
+  static const TimelinePlan instance = [] {
+    TimelinePlan out{plan_job(builtin_model("@diamond.ldr")), {}};
+    if (!out.job.document) finding("the built-in diamond has no plan");
+    out.scene = PlanScene{out.job.goal, out.job.scene};
+    return out;
+  }();
+  return instance;
+}
+
+}  // namespace
+
+Outcome run_timeline_reader(std::string_view input) {
+  return guarded([&] {
+    nlohmann::json timeline;
+    try {
+      timeline = nlohmann::json::parse(input);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw InputError(kJsonName, 0, std::string("not valid JSON: ") + e.what());  // as read_json_file does
+    }
+    const TimelinePlan& plan = timeline_plan();
+    view::check_timeline(timeline, *plan.job.document, kJsonName);
+    static_cast<void>(view_model(*plan.job.document, plan.scene, &timeline).dump());
+  });
+}
+
+std::span<const FuzzTarget> fuzz_targets() {
+  static constexpr std::array<FuzzTarget, 5> kTargets{{
+      {"ldraw_reader", run_ldraw_reader},
+      {"plan_reader", run_plan_reader},
+      {"cell_reader", run_cell_reader},
+      {"timeline_reader", run_timeline_reader},
+      {"plan_pipeline", run_plan_pipeline},
+  }};
+  return kTargets;
+}
+
+}  // namespace fabplan::fuzz

@@ -1,0 +1,12 @@
+// libFuzzer target: LDraw text (.ldr, .mpd) through the reader and the layouts (fuzz_entries.hpp, docs/fuzzing.md).
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "fuzz_entries.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static_cast<void>(fabplan::fuzz::run_ldraw_reader(std::string_view(reinterpret_cast<const char*>(data), size)));
+  return 0;
+}
