@@ -14,6 +14,9 @@ namespace {
 constexpr double kPitch = 40.0;          // LDU per stud cell
 constexpr double kLevel = 24.0;          // LDU per level
 constexpr double kGridTolerance = 0.05;  // in cells / levels
+// Cells or levels from the plate's origin beyond which no part can be on its grid (and its index
+// would not fit an int): refused before rounding.
+constexpr double kMaxGridOffset = 1e6;
 constexpr double kMatrixTolerance = 1e-3;
 
 using pose_math::determinant;
@@ -161,6 +164,9 @@ ContinuousPose continuous_pose(const Placed& placed, const Vec3& position, const
 
 int snap_to_grid(const LdrawPart& part, double value, double unit, const char* axis, const char* what) {
   const double r = std::round(value);
+  if (!(std::abs(r) <= kMaxGridOffset)) {  // also NaN
+    fail(part, "part " + part.part + " lies too far from the base plate (along " + axis + ")");
+  }
   if (std::abs(value - r) > kGridTolerance) {
     fail(part, "part " + part.part + " is off the stud grid (" + axis + " is " +
                    format_ldu(std::abs(value - r) * unit) + " LDU from " + what + ")");
