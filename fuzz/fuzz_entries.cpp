@@ -81,7 +81,13 @@ bool has_base_plate(const duplo::LdrawModel& model) {
   return false;
 }
 
+// write_ldraw carries generated scenes of catalogue parts in plan files: what it writes of such
+// parts must read back. (Parts outside the catalogue, even with names that normalise to nothing,
+// never reach it: the layouts refuse them first.)
 void check_ldraw_round_trip(const duplo::LdrawModel& model) {
+  for (const duplo::LdrawPart& p : model.parts) {
+    if (!catalogue().find(p.part)) return;
+  }
   try {
     const duplo::LdrawModel again = duplo::parse_ldraw(duplo::write_ldraw(model.parts, "fuzz"), "written.ldr");
     if (again.parts.size() != model.parts.size()) finding("write_ldraw then parse_ldraw changed the part count");

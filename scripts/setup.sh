@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config python3 clang-format clang-tidy
           libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
-          liborocos-kdl-dev ccache)
+          liborocos-kdl-dev ccache
+          clang libclang-rt-14-dev)  # clang and libFuzzer: scripts/fuzz.sh
 
 missing=()
 for p in "${packages[@]}"; do

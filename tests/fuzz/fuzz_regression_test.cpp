@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@
 #include "test_paths.hpp"
 
 namespace fabplan::fuzz {
+
+// The target's name in test names and messages (found by GoogleTest through ADL).
+void PrintTo(const FuzzTarget& target, std::ostream* out) { *out << target.name; }
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -67,7 +72,9 @@ TEST_P(FuzzInputs, EveryCorpusSeedEndsCleanly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzInputs, ::testing::ValuesIn(fuzz_targets().begin(), fuzz_targets().end()),
-                         [](const ::testing::TestParamInfo<FuzzTarget>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<FuzzTarget>& target) {
+                           return std::string(target.param.name);
+                         });
 
 // The seeds are meant to reach past the readers: most of them must be accepted, so a reader
 // that starts refusing everything fails here rather than leaving the fuzzers in its first lines.
