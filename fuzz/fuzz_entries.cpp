@@ -28,6 +28,7 @@ namespace {
 
 constexpr const char* kLdrawName = "fuzz.ldr";
 constexpr const char* kJsonName = "fuzz.json";
+constexpr std::array<int, 2> kGoalCorner{3, 5};  // a plate-less goal put with `--at 3,5`
 
 // InputError is the readers' clean answer to bad input; everything else propagates.
 template <typename Body>
@@ -103,15 +104,12 @@ Outcome run_ldraw_reader(std::string_view input) {
     const duplo::LdrawModel model = duplo::parse_ldraw(input, kLdrawName);
     check_ldraw_round_trip(model);
     // A model may be a good goal and a bad scene, or the reverse: try each on its own.
-    static_cast<void>(guarded([&] {
+    guarded([&] {
       const duplo::Layout scene = duplo::make_scene_layout(model, catalogue());
       static_cast<void>(duplo::make_goal_layout(model, catalogue(), scene.plate));
-    }));
-    static_cast<void>(
-        guarded([&] { static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate)); }));
-    static_cast<void>(guarded([&] {
-      static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate, std::array<int, 2>{3, 5}));
-    }));
+    });
+    guarded([&] { static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate)); });
+    guarded([&] { static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate, kGoalCorner)); });
   });
 }
 
