@@ -45,7 +45,8 @@ run_target() {
     local found
     found=$(sed -n 's/^.*Test unit written to \(.*\)$/\1/p' "$log" | tail -1)
     echo "fuzz: $t FOUND A PROBLEM (exit $status): reproducer ${found:-see $log}" >&2
-    grep -m1 -E "^==[0-9]+==ERROR|runtime error|uncaught exception|ALARM|out-of-memory" "$log" >&2 || true
+    # What it was: the exception's what(), the sanitizer's first line, a timeout or running out of memory.
+    grep -m3 -E "what\(\)|runtime error|^==[0-9]+== ?ERROR|^SUMMARY" "$log" | sed 's/^/fuzz:   /' >&2 || true
     echo "fuzz:   reproduce: $out/fuzz/$t ${found:-FILE}" >&2
     echo "fuzz:   minimise:  $out/fuzz/$t -minimize_crash=1 -runs=10000 ${found:-FILE}" >&2
     echo "fuzz:   then save it as fuzz/regressions/$t/<what-it-is> (tests/fuzz runs it)" >&2
