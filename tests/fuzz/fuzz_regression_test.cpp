@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.hpp"
+#include "duplo/catalogue.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/ldraw.hpp"
 #include "fuzz_entries.hpp"
 #include "test_paths.hpp"
 
@@ -92,6 +96,21 @@ TEST(FuzzCorpus, MostSeedsAreAccepted) {
 
 TEST(FuzzEntries, ThePipelineRefusesLargeInputsEarly) {
   EXPECT_EQ(run_plan_pipeline(std::string(kMaxPipelineBytes + 1, ' ')), Outcome::kRejected);
+}
+
+// fuzz/regressions/ldraw_reader/brick-far-beyond-int-range.ldr: a brick 1e44 LDU from the plate
+// is refused by name, where its grid level used to be converted to int with undefined behaviour.
+TEST(FuzzFindings, ABrickFarBeyondTheIntRangeIsRefused) {
+  const fs::path file =
+      fs::path(test_paths::kSourceDir) / "fuzz/regressions/ldraw_reader/brick-far-beyond-int-range.ldr";
+  const duplo::LdrawModel model = duplo::parse_ldraw(read_bytes(file), "far.ldr");
+  try {
+    static_cast<void>(duplo::make_scene_layout(model, duplo::PartCatalogue::builtin()));
+    FAIL() << "the far brick was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.reason().find("too far from the base plate (along Y)"), std::string::npos) << e.reason();
+  }
 }
 
 }  // namespace
