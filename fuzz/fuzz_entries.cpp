@@ -16,6 +16,7 @@
 #include "duplo/duplo_plan.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
+#include "io/json_input.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/plan_writer.hpp"
@@ -269,12 +270,7 @@ const TimelinePlan& timeline_plan() {
 
 Outcome run_timeline_reader(std::string_view input) {
   return guarded([&] {
-    nlohmann::json timeline;
-    try {
-      timeline = nlohmann::json::parse(input);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError(kJsonName, 0, std::string("not valid JSON: ") + e.what());  // as read_json_file does
-    }
+    const nlohmann::json timeline = io::parse_json_text(input, kJsonName);  // as read_json_file does
     const TimelinePlan& plan = timeline_plan();
     view::check_timeline(timeline, *plan.job.document, kJsonName);
     static_cast<void>(view_model(*plan.job.document, plan.scene, &timeline).dump());

@@ -14,8 +14,8 @@
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "io/file_write.hpp"
-#include "run_limits.hpp"
 #include "plan/plan_reader.hpp"
+#include "run_limits.hpp"
 #include "sim/simulation.hpp"
 
 namespace fabplan::app {

@@ -30,7 +30,8 @@ std::optional<std::string> sibling_scene(const std::string& goal) {
 }  // namespace
 
 duplo::LdrawModel read_model(const std::string& path) {
-  if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path)) return duplo::parse_ldraw(b->text, path, ldraw_read_options());
+  if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path))
+    return duplo::parse_ldraw(b->text, path, ldraw_read_options());
   if (!path.empty() && path[0] == '@') {
     throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
@@ -121,8 +122,8 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   out.catalogue = duplo::PartCatalogue::builtin();
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
-    out.scene =
-        duplo::make_scene_layout(duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), ldraw_read_options()), out.catalogue);
+    out.scene = duplo::make_scene_layout(
+        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), ldraw_read_options()), out.catalogue);
     return out;
   }
   if (!plan.scene_file) {

@@ -21,8 +21,8 @@ namespace fabplan::app {
 
 struct InputOptions {
   std::string goal = "@house.ldr";
-  std::optional<std::string> scene;       // default: the goal's bundled scene for built-ins
-  std::optional<std::string> scene_text;  // scene given as LDraw text (a plan's scene_ldraw)
+  std::optional<std::string> scene;             // default: the goal's bundled scene for built-ins
+  std::optional<std::string> scene_text;        // scene given as LDraw text (a plan's scene_ldraw)
   std::string scene_text_name = "scene_ldraw";  // names it in messages
   std::optional<std::uint64_t> scatter_seed;
   bool empty_scene = false;  // the goal's plate with nothing on it (parts come from feeders)

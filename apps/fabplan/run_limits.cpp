@@ -53,8 +53,7 @@ extern "C" void on_deadline(int /*signal*/) { say_and_exit(g_time_message); }
 void on_allocation_failure() { say_and_exit(g_memory_message); }
 
 void arm_deadline(double seconds) {
-  std::snprintf(g_time_message, sizeof g_time_message, "fabplan: time limit of %g s reached (exit 11, while ",
-                seconds);
+  std::snprintf(g_time_message, sizeof g_time_message, "fabplan: time limit of %g s reached (exit 11, while ", seconds);
   g_deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   struct sigaction action {};
   action.sa_handler = on_deadline;

@@ -14,7 +14,7 @@
 namespace fabplan::app {
 
 struct RunLimits {
-  double time_limit_s = 0;      // 0: none
+  double time_limit_s = 0;  // 0: none
   double max_memory_mib = 4096;
   double max_file_mib = 64;
   std::size_t max_parts = duplo::kDefaultMaxParts;

@@ -15,10 +15,10 @@
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "io/file_write.hpp"
-#include "run_limits.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/plan_writer.hpp"
+#include "run_limits.hpp"
 #include "sim/simulation.hpp"
 
 namespace fabplan::app {

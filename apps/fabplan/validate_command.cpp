@@ -9,9 +9,9 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
-#include "run_limits.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
+#include "run_limits.hpp"
 
 namespace fabplan::app {
 namespace {

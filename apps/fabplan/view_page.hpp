@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "inputs.hpp"
-#include "run_limits.hpp"
 #include "plan/plan_document.hpp"
+#include "run_limits.hpp"
 
 namespace fabplan::app {
 

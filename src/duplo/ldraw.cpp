@@ -289,7 +289,7 @@ class Reader {
 
   std::string path_;
   LdrawReadOptions options_;
-  std::vector<Block> blocks_;  // the first is the main model
+  std::vector<Block> blocks_;                           // the first is the main model
   std::unordered_map<std::string, std::size_t> index_;  // submodel key -> block
   std::vector<bool> on_stack_;                          // blocks being expanded (a cycle's test)
   std::vector<std::size_t> stack_;                      // the same, in order (the cycle's message)

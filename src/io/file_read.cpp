@@ -24,9 +24,7 @@ std::string kind_of(mode_t mode) {
   return "not a regular file";
 }
 
-std::string megabytes(std::size_t bytes) {
-  return std::to_string((bytes + (std::size_t{1} << 20) - 1) >> 20) + " MiB";
-}
+std::string megabytes(std::size_t bytes) { return std::to_string((bytes + (std::size_t{1} << 20) - 1) >> 20) + " MiB"; }
 
 // Closes the descriptor however the read ends.
 class Descriptor {
@@ -56,7 +54,8 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes) {
   const Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
   if (fd.get() < 0) throw InputError(path, 0, std::string("cannot read the file: ") + std::strerror(errno));
   struct stat st {};
-  if (::fstat(fd.get(), &st) != 0) throw InputError(path, 0, std::string("cannot read the file: ") + std::strerror(errno));
+  if (::fstat(fd.get(), &st) != 0)
+    throw InputError(path, 0, std::string("cannot read the file: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw InputError(path, 0, "is " + kind_of(st.st_mode) + ", not a file");
   if (static_cast<std::size_t>(st.st_size) > max_bytes) {
     throw InputError(path, 0,
@@ -70,8 +69,9 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes) {
   while (true) {
     if (got == text.size()) {
       if (text.size() > max_bytes) {
-        throw InputError(path, 0, "the file is larger than the cap of " + megabytes(max_bytes) +
-                                      " (raise it with --max-file-size MIB)");
+        throw InputError(
+            path, 0,
+            "the file is larger than the cap of " + megabytes(max_bytes) + " (raise it with --max-file-size MIB)");
       }
       text.resize(std::min(max_bytes + 1, std::max<std::size_t>(text.size() * 2, 4096)));
     }

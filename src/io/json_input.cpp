@@ -37,8 +37,7 @@ class CappedDomBuilder : public nlohmann::json_sax<json> {
   }
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
-  bool parse_error(std::size_t position, const std::string& /*token*/,
-                   const nlohmann::detail::exception& e) override {
+  bool parse_error(std::size_t position, const std::string& /*token*/, const nlohmann::detail::exception& e) override {
     error_position_ = position;
     error_ = e.id == 406 ? path() + ": the number is out of range (" + std::string(e.what()) + ")"
                          : std::string("not valid JSON: ") + e.what();

@@ -226,8 +226,8 @@ TEST(Ldraw, ManySubmodelsAreFoundByName) {
   std::string text = "0 FILE main.ldr\n";
   for (int k = 0; k < kSubmodels; ++k) text += "1 16 0 0 0 1 0 0 0 1 0 0 0 1 S" + std::to_string(k) + ".ldr\n";
   for (int k = 0; k < kSubmodels; ++k) {
-    text += "0 FILE s" + std::to_string(k) + ".LDR\n1 4 0 " + std::to_string(-24 * k) +
-            " 0 1 0 0 0 1 0 0 0 1 3011.dat\n";
+    text +=
+        "0 FILE s" + std::to_string(k) + ".LDR\n1 4 0 " + std::to_string(-24 * k) + " 0 1 0 0 0 1 0 0 0 1 3011.dat\n";
   }
   const LdrawModel model = parse_ldraw(text, "many.mpd");
   ASSERT_EQ(model.parts.size(), static_cast<std::size_t>(kSubmodels));

@@ -584,7 +584,7 @@ TEST_F(Cli, MaxStatesLimitExitsEleven) {
 
 // A search that runs for a minute and takes gigabytes without the limits: the paper's
 // configuration without its deadlock prediction and bottom-up preference, on a scattered house.
-const std::vector<std::string> kLongSearch = {"plan",     "--config",   "paper", "--no-deadlock-prediction",
+const std::vector<std::string> kLongSearch = {"plan",           "--config",  "paper", "--no-deadlock-prediction",
                                               "--no-bottom-up", "--scatter", "1"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
