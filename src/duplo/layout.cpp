@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "duplo/ldraw_pose_math.hpp"
+#include "duplo/occupancy.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -188,6 +189,11 @@ Brick make_brick(const Placed& placed, const GridPose& pose) {
   if (pose.level < 0) {
     fail(*placed.part, "part " + placed.part->part + " is below the base plate (its bottom is on level " +
                            std::to_string(pose.level) + ")");
+  }
+  if (pose.level + placed.shape->height_levels > kMaxLevels) {
+    fail(*placed.part, "part " + placed.part->part + " stands too high: its top is on level " +
+                           std::to_string(pose.level + placed.shape->height_levels) + ", and fabplan plans up to level " +
+                           std::to_string(kMaxLevels));
   }
   Brick brick;
   brick.id = placed.part->id;

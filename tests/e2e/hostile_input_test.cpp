@@ -97,6 +97,15 @@ TEST_F(Hostile, AnMpdBombIsRefusedAsItExpands) {
   expect_bad_input({"plan", "bomb.mpd", "--max-parts", "1000"}, "more than 1000 parts");
 }
 
+TEST_F(Hostile, ATowerTallerThanThePlannerHandlesIsBadInputNotNoPlan) {
+  std::string text = "1 71 0 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n";
+  for (int k = 1; k <= 70; ++k) text += "1 4 0 " + std::to_string(-48 * k) + " 0 1 0 0 0 1 0 0 0 1 3437.dat\n";
+  write_file(path("tower.ldr"), text);
+  expect_bad_input({"plan", "tower.ldr", "--feeders", "auto"},
+                   "tower.ldr:66: part 3437.dat stands too high: its top is on level 130, and fabplan plans up to "
+                   "level 128");
+}
+
 TEST_F(Hostile, AFileOverTheSizeCapIsRefusedBeforeItIsRead) {
   write_file(path("big.ldr"), std::string(3 << 20, '\n'));
   expect_bad_input({"plan", "big.ldr", "--max-file-size", "2"},
