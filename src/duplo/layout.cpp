@@ -192,8 +192,8 @@ Brick make_brick(const Placed& placed, const GridPose& pose) {
   }
   if (pose.level + placed.shape->height_levels > kMaxLevels) {
     fail(*placed.part, "part " + placed.part->part + " stands too high: its top is on level " +
-                           std::to_string(pose.level + placed.shape->height_levels) + ", and fabplan plans up to level " +
-                           std::to_string(kMaxLevels));
+                           std::to_string(pose.level + placed.shape->height_levels) +
+                           ", and fabplan plans up to level " + std::to_string(kMaxLevels));
   }
   Brick brick;
   brick.id = placed.part->id;
