@@ -148,6 +148,7 @@ def main() -> int:
     parser.add_argument("--timeout", type=float, default=60)
     parser.add_argument("--out", default="build/cli-fuzz")
     a = parser.parse_args()
+    a.fabplan = str(Path(a.fabplan).resolve())  # the runs start in a scratch folder
     rng = random.Random(a.seed)
     out = Path(a.out)
     findings = out / "findings"

@@ -64,6 +64,11 @@ double snap_matrix(double v) {
   return v;
 }
 
+template <std::size_t N>
+bool all_finite(const std::array<double, N>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
 struct SourceLine {
   int file_line = 0;   // 1-based in the whole file
   int block_line = 0;  // 1-based within its FILE block (the "0 FILE" line is 1); == file_line in an .ldr
@@ -257,6 +262,11 @@ class Reader {
       Mat3 world_matrix = multiply(matrix, ref.matrix);
       for (double& v : world_position) v = snap_position(v);
       for (double& v : world_matrix) v = snap_matrix(v);
+      if (!all_finite(world_position) || !all_finite(world_matrix)) {
+        throw InputError(path_, line.file_line,
+                         "the part's place in the main model is out of range (the submodels' transforms multiply "
+                         "beyond any number)");
+      }
       const std::string id = prefix + std::to_string(line.block_line);
 
       if (const auto sub = find_block(ref.name)) {
