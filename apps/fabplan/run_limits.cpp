@@ -112,9 +112,11 @@ void set_phase(const char* phase) { g_phase = phase; }
 
 search::SearchLimits search_limits_within(const RunLimits& limits, search::SearchLimits search) {
   if (g_deadline != Clock::time_point::max()) {
-    // A little before the deadline, so the plan found so far is still reported.
-    const double left = std::chrono::duration<double>(g_deadline - Clock::now()).count() * 0.95;
-    search.time_limit_s = std::min(search.time_limit_s, std::max(left, 0.0));
+    // Before the deadline, so the plan file of a stopped search is still written: a fifth of
+    // the time left, at most half a second, is kept for that.
+    const double left = std::chrono::duration<double>(g_deadline - Clock::now()).count();
+    const double for_the_search = left - std::min(0.5, 0.2 * left);
+    search.time_limit_s = std::min(search.time_limit_s, std::max(for_the_search, 0.0));
   }
   const auto budget = static_cast<std::size_t>(limits.max_memory_mib * 1024 * 1024);
   search.max_memory_bytes = std::min(search.max_memory_bytes, budget);

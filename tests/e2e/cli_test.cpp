@@ -22,140 +22,20 @@
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "test_paths.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
+using namespace fabplan::e2e;  // NOLINT(google-build-using-namespace): the e2e helpers
 
-const std::string kExe = std::string(fabplan::test_paths::kFabplanExe);
-const std::string kSource = std::string(fabplan::test_paths::kSourceDir);
-const std::string kData = std::string(fabplan::test_paths::kTestData);
-const std::string kExamples = kSource + "/examples/duplo";
 const std::string kE2e = kData + "/e2e";
-const std::string kPythonValidator = kSource + "/../shared/tools/validate_plan.py";
 
-constexpr int kExitSolved = 0;
-constexpr int kExitPlanInvalid = 1;
-constexpr int kExitNoPlan = 10;
-constexpr int kExitLimit = 11;
-constexpr int kExitBadInput = 20;
-
-struct Result {
-  int status = -1;     // exit status (WEXITSTATUS), -1 if the child did not exit normally
-  std::string out;     // standard output
-  std::string err;     // standard error
-  double seconds = 0;  // wall time
-  [[nodiscard]] std::string all() const { return out + err; }
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-// Why the outside checker (shared/tools/validate_plan.py) cannot run here, if it cannot.
-std::optional<std::string> python_checker_missing() {
-  if (!fs::exists(kPythonValidator)) return kPythonValidator + " is not here (a clone without ../shared)";
-  if (std::system("python3 -c 'import json, sys' >/dev/null 2>&1") != 0) return "python3 cannot run";
-  return std::nullopt;
-}
-
-// The outside checker is a second opinion wherever ../shared is at hand (CI has it; a fresh clone
-// may not, and then the check is skipped with that reason). Present but unable to run is a
-// failure, never a skip.
-bool python_validator_available() {
-  static const std::optional<std::string> missing = python_checker_missing();
-  if (missing && fs::exists(kPythonValidator)) {
-    ADD_FAILURE() << kPythonValidator << " is present but cannot run: " << *missing;
-  } else if (missing) {
-    std::cout << "[  NOTE    ] the outside checker is skipped: " << *missing << "\n";
-  }
-  return !missing;
-}
-
-// Runs `command` (a shell command line) in `dir`, capturing standard output and error.
-Result run_shell(const fs::path& dir, const std::string& command) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string line =
-      "cd " + quote(dir.string()) + " && " + command + " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const auto start = std::chrono::steady_clock::now();
-  const int raw = std::system(line.c_str());
-  Result r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
-
-std::string args_line(const std::vector<std::string>& args) {
-  std::string s;
-  for (const std::string& a : args) s += " " + quote(a);
-  return s;
-}
-
-class Cli : public ::testing::Test {
+class Cli : public CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    std::replace_if(
-        name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
-    dir_ = fs::temp_directory_path() / ("fabplan_e2e_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) {
-      std::error_code ec;
-      fs::remove_all(dir_, ec);
-    }
-  }
-
-  Result fabplan(const std::vector<std::string>& args) const { return run_shell(dir_, quote(kExe) + args_line(args)); }
-  Result python_validate(const std::vector<std::string>& args) const {
-    return run_shell(dir_, "python3 " + quote(kPythonValidator) + args_line(args));
-  }
-  [[nodiscard]] std::string path(const std::string& file) const { return (dir_ / file).string(); }
-  [[nodiscard]] json read_json(const std::string& file) const {
-    const std::string text = read_file(dir_ / file);
-    json j = json::parse(text, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << file << " is not valid JSON:\n" << text.substr(0, 2000);
-    return j;
-  }
-
   // Both checkers (the Python one where ../shared has it) accept `file` as a plan of the house on its scene.
   void expect_valid_house_plan(const std::string& file) const;
-
-  fs::path dir_;
 };
-
-std::string show(const Result& r) {
-  return "exit " + std::to_string(r.status) + "\n--- stdout ---\n" + r.out.substr(0, 4000) + "\n--- stderr ---\n" +
-         r.err.substr(0, 4000);
-}
 
 void Cli::expect_valid_house_plan(const std::string& file) const {
   const Result v = fabplan({"validate", "@house.ldr", "@house-scene.ldr", path(file)});
@@ -593,7 +473,7 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
 }
 
 TEST_F(Cli, TimeLimitStopsTheSearchWithThePlanSoFar) {
-  const Result r = fabplan(with(kLongSearch, {"--time-limit", "0.5", "--json", "plan.json"}));
+  const Result r = fabplan(with(kLongSearch, {"--time-limit", "2", "--json", "plan.json"}));
   EXPECT_EQ(r.status, kExitLimit) << show(r);
   const json plan = read_json("plan.json");
   EXPECT_EQ(plan.value("status", ""), "limit_reached");

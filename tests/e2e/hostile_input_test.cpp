@@ -16,7 +16,6 @@
 namespace fabplan::e2e {
 namespace {
 
-inline constexpr int kExitLimit = 11;
 const std::string kWall = std::string(::fabplan::test_paths::kTestData) + "/walls/wall-2000.ldr";
 
 class Hostile : public CliTest {

@@ -18,103 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_helpers.hpp"
 #include "test_paths.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
+using namespace fabplan::e2e;  // NOLINT(google-build-using-namespace): the e2e helpers
 
-const std::string kExe = std::string(fabplan::test_paths::kFabplanExe);
-const std::string kSource = std::string(fabplan::test_paths::kSourceDir);
-const std::string kCells = kSource + "/examples/cells";
-const std::string kExamples = kSource + "/examples/duplo";
-const std::string kPythonValidator = kSource + "/../shared/tools/validate_plan.py";
-
-constexpr int kExitSolved = 0;
-
-struct Result {
-  int status = -1;  // exit status (WEXITSTATUS), -1 if the child did not exit normally
-  std::string out;
-  std::string err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Why the outside checker cannot run here, if it cannot (as in cli_test.cpp).
-std::optional<std::string> python_checker_missing() {
-  if (!fs::exists(kPythonValidator)) return kPythonValidator + " is not here (a clone without ../shared)";
-  if (std::system("python3 -c 'import json, sys' >/dev/null 2>&1") != 0) return "python3 cannot run";
-  return std::nullopt;
-}
-
-// Present but unable to run is a failure, never a skip.
-bool python_validator_available() {
-  static const std::optional<std::string> missing = python_checker_missing();
-  if (missing && fs::exists(kPythonValidator)) {
-    ADD_FAILURE() << kPythonValidator << " is present but cannot run: " << *missing;
-  } else if (missing) {
-    std::cout << "[  NOTE    ] the outside checker is skipped: " << *missing << "\n";
-  }
-  return !missing;
-}
-
-Result run_shell(const fs::path& dir, const std::string& command) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string line =
-      "cd " + quote(dir.string()) + " && " + command + " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int raw = std::system(line.c_str());
-  Result r;
-  r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
-
-std::string args_line(const std::vector<std::string>& args) {
-  std::string s;
-  for (const std::string& a : args) s += " " + quote(a);
-  return s;
-}
-
-std::string show(const Result& r) {
-  return "exit " + std::to_string(r.status) + "\n--- stdout ---\n" + r.out.substr(0, 4000) + "\n--- stderr ---\n" +
-         r.err.substr(0, 4000);
-}
-
-class PlanCli : public ::testing::Test {
+class PlanCli : public CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "." + info->name();
-    std::replace_if(
-        name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
-    dir_ = fs::temp_directory_path() / ("fabplan_plan_e2e_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    if (!HasFailure()) fs::remove_all(dir_, ec);
-  }
-  Result fabplan(const std::vector<std::string>& args) const { return run_shell(dir_, quote(kExe) + args_line(args)); }
-  Result python_validate(const std::vector<std::string>& args) const {
-    return run_shell(dir_, "python3 " + quote(kPythonValidator) + args_line(args));
-  }
-  [[nodiscard]] std::string path(const std::string& file) const { return (dir_ / file).string(); }
-
   // Plans the house with `args` into plan.json (exit 0), then both checkers accept it on the
   // plan's own scene.
   void expect_plan_valid(const std::vector<std::string>& args) const {
