@@ -137,6 +137,9 @@ TEST_F(Hostile, MaxMemoryHoldsOverTheWholeCommandOnA2000BrickWall) {
   // The plan is made without a limit; each command then runs under 50 MiB: it finishes, or it
   // stops with exit 11 saying so, and its peak (measured by the system, through a small Python
   // wrapper, as /usr/bin/time -v would) stays within 10 % of the limit.
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the sanitizers' shadow memory leaves no system memory cap to test (the release run tests it)";
+#endif
   const Result made = fabplan({"plan", kWall, "--feeders", "auto", "-q", "--json", "wall.json"});
   ASSERT_EQ(made.status, kExitSolved) << show(made);
   const std::string peak_of =
@@ -154,9 +157,7 @@ TEST_F(Hostile, MaxMemoryHoldsOverTheWholeCommandOnA2000BrickWall) {
     if (r.status == kExitLimit) {
       EXPECT_NE(r.err.find("memory limit of 50 MiB reached"), std::string::npos) << show(r);
     }
-#if !defined(__SANITIZE_ADDRESS__)  // the sanitizers' shadow memory leaves no system cap
     EXPECT_LE(std::stod(read_file(path("peak.txt"))) / 1024.0, 55.0) << command;
-#endif
   }
 }
 
