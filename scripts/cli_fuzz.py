@@ -4,12 +4,13 @@ files and cell files through the commands that read them. A run is a finding whe
 exits 30 (internal error), dies of a signal (a crash, or a sanitizer's abort) or outlasts the
 timeout; each finding is saved with the command that showed it.
 
-    scripts/cli_fuzz.py build/asan/fabplan --runs 10000 --out build/cli-fuzz
+    scripts/cli_fuzz.py build/asan/fabplan --runs 10000 --out build/cli-fuzz [--jobs N]
 
 Exit 0 when there was no finding, 1 otherwise. Mutations are seeded (--seed), so a run repeats.
 """
 
 import argparse
+import concurrent.futures
 import json
 import os
 import random
@@ -147,6 +148,7 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--timeout", type=float, default=60)
     parser.add_argument("--out", default="build/cli-fuzz")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = parser.parse_args()
     a.fabplan = str(Path(a.fabplan).resolve())  # the runs start in a scratch folder
     rng = random.Random(a.seed)
@@ -158,32 +160,47 @@ def main() -> int:
     pools = {"ldraw": models, "plan": plans, "cell": cells}
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=1",
                UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
-    counts = {}
-    found = 0
-    for run in range(a.runs):
+    # The mutants are made here, in order, from the one seeded generator; they run on --jobs
+    # workers, each in a folder of its own.
+    def mutant_of(run: int):
         kind = ["ldraw", "plan", "cell"][run % 3]
-        seed_file = rng.choice(pools[kind])
-        text = seed_file.read_text(encoding="utf-8", errors="replace")
+        text = rng.choice(pools[kind]).read_text(encoding="utf-8", errors="replace")
         mutant = mutate_text(text, rng) if kind == "ldraw" else mutate_json_text(text, rng)
-        path = work / ("mutant.ldr" if kind == "ldraw" else "mutant.json")
+        return run, kind, mutant, rng.random()
+
+    def execute(job):
+        run, kind, mutant, choice = job
+        folder = work / f"run-{run % (4 * a.jobs)}"
+        shutil.rmtree(folder, ignore_errors=True)
+        folder.mkdir()
+        path = folder / ("mutant.ldr" if kind == "ldraw" else "mutant.json")
         path.write_text(mutant, encoding="utf-8", errors="surrogateescape")
-        argv = commands(kind, str(path), work, rng)
+        argv = commands(kind, str(path), folder, random.Random(choice))
         try:
-            p = subprocess.run([a.fabplan] + argv, capture_output=True, timeout=a.timeout, env=env, cwd=work)
-            code = p.returncode
-            err = p.stderr.decode(errors="replace")
+            p = subprocess.run([a.fabplan] + argv, capture_output=True, timeout=a.timeout, env=env, cwd=folder)
+            code, err = p.returncode, p.stderr.decode(errors="replace")
         except subprocess.TimeoutExpired:
             code, err = "timeout", ""
-        counts[code] = counts.get(code, 0) + 1
         if code not in EXPECTED:
-            found += 1
             target = findings / f"{run:05d}-{kind}-{code}"
             target.mkdir(exist_ok=True)
             shutil.copy(path, target / path.name)
             (target / "command.txt").write_text(" ".join(argv) + "\n" + err[-4000:])
             print(f"finding {run}: exit {code}: fabplan {' '.join(argv)}\n{err[-600:]}", flush=True)
-        if (run + 1) % 500 == 0:
-            print(f"{run + 1} runs, exits {dict(sorted(counts.items(), key=str))}", flush=True)
+        return code
+
+    counts = {}
+    found = 0
+    done = 0
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        for first in range(0, a.runs, 100):  # in batches, so the mutants are not all held at once
+            batch = [mutant_of(run) for run in range(first, min(first + 100, a.runs))]
+            for code in pool.map(execute, batch):
+                done += 1
+                counts[code] = counts.get(code, 0) + 1
+                found += code not in EXPECTED
+                if done % 500 == 0:
+                    print(f"{done} runs, exits {dict(sorted(counts.items(), key=str))}", flush=True)
     shutil.rmtree(work, ignore_errors=True)
     print(f"cli_fuzz: {a.runs} runs, exits {dict(sorted(counts.items(), key=str))}, findings {found} (in {findings})")
     return 1 if found else 0
