@@ -169,10 +169,17 @@ std::vector<std::string> words(const std::string& text) {
 
 ParsedPage parse_page(const std::string& page) {
   ParsedPage p;
-  const std::regex group("<g id=\"(\\w+)\"(?: clip-path=\"url\\(#(\\w+)\\)\")?>\\n([^]*?)</g>\\n");
-  for (std::sregex_iterator m(page.begin(), page.end(), group), end; m != end; ++m) {
-    p.groups[(*m)[1]] = (*m)[3];
-    if ((*m)[2].matched) p.group_clip[(*m)[1]] = (*m)[2];
+  // The groups with a body, found by hand: a regular expression's lazy match over a long body
+  // recurses once per character in libstdc++ and overflows the stack under the sanitizers.
+  const std::regex group_head("<g id=\"(\\w+)\"(?: clip-path=\"url\\(#(\\w+)\\)\")?>");
+  for (std::size_t at = page.find("<g id=\""); at != std::string::npos; at = page.find("<g id=\"", at + 1)) {
+    const std::size_t head_end = page.find('>', at);
+    std::smatch head;
+    const std::string tag = page.substr(at, head_end + 1 - at);
+    if (!std::regex_match(tag, head, group_head) || page.compare(head_end + 1, 1, "\n") != 0) continue;
+    const std::size_t body_end = page.find("</g>\n", head_end + 2);
+    p.groups[head[1]] = page.substr(head_end + 2, body_end - head_end - 2);
+    if (head[2].matched) p.group_clip[head[1]] = head[2];
   }
   const std::regex merged("<g id=\"(\\w+)\" data-of=\"([^\"]*)\"/>");
   for (std::sregex_iterator m(page.begin(), page.end(), merged), end; m != end; ++m) p.of[(*m)[1]] = words((*m)[2]);
