@@ -25,9 +25,16 @@ std::vector<Feeder> feeders_for(const Layout& goal) {
       return f.colour == b.colour && f.shape->canonical == b.shape->canonical;
     });
     if (known) continue;
-    std::string name = colour_name(b.colour) + "-" + describe_shape(*b.shape);
-    name = name.substr(0, name.rfind(' '));  // drop " brick" / " plate"
-    std::replace(name.begin(), name.end(), ' ', '-');
+    // "yellow-2x4"; a second shape of that name and colour (a 2x4 plate beside the 2x4 brick)
+    // keeps its kind, "white-2x4-plate", and then its part, so no two feeders share a name.
+    std::string full = colour_name(b.colour) + "-" + describe_shape(*b.shape);
+    std::replace(full.begin(), full.end(), ' ', '-');
+    const auto taken = [&](const std::string& n) {
+      return std::any_of(out.begin(), out.end(), [&](const Feeder& f) { return f.name == n; });
+    };
+    std::string name = full.substr(0, full.rfind('-'));  // drop "-brick" / "-plate"
+    if (taken(name)) name = full;
+    if (taken(name)) name = full + "-" + b.shape->file.substr(0, b.shape->file.rfind('.'));
     out.push_back(Feeder{name, b.shape, b.colour, std::nullopt});
   }
   return out;

@@ -43,9 +43,21 @@ class PlanCli : public CliTest {
       EXPECT_EQ(p.out.rfind("VALID", 0), 0u) << show(p);
     }
   }
-
-  fs::path dir_;
 };
+
+// A white 2x4 brick and a white 2x4 plate (found by the fuzzer): two automatic feeders whose
+// short names would be the same, "white-2x4"; the plate's keeps its kind.
+TEST_F(PlanCli, AutoFeedersOfABrickAndAPlateOfOneSizeAndColourHaveTheirOwnNames) {
+  const std::string goal = kSource + "/fuzz/regressions/plan_pipeline/brick-and-plate-of-one-name-and-colour.mpd";
+  const Result r = fabplan({"plan", goal, "--feeders", "auto", "-q", "--json", "plan.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  std::set<std::string> names;
+  const json plan = read_json("plan.json");
+  for (const json& f : plan["cell"]["feeders"]) names.insert(f["name"].get<std::string>());
+  EXPECT_EQ(names, (std::set<std::string>{"white-2x4", "white-2x4-plate"})) << show(r);
+  const Result v = fabplan({"validate", goal, "-", path("plan.json")});
+  EXPECT_EQ(v.status, kExitSolved) << show(v);
+}
 
 // A cell with feeders shared by two robots, and `--feeders auto` besides: the plan names every
 // feeder once (its parts NAME/K would otherwise mix two feeders' counts) and is valid.
