@@ -160,8 +160,12 @@ TEST_F(ExportCli, AReadOnlyFolderIsExit30WithTheReason) {
   fs::create_directories(dir_ / "ro");
   fs::permissions(dir_ / "ro", fs::perms(0555));
   if (::access((dir_ / "ro").c_str(), W_OK) == 0) {
+    // Root writes into read-only folders, but not into /sys: the system refuses, as it would.
     fs::permissions(dir_ / "ro", fs::perms::owner_all);
-    GTEST_SKIP() << "this user (root?) writes into read-only folders";
+    const Result r = fabplan({"export", "plan.json", "--krl", "/sys/fabplan-e2e-krl"});
+    EXPECT_EQ(r.status, kExitInternal) << show(r);
+    EXPECT_NE(r.err.find("cannot write /sys/fabplan-e2e-krl: "), std::string::npos) << show(r);
+    return;
   }
   const Result r = fabplan({"export", "plan.json", "--krl", "ro"});
   fs::permissions(dir_ / "ro", fs::perms::owner_all);

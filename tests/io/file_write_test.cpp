@@ -156,7 +156,12 @@ TEST_F(FileWrite, AFolderThatIsNotOneIsBadInputAndLeavesNothing) {
 
 TEST_F(FileWrite, AReadOnlyFolderFailsWithTheReason) {
   fs::permissions(dir_, fs::perms(0555));
-  if (::access(dir_.c_str(), W_OK) == 0) GTEST_SKIP() << "this user (root?) writes into read-only folders";
+  if (::access(dir_.c_str(), W_OK) == 0) {
+    // Root writes into read-only folders, but not into /sys: the system refuses, as it would.
+    EXPECT_THROW(write_file("/sys/fabplan-io-test.txt", "x"), WriteError);
+    EXPECT_THROW(make_folder("/sys/fabplan-io-test"), WriteError);
+    return;
+  }
   try {
     write_file(path("a.txt"), "x");
     FAIL();
