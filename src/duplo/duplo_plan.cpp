@@ -6,10 +6,10 @@
 
 namespace fabplan::duplo {
 
-DuploStep describe_step(DuploProblem& problem, const search::PlanStep& s, int index) {
+DuploStep describe_step(DuploProblem& problem, const search::PlanStep& s, const Situation& before, int index) {
   const DuploParts& parts = problem.parts();
   DuploWorld& world = *problem.context().world;
-  world.load(s.before);
+  world.load(before);
   DuploStep step;
   step.index = index;
   step.kind = static_cast<DuploActionKind>(s.action.kind);
@@ -63,7 +63,9 @@ DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config, const
       break;
   }
   int index = 0;
-  for (const search::PlanStep& s : result.steps) plan.steps.push_back(describe_step(problem, s, ++index));
+  search::for_each_step(problem.problem(), result.steps, [&](const search::PlanStep& s, const Situation& before) {
+    plan.steps.push_back(describe_step(problem, s, before, ++index));
+  });
   return plan;
 }
 

@@ -41,7 +41,8 @@ struct DuploPlan {
 // gripped part first, with what comes up with it), where a place puts each part
 // it carries and whether they all land in their goal poses. Reads the world at
 // the situation before the step, which it loads. `index` is 1-based.
-[[nodiscard]] DuploStep describe_step(DuploProblem& problem, const search::PlanStep& step, int index);
+[[nodiscard]] DuploStep describe_step(DuploProblem& problem, const search::PlanStep& step, const Situation& before,
+                                      int index);
 
 // Searches and turns the result into steps.
 [[nodiscard]] DuploPlan solve(DuploProblem& problem, const search::SearchConfig& config,

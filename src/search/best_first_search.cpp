@@ -131,6 +131,8 @@ std::vector<PlanStep> path_to(NodeIndex last, const Situation& goal, const Block
   std::vector<NodeIndex> path;
   for (NodeIndex n = last; nodes[n].parent != kRoot; n = nodes[n].parent) path.push_back(n);
   std::reverse(path.begin(), path.end());
+  // Each step is followed once here, to check it reaches the node the search reached; the
+  // situations are not kept (for_each_step derives them again for whoever reads the plan).
   std::vector<PlanStep> steps;
   steps.reserve(path.size());
   Situation situation(initial);
@@ -145,9 +147,8 @@ std::vector<PlanStep> path_to(NodeIndex last, const Situation& goal, const Block
       throw std::logic_error("search: step " + std::to_string(k + 1) +
                              " of the plan does not lead to the situation the search reached");
     }
-    steps.push_back(PlanStep{node.action, node.manipulators, std::move(situation)});
-    situation = std::move(next);
-    next = Situation();
+    steps.push_back(PlanStep{node.action, node.manipulators});
+    std::swap(situation, next);
   }
   return steps;
 }
@@ -291,6 +292,20 @@ SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& con
     }
   }
   return finish(SearchStatus::kNoPlan, StopReason::kNone);
+}
+
+void for_each_step(PlanningProblem& problem, const std::vector<PlanStep>& steps,
+                   const std::function<void(const PlanStep& step, const Situation& before)>& visit) {
+  SuccessorGenerator generator(problem, false);
+  Situation situation(problem.initial);
+  Situation next;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    visit(steps[k], situation);
+    if (!generator.follow(situation, steps[k].action, steps[k].manipulators, next)) {
+      throw std::logic_error("search: step " + std::to_string(k + 1) + " of the plan does not apply");
+    }
+    std::swap(situation, next);
+  }
 }
 
 }  // namespace fabplan::search

@@ -2,6 +2,7 @@
 // A* (and weighted A*) over situations: the loop is written once, statistics
 // are kept in fixed fields, limits stop it with a result instead of a crash.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,6 @@ enum class SearchStatus { kSolved, kNoPlan, kLimitReached };
 struct PlanStep {
   ProcessAction action;
   ManipulatorSet manipulators;
-  Situation before;  // the situation the step starts from: what a domain reads to say what the step does
 };
 
 struct SearchResult {
@@ -32,5 +32,11 @@ struct SearchResult {
 
 [[nodiscard]] SearchResult best_first_search(PlanningProblem& problem, const SearchConfig& config,
                                              const SearchLimits& limits);
+
+// Each step of a plan with the situation it starts from, what a domain reads to say what the
+// step does: derived one after the other from the problem's initial situation, so the memory is
+// that of one situation, not of one per step. Throws std::logic_error when a step does not apply.
+void for_each_step(PlanningProblem& problem, const std::vector<PlanStep>& steps,
+                   const std::function<void(const PlanStep& step, const Situation& before)>& visit);
 
 }  // namespace fabplan::search

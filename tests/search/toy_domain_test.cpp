@@ -87,6 +87,8 @@ std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
 // offer, from the situation the search gives before it.
 ::testing::AssertionResult replays(PlanningProblem& p, const std::vector<search::PlanStep>& steps,
                                    Situation* final_situation = nullptr) {
+  std::vector<Situation> before;  // what the search's walk gives before each step
+  search::for_each_step(p, steps, [&](const search::PlanStep&, const Situation& s) { before.push_back(s); });
   Situation s = p.initial;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const search::PlanStep& step = steps[i];
@@ -96,7 +98,7 @@ std::vector<Edge> edges(PlanningProblem& p, const Situation& s) {
       if (e.action == step.action && e.manipulators == step.manipulators) offered = true;
     }
     if (!offered) return ::testing::AssertionFailure() << "step " << i << " is not offered by the modules";
-    if (!(step.before == s)) return ::testing::AssertionFailure() << "step " << i << ": another situation before it";
+    if (!(before[i] == s)) return ::testing::AssertionFailure() << "step " << i << ": another situation before it";
     Transition t;
     if (!p.skills[step.action.skill]->apply(step.action, step.manipulators, t)) {
       return ::testing::AssertionFailure() << "step " << i << " cannot be applied";
