@@ -118,7 +118,7 @@ void write_program_files(const std::vector<ProgramFile>& files, const ExportArgs
 
 int run_export(const ExportArgs& a) {
   if (a.krl_dir.empty() && a.urscript.empty()) throw InputError("export", 0, "give --krl DIR and/or --urscript FILE");
-  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
+  const plan::PlanDocument plan = plan::read_plan_file(a.plan);
   // What the plan was made with (--parts, --cell), unless the command line says otherwise.
   const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   std::optional<std::string> parts_file = a.parts_file;

@@ -10,7 +10,6 @@
 #include "duplo/builtin_models.hpp"
 #include "duplo/scatter.hpp"
 #include "io/file_read.hpp"
-#include "io/json_input.hpp"
 #include "run_limits.hpp"
 
 namespace fabplan::app {
@@ -37,8 +36,6 @@ duplo::LdrawModel read_model(const std::string& path) {
   }
   return duplo::read_ldraw_file(path, ldraw_read_options());
 }
-
-nlohmann::json read_json_file(const std::string& path) { return io::read_json_file(path); }
 
 Inputs load_inputs(const InputOptions& options) {
   const auto start = std::chrono::steady_clock::now();

@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json_fwd.hpp>
 
 #include "cell/cell_file.hpp"
 #include "duplo/catalogue.hpp"
@@ -42,8 +41,6 @@ struct Inputs {
 };
 
 [[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
-// A JSON file (a plan, a timeline); InputError with the line when it is not JSON.
-[[nodiscard]] nlohmann::json read_json_file(const std::string& path);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
 // A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
 [[nodiscard]] std::string file_named_in_plan(const std::string& name, const std::string& plan_path);

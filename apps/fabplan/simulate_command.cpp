@@ -46,7 +46,7 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 }
 
 int run_simulate(const SimulateArgs& a) {
-  plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
+  plan::PlanDocument plan = plan::read_plan_file(a.plan);
   // What the plan was made with (--parts, --cell), unless the command line says otherwise.
   const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   std::optional<std::string> parts_file = a.parts_file;

@@ -28,7 +28,7 @@ struct ValidateArgs {
 
 int run_validate(const ValidateArgs& a) {
   // The file's shape is the reader's (exit 20 naming the field); the rules on the scene are the checker's.
-  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.plan), a.plan);
+  const plan::PlanDocument plan = plan::read_plan_file(a.plan);
   // What the plan was made with, unless the command line says otherwise.
   const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   InputOptions options;

@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
+#include "io/json_input.hpp"
 #include "io/file_write.hpp"
 #include "plan/plan_reader.hpp"
 #include "view/view_model.hpp"
@@ -52,10 +53,10 @@ int run_view(const ViewArgs& a) {
     std::cerr << "fabplan: " << viewer_missing_message() << "\n";
     return kExitNoViewer;
   }
-  const plan::PlanDocument plan = plan::read_plan(read_json_file(a.file.plan), a.file.plan);
+  const plan::PlanDocument plan = plan::read_plan_file(a.file.plan);
   const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
   nlohmann::json timeline;
-  if (!a.timeline.empty()) timeline = read_json_file(a.timeline);
+  if (!a.timeline.empty()) timeline = io::read_json_file(a.timeline);
   write_view_page(in, plan, a.file.plan, a.timeline.empty() ? nullptr : &timeline, a.timeline, a.out);
   std::cout << "Viewer page: " << a.out << "\n";
   return kExitSolved;

@@ -43,12 +43,6 @@ class Descriptor {
 
 }  // namespace
 
-std::string describe_non_regular(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return std::strerror(errno);
-  return S_ISREG(st.st_mode) ? "" : kind_of(st.st_mode);
-}
-
 std::string read_input_file(const std::string& path, std::size_t max_bytes) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
   const Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));

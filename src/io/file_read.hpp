@@ -11,9 +11,6 @@ namespace fabplan::io {
 // The default cap on an input file's size; options raise it (--max-file-size).
 inline constexpr std::size_t kDefaultMaxFileBytes = std::size_t{64} << 20;
 
-// What kind of thing `path` is ("a directory", "a FIFO", ...) when it is not a regular file.
-[[nodiscard]] std::string describe_non_regular(const std::string& path);
-
 // The cap read_input_file uses when it is given none (set once from the command line, before
 // any file is read).
 void set_max_file_bytes(std::size_t max_bytes);
