@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 
-
 #include "cell/cell_file.hpp"
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
