@@ -171,6 +171,7 @@ PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& 
     shape.file = normalise_part_name(cells[0]);
     shape.title = std::string(trim(cells[1]));
     if (shape.file.empty()) row.fail("empty part file name");
+    catalogue.known_.push_back({shape.file, shape.title});
     const auto bx = row.range(cells[3], "bbox_x");
     const auto by = row.range(cells[4], "bbox_y");
     const auto bz = row.range(cells[5], "bbox_z");
@@ -225,6 +226,7 @@ void PartCatalogue::merge(const PartCatalogue& other) {
       shapes_.push_back(shape);
     }
   }
+  for (const KnownPart& part : other.known_) known_.push_back(part);
   resolve_aliases(shapes_);
 }
 
@@ -234,6 +236,14 @@ const PartShape* PartCatalogue::find(std::string_view name) const {
     if (shape.file == key) return &shape;
   }
   return nullptr;
+}
+
+std::optional<std::string> PartCatalogue::known_title(std::string_view name) const {
+  const std::string key = normalise_part_name(name);
+  for (auto it = known_.rbegin(); it != known_.rend(); ++it) {  // a merged table's row wins
+    if (it->file == key) return it->title;
+  }
+  return std::nullopt;
 }
 
 std::string describe_shape(const PartShape& shape) {

@@ -47,9 +47,17 @@ class PartCatalogue {
   // nullptr when unknown. Accepts any spelling normalise_part_name accepts.
   [[nodiscard]] const PartShape* find(std::string_view name) const;
   [[nodiscard]] const std::vector<PartShape>& shapes() const { return shapes_; }
+  // The LDraw title of any part the table lists, buildable or not ("3001.dat" -> "Brick  2 x  4"),
+  // so that a part that is not a brick on the stud grid is named for what it is.
+  [[nodiscard]] std::optional<std::string> known_title(std::string_view name) const;
 
  private:
+  struct KnownPart {
+    std::string file;
+    std::string title;
+  };
   std::vector<PartShape> shapes_;
+  std::vector<KnownPart> known_;  // every row of the tables, in order
 };
 
 // A short human description: "2x4 brick", "2x2x2 brick", "2x4 plate", "24x24 base plate".
