@@ -222,7 +222,32 @@ void DuploProblem::find_goal_supports() {
   }
 }
 
+// The goal bricks that must be moved (not already standing in their goal pose) and that the
+// jaws cannot span along either axis: no order of steps helps them, so say why before searching.
+std::optional<std::string> DuploProblem::ungrippable_parts() const {
+  const FingerGeometry& fingers = options_.fingers;
+  std::ostringstream why;
+  int count = 0;
+  for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
+    const DuploPart& part = parts_.parts[p];
+    if (part.goal_slot < 0 || (part.feeder < 0 && part.goal_pose && part.scene_pose == *part.goal_pose)) continue;
+    const PartShape& shape = *part.shape;
+    if (fingers.can_span(shape.studs_x) || fingers.can_span(shape.studs_z)) continue;
+    const Brick& g = parts_.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
+    const double narrow_mm = std::min(shape.studs_x, shape.studs_z) * kLduPerStud * kMillimetresPerLdu;
+    why << (count++ == 0 ? "" : "; ") << "goal line " << g.line << " (" << colour_name(g.colour) << " "
+        << describe_shape(shape) << ") is " << narrow_mm << " mm across its narrow side";
+  }
+  if (count == 0) return std::nullopt;
+  std::ostringstream text;
+  text << "no gripper of the cell can hold " << (count == 1 ? "a part" : std::to_string(count) + " parts")
+       << " the goal needs: the jaws open at most " << fingers.max_opening_mm << " mm, and " << why.str();
+  return text.str();
+}
+
 void DuploProblem::check_feasibility() {
+  if (infeasible_) return;
+  infeasible_ = ungrippable_parts();
   if (infeasible_) return;
   const std::vector<char> nothing_built(parts_.parts.size(), 0);
   const std::vector<PartIndex> stuck = order_check_->stuck_parts(nothing_built);

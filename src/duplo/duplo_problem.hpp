@@ -56,6 +56,7 @@ class DuploProblem {
   bool take_from_feeder(std::size_t slot, std::vector<int>& used);
   void find_goal_supports();
   void check_feasibility();
+  [[nodiscard]] std::optional<std::string> ungrippable_parts() const;
 
   DuploOptions options_;
   DuploParts parts_;

@@ -105,6 +105,7 @@ struct PlanOptions {
   std::optional<std::string> feeders;     // --feeders auto
   std::optional<std::string> cell_file;   // --cell FILE
   std::optional<int> robots;              // --robots N (the built-in cell)
+  std::vector<std::string> skip_parts;    // --skip-parts: "unknown" and/or part names, as given
   friend bool operator==(const PlanOptions&, const PlanOptions&) = default;
 };
 

@@ -297,8 +297,12 @@ std::optional<PlanOptions> Reader::options(const json& doc) const {
     } else if (key == "robots") {
       out.robots = integer(value, w, "a robot count");
       if (*out.robots < 1) fail(w, "must be a robot count, not " + value.dump());
+    } else if (key == "skip_parts") {
+      if (!value.is_array()) fail(w, "must be a list of part names or \"unknown\", not " + value.dump());
+      for (std::size_t k = 0; k < value.size(); ++k)
+        out.skip_parts.push_back(text(value[k], w + "[" + std::to_string(k) + "]"));
     } else {
-      fail(w, "unknown option (known: at, parts, grasp, feeders, cell, robots)");
+      fail(w, "unknown option (known: at, parts, grasp, feeders, cell, robots, skip_parts)");
     }
   }
   return out;

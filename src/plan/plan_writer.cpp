@@ -126,6 +126,7 @@ json write_plan(const PlanDocument& plan) {
     if (o.feeders) options["feeders"] = *o.feeders;
     if (o.cell_file) options["cell"] = *o.cell_file;
     if (o.robots) options["robots"] = *o.robots;
+    if (!o.skip_parts.empty()) options["skip_parts"] = o.skip_parts;
     out["options"] = std::move(options);
   }
   return out;
