@@ -1,6 +1,6 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
 # core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
-# core <- io (safe file reading and writing) <- cell, duplo, plan, apps;
+# core <- io (safe file reading and writing) <- cell, duplo, plan, apps; core, io <- ldraw <- duplo;
 # cell, robot <- exec (the execution engine) <- sim, apps; duplo <- plan <- view <- apps (docs/architecture.md).
 # plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
 # DUPLO rules on stud-grid layouts: so plan sits above duplo.
@@ -29,8 +29,12 @@ target_link_libraries(fabplan_cell PUBLIC fabplan_robot fabplan_core PRIVATE fab
 fabplan_library(fabplan_exec exec)
 target_link_libraries(fabplan_exec PUBLIC fabplan_cell fabplan_robot PRIVATE Threads::Threads)
 
+# ldraw: the LDraw parts library as files (finding parts, resolving subfiles, measuring boxes and studs).
+fabplan_library(fabplan_ldraw ldraw)
+target_link_libraries(fabplan_ldraw PUBLIC fabplan_core PRIVATE fabplan_io)
+
 fabplan_library(fabplan_duplo duplo)
-target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_core PRIVATE fabplan_io Eigen3::Eigen)
+target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_ldraw fabplan_core PRIVATE fabplan_io Eigen3::Eigen)
 embed_text(fabplan_duplo duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
 embed_text(fabplan_duplo ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
 # The case-study models travel with the program: `fabplan plan` with no model plans @house.ldr.

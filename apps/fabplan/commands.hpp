@@ -16,5 +16,6 @@ Command add_view_command(CLI::App& app);
 Command add_instructions_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
+Command add_catalogue_command(CLI::App& app);
 
 }  // namespace fabplan::app

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   add(add_instructions_command);
   add(add_simulate_command);
   add(add_export_command);
+  add(add_catalogue_command);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <optional>
+#include <sstream>
 #include <utility>
 
 #include "core/input_error.hpp"
@@ -14,9 +16,11 @@
 namespace fabplan::duplo {
 namespace {
 
-constexpr double kPitch = 40.0;      // stud spacing, LDU
-constexpr double kTolerance = 1e-6;  // for values read from the table
-constexpr std::size_t kColumns = 11;
+constexpr double kPitch = 40.0;           // stud spacing, LDU
+constexpr double kTolerance = 1e-6;       // for values read from the table
+constexpr double kLevel = 24.0;           // one plate's height, LDU
+constexpr double kBaseplateHeight = 4.0;  // a base plate's body, LDU
+constexpr std::size_t kColumns = 11;      // the columns every table has (the 11-column format)
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -109,21 +113,131 @@ bool studs_on_pitch(const std::vector<double>& studs, double min_edge) {
   return true;
 }
 
-void resolve_aliases(std::vector<PartShape>& shapes) {
-  for (PartShape& shape : shapes) {
-    shape.canonical = shape.file;
-    if (shape.title.empty() || shape.title.front() != '=') continue;
-    const std::string target = shape.title.substr(1);
-    for (const PartShape& other : shapes) {
-      if (other.title == target) {
-        shape.canonical = other.file;
-        break;
-      }
-    }
+// The columns a table's header names; the 11-column format has no kind and target.
+struct Columns {
+  std::optional<std::size_t> kind;
+  std::optional<std::size_t> target;
+};
+
+Columns read_header(std::string_view header) {
+  Columns out;
+  const std::vector<std::string_view> names = split(header, '\t');
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (trim(names[i]) == "kind") out.kind = i;
+    if (trim(names[i]) == "target") out.target = i;
+  }
+  return out;
+}
+
+enum class RowKind { kBrick, kPlate, kBaseplate, kAlias, kNotBuildable, kFromGeometry };
+
+RowKind parse_kind(std::string_view text, const RowParser& row) {
+  text = trim(text);
+  if (text == "brick") return RowKind::kBrick;
+  if (text == "plate") return RowKind::kPlate;
+  if (text == "baseplate") return RowKind::kBaseplate;
+  if (text == "alias") return RowKind::kAlias;
+  if (text == "not-buildable") return RowKind::kNotBuildable;
+  row.fail("kind has '" + std::string(text) + "'; expected brick, plate, baseplate, alias or not-buildable");
+}
+
+// Levels and kind from the body height: 4 base plate, 24 plate, a whole number of 24 a brick.
+void set_height(PartShape& shape, double height, const RowParser& row) {
+  const long levels = std::lround(height / kLevel);
+  if (std::abs(height - kBaseplateHeight) < kTolerance) {
+    shape.kind = PartKind::kBaseplate;
+    shape.height_levels = 0;
+  } else if (levels >= 1 && std::abs(height - static_cast<double>(levels) * kLevel) < kTolerance) {
+    shape.kind = levels == 1 ? PartKind::kPlate : PartKind::kBrick;
+    shape.height_levels = static_cast<int>(levels);
+  } else {
+    std::ostringstream text;
+    text << "body height " << height << " LDU is not a DUPLO height (4 base plate, a whole number of 24 otherwise)";
+    row.fail(text.str());
   }
 }
 
+// The grid shape a row's geometry gives, or nothing when its studs are off the DUPLO grid.
+std::optional<PartShape> shape_from_geometry(const std::vector<std::string_view>& cells, const RowParser& row) {
+  const auto bx = row.range(cells[3], "bbox_x");
+  const auto by = row.range(cells[4], "bbox_y");
+  const auto bz = row.range(cells[5], "bbox_z");
+  const double n_studs = row.number(cells[6], "n_top_studs");
+  const std::vector<double> stud_x = row.studs(cells[8], "top_stud_x");
+  const std::vector<double> stud_z = row.studs(cells[9], "top_stud_z");
+  // LEGO System parts (20 LDU pitch) and anything else off the DUPLO grid are not ours.
+  const bool on_grid = is_multiple_of_pitch(bx[1] - bx[0]) && is_multiple_of_pitch(bz[1] - bz[0]) && bx[1] > bx[0] &&
+                       bz[1] > bz[0] && studs_on_pitch(stud_x, bx[0]) && studs_on_pitch(stud_z, bz[0]);
+  if (!on_grid) return std::nullopt;
+  PartShape shape;
+  shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / kPitch));
+  shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / kPitch));
+  set_height(shape, by[1], row);
+  shape.studless_corners = shape.kind == PartKind::kBaseplate &&
+                           std::lround(n_studs) == static_cast<long>(shape.studs_x) * shape.studs_z - 4;
+  return shape;
+}
+
+bool kind_matches(RowKind kind, PartKind shape) {
+  return (kind == RowKind::kBrick && shape == PartKind::kBrick) ||
+         (kind == RowKind::kPlate && shape == PartKind::kPlate) ||
+         (kind == RowKind::kBaseplate && shape == PartKind::kBaseplate);
+}
+
+// Physical lines joined into rows; a line that starts with a tab continues the row above it (a
+// stray line break inside a cell: the shipped table once had CRs after its category column,
+// which the compiler turned into line breaks in the embedded text).
+std::vector<std::pair<int, std::string>> table_rows(std::string_view text) {
+  std::vector<std::pair<int, std::string>> rows;
+  int line_no = 0;
+  for (std::string_view raw : split(text, '\n')) {
+    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+    ++line_no;
+    if (!raw.empty() && raw.front() == '\t' && !rows.empty() && split(rows.back().second, '\t').size() < kColumns) {
+      rows.back().second += raw;
+      continue;
+    }
+    rows.emplace_back(line_no, std::string(raw));
+  }
+  return rows;
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_alnum(char c) { return is_digit(c) || (c >= 'a' && c <= 'z'); }
+
+// True when `suffix` (after the p or d) is an LDraw pattern (1-4 letters or digits) or sticker (2-3 digits) code.
+bool is_variant_code(char marker, std::string_view suffix) {
+  if (suffix.empty() || suffix.size() > 4) return false;
+  if (marker == 'p') return std::all_of(suffix.begin(), suffix.end(), is_alnum);
+  return marker == 'd' && suffix.size() >= 2 && suffix.size() <= 3 &&
+         std::all_of(suffix.begin(), suffix.end(), is_digit);
+}
+
 }  // namespace
+
+std::string part_lookup_key(std::string_view name) {
+  name = trim(name);
+  const std::size_t slash = name.find_last_of("/\\");
+  if (slash != std::string_view::npos) {
+    const std::string folder = normalise_part_name(name.substr(0, slash));  // its last folder, lower case
+    if (folder == "s") return {};
+  }
+  std::string key = normalise_part_name(name);
+  if (!key.empty() && key.find('.') == std::string::npos) key += ".dat";
+  return key;
+}
+
+std::string variant_base(std::string_view key) {
+  const std::size_t dot = key.rfind('.');
+  const std::string_view stem = key.substr(0, dot);
+  const std::string_view extension = dot == std::string_view::npos ? std::string_view() : key.substr(dot);
+  for (std::size_t i = stem.size(); i-- > 1;) {
+    if (!is_variant_code(stem[i], stem.substr(i + 1))) continue;
+    const std::string_view base = stem.substr(0, i);
+    if (std::any_of(base.begin(), base.end(), is_digit)) return std::string(base) + std::string(extension);
+  }
+  return {};
+}
 
 std::string normalise_part_name(std::string_view name) {
   name = trim(name);
@@ -142,106 +256,99 @@ PartCatalogue PartCatalogue::builtin() {
 
 PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& source_name) {
   PartCatalogue catalogue;
-  // Physical lines; a line that starts with a tab continues the row above it (a stray
-  // line break inside a cell: the shipped table has CRs after its category column, which
-  // the compiler turns into line breaks in the embedded text).
-  std::vector<std::pair<int, std::string>> rows;
-  int line_no = 0;
-  for (std::string_view raw : split(text, '\n')) {
-    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-    if (!raw.empty() && raw.front() == '\t' && !rows.empty() && split(rows.back().second, '\t').size() < kColumns) {
-      rows.back().second += raw;
-      continue;
-    }
-    rows.emplace_back(++line_no, std::string(raw));
-  }
-  bool header = true;
-  for (const auto& [row_line, raw] : rows) {
+  std::optional<Columns> columns;  // from the first non-empty row, which names the columns
+  for (const auto& [row_line, raw] : table_rows(text)) {
     if (trim(raw).empty() || trim(raw).front() == '#') continue;
-    if (header) {  // the first non-empty row names the columns
-      header = false;
+    if (!columns) {
+      columns = read_header(raw);
       continue;
     }
     const RowParser row(source_name, row_line);
     const std::vector<std::string_view> cells = split(raw, '\t');
-    if (cells.size() < kColumns) {
-      row.fail("expected " + std::to_string(kColumns) + " tab-separated columns, got " + std::to_string(cells.size()));
+    const std::size_t needed = std::max({kColumns, columns->kind.value_or(0) + 1, columns->target.value_or(0) + 1});
+    if (cells.size() < needed) {
+      row.fail("expected " + std::to_string(needed) + " tab-separated columns, got " + std::to_string(cells.size()));
     }
-    PartShape shape;
-    shape.file = normalise_part_name(cells[0]);
-    shape.title = std::string(trim(cells[1]));
-    if (shape.file.empty()) row.fail("empty part file name");
-    catalogue.known_.push_back({shape.file, shape.title});
-    const auto bx = row.range(cells[3], "bbox_x");
-    const auto by = row.range(cells[4], "bbox_y");
-    const auto bz = row.range(cells[5], "bbox_z");
-    const double n_studs = row.number(cells[6], "n_top_studs");
-    const std::vector<double> stud_x = row.studs(cells[8], "top_stud_x");
-    const std::vector<double> stud_z = row.studs(cells[9], "top_stud_z");
-
-    // LEGO System parts (20 LDU pitch) and anything else off the DUPLO grid are not ours.
-    const bool on_grid = is_multiple_of_pitch(bx[1] - bx[0]) && is_multiple_of_pitch(bz[1] - bz[0]) && bx[1] > bx[0] &&
-                         bz[1] > bz[0] && studs_on_pitch(stud_x, bx[0]) && studs_on_pitch(stud_z, bz[0]);
-    if (!on_grid) continue;
-    shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / kPitch));
-    shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / kPitch));
-
-    const long height = std::lround(by[1]);
-    if (std::abs(by[1] - static_cast<double>(height)) > kTolerance) row.fail("bbox_y maximum is not an integer");
-    switch (height) {
-      case 4:
-        shape.kind = PartKind::kBaseplate;
-        shape.height_levels = 0;
-        break;
-      case 24:
-        shape.kind = PartKind::kPlate;
-        shape.height_levels = 1;
-        break;
-      case 48:
-        shape.kind = PartKind::kBrick;
-        shape.height_levels = 2;
-        break;
-      case 96:
-        shape.kind = PartKind::kBrick;
-        shape.height_levels = 4;
-        break;
-      default:
-        row.fail("body height " + std::to_string(height) +
-                 " LDU is not a DUPLO height (4 base plate, 24 plate, 48 or 96 brick)");
+    const std::string file = normalise_part_name(cells[0]);
+    const std::string title(trim(cells[1]));
+    if (file.empty()) row.fail("empty part file name");
+    catalogue.known_[file] = title;
+    const RowKind kind = columns->kind ? parse_kind(cells[*columns->kind], row) : RowKind::kFromGeometry;
+    if (kind == RowKind::kNotBuildable) continue;
+    if (kind == RowKind::kAlias) {
+      const std::string target = columns->target ? normalise_part_name(cells[*columns->target]) : std::string();
+      if (target.empty() || target == "-") row.fail("an alias row needs the part it stands for in its target column");
+      catalogue.aliases_.push_back({file, title, target});
+      continue;
     }
-    shape.studless_corners = shape.kind == PartKind::kBaseplate &&
-                             std::lround(n_studs) == static_cast<long>(shape.studs_x) * shape.studs_z - 4;
-    catalogue.shapes_.push_back(std::move(shape));
+    std::optional<PartShape> shape = shape_from_geometry(cells, row);
+    if (kind != RowKind::kFromGeometry && (!shape || !kind_matches(kind, shape->kind))) {
+      row.fail("its kind says " + std::string(trim(cells[*columns->kind])) + " but its box and studs say otherwise");
+    }
+    if (!shape) continue;
+    shape->file = file;
+    shape->title = title;
+    shape->canonical = file;
+    catalogue.add_shape(std::move(*shape));
   }
-  resolve_aliases(catalogue.shapes_);
+  catalogue.resolve_aliases();
   return catalogue;
 }
 
-void PartCatalogue::merge(const PartCatalogue& other) {
-  for (const PartShape& shape : other.shapes_) {
-    auto it = std::find_if(shapes_.begin(), shapes_.end(), [&](const PartShape& s) { return s.file == shape.file; });
-    if (it != shapes_.end()) {
-      *it = shape;
-    } else {
-      shapes_.push_back(shape);
+void PartCatalogue::add_shape(PartShape shape) {
+  if (auto it = index_.find(shape.file); it != index_.end()) {
+    shapes_[it->second] = std::move(shape);
+    return;
+  }
+  index_.emplace(shape.file, shapes_.size());
+  shapes_.push_back(std::move(shape));
+}
+
+// Aliases of the 11-column format by title ("=Duplo Brick  2 x  2" is the row titled
+// "Duplo Brick  2 x  2"), then alias rows by their target: each gets its target's shape.
+void PartCatalogue::resolve_aliases() {
+  for (PartShape& shape : shapes_) {
+    if (shape.canonical != shape.file || shape.title.empty() || shape.title.front() != '=') continue;
+    const std::string target = shape.title.substr(1);
+    for (const PartShape& other : shapes_) {
+      if (other.title == target && other.canonical == other.file) {
+        shape.canonical = other.file;
+        break;
+      }
     }
   }
-  for (const KnownPart& part : other.known_) known_.push_back(part);
-  resolve_aliases(shapes_);
+  for (const AliasRow& alias : aliases_) {
+    const PartShape* target = find_exact(alias.target);
+    if (target == nullptr || target->file == alias.file) continue;  // known by title only
+    PartShape shape = *target;
+    shape.file = alias.file;
+    shape.title = alias.title;
+    add_shape(std::move(shape));
+  }
+}
+
+void PartCatalogue::merge(const PartCatalogue& other) {
+  for (const PartShape& shape : other.shapes_) add_shape(shape);
+  for (const auto& [file, title] : other.known_) known_[file] = title;
+  aliases_.insert(aliases_.end(), other.aliases_.begin(), other.aliases_.end());
+  resolve_aliases();
+}
+
+const PartShape* PartCatalogue::find_exact(const std::string& key) const {
+  auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &shapes_[it->second];
 }
 
 const PartShape* PartCatalogue::find(std::string_view name) const {
-  const std::string key = normalise_part_name(name);
-  for (const PartShape& shape : shapes_) {
-    if (shape.file == key) return &shape;
+  for (std::string key = part_lookup_key(name); !key.empty(); key = variant_base(key)) {
+    if (const PartShape* shape = find_exact(key)) return shape;
   }
   return nullptr;
 }
 
 std::optional<std::string> PartCatalogue::known_title(std::string_view name) const {
-  const std::string key = normalise_part_name(name);
-  for (auto it = known_.rbegin(); it != known_.rend(); ++it) {  // a merged table's row wins
-    if (it->file == key) return it->title;
+  for (std::string key = part_lookup_key(name); !key.empty(); key = variant_base(key)) {
+    if (auto it = known_.find(key); it != known_.end()) return it->second;
   }
   return std::nullopt;
 }
@@ -256,7 +363,10 @@ std::string describe_shape(const PartShape& shape) {
     case PartKind::kPlate:
       return s + " plate";
     case PartKind::kBrick:
-      if (shape.height_levels != 2) s += "x" + std::to_string(shape.height_levels / 2);
+      // in bricks of two levels: "2x2x2" for four levels, "2x4x1.5" for three
+      if (shape.height_levels != 2) {
+        s += "x" + std::to_string(shape.height_levels / 2) + (shape.height_levels % 2 != 0 ? ".5" : "");
+      }
       return s + " brick";
   }
   return s;

@@ -1,11 +1,13 @@
 #pragma once
 // The DUPLO part catalogue: which LDraw part files fabplan knows and their grid
-// geometry. Loaded from a TSV table (data/duplo/duplo_parts.tsv, compiled in),
-// extensible at run time with more rows.
+// geometry. Loaded from a TSV table (data/duplo/duplo_parts.tsv, measured from the LDraw
+// library by `fabplan catalogue` and compiled in), extensible at run time with more rows.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace fabplan::duplo {
@@ -36,29 +38,49 @@ class PartCatalogue {
  public:
   // The table compiled into the program.
   [[nodiscard]] static PartCatalogue builtin();
-  // Parses TSV text in the format of duplo_parts.tsv (header row first). Rows whose
-  // studs are not on the DUPLO pitch (LEGO System parts) are skipped. Throws
-  // InputError(source_name, line, reason) on a malformed row.
+  // Parses TSV text in the format of duplo_parts.tsv (header row first). With a `kind` column
+  // (brick, plate, baseplate, alias, not-buildable; `target` names an alias's part) only rows
+  // of a buildable kind become shapes. Without one (the 11-column format), rows whose studs are
+  // not on the DUPLO pitch (LEGO System parts) are skipped and titles "=T" alias the row titled T.
+  // Every row is known by title. Throws InputError(source_name, line, reason) on a malformed row.
   [[nodiscard]] static PartCatalogue from_tsv(std::string_view text, const std::string& source_name);
 
   // Adds or replaces rows from another table (same format).
   void merge(const PartCatalogue& other);
 
-  // nullptr when unknown. Accepts any spelling normalise_part_name accepts.
+  // nullptr when unknown. Accepts any spelling normalise_part_name accepts, and a name without
+  // ".dat" ("3011"); not a subpart ("s/3437s01.dat"). A printed, patterned or stickered variant
+  // the table lacks ("3437pe1", "3011p01", "3011d01", "4066bp0a") gets its base part's shape.
   [[nodiscard]] const PartShape* find(std::string_view name) const;
   [[nodiscard]] const std::vector<PartShape>& shapes() const { return shapes_; }
   // The LDraw title of any part the table lists, buildable or not ("3001.dat" -> "Brick  2 x  4"),
-  // so that a part that is not a brick on the stud grid is named for what it is.
+  // so that a part that is not a brick on the stud grid is named for what it is. A variant the
+  // table lacks gets its base part's title.
   [[nodiscard]] std::optional<std::string> known_title(std::string_view name) const;
 
  private:
-  struct KnownPart {
+  struct AliasRow {  // a row that is planned as another part, resolved once that part is known
     std::string file;
     std::string title;
+    std::string target;
   };
+  void add_shape(PartShape shape);
+  void resolve_aliases();
+  [[nodiscard]] const PartShape* find_exact(const std::string& key) const;
+
   std::vector<PartShape> shapes_;
-  std::vector<KnownPart> known_;  // every row of the tables, in order
+  std::unordered_map<std::string, std::size_t> index_;  // file -> shapes_ position
+  std::unordered_map<std::string, std::string> known_;  // file -> title, every row (a later table's wins)
+  std::vector<AliasRow> aliases_;
 };
+
+// The catalogue key of a name: normalised, with ".dat" when it has no extension; empty for a
+// subpart ("parts/s/3437s01.dat"), which no model places.
+[[nodiscard]] std::string part_lookup_key(std::string_view name);
+
+// The part a printed, patterned or stickered variant is made from, by LDraw's suffixes:
+// "3437pe1.dat" -> "3437.dat", "3011p01d01.dat" -> "3011p01.dat"; empty when there is no suffix.
+[[nodiscard]] std::string variant_base(std::string_view key);
 
 // A short human description: "2x4 brick", "2x2x2 brick", "2x4 plate", "24x24 base plate".
 [[nodiscard]] std::string describe_shape(const PartShape& shape);

@@ -1,0 +1,353 @@
+#include "duplo/catalogue_measure.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace fabplan::duplo {
+namespace {
+
+constexpr double kPitch = 40.0;           // stud spacing and cell size, LDU
+constexpr double kLevel = 24.0;           // one plate's height, LDU
+constexpr double kBaseplateHeight = 4.0;  // a base plate's body, LDU
+constexpr double kStudHeight = 11.0;      // a DUPLO stud above the top face, LDU
+constexpr double kTolerance = 1e-3;       // LDU; library coordinates are written to a few decimals
+constexpr int kMaxAliasChain = 16;
+
+// LEGO System parts fabplan listed before there was a System family (issue 20): kept as known
+// parts so that a model using them is told what they are.
+constexpr const char* kSystemParts[] = {"3001.dat", "3003.dat", "3022.dat", "3811.dat"};
+
+bool near(double a, double b) { return std::abs(a - b) < kTolerance; }
+bool whole_multiple(double v, double unit) { return near(v / unit, std::round(v / unit)); }
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool mentions_duplo(std::string_view title) { return lower(title).find("duplo") != std::string::npos; }
+
+// "~Moved to 8\\stud8" -> "8/stud8.dat"; empty when the title is no move.
+std::string moved_target(std::string_view title) {
+  constexpr std::string_view kMoved = "~Moved to ";
+  if (title.substr(0, kMoved.size()) != kMoved) return {};
+  std::string target = ldraw::normalise_reference(title.substr(kMoved.size()));
+  if (target.size() < 4 || target.substr(target.size() - 4) != ".dat") target += ".dat";
+  return target;
+}
+
+bool is_alias(const ldraw::PartHeader& header) {
+  return header.ldraw_org.find("Alias") != std::string::npos || (!header.title.empty() && header.title.front() == '=');
+}
+
+// The top studs: stud primitives whose up points up (-Y).
+std::vector<ldraw::Vec3> top_studs_of(const ldraw::PartMeasurement& part, int& anti_studs, int& other_studs) {
+  std::vector<ldraw::Vec3> out;
+  for (const ldraw::StudPlacement& s : part.studs) {
+    if (s.role == ldraw::StudRole::kAntiStud) {
+      ++anti_studs;
+    } else if (near(s.axis.y, -1.0)) {
+      out.push_back(s.position);
+    } else {
+      ++other_studs;
+    }
+  }
+  return out;
+}
+
+// Why the part is not a straight stud-grid part, or empty when it is one. Sets the kind.
+std::string check_grid(CatalogueRow& row, int other_studs) {
+  const ldraw::Box& b = row.bbox;
+  if (b.empty()) return "it has no geometry";
+  if (row.top_studs.empty()) return "it has no studs on top";
+  if (other_studs > 0) return "it has studs that do not point up";
+  const double top = row.top_studs.front().y;
+  for (const ldraw::Vec3& s : row.top_studs) {
+    if (!near(s.y, top)) return "its top studs are not all at one height";
+  }
+  if (!near(top, 0.0)) return "its top face is not at its origin";
+  const double width = b.max.x - b.min.x;
+  const double depth = b.max.z - b.min.z;
+  if (!whole_multiple(width, kPitch) || !whole_multiple(depth, kPitch)) {
+    return "its footprint is not a whole number of 40 LDU cells";
+  }
+  if (!near(b.min.x, -b.max.x) || !near(b.min.z, -b.max.z)) return "its footprint is not centred on its origin";
+  if (!near(b.min.y, top - kStudHeight)) return "something rises above its studs, or its studs are not full height";
+  return {};
+}
+
+// Empty when the top studs sit one on every cell centre (a base plate may lack its four corners).
+std::string check_studs_fill(const CatalogueRow& row, bool& studless_corners) {
+  const long nx = std::lround((row.bbox.max.x - row.bbox.min.x) / kPitch);
+  const long nz = std::lround((row.bbox.max.z - row.bbox.min.z) / kPitch);
+  std::set<std::pair<long, long>> cells;
+  for (const ldraw::Vec3& s : row.top_studs) {
+    const double cx = (s.x - row.bbox.min.x - kPitch / 2) / kPitch;
+    const double cz = (s.z - row.bbox.min.z - kPitch / 2) / kPitch;
+    if (!whole_multiple(cx, 1.0) || !whole_multiple(cz, 1.0)) return "its top studs are not on cell centres";
+    if (!cells.emplace(std::lround(cx), std::lround(cz)).second) return "it has two studs on one cell";
+  }
+  const std::set<std::pair<long, long>> corners{{0, 0}, {0, nz - 1}, {nx - 1, 0}, {nx - 1, nz - 1}};
+  studless_corners = false;
+  if (static_cast<long>(cells.size()) == nx * nz) return {};
+  const bool corners_free = std::none_of(corners.begin(), corners.end(), [&](const auto& c) { return cells.count(c); });
+  if (corners_free && static_cast<long>(cells.size()) == nx * nz - 4) {
+    studless_corners = true;
+    return {};
+  }
+  return "its top studs do not fill every cell (" + std::to_string(cells.size()) + " of " + std::to_string(nx * nz) +
+         ")";
+}
+
+// Empty when the body is a base plate (4 LDU) or a whole number of levels; sets the kind.
+std::string check_height(CatalogueRow& row, bool studless_corners) {
+  const double height = row.bbox.max.y;
+  if (near(height, kBaseplateHeight)) {
+    row.kind = RowKind::kBaseplate;
+    return {};
+  }
+  if (studless_corners) return "it lacks its corner studs but is not a base plate";
+  if (!whole_multiple(height, kLevel) || height < kLevel - kTolerance) {
+    std::ostringstream reason;
+    reason << "its body is " << height << " LDU high, not a whole number of 24 LDU levels";
+    return reason.str();
+  }
+  row.kind = near(height, kLevel) ? RowKind::kPlate : RowKind::kBrick;
+  return {};
+}
+
+// The interval [lo, hi] along `along` that edges on one side of the bottom outline cover, merged.
+struct SideLine {
+  bool along_z;  // the side runs along Z (at x = at), else along X (at z = at)
+  double at;
+  double from;
+  double to;
+};
+
+bool side_covered(const std::vector<ldraw::Segment>& edges, double bottom, const SideLine& side) {
+  std::vector<std::pair<double, double>> spans;
+  for (const ldraw::Segment& e : edges) {
+    if (!near(e.a.y, bottom) || !near(e.b.y, bottom)) continue;
+    const double across_a = side.along_z ? e.a.x : e.a.z;
+    const double across_b = side.along_z ? e.b.x : e.b.z;
+    if (!near(across_a, side.at) || !near(across_b, side.at)) continue;
+    const double a = side.along_z ? e.a.z : e.a.x;
+    const double b = side.along_z ? e.b.z : e.b.x;
+    spans.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(spans.begin(), spans.end());
+  double reached = side.from;
+  for (const auto& [lo, hi] : spans) {
+    if (lo > reached + kTolerance) return false;
+    reached = std::max(reached, hi);
+  }
+  return reached >= side.to - kTolerance;
+}
+
+// A straight part stands on its whole outline: edges at its lowest face run all round the footprint
+// (an arch, a cut-out, legs or a round body leave gaps).
+bool stands_on_whole_outline(const ldraw::PartMeasurement& part) {
+  const ldraw::Box& b = part.bbox;
+  const SideLine sides[] = {{true, b.min.x, b.min.z, b.max.z},
+                            {true, b.max.x, b.min.z, b.max.z},
+                            {false, b.min.z, b.min.x, b.max.x},
+                            {false, b.max.z, b.min.x, b.max.x}};
+  return std::all_of(std::begin(sides), std::end(sides),
+                     [&](const SideLine& s) { return side_covered(part.edges, b.max.y, s); });
+}
+
+void measure_geometry(const ldraw::PartMeasurement& part, CatalogueRow& row) {
+  int other_studs = 0;
+  row.bbox = part.bbox;
+  row.top_studs = top_studs_of(part, row.anti_studs, other_studs);
+  std::string reason = check_grid(row, other_studs);
+  bool studless_corners = false;
+  if (reason.empty()) reason = check_studs_fill(row, studless_corners);
+  if (reason.empty()) reason = check_height(row, studless_corners);
+  // A base plate lies on the table and nothing stands on its rounded corners: only what stands on
+  // studs must stand on its whole outline.
+  if (reason.empty() && row.kind != RowKind::kBaseplate && !stands_on_whole_outline(part)) {
+    reason = "its underside does not reach the whole outline";
+  }
+  if (reason.empty() && row.title.front() == '~') reason = "LDraw marks it (~) as a piece of another part";
+  if (!reason.empty()) {
+    row.kind = RowKind::kNotBuildable;
+    row.reason = std::move(reason);
+  }
+}
+
+bool buildable(RowKind kind) {
+  return kind == RowKind::kBrick || kind == RowKind::kPlate || kind == RowKind::kBaseplate;
+}
+
+// Follows aliases and moves to a buildable row; rows that lead nowhere buildable are not buildable.
+void resolve_targets(std::vector<CatalogueRow>& rows) {
+  std::map<std::string, const CatalogueRow*> by_file;
+  for (const CatalogueRow& row : rows) by_file.emplace(row.file, &row);
+  std::vector<std::pair<std::string, std::string>> resolved;  // (target, reason) per row
+  for (const CatalogueRow& row : rows) {
+    std::string target = row.target;
+    const CatalogueRow* at = &row;
+    for (int step = 0; at != nullptr && at->kind == RowKind::kAlias && step < kMaxAliasChain; ++step) {
+      target = at->target;
+      auto it = by_file.find(target);
+      at = it == by_file.end() ? nullptr : it->second;
+    }
+    if (row.kind != RowKind::kAlias) {
+      resolved.emplace_back(row.target, row.reason);
+    } else if (at != nullptr && buildable(at->kind)) {
+      resolved.emplace_back(at->file, std::string());
+    } else {
+      resolved.emplace_back(std::string(), "it stands for " + target + ", which is not buildable");
+    }
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].kind != RowKind::kAlias) continue;
+    rows[i].target = resolved[i].first;
+    rows[i].reason = resolved[i].second;
+    if (rows[i].target.empty()) rows[i].kind = RowKind::kNotBuildable;
+  }
+}
+
+std::string format_number(double v) {
+  if (near(v, std::round(v))) return std::to_string(std::lround(v));
+  std::ostringstream out;
+  out << std::round(v * 1000.0) / 1000.0;
+  return out.str();
+}
+
+std::string format_list(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end(), near), values.end());
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + format_number(values[i]);
+  return out + "]";
+}
+
+std::string format_range(double lo, double hi) { return "[" + format_number(lo) + "," + format_number(hi) + "]"; }
+
+std::string clean_cell(std::string text) {
+  std::replace(text.begin(), text.end(), '\t', ' ');
+  return text;
+}
+
+void write_row(std::ostream& out, const CatalogueRow& row) {
+  out << row.file << '\t' << clean_cell(row.title) << '\t' << clean_cell(row.category) << '\t';
+  if (row.bbox.empty()) {
+    out << "-\t-\t-\t0\t-\t-\t-\t" << row.anti_studs;
+  } else {
+    std::vector<double> xs, ys, zs;
+    for (const ldraw::Vec3& s : row.top_studs) {
+      xs.push_back(s.x);
+      ys.push_back(s.y);
+      zs.push_back(s.z);
+    }
+    out << format_range(row.bbox.min.x, row.bbox.max.x) << '\t' << format_range(row.bbox.min.y, row.bbox.max.y) << '\t'
+        << format_range(row.bbox.min.z, row.bbox.max.z) << '\t' << row.top_studs.size() << '\t' << format_list(ys)
+        << '\t' << format_list(xs) << '\t' << format_list(zs) << '\t' << row.anti_studs;
+  }
+  out << '\t' << to_string(row.kind) << '\t' << (row.target.empty() ? "-" : row.target) << '\t'
+      << (row.reason.empty() ? "-" : clean_cell(row.reason)) << '\n';
+}
+
+}  // namespace
+
+const char* to_string(RowKind kind) {
+  switch (kind) {
+    case RowKind::kBrick:
+      return "brick";
+    case RowKind::kPlate:
+      return "plate";
+    case RowKind::kBaseplate:
+      return "baseplate";
+    case RowKind::kAlias:
+      return "alias";
+    case RowKind::kNotBuildable:
+      return "not-buildable";
+  }
+  return "not-buildable";
+}
+
+ldraw::StudPrimitives duplo_stud_primitives() {
+  return {{"stud7.dat", "stud7a.dat", "stud20.dat"}, {"stud8.dat", "stud8a.dat", "stud11.dat"}};
+}
+
+CatalogueRow classify_part(const ldraw::PartMeasurement& part) {
+  CatalogueRow row;
+  row.file = part.name;
+  row.title = part.header.title;
+  row.category = part.header.category;
+  if (is_alias(part.header)) {
+    row.bbox = part.bbox;
+    int other_studs = 0;
+    row.top_studs = top_studs_of(part, row.anti_studs, other_studs);
+    row.kind = part.subfiles.size() == 1 ? RowKind::kAlias : RowKind::kNotBuildable;
+    if (row.kind == RowKind::kAlias) row.target = part.subfiles.front();
+    if (row.kind != RowKind::kAlias) row.reason = "it is an alias of no single part";
+    return row;
+  }
+  measure_geometry(part, row);
+  return row;
+}
+
+int MeasuredCatalogue::count(RowKind kind) const {
+  return static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [&](const CatalogueRow& r) { return r.kind == kind; }));
+}
+
+MeasuredCatalogue measure_duplo_catalogue(const ldraw::PartLibrary& library) {
+  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  MeasuredCatalogue out;
+  std::map<std::string, std::string> titles;
+  for (const std::string& name : library.part_names()) {
+    if (name.size() < 4 || name.substr(name.size() - 4) != ".dat") continue;
+    ldraw::PartSummary summary = measurer.summary(name);
+    out.newest_update = std::max(out.newest_update, summary.update);
+    titles.emplace(name, std::move(summary.title));
+    ++out.parts_read;
+  }
+  // A move leads to a DUPLO part when its chain of moves ends at one.
+  auto leads_to_duplo = [&](std::string name) {
+    for (int step = 0; step < kMaxAliasChain; ++step) {
+      auto it = titles.find(name);
+      if (it == titles.end()) return false;
+      if (moved_target(it->second).empty()) return mentions_duplo(it->second);
+      name = moved_target(it->second);
+    }
+    return false;
+  };
+  const std::set<std::string> system(std::begin(kSystemParts), std::end(kSystemParts));
+  for (const auto& [name, title] : titles) {
+    const std::string moved = moved_target(title);
+    if (!moved.empty()) {
+      if (leads_to_duplo(moved)) out.rows.push_back({name, title, "Moved", RowKind::kAlias, moved, {}, {}, {}, 0});
+      continue;
+    }
+    if (!mentions_duplo(title) && system.count(name) == 0) continue;
+    out.rows.push_back(classify_part(measurer.measure(name)));
+    if (system.count(name)) {
+      out.rows.back().kind = RowKind::kNotBuildable;
+      out.rows.back().reason = "it is a LEGO System part, not DUPLO";
+    }
+  }
+  resolve_targets(out.rows);
+  return out;
+}
+
+std::string catalogue_tsv(const MeasuredCatalogue& catalogue, const std::vector<std::string>& comment) {
+  std::ostringstream out;
+  for (const std::string& line : comment) out << "# " << line << '\n';
+  out << "file\ttitle\tcategory\tbbox_x\tbbox_y\tbbox_z\tn_top_studs\ttop_stud_y\ttop_stud_x\ttop_stud_z\tn_tubes\tkind"
+         "\ttarget\treason\n";
+  for (const CatalogueRow& row : catalogue.rows) write_row(out, row);
+  return out.str();
+}
+
+}  // namespace fabplan::duplo
