@@ -108,8 +108,10 @@ TEST(PartCatalogue, FromTsvAndMerge) {
   EXPECT_EQ(catalogue.shapes().size(), before + 1);
   ASSERT_NE(catalogue.find("99999.DAT"), nullptr);
   EXPECT_EQ(catalogue.find("3437.dat")->height_levels, 4);
-  // The alias still resolves after the merge (its target title changed, so it is its own part).
-  EXPECT_EQ(catalogue.find("31460.dat")->canonical, "31460.dat");
+  // The alias names its target by file (the measured table's target column), so it follows the
+  // replaced part.
+  EXPECT_EQ(catalogue.find("31460.dat")->canonical, "3437.dat");
+  EXPECT_EQ(catalogue.find("31460.dat")->height_levels, 4);
 }
 
 TEST(PartCatalogue, MalformedRowNamesTheLine) {
