@@ -216,6 +216,20 @@ void resolve_targets(std::vector<CatalogueRow>& rows) {
   }
 }
 
+// The table's order: buildable rows by kind (bricks, plates, base plates), larger footprints
+// first, so that a list of them (the base plates a model may stand on) starts with the usual ones;
+// then aliases, then the known parts, each by file.
+void sort_rows(std::vector<CatalogueRow>& rows) {
+  auto area = [](const CatalogueRow& r) {
+    return r.bbox.empty() || !buildable(r.kind) ? 0.0 : (r.bbox.max.x - r.bbox.min.x) * (r.bbox.max.z - r.bbox.min.z);
+  };
+  std::sort(rows.begin(), rows.end(), [&](const CatalogueRow& a, const CatalogueRow& b) {
+    if (a.kind != b.kind) return static_cast<int>(a.kind) < static_cast<int>(b.kind);
+    if (!near(area(a), area(b))) return area(a) > area(b);
+    return a.file < b.file;
+  });
+}
+
 std::string format_number(double v) {
   if (near(v, std::round(v))) return std::to_string(std::lround(v));
   std::ostringstream out;
@@ -338,6 +352,7 @@ MeasuredCatalogue measure_duplo_catalogue(const ldraw::PartLibrary& library) {
     }
   }
   resolve_targets(out.rows);
+  sort_rows(out.rows);
   return out;
 }
 

@@ -39,7 +39,7 @@ struct CatalogueRow {
 struct MeasuredCatalogue {
   int parts_read = 0;              // files of parts/ whose header was read
   std::string newest_update;       // the latest !LDRAW_ORG update among them, "2024-05": the library's version
-  std::vector<CatalogueRow> rows;  // sorted by file
+  std::vector<CatalogueRow> rows;  // by kind, larger footprints first, then by file
   [[nodiscard]] int count(RowKind kind) const;
 };
 

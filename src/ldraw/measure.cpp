@@ -81,10 +81,14 @@ PartMeasurement PartMeasurer::measure(std::string_view part_name) {
   out.name = key;
   out.header = file.header;
   for (const SubfileRef& ref : file.subfiles) out.subfiles.push_back(normalise_reference(ref.name));
+  const bool referenced_before = cache_.count(key) != 0;
   const Flat& flat = flatten(key, "", 0);
   for (const Vec3& p : flat.points) out.bbox.extend(p);
   out.studs = flat.studs;
   out.edges = flat.edges;
+  // A part is seldom a subfile of another (an alias, a pattern's base): the cache keeps the
+  // subparts and primitives that many share, not every part measured.
+  if (!referenced_before) cache_.erase(key);
   return out;
 }
 

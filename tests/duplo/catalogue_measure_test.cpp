@@ -137,7 +137,8 @@ TEST(CatalogueMeasure, NotBuildablePartsAreKnownByTitleOnly) {
   const std::string table =
       "file\ttitle\tcategory\tbbox_x\tbbox_y\tbbox_z\tn_top_studs\ttop_stud_y\ttop_stud_x\ttop_stud_z\tn_tubes\tkind"
       "\ttarget\treason\n"
-      "9999.dat\tDuplo Box\tBrick\t[-40,40]\t[-11,48]\t[-40,40]\t4\t[0]\t[-20, 20]\t[-20, 20]\t1\tnot-buildable\t-\tx\n";
+      "9999.dat\tDuplo Box\tBrick\t[-40,40]\t[-11,48]\t[-40,40]\t4\t[0]\t[-20, 20]\t[-20, "
+      "20]\t1\tnot-buildable\t-\tx\n";
   const PartCatalogue one = PartCatalogue::from_tsv(table, "t.tsv");
   EXPECT_EQ(one.find("9999.dat"), nullptr);
   EXPECT_EQ(one.known_title("9999.dat"), "Duplo Box");
