@@ -62,8 +62,8 @@ std::vector<ldraw::Vec3> top_studs_of(const ldraw::PartMeasurement& part, int& a
   return out;
 }
 
-// Why the part is not a straight stud-grid part, or empty when it is one. Sets the kind.
-std::string check_grid(CatalogueRow& row, int other_studs) {
+// Why the part's box and top are not those of a straight stud-grid part, or empty when they are.
+std::string check_grid(const CatalogueRow& row, int other_studs) {
   const ldraw::Box& b = row.bbox;
   if (b.empty()) return "it has no geometry";
   if (row.top_studs.empty()) return "it has no studs on top";

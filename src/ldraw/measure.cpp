@@ -51,7 +51,7 @@ std::string file_name_of(const std::string& key) {
 
 }  // namespace
 
-PartMeasurer::PartMeasurer(const PartLibrary& library, StudPrimitives primitives) : library_(library) {
+PartMeasurer::PartMeasurer(const PartLibrary& library, const StudPrimitives& primitives) : library_(library) {
   for (const std::string& name : primitives.studs) roles_.emplace(normalise_reference(name), StudRole::kStud);
   for (const std::string& name : primitives.anti_studs) roles_.emplace(normalise_reference(name), StudRole::kAntiStud);
 }

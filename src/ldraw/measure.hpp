@@ -45,7 +45,7 @@ struct PartMeasurement {
 
 class PartMeasurer {
  public:
-  PartMeasurer(const PartLibrary& library, StudPrimitives primitives);
+  PartMeasurer(const PartLibrary& library, const StudPrimitives& primitives);
 
   // Throws InputError when the part or one of its subfiles is missing, malformed or refers to itself.
   [[nodiscard]] PartMeasurement measure(std::string_view part_name);

@@ -18,6 +18,7 @@
 #include "io/file_read.hpp"
 #include "ldraw/library.hpp"
 #include "ldraw/measure.hpp"
+#include "ldraw/part_file.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::duplo {
@@ -211,6 +212,34 @@ TEST(LdrawMeasure, ComposesTransformsAndFindsStuds) {
   EXPECT_EQ(up, 8);
   EXPECT_EQ(down, 3);
   EXPECT_EQ(measurer.measure("31460.dat").header.ldraw_org, "Part Alias");
+}
+
+TEST(LdrawMeasure, MalformedLineAndSelfReferenceAreBadInput) {
+  try {
+    (void)ldraw::parse_part_file("0 t\n3 16 0 0 0 1 x 0 0 0 1\n", "bad.dat");
+    ADD_FAILURE() << "a malformed triangle was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+  }
+  const std::filesystem::path root = std::filesystem::temp_directory_path() / "fabplan-ldraw-cycle";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "parts" / "s");
+  std::filesystem::create_directories(root / "p");
+  std::ofstream(root / "parts" / "9999.dat") << "0 Duplo Loop\n1 16 0 0 0 1 0 0 0 1 0 0 0 1 s\\9999s01.dat\n";
+  std::ofstream(root / "parts" / "s" / "9999s01.dat") << "0 ~Loop\n1 16 0 0 0 1 0 0 0 1 0 0 0 1 9999.dat\n";
+  const ldraw::PartLibrary library(root.string());
+  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  EXPECT_THROW((void)measurer.measure("9999.dat"), InputError);
+  std::filesystem::remove_all(root);
+}
+
+TEST(LdrawMeasure, RotatedSubfileMovesItsBoxAndStuds) {
+  const ldraw::PartLibrary library(kExcerpt);
+  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  const ldraw::PartMeasurement brick = measurer.measure("4066a.dat");  // 1 x 2: 80 along X, 40 along Z
+  EXPECT_DOUBLE_EQ(brick.bbox.max.x - brick.bbox.min.x, 80.0);
+  EXPECT_DOUBLE_EQ(brick.bbox.max.z - brick.bbox.min.z, 40.0);
+  for (const ldraw::StudPlacement& s : brick.studs) EXPECT_DOUBLE_EQ(s.position.z, 0.0);
 }
 
 }  // namespace
