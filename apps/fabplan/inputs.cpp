@@ -26,15 +26,23 @@ std::optional<std::string> sibling_scene(const std::string& goal) {
   return scene.string();
 }
 
+// Every model read here goes to a layout, which names the reader's bad lines with its own: one
+// run shows every problem.
+duplo::LdrawReadOptions model_read_options() {
+  duplo::LdrawReadOptions options = ldraw_read_options();
+  options.keep_going = true;
+  return options;
+}
+
 }  // namespace
 
 duplo::LdrawModel read_model(const std::string& path) {
   if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path))
-    return duplo::parse_ldraw(b->text, path, ldraw_read_options());
+    return duplo::parse_ldraw(b->text, path, model_read_options());
   if (!path.empty() && path[0] == '@') {
     throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
-  return duplo::read_ldraw_file(path, ldraw_read_options());
+  return duplo::read_ldraw_file(path, model_read_options());
 }
 
 Inputs load_inputs(const InputOptions& options) {
@@ -74,7 +82,7 @@ Inputs load_inputs(const InputOptions& options) {
   } else {
     duplo::LdrawModel scene_model;
     if (options.scene_text) {
-      scene_model = duplo::parse_ldraw(*options.scene_text, options.scene_text_name, ldraw_read_options());
+      scene_model = duplo::parse_ldraw(*options.scene_text, options.scene_text_name, model_read_options());
     } else {
       std::string scene = options.scene.value_or("");
       if (scene.empty()) {
@@ -120,7 +128,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene = duplo::make_scene_layout(
-        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), ldraw_read_options()), out.catalogue);
+        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), model_read_options()), out.catalogue);
     return out;
   }
   if (!plan.scene_file) {

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     }
     return kExitBadInput;
   } catch (const fabplan::InputError& e) {
-    std::cerr << "fabplan: error: " << fabplan::printable(e.what()) << "\n";
+    // what() is printable already, one problem a line: its line breaks are kept.
+    std::cerr << "fabplan: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const fabplan::io::WriteError& e) {
     std::cerr << "fabplan: error: " << e.what() << "\n";  // a full disk, no permission: not a bug

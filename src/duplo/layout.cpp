@@ -1,5 +1,6 @@
 #include "duplo/layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -26,7 +27,7 @@ using pose_math::multiply;
 using pose_math::transpose;
 using pose_math::Vec3;
 
-Vec3 apply(const Mat3& m, const Vec3& p) { return pose_math::transform(m, p); }
+Vec3 rotate(const Mat3& m, const Vec3& p) { return pose_math::transform(m, p); }
 
 // R_k = [cos 0 sin; 0 1 0; -sin 0 cos] for k quarter turns.
 Mat3 quarter_turn_matrix(int k) {
@@ -90,12 +91,44 @@ struct Placed {
   const PartShape* shape = nullptr;
 };
 
-std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& catalogue) {
+// Runs a check of one part; its InputError becomes one more problem, and false.
+template <typename Check>
+bool checked(InputProblems& problems, Check&& check) {
+  try {
+    check();
+    return true;
+  } catch (const InputError& e) {
+    problems.add(e);
+    return false;
+  }
+}
+
+bool is_named(const std::vector<std::string>& names, const std::string& part) {
+  return std::find(names.begin(), names.end(), part) != names.end();
+}
+
+// The model's buildable parts; the others are skipped (options.skip) or named as problems.
+std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& catalogue, const SkipParts& skip,
+                                  InputProblems& problems, std::vector<SkippedPart>& skipped) {
+  std::vector<std::string> names;
+  names.reserve(skip.names.size());
+  for (const std::string& n : skip.names) names.push_back(normalise_part_name(n));
   std::vector<Placed> out;
   out.reserve(model.parts.size());
   for (const LdrawPart& part : model.parts) {
     const PartShape* shape = catalogue.find(part.part);
-    if (shape == nullptr) fail(part, "unknown part " + part.part + " (not in the DUPLO part catalogue)");
+    if (shape == nullptr || is_named(names, part.part)) {
+      const std::optional<std::string> title =
+          shape != nullptr ? std::optional<std::string>(shape->title) : catalogue.known_title(part.part);
+      if (is_named(names, part.part) || skip.unknown) {
+        skipped.push_back({part.id, part.file, part.line, part.part, title.value_or("unknown part")});
+      } else if (title) {
+        problems.add(part.file, part.line, part.part + " " + *title + " is not a brick on the stud grid");
+      } else {
+        problems.add(part.file, part.line, "unknown part " + part.part + " (not in the DUPLO part catalogue)");
+      }
+      continue;
+    }
     out.push_back({&part, shape});
   }
   return out;
@@ -114,32 +147,12 @@ std::string list_base_plates(const PartCatalogue& catalogue) {
   return out;
 }
 
-// The single base plate among the parts, or nullptr when there is none (InputError for two).
-const Placed* find_base_plate(const std::vector<Placed>& parts) {
-  const Placed* plate = nullptr;
+std::vector<const Placed*> base_plates(const std::vector<Placed>& parts) {
+  std::vector<const Placed*> out;
   for (const Placed& p : parts) {
-    if (p.shape->kind != PartKind::kBaseplate) continue;
-    if (plate != nullptr) {
-      fail(*p.part, "second base plate " + p.part->part + " (the first is at line " +
-                        std::to_string(plate->part->line) + "): a model has exactly one base plate");
-    }
-    plate = &p;
+    if (p.shape->kind == PartKind::kBaseplate) out.push_back(&p);
   }
-  return plate;
-}
-
-Plate make_plate(const Placed& placed) {
-  const LdrawPart& part = *placed.part;
-  checked_turn(part, part.matrix, "base plate " + part.part);
-  Plate plate;
-  plate.id = part.id;
-  plate.line = part.line;
-  plate.shape = placed.shape;
-  plate.nx = placed.shape->studs_x;
-  plate.nz = placed.shape->studs_z;
-  plate.position = part.position;
-  plate.matrix = part.matrix;
-  return plate;
+  return out;
 }
 
 // A part's pose in a grid frame, before rounding: footprint minimum corner in cells
@@ -205,18 +218,20 @@ Brick make_brick(const Placed& placed, const GridPose& pose) {
   return brick;
 }
 
-// Converts every non-plate part into the frame of a plate pose (position, matrix).
+// Converts every non-plate part into the frame of a plate pose (position, matrix); a part that
+// cannot be converted is named in `problems` and left out.
 std::vector<Brick> bricks_on_plate(const std::vector<Placed>& parts, const Vec3& plate_position,
-                                   const Mat3& plate_matrix, int nx, int nz) {
+                                   const Mat3& plate_matrix, int nx, int nz, InputProblems& problems) {
   const Mat3 inverse = transpose(plate_matrix);  // a quarter turn: orthogonal
   std::vector<Brick> out;
   for (const Placed& p : parts) {
     if (p.shape->kind == PartKind::kBaseplate) continue;
     const Vec3 d{p.part->position[0] - plate_position[0], p.part->position[1] - plate_position[1],
                  p.part->position[2] - plate_position[2]};
-    const Vec3 local = apply(inverse, d);
+    const Vec3 local = rotate(inverse, d);
     const Mat3 local_matrix = multiply(inverse, p.part->matrix);
-    out.push_back(make_brick(p, snap_pose(p, continuous_pose(p, local, local_matrix, nx, nz))));
+    checked(problems,
+            [&] { out.push_back(make_brick(p, snap_pose(p, continuous_pose(p, local, local_matrix, nx, nz)))); });
   }
   return out;
 }
@@ -239,24 +254,36 @@ std::uint64_t cell_key(int i, int j, int level) {
          static_cast<std::uint64_t>(level + (1 << 20));
 }
 
-CellOwners check_overlaps(const std::vector<Brick>& bricks) {
+// Calls visit(i, j, level) for each cell of a brick until it returns false; false then.
+template <typename Visit>
+bool for_each_cell(const Brick& b, Visit&& visit) {
+  const Box box = footprint(b);
+  for (int level = b.pose.level; level < b.pose.level + b.shape->height_levels; ++level) {
+    for (int i = box.i0; i < box.i1; ++i) {
+      for (int j = box.j0; j < box.j1; ++j) {
+        if (!visit(i, j, level)) return false;
+      }
+    }
+  }
+  return true;
+}
+
+// A brick that overlaps an earlier one is named, and takes none of its cells.
+CellOwners check_overlaps(const std::vector<Brick>& bricks, InputProblems& problems) {
   CellOwners owner;
   for (std::size_t n = 0; n < bricks.size(); ++n) {
     const Brick& b = bricks[n];
-    const Box box = footprint(b);
-    for (int level = b.pose.level; level < b.pose.level + b.shape->height_levels; ++level) {
-      for (int i = box.i0; i < box.i1; ++i) {
-        for (int j = box.j0; j < box.j1; ++j) {
-          auto [it, inserted] = owner.try_emplace(cell_key(i, j, level), n);
-          if (!inserted) {
-            const Brick& other = bricks[it->second];
-            throw InputError(b.file, b.line,
-                             "part " + b.shape->file + " overlaps part at line " + std::to_string(other.line) +
-                                 " (cell " + std::to_string(i) + "," + std::to_string(j) + " level " +
-                                 std::to_string(level) + ")");
-          }
-        }
-      }
+    const bool free = for_each_cell(b, [&](int i, int j, int level) {
+      const auto it = owner.find(cell_key(i, j, level));
+      if (it == owner.end()) return true;
+      problems.add(b.file, b.line,
+                   "part " + b.shape->file + " overlaps part at line " + std::to_string(bricks[it->second].line) +
+                       " (cell " + std::to_string(i) + "," + std::to_string(j) + " level " + std::to_string(level) +
+                       ")");
+      return false;
+    });
+    if (free) {
+      for_each_cell(b, [&](int i, int j, int level) { return owner.try_emplace(cell_key(i, j, level), n).second; });
     }
   }
   return owner;
@@ -264,7 +291,7 @@ CellOwners check_overlaps(const std::vector<Brick>& bricks) {
 
 // Every brick must reach the plate through connections. With ground_level_zero, any
 // brick on level 0 stands on the plate (a goal without a plate of its own).
-void check_support(const Layout& layout, const CellOwners& owner, bool ground_level_zero) {
+void check_support(const Layout& layout, const CellOwners& owner, bool ground_level_zero, InputProblems& problems) {
   const std::vector<Brick>& bricks = layout.bricks;
   const std::size_t n = bricks.size();
   std::vector<bool> connected(n, false);
@@ -304,16 +331,24 @@ void check_support(const Layout& layout, const CellOwners& owner, bool ground_le
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (!connected[k]) {
-      throw InputError(
+      problems.add(
           bricks[k].file, bricks[k].line,
           "part " + bricks[k].shape->file + " floats: it is not connected to the base plate through other parts");
     }
   }
 }
 
+// Overlaps first; a part floats only when nothing else is wrong (a bad part below it may be why).
+void check_bricks(const Layout& layout, bool ground_level_zero, InputProblems& problems) {
+  const CellOwners owner = check_overlaps(layout.bricks, problems);
+  if (problems.empty()) check_support(layout, owner, ground_level_zero, problems);
+  problems.throw_if_any();
+}
+
 // A goal without a plate of its own stands on the scene's: each of its bottom parts over at least
 // one stud of it. Else that part could never go in, and the search would only say that no order works.
-void check_on_plate(const std::vector<Brick>& bricks, const Plate& plate, std::optional<std::array<int, 2>> at) {
+void check_on_plate(const std::vector<Brick>& bricks, const Plate& plate, std::optional<std::array<int, 2>> at,
+                    InputProblems& problems) {
   for (const Brick& b : bricks) {
     if (b.pose.level != 0) continue;
     const Box box = footprint(b);
@@ -324,43 +359,48 @@ void check_on_plate(const std::vector<Brick>& bricks, const Plate& plate, std::o
     if (stud) continue;
     const std::string placed =
         at ? "placed by --at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) : "centred on it";
-    throw InputError(b.file, b.line,
-                     "part " + b.shape->file + " stands on no stud of the scene's " + std::to_string(plate.nx) + "x" +
-                         std::to_string(plate.nz) + " plate with the goal " + placed + " (its cells " +
-                         std::to_string(box.i0) + ".." + std::to_string(box.i1 - 1) + ", " + std::to_string(box.j0) +
-                         ".." + std::to_string(box.j1 - 1) + "; the plate's are 0.." + std::to_string(plate.nx - 1) +
-                         ", 0.." + std::to_string(plate.nz - 1) + ")");
+    problems.add(b.file, b.line,
+                 "part " + b.shape->file + " stands on no stud of the scene's " + std::to_string(plate.nx) + "x" +
+                     std::to_string(plate.nz) + " plate with the goal " + placed + " (its cells " +
+                     std::to_string(box.i0) + ".." + std::to_string(box.i1 - 1) + ", " + std::to_string(box.j0) + ".." +
+                     std::to_string(box.j1 - 1) + "; the plate's are 0.." + std::to_string(plate.nx - 1) + ", 0.." +
+                     std::to_string(plate.nz - 1) + ")");
   }
 }
 
 int floor_div(int a, int b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
 
 // A goal without a plate: one shared stud grid, lowest part on level 0, centred or at `at`.
-std::vector<Brick> bricks_without_plate(const std::vector<Placed>& parts, const Plate& scene_plate,
-                                        std::optional<std::array<int, 2>> at) {
+std::vector<Brick> bricks_without_plate(const std::vector<Placed>& all_parts, const Plate& scene_plate,
+                                        std::optional<std::array<int, 2>> at, InputProblems& problems) {
+  std::vector<Placed> parts;
   std::vector<ContinuousPose> poses;
-  poses.reserve(parts.size());
-  for (const Placed& p : parts) poses.push_back(continuous_pose(p, p.part->position, p.part->matrix, 0, 0));
+  for (const Placed& p : all_parts) {
+    checked(problems, [&] { poses.push_back(continuous_pose(p, p.part->position, p.part->matrix, 0, 0)); });
+    if (poses.size() > parts.size()) parts.push_back(p);
+  }
   if (poses.empty()) return {};
   // The grid offset of the first part, and the lowest bottom.
   const double oi = poses[0].i - std::round(poses[0].i);
   const double oj = poses[0].j - std::round(poses[0].j);
   double lowest = poses[0].level;
   for (const ContinuousPose& c : poses) lowest = std::min(lowest, c.level);
+  std::vector<Placed> on_grid;
   std::vector<GridPose> grid;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     ContinuousPose c = poses[k];
     c.i -= oi;
     c.j -= oj;
     c.level -= lowest;
-    grid.push_back(snap_pose(parts[k], c));
+    if (checked(problems, [&] { grid.push_back(snap_pose(parts[k], c)); })) on_grid.push_back(parts[k]);
   }
+  if (grid.empty()) return {};
   int min_i = grid[0].i;
   int min_j = grid[0].j;
   int max_i = min_i;
   int max_j = min_j;
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    const Extent e = footprint_extent(*parts[k].shape, grid[k].rot);
+  for (std::size_t k = 0; k < on_grid.size(); ++k) {
+    const Extent e = footprint_extent(*on_grid[k].shape, grid[k].rot);
     min_i = std::min(min_i, grid[k].i);
     min_j = std::min(min_j, grid[k].j);
     max_i = std::max(max_i, grid[k].i + e.x);
@@ -369,13 +409,221 @@ std::vector<Brick> bricks_without_plate(const std::vector<Placed>& parts, const 
   const int i0 = at ? (*at)[0] : floor_div(scene_plate.nx - (max_i - min_i), 2);
   const int j0 = at ? (*at)[1] : floor_div(scene_plate.nz - (max_j - min_j), 2);
   std::vector<Brick> out;
-  for (std::size_t k = 0; k < parts.size(); ++k) {
+  for (std::size_t k = 0; k < on_grid.size(); ++k) {
     GridPose pose = grid[k];
     pose.i += i0 - min_i;
     pose.j += j0 - min_j;
-    out.push_back(make_brick(parts[k], pose));
+    checked(problems, [&] { out.push_back(make_brick(on_grid[k], pose)); });
   }
   return out;
+}
+
+// -- base plate regions --
+
+// More plates, or a wider region, than any cell holds: refused before memory is spent on its grid.
+constexpr std::size_t kMaxBasePlates = 64;
+constexpr int kMaxRegionCells = 480;  // studs along either side: 20 plates of 24
+
+std::string plate_name(const Placed& p) { return "base plate " + p.part->part; }
+
+// A plate of the region in the grid of its first plate (whose minimum cell is 0,0): its
+// minimum cell and extent. InputError when it is not on that grid.
+PlatePiece piece_on_grid(const Placed& p, const Vec3& first_position, const Mat3& first_matrix, int first_nx,
+                         int first_nz) {
+  const LdrawPart& part = *p.part;
+  const Mat3 inverse = transpose(first_matrix);
+  const Vec3 d{part.position[0] - first_position[0], part.position[1] - first_position[1],
+               part.position[2] - first_position[2]};
+  const int k = checked_turn(part, part.matrix, plate_name(p));
+  const ContinuousPose c = continuous_pose(p, rotate(inverse, d), multiply(inverse, part.matrix), first_nx, first_nz);
+  const double ri = std::round(c.i);
+  const double rj = std::round(c.j);
+  if (!(std::abs(ri) <= kMaxRegionCells && std::abs(rj) <= kMaxRegionCells)) {
+    fail(part, plate_name(p) + " lies more than " + std::to_string(kMaxRegionCells) +
+                   " studs from the first base plate: the plates of a model lie side by side");
+  }
+  if (std::abs(c.i - ri) > kGridTolerance || std::abs(c.j - rj) > kGridTolerance) {
+    fail(part, plate_name(p) + " is not on the first base plate's stud grid (it is off by " +
+                   format_ldu(std::max(std::abs(c.i - ri), std::abs(c.j - rj)) * kPitch) +
+                   " LDU): plates side by side share one grid");
+  }
+  if (std::abs(c.level) > kGridTolerance) {
+    fail(part, plate_name(p) + " is not at the height of the first base plate (" +
+                   format_ldu(std::abs(c.level) * kLevel) + " LDU from it)");
+  }
+  const Extent e = footprint_extent(*p.shape, k);
+  PlatePiece piece;
+  piece.id = part.id;
+  piece.line = part.line;
+  piece.shape = p.shape;
+  piece.i0 = static_cast<int>(ri);
+  piece.j0 = static_cast<int>(rj);
+  piece.nx = e.x;
+  piece.nz = e.z;
+  piece.position = part.position;
+  piece.matrix = part.matrix;
+  return piece;
+}
+
+bool pieces_overlap(const PlatePiece& a, const PlatePiece& b) {
+  return a.i0 < b.i0 + b.nx && b.i0 < a.i0 + a.nx && a.j0 < b.j0 + b.nz && b.j0 < a.j0 + a.nz;
+}
+
+// The region of the base plates, all on the first one's grid and none over another. Problems of
+// the plates are thrown at once (with any found before): the bricks are placed by the region.
+Plate make_region(const std::vector<const Placed*>& plates, InputProblems& problems) {
+  const Placed& first = *plates.front();
+  if (plates.size() > kMaxBasePlates) {
+    problems.throw_with(plates[kMaxBasePlates]->part->file, plates[kMaxBasePlates]->part->line,
+                        "more than " + std::to_string(kMaxBasePlates) + " base plates");
+  }
+  if (!checked(problems, [&] { checked_turn(*first.part, first.part->matrix, plate_name(first)); })) {
+    problems.throw_if_any();
+  }
+  const std::size_t before = problems.count();
+  const Vec3 p0 = first.part->position;
+  const Mat3 m0 = first.part->matrix;
+  std::vector<PlatePiece> pieces;
+  for (const Placed* p : plates) {
+    checked(problems, [&] {
+      PlatePiece piece = piece_on_grid(*p, p0, m0, first.shape->studs_x, first.shape->studs_z);
+      for (const PlatePiece& other : pieces) {
+        if (pieces_overlap(piece, other)) {
+          fail(*p->part, plate_name(*p) + " overlaps the base plate at line " + std::to_string(other.line));
+        }
+      }
+      pieces.push_back(std::move(piece));
+    });
+  }
+  if (problems.count() > before) problems.throw_if_any();
+  int min_i = pieces[0].i0;
+  int min_j = pieces[0].j0;
+  int max_i = pieces[0].i0 + pieces[0].nx;
+  int max_j = pieces[0].j0 + pieces[0].nz;
+  for (const PlatePiece& piece : pieces) {
+    min_i = std::min(min_i, piece.i0);
+    min_j = std::min(min_j, piece.j0);
+    max_i = std::max(max_i, piece.i0 + piece.nx);
+    max_j = std::max(max_j, piece.j0 + piece.nz);
+  }
+  Plate plate;
+  plate.id = first.part->id;
+  plate.line = first.part->line;
+  plate.shape = first.shape;
+  plate.nx = max_i - min_i;
+  plate.nz = max_j - min_j;
+  plate.matrix = m0;
+  // The centre of the bounding rectangle, in the first plate's frame, then in the file's.
+  const Vec3 centre{kPitch * min_i + 20.0 * plate.nx - 20.0 * first.shape->studs_x, 0.0,
+                    kPitch * min_j + 20.0 * plate.nz - 20.0 * first.shape->studs_z};
+  const Vec3 turned = rotate(m0, centre);
+  for (int k = 0; k < 3; ++k) plate.position[k] = p0[k] + turned[k] + 0.0;
+  for (PlatePiece& piece : pieces) {
+    piece.i0 -= min_i;
+    piece.j0 -= min_j;
+  }
+  plate.pieces = std::move(pieces);
+  return plate;
+}
+
+// The plates of a region, a hand-built plate (no pieces) as one plate.
+std::vector<PlatePiece> pieces_of(const Plate& plate) {
+  if (!plate.pieces.empty()) return plate.pieces;
+  PlatePiece piece;
+  piece.id = plate.id;
+  piece.line = plate.line;
+  piece.shape = plate.shape;
+  piece.nx = plate.nx;
+  piece.nz = plate.nz;
+  piece.position = plate.position;
+  piece.matrix = plate.matrix;
+  return {piece};
+}
+
+std::string canonical_of(const PartShape* shape) { return shape != nullptr ? shape->canonical : std::string("?"); }
+
+std::string list_pieces(const std::vector<PlatePiece>& pieces) {
+  std::string out;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (k > 0) out += k + 1 == pieces.size() ? " and " : ", ";
+    out += canonical_of(pieces[k].shape);
+  }
+  return out;
+}
+
+// A pose carried by a rigid motion: rotation r then translation t.
+struct Motion {
+  Mat3 r{};
+  Vec3 t{};
+};
+
+// The motion that lays the goal's plate `from` onto the scene's plate `onto`.
+Motion lay_onto(const LdrawPart& from, const PlatePiece& onto) {
+  Motion m;
+  m.r = multiply(onto.matrix, transpose(from.matrix));
+  const Vec3 turned = rotate(m.r, from.position);
+  for (int k = 0; k < 3; ++k) m.t[k] = onto.position[k] - turned[k];
+  return m;
+}
+
+std::vector<LdrawPart> moved(const std::vector<Placed>& parts, const Motion& m) {
+  std::vector<LdrawPart> out;
+  out.reserve(parts.size());
+  for (const Placed& p : parts) {
+    LdrawPart part = *p.part;
+    const Vec3 turned = rotate(m.r, part.position);
+    for (int k = 0; k < 3; ++k) part.position[k] = turned[k] + m.t[k];
+    part.matrix = multiply(m.r, part.matrix);
+    out.push_back(std::move(part));
+  }
+  return out;
+}
+
+// Every goal plate, laid on the scene's region, must be one of the scene's plates.
+void check_goal_plates(const std::vector<Placed>& parts, const Plate& region, InputProblems& problems) {
+  const std::vector<PlatePiece> scene_pieces = pieces_of(region);
+  for (const Placed& p : parts) {
+    if (p.shape->kind != PartKind::kBaseplate) continue;
+    checked(problems, [&] {
+      PlatePiece piece = piece_on_grid(p, region.position, region.matrix, region.nx, region.nz);
+      const bool found = std::any_of(scene_pieces.begin(), scene_pieces.end(), [&](const PlatePiece& s) {
+        return canonical_of(s.shape) == p.shape->canonical && s.i0 == piece.i0 && s.j0 == piece.j0 &&
+               s.nx == piece.nx && s.nz == piece.nz;
+      });
+      if (!found) {
+        fail(*p.part, "the goal's " + plate_name(p) +
+                          " lies on no base plate of the scene (the goal is laid on the "
+                          "scene by its first base plate; the scene's plates are " +
+                          list_pieces(scene_pieces) + ")");
+      }
+    });
+  }
+}
+
+std::string describe_goal_plates(const std::vector<const Placed*>& plates) {
+  std::string out = plates.size() == 1 ? "its base plate " : "its base plates ";
+  for (std::size_t k = 0; k < plates.size(); ++k) {
+    if (k > 0) out += k + 1 == plates.size() ? " and " : ", ";
+    out += plates[k]->part->part;
+  }
+  return out;
+}
+
+// A goal must give the search something to do.
+void check_something_to_place(const LdrawModel& model, const std::vector<Placed>& parts,
+                              const std::vector<const Placed*>& plates, const Layout& layout,
+                              const InputProblems& problems) {
+  if (!problems.empty() || parts.size() > plates.size()) return;
+  if (model.parts.empty()) throw InputError(model.path, 0, "the goal file holds no parts");
+  std::string reason = "the goal has nothing to place: ";
+  const std::string skipped = std::to_string(layout.skipped.size());
+  if (plates.empty()) {
+    reason += "--skip-parts left out all " + skipped + " of its parts";
+  } else {
+    reason += "it holds only " + describe_goal_plates(plates);
+    if (!layout.skipped.empty()) reason += " once --skip-parts has left out its " + skipped + " other parts";
+  }
+  throw InputError(model.path, 0, reason);
 }
 
 }  // namespace
@@ -384,55 +632,89 @@ Extent footprint_extent(const PartShape& shape, int rot) {
   return rot % 2 == 0 ? Extent{shape.studs_x, shape.studs_z} : Extent{shape.studs_z, shape.studs_x};
 }
 
-bool Plate::has_stud(int i, int j) const {
-  if (!on_plate(i, j)) return false;
+bool PlatePiece::has_stud(int i, int j) const {
+  if (!covers(i, j)) return false;
   if (shape != nullptr && shape->studless_corners) {
-    const bool edge_i = i == 0 || i == nx - 1;
-    const bool edge_j = j == 0 || j == nz - 1;
+    const bool edge_i = i == i0 || i == i0 + nx - 1;
+    const bool edge_j = j == j0 || j == j0 + nz - 1;
     if (edge_i && edge_j) return false;
   }
   return true;
 }
 
-Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue) {
-  const std::vector<Placed> parts = resolve_parts(model, catalogue);
-  const Placed* plate_part = find_base_plate(parts);
-  if (plate_part == nullptr) throw InputError(model.path, 0, "no base plate (" + list_base_plates(catalogue) + ")");
+bool Plate::has_stud(int i, int j) const {
+  if (!on_plate(i, j)) return false;
+  if (pieces.empty()) {
+    if (shape != nullptr && shape->studless_corners) {
+      const bool edge_i = i == 0 || i == nx - 1;
+      const bool edge_j = j == 0 || j == nz - 1;
+      if (edge_i && edge_j) return false;
+    }
+    return true;
+  }
+  for (const PlatePiece& piece : pieces) {
+    if (piece.covers(i, j)) return piece.has_stud(i, j);
+  }
+  return false;
+}
+
+Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue, const LayoutOptions& options) {
+  InputProblems problems = model.problems;
   Layout layout;
   layout.path = model.path;
-  layout.plate = make_plate(*plate_part);
-  layout.bricks = bricks_on_plate(parts, layout.plate.position, layout.plate.matrix, layout.plate.nx, layout.plate.nz);
-  check_support(layout, check_overlaps(layout.bricks), false);
+  const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
+  const std::vector<const Placed*> plates = base_plates(parts);
+  if (plates.empty()) problems.throw_with(model.path, 0, "no base plate (" + list_base_plates(catalogue) + ")");
+  layout.plate = make_region(plates, problems);
+  layout.bricks =
+      bricks_on_plate(parts, layout.plate.position, layout.plate.matrix, layout.plate.nx, layout.plate.nz, problems);
+  check_bricks(layout, false, problems);
   return layout;
 }
 
 Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue, const Plate& scene_plate,
-                        std::optional<std::array<int, 2>> at) {
-  const std::vector<Placed> parts = resolve_parts(model, catalogue);
-  const Placed* plate_part = find_base_plate(parts);
+                        std::optional<std::array<int, 2>> at, const LayoutOptions& options) {
+  InputProblems problems = model.problems;
   Layout layout;
   layout.path = model.path;
   layout.plate = scene_plate;
-  if (plate_part != nullptr) {
-    // --at would be ignored: say so rather than plan somewhere the user did not ask for.
-    if (at) {
-      fail(*plate_part->part, "--at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) +
-                                  " places a goal without a base plate; this goal has one (" + plate_part->part->part +
-                                  "), which is aligned with the scene's");
-    }
-    const Plate goal_plate = make_plate(*plate_part);
-    const std::string scene_file = scene_plate.shape != nullptr ? scene_plate.shape->canonical : std::string("?");
-    if (goal_plate.shape->canonical != scene_file) {
-      fail(*plate_part->part, "the goal's base plate " + plate_part->part->part + " (" +
-                                  describe_shape(*goal_plate.shape) + ") differs from the scene's base plate " +
-                                  scene_file);
-    }
-    layout.bricks = bricks_on_plate(parts, goal_plate.position, goal_plate.matrix, goal_plate.nx, goal_plate.nz);
-  } else {
-    layout.bricks = bricks_without_plate(parts, scene_plate, at);
-    check_on_plate(layout.bricks, scene_plate, at);
+  const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
+  const std::vector<const Placed*> plates = base_plates(parts);
+  check_something_to_place(model, parts, plates, layout, problems);
+  if (plates.empty()) {
+    layout.bricks = bricks_without_plate(parts, scene_plate, at, problems);
+    check_on_plate(layout.bricks, scene_plate, at, problems);
+    check_bricks(layout, true, problems);
+    return layout;
   }
-  check_support(layout, check_overlaps(layout.bricks), plate_part == nullptr);
+  const Placed& first = *plates.front();
+  // --at would be ignored: say so rather than plan somewhere the user did not ask for.
+  if (at) {
+    problems.throw_with(first.part->file, first.part->line,
+                        "--at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) +
+                            " places a goal without a base plate; this goal has one (" + first.part->part +
+                            "), which is aligned with the scene's");
+  }
+  if (!checked(problems, [&] { checked_turn(*first.part, first.part->matrix, plate_name(first)); })) {
+    problems.throw_if_any();
+  }
+  const std::vector<PlatePiece> scene_pieces = pieces_of(scene_plate);
+  const auto onto = std::find_if(scene_pieces.begin(), scene_pieces.end(),
+                                 [&](const PlatePiece& s) { return canonical_of(s.shape) == first.shape->canonical; });
+  if (onto == scene_pieces.end()) {
+    problems.throw_with(first.part->file, first.part->line,
+                        "the goal's base plate " + first.part->part + " (" + describe_shape(*first.shape) +
+                            ") differs from the scene's base plate " + list_pieces(scene_pieces));
+  }
+  // The goal's parts in the scene's frame, its first plate laid on the scene's plate of that part.
+  const std::vector<LdrawPart> in_scene = moved(parts, lay_onto(*first.part, *onto));
+  std::vector<Placed> moved_parts;
+  moved_parts.reserve(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) moved_parts.push_back({&in_scene[k], parts[k].shape});
+  check_goal_plates(moved_parts, scene_plate, problems);
+  layout.bricks =
+      bricks_on_plate(moved_parts, scene_plate.position, scene_plate.matrix, scene_plate.nx, scene_plate.nz, problems);
+  check_bricks(layout, false, problems);
   return layout;
 }
 
@@ -440,7 +722,7 @@ LdrawPose to_ldraw_pose(const Plate& plate, const PartShape& shape, const GridPo
   const Extent ext = footprint_extent(shape, pose.rot);
   const Vec3 local{kPitch * pose.i + 20.0 * ext.x - 20.0 * plate.nx, -kLevel * (pose.level + shape.height_levels),
                    kPitch * pose.j + 20.0 * ext.z - 20.0 * plate.nz};
-  const Vec3 turned = apply(plate.matrix, local);
+  const Vec3 turned = rotate(plate.matrix, local);
   LdrawPose out;
   for (int k = 0; k < 3; ++k) out.position[k] = turned[k] + plate.position[k] + 0.0;
   out.matrix = multiply(plate.matrix, quarter_turn_matrix(pose.rot));

@@ -75,11 +75,6 @@ struct SourceLine {
   std::string_view text;
 };
 
-struct Block {
-  std::string name;
-  std::vector<SourceLine> lines;
-};
-
 struct Type1 {
   int colour = 16;
   Vec3 position{};
@@ -87,8 +82,23 @@ struct Type1 {
   std::string name;  // as written (may contain spaces)
 };
 
+// A type-1 line, read once however often its block is used.
+struct Reference {
+  int file_line = 0;
+  int block_line = 0;
+  Type1 ref;
+};
+
+struct Block {
+  std::string name;
+  std::vector<SourceLine> lines;
+  bool packed_part = false;                      // a part carried in the file, not a submodel
+  std::optional<std::vector<Reference>> parsed;  // its good type-1 lines, once first used
+};
+
 // Splits off whitespace-separated tokens; the rest after the last one is the file name.
-Type1 parse_type1(std::string_view text, const std::string& file, int line) {
+// nullopt, with the reason in `error`, for a line that is not a well-formed type-1 line.
+std::optional<Type1> parse_type1(std::string_view text, std::string& error) {
   std::vector<std::string_view> tokens;
   std::size_t pos = 0;
   while (tokens.size() < kType1Fields - 1) {
@@ -101,9 +111,9 @@ Type1 parse_type1(std::string_view text, const std::string& file, int line) {
   const std::string_view name = trim(text.substr(std::min(pos, text.size())));
   const std::size_t count = tokens.size() + (name.empty() ? 0 : 1);
   if (count < kType1Fields) {
-    throw InputError(file, line,
-                     "malformed part line: expected 15 fields (1 colour x y z a b c d e f g h i file), got " +
-                         std::to_string(count));
+    error =
+        "malformed part line: expected 15 fields (1 colour x y z a b c d e f g h i file), got " + std::to_string(count);
+    return std::nullopt;
   }
   Type1 out;
   {
@@ -115,7 +125,8 @@ Type1 parse_type1(std::string_view text, const std::string& file, int line) {
     }
     const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), out.colour, base);
     if (ec != std::errc() || ptr != c.data() + c.size()) {
-      throw InputError(file, line, "malformed part line: colour '" + std::string(tokens[1]) + "' is not an integer");
+      error = "malformed part line: colour '" + std::string(tokens[1]) + "' is not an integer";
+      return std::nullopt;
     }
   }
   static constexpr const char* kNames[] = {"x", "y", "z", "a", "b", "c", "d", "e", "f", "g", "h", "i"};
@@ -124,8 +135,8 @@ Type1 parse_type1(std::string_view text, const std::string& file, int line) {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v)) {
-      throw InputError(file, line,
-                       std::string("malformed part line: ") + kNames[k] + " '" + std::string(t) + "' is not a number");
+      error = std::string("malformed part line: ") + kNames[k] + " '" + std::string(t) + "' is not a number";
+      return std::nullopt;
     }
     if (k < 3) {
       out.position[k] = snap_position(v);
@@ -145,19 +156,47 @@ bool is_ignored_line(std::string_view t) {
   return known_type && (t.size() == 1 || is_space(t[1]));
 }
 
+// The words after a type-0 line's "0", or nullopt for another line.
+std::optional<std::string_view> meta_words(std::string_view line) {
+  const std::string_view t = trim(line);
+  if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return std::nullopt;
+  return trim(t.substr(1));
+}
+
 // "0 FILE name" -> name.
 std::optional<std::string_view> file_block_name(std::string_view line) {
-  std::string_view t = trim(line);
-  if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return std::nullopt;
-  t = trim(t.substr(1));
-  if (t.size() < 5 || lower(t.substr(0, 4)) != "file" || !is_space(t[4])) return std::nullopt;
-  return trim(t.substr(5));
+  const auto t = meta_words(line);
+  if (!t || t->size() < 5 || lower(t->substr(0, 4)) != "file" || !is_space((*t)[4])) return std::nullopt;
+  return trim(t->substr(5));
 }
 
 bool is_nofile(std::string_view line) {
-  std::string_view t = trim(line);
-  if (t.size() < 2 || t[0] != '0' || !is_space(t[1])) return false;
-  return lower(trim(t.substr(1))) == "nofile";
+  const auto t = meta_words(line);
+  return t && lower(*t) == "nofile";
+}
+
+// "0 !LDRAW_ORG Unofficial_Part UPDATE 2004-01" (or the older "0 LDRAW_ORG ...") says what a file
+// is: true for the parts and their pieces (part, subpart, primitive, shortcut, alias, physical
+// colour), false for a model, nullopt for another line.
+std::optional<bool> ldraw_org_is_part(std::string_view line) {
+  const auto t = meta_words(line);
+  if (!t) return std::nullopt;
+  std::string words = lower(*t);
+  if (words.rfind("!ldraw_org", 0) == 0) {
+    words.erase(0, 10);
+  } else if (words.rfind("ldraw_org", 0) == 0) {
+    words.erase(0, 9);
+  } else {
+    return std::nullopt;
+  }
+  std::string_view type = trim(words);
+  type = type.substr(0, std::min(type.find_first_of(" \t"), type.size()));
+  if (type.rfind("unofficial_", 0) == 0) type.remove_prefix(11);
+  if (type.rfind("unofficial", 0) == 0) type.remove_prefix(10);
+  static constexpr std::string_view kPartTypes[] = {"part",        "subpart",      "primitive",
+                                                    "8_primitive", "48_primitive", "shortcut",
+                                                    "alias",       "part_alias",   "shortcut_alias"};
+  return std::find(std::begin(kPartTypes), std::end(kPartTypes), type) != std::end(kPartTypes);
 }
 
 // Calls visit(line_number, text) for each line, without its line break (\n or \r\n).
@@ -174,10 +213,17 @@ void for_each_line(std::string_view text, Visit&& visit) {
   }
 }
 
+const PartCatalogue& builtin_catalogue() {
+  static const PartCatalogue catalogue = PartCatalogue::builtin();
+  return catalogue;
+}
+
 class Reader {
  public:
   Reader(std::string_view text, const std::string& path, const LdrawReadOptions& options)
-      : path_(path), options_(options) {
+      : path_(path),
+        options_(options),
+        catalogue_(options.catalogue != nullptr ? *options.catalogue : builtin_catalogue()) {
     split_blocks(text);
   }
 
@@ -188,6 +234,11 @@ class Reader {
       on_stack_.assign(blocks_.size(), false);
       expand(0, Vec3{}, kIdentity, 16, "", 0, model.parts);
     }
+    if (options_.keep_going) {
+      model.problems = std::move(problems_);
+    } else {
+      problems_.throw_if_any();
+    }
     return model;
   }
 
@@ -197,7 +248,7 @@ class Reader {
     bool mpd = false;
     for_each_line(text, [&](int, std::string_view line) { mpd = mpd || file_block_name(line).has_value(); });
     if (!mpd) {
-      blocks_.push_back(Block{path_, {}});
+      blocks_.push_back(Block{path_, {}, false, std::nullopt});
       for_each_line(text, [&](int n, std::string_view line) { keep(blocks_.back(), n, n, line); });
       return;
     }
@@ -207,15 +258,23 @@ class Reader {
     for_each_line(text, [&](int n, std::string_view line) {
       if (auto name = file_block_name(line)) {
         current = blocks_.size();
-        blocks_.push_back(Block{std::string(*name), {}});
+        // The main model (the first block) is never a part; the others are when their name says so.
+        const bool known = current > 0 && (catalogue_.find(*name) != nullptr || catalogue_.known_title(*name));
+        blocks_.push_back(Block{std::string(*name), {}, known, std::nullopt});
         index_.try_emplace(submodel_key(*name), current);  // the first block of a name is the one used
         start = n;
       } else if (is_nofile(line)) {
         current = kNone;
       } else if (current != kNone) {
-        keep(blocks_[current], n, n - start + 1, line);
+        Block& block = blocks_[current];
+        if (const auto part = ldraw_org_is_part(line); part && *part && current > 0) block.packed_part = true;
+        // A packed part's geometry and primitives are never read: its lines are not kept.
+        if (!block.packed_part) keep(block, n, n - start + 1, line);
       }
     });
+    for (Block& block : blocks_) {
+      if (block.packed_part) block.lines.clear();  // lines kept before its !LDRAW_ORG line
+    }
   }
 
   static void keep(Block& block, int file_line, int block_line, std::string_view line) {
@@ -228,66 +287,85 @@ class Reader {
     return it->second;
   }
 
+  // A block's type-1 lines, read the first time it is used; each bad line is named once.
+  const std::vector<Reference>& references(std::size_t block_index) {
+    Block& block = blocks_[block_index];
+    if (block.parsed) return *block.parsed;
+    std::vector<Reference> out;
+    out.reserve(block.lines.size());
+    std::string error;
+    for (const SourceLine& line : block.lines) {
+      const std::string_view t = trim(line.text);
+      if (t[0] != '1' || (t.size() > 1 && !is_space(t[1]))) {
+        problems_.add(path_, line.file_line, "unrecognised line (an LDraw line starts with its type 0-5)");
+        continue;
+      }
+      if (auto ref = parse_type1(t, error)) {
+        out.push_back({line.file_line, line.block_line, std::move(*ref)});
+      } else {
+        problems_.add(path_, line.file_line, error);
+      }
+    }
+    block.lines = {};  // read: the text is not needed again
+    return block.parsed.emplace(std::move(out));
+  }
+
   // The expansion is counted as it goes, before memory is spent: a small file whose submodels
   // use each other many times over would otherwise expand to billions of parts.
   void count_expanded(int line) {
     if (++expanded_ > options_.max_parts) {
-      throw InputError(path_, line,
-                       "the model expands to more than " + std::to_string(options_.max_parts) +
-                           " parts and submodel references (submodels used many times over); raise the cap with "
-                           "--max-parts N");
+      problems_.throw_with(path_, line,
+                           "the model expands to more than " + std::to_string(options_.max_parts) +
+                               " parts and submodel references (submodels used many times over); raise the cap "
+                               "with --max-parts N");
     }
   }
 
-  [[noreturn]] void fail_cycle(std::size_t sub, int line) const {
+  [[noreturn]] void fail_cycle(std::size_t sub, int line) {
     std::string chain;
     for (std::size_t k : stack_) chain += blocks_[k].name + " -> ";
-    throw InputError(path_, line, "submodel cycle: " + chain + blocks_[sub].name);
+    problems_.throw_with(path_, line, "submodel cycle: " + chain + blocks_[sub].name);
   }
 
   void expand(std::size_t block_index, const Vec3& position, const Mat3& matrix, int colour, const std::string& prefix,
               int depth, std::vector<LdrawPart>& out) {
-    const Block& block = blocks_[block_index];
     on_stack_[block_index] = true;
     stack_.push_back(block_index);
-    for (const SourceLine& line : block.lines) {
-      const std::string_view t = trim(line.text);
-      if (t[0] != '1' || (t.size() > 1 && !is_space(t[1]))) {
-        throw InputError(path_, line.file_line, "unrecognised line (an LDraw line starts with its type 0-5)");
-      }
+    for (const Reference& line : references(block_index)) {
       count_expanded(line.file_line);
-      const Type1 ref = parse_type1(t, path_, line.file_line);
+      const Type1& ref = line.ref;
       const int world_colour = ref.colour == 16 ? colour : ref.colour;
       Vec3 world_position = transform(matrix, ref.position, position);
       Mat3 world_matrix = multiply(matrix, ref.matrix);
       for (double& v : world_position) v = snap_position(v);
       for (double& v : world_matrix) v = snap_matrix(v);
       if (!all_finite(world_position) || !all_finite(world_matrix)) {
-        throw InputError(path_, line.file_line,
-                         "the part's place in the main model is out of range (the submodels' transforms multiply "
-                         "beyond any number)");
+        problems_.add(path_, line.file_line,
+                      "the part's place in the main model is out of range (the submodels' transforms multiply "
+                      "beyond any number)");
+        continue;
       }
       const std::string id = prefix + std::to_string(line.block_line);
-
-      if (const auto sub = find_block(ref.name)) {
+      const auto sub = find_block(ref.name);
+      if (sub && !blocks_[*sub].packed_part) {
         if (on_stack_[*sub]) fail_cycle(*sub, line.file_line);
         if (depth + 1 > kMaxDepth) {
-          throw InputError(path_, line.file_line,
-                           "submodels nested deeper than " + std::to_string(kMaxDepth) + " levels");
+          problems_.throw_with(path_, line.file_line,
+                               "submodels nested deeper than " + std::to_string(kMaxDepth) + " levels");
         }
         expand(*sub, world_position, world_matrix, world_colour, id + "/", depth + 1, out);
         continue;
       }
       const std::string lowered = lower(ref.name);
-      if (ends_with(lowered, ".ldr") || ends_with(lowered, ".mpd")) {
-        throw InputError(path_, line.file_line,
-                         "submodel '" + ref.name + "' not found (no '0 FILE " + ref.name + "' block in this file)");
+      if (!sub && (ends_with(lowered, ".ldr") || ends_with(lowered, ".mpd"))) {
+        problems_.throw_with(path_, line.file_line,
+                             "submodel '" + ref.name + "' not found (no '0 FILE " + ref.name + "' block in this file)");
       }
       LdrawPart part;
       part.id = id;
       part.file = path_;
       part.line = line.file_line;
-      part.part = normalise_part_name(ref.name);
+      part.part = normalise_part_name(sub ? blocks_[*sub].name : ref.name);
       part.colour = world_colour;
       part.position = world_position;
       part.matrix = world_matrix;
@@ -299,11 +377,13 @@ class Reader {
 
   std::string path_;
   LdrawReadOptions options_;
+  const PartCatalogue& catalogue_;
   std::vector<Block> blocks_;                           // the first is the main model
   std::unordered_map<std::string, std::size_t> index_;  // submodel key -> block
   std::vector<bool> on_stack_;                          // blocks being expanded (a cycle's test)
   std::vector<std::size_t> stack_;                      // the same, in order (the cycle's message)
   std::size_t expanded_ = 0;
+  InputProblems problems_;
 };
 
 std::string format_number(double v) {

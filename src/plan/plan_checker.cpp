@@ -125,7 +125,6 @@ class Replay {
     const std::array<double, 9> m = zero ? std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1} : pm;
     // The inverse of a rotation is its transpose.
     inv_ = {m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]};
-    studless_corners_ = scene.plate.shape != nullptr && scene.plate.shape->studless_corners;
   }
 
   std::optional<Failure> run(const duplo::Layout& goal, const PlanDocument& plan, CheckResult& result);
@@ -133,11 +132,7 @@ class Replay {
  private:
   // -- geometry --
   [[nodiscard]] bool has_stud(int x, int z) const {
-    const int nx = scene_.plate.nx;
-    const int nz = scene_.plate.nz;
-    if (x < 0 || z < 0 || x >= nx || z >= nz) return false;
-    if (studless_corners_ && (x == 0 || x == nx - 1) && (z == 0 || z == nz - 1)) return false;
-    return true;
+    return scene_.plate.has_stud(x, z);  // the plates of the region, each with its studless corners
   }
   [[nodiscard]] bool on_plate_studs(const Box& b) const {
     if (b.l0 != 0) return false;
@@ -226,7 +221,6 @@ class Replay {
   const duplo::PartCatalogue& catalogue_;
   const CheckOptions& options_;
   std::array<double, 9> inv_{};
-  bool studless_corners_ = false;
   std::vector<PartState> parts_;  // in validate_plan.py's `where` order
   std::unordered_map<std::string, int> index_;
   std::unordered_map<std::uint64_t, std::vector<int>> columns_;

@@ -197,6 +197,22 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
                     {"matrix", plate.matrix},
                     {"color", in.plate_colour},
                     {"studless_corners", plate.shape->studless_corners}};
+  // Several base plates: the region above is their bounding rectangle; each plate is listed to be
+  // drawn in its own pose, with its own size (and i0, j0: its first stud cell in the region).
+  if (plate.pieces.size() > 1) {
+    nlohmann::json pieces = nlohmann::json::array();
+    for (const duplo::PlatePiece& piece : plate.pieces) {
+      pieces.push_back({{"part", piece.shape->file},
+                        {"nx", piece.shape->studs_x},
+                        {"nz", piece.shape->studs_z},
+                        {"i0", piece.i0},
+                        {"j0", piece.j0},
+                        {"position", piece.position},
+                        {"matrix", piece.matrix},
+                        {"studless_corners", piece.shape->studless_corners}});
+    }
+    model["plate"]["pieces"] = std::move(pieces);
+  }
   nlohmann::json shapes = nlohmann::json::object();
   std::set<int> colours{in.plate_colour};
   auto add_shape = [&](const std::string& name) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 #include "core/input_error.hpp"
@@ -181,7 +182,10 @@ TEST(Layout, LeocadTutorialIsNotDuplo) {
     (void)scene_file(kData + "leocad_tutorial1.ldr");
     FAIL();
   } catch (const InputError& e) {
-    expect_message(e, 2, "leocad_tutorial1.ldr:2: unknown part 3710.dat (not in the DUPLO part catalogue)");
+    // LEGO System parts: unknown to the DUPLO table, or known to it as not on the DUPLO grid.
+    expect_message(e, 2, "leocad_tutorial1.ldr:2: ");
+    EXPECT_NE(std::string(e.what()).find("3710.dat"), std::string::npos) << e.what();
+    EXPECT_GT(e.problems().size(), 1u) << "every bad part is named";
   }
 }
 
@@ -340,15 +344,22 @@ TEST(Layout, Floating) {
 }
 
 TEST(Layout, UnknownPart) {
-  expect_message(scene_error(on_plate("0\n0\n0\n0\n0\n0\n1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3001.dat\n")), 9,
-                 "x.ldr:9: unknown part 3001.dat (not in the DUPLO part catalogue)");
+  expect_message(scene_error(on_plate("0\n0\n0\n0\n0\n0\n1 14 0 -48 0 1 0 0 0 1 0 0 0 1 99999z.dat\n")), 9,
+                 "x.ldr:9: unknown part 99999z.dat (not in the DUPLO part catalogue)");
+}
+
+// A part the table knows but cannot build is named for what it is, with its title.
+TEST(Layout, KnownPartThatIsNotABrick) {
+  const std::optional<std::string> title = catalogue().known_title("3001.dat");
+  ASSERT_TRUE(title.has_value());
+  ASSERT_EQ(catalogue().find("3001.dat"), nullptr);
+  expect_message(scene_error(on_plate("1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3001.dat\n")), 3,
+                 "x.ldr:3: 3001.dat " + *title + " is not a brick on the stud grid");
 }
 
 TEST(Layout, BasePlateCount) {
   expect_message(scene_error("0 x\n1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n"), 0,
                  "x.ldr: no base plate (4268.dat, 6475.dat, 6851.dat or 31043.dat)");
-  expect_message(scene_error(on_plate("1 71 2000 0 0 1 0 0 0 1 0 0 0 1 6475.dat\n")), 3,
-                 "x.ldr:3: second base plate 6475.dat (the first is at line 2)");
   expect_message(scene_error("1 71 0 0 0 1 0 0 0 1 0 0 0 -1 4268.dat\n"), 1, "base plate 4268.dat is mirrored");
 }
 

@@ -55,6 +55,14 @@ inline Layout scene_of(const std::vector<BrickSpec>& bricks) {
 }
 
 inline Layout goal_of(const std::vector<BrickSpec>& bricks, const Plate& plate) {
+  // make_goal_layout refuses a goal with nothing to place; the rule tests still use one (every
+  // part taken away), so it is built by hand.
+  if (bricks.empty()) {
+    Layout empty;
+    empty.path = "goal.ldr";
+    empty.plate = plate;
+    return empty;
+  }
   return make_goal_layout(parse_ldraw(structure_text(bricks), "goal.ldr"), test_catalogue(), plate);
 }
 
