@@ -357,7 +357,7 @@ std::vector<BadCase> bad_cases() {
               0,
               "cannot (open|read)"},
       scene("no_base_plate", 0, "no base plate"),
-      scene("two_base_plates", 7, "second base plate|one base plate"),
+      scene("two_base_plates", 7, "overlaps the base plate at line 6"),  // two plates in one place
       BadCase{"unknown_config", {"plan", "@diamond.ldr", "--config", "nonsense"}, "--config", 0, "nonsense"},
       BadCase{"malformed_plan_json",
               {"validate", diamond, kExamples + "/diamond-scene.ldr", kE2e + "/malformed_plan.json"},
