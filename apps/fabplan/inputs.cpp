@@ -56,21 +56,13 @@ Inputs load_inputs(const InputOptions& options) {
   const duplo::LdrawModel goal_model = read_model(options.goal);
 
   if (options.scatter_seed || options.empty_scene) {
-    // The generated scene's plate: the goal's own plate part, else the 24x24 plate.
-    std::string plate_part = "4268.dat";
-    for (const duplo::LdrawPart& p : goal_model.parts) {
-      const duplo::PartShape* s = in.catalogue.find(p.part);
-      if (s && s->kind == duplo::PartKind::kBaseplate) plate_part = s->file;
-    }
-    duplo::LdrawPart plate;
-    plate.part = plate_part;
-    plate.colour = 71;
-    plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, in.catalogue);
+    // The generated scene's plates: the goal's own, else the 24x24 plate.
+    const std::vector<duplo::LdrawPart> plates = duplo::plates_for_goal(goal_model, in.catalogue);
+    const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", plates}, in.catalogue);
     in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at);
     if (!options.scatter_seed) {
       in.scene = plate_only;
-      in.scene_ldraw = duplo::write_ldraw({plate}, "empty plate for " + options.goal);
+      in.scene_ldraw = duplo::write_ldraw(plates, "empty plate for " + options.goal);
       in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       return in;
     }

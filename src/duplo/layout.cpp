@@ -27,6 +27,8 @@ using pose_math::multiply;
 using pose_math::transpose;
 using pose_math::Vec3;
 
+constexpr Mat3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+
 Vec3 rotate(const Mat3& m, const Vec3& p) { return pose_math::transform(m, p); }
 
 // R_k = [cos 0 sin; 0 1 0; -sin 0 cos] for k quarter turns.
@@ -716,6 +718,63 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
       bricks_on_plate(moved_parts, scene_plate.position, scene_plate.matrix, scene_plate.nx, scene_plate.nz, problems);
   check_bricks(layout, false, problems);
   return layout;
+}
+
+std::vector<LdrawPart> plates_for_goal(const LdrawModel& goal, const PartCatalogue& catalogue) {
+  constexpr int kPlateColour = 71;
+  std::vector<const LdrawPart*> plates;
+  for (const LdrawPart& p : goal.parts) {
+    const PartShape* s = catalogue.find(p.part);
+    if (s != nullptr && s->kind == PartKind::kBaseplate) plates.push_back(&p);
+  }
+  std::vector<LdrawPart> out;
+  if (plates.size() <= 1) {
+    LdrawPart plate;
+    plate.part = plates.empty() ? std::string("4268.dat") : catalogue.find(plates[0]->part)->file;
+    plate.colour = kPlateColour;
+    plate.matrix = kIdentity;
+    out.push_back(plate);
+    return out;
+  }
+  const Mat3 inverse = transpose(plates[0]->matrix);
+  for (const LdrawPart* p : plates) {
+    LdrawPart plate;
+    plate.part = catalogue.find(p->part)->file;
+    plate.colour = kPlateColour;
+    const Vec3 d{p->position[0] - plates[0]->position[0], p->position[1] - plates[0]->position[1],
+                 p->position[2] - plates[0]->position[2]};
+    plate.position = rotate(inverse, d);
+    plate.matrix = multiply(inverse, p->matrix);
+    for (double& v : plate.position) v = std::round(v * 1e6) / 1e6 + 0.0;
+    for (double& v : plate.matrix) v = std::round(v) + 0.0;  // a quarter turn's entries
+    out.push_back(plate);
+  }
+  return out;
+}
+
+std::vector<LdrawPart> region_plates(const Plate& plate) {
+  constexpr int kPlateColour = 71;
+  std::vector<LdrawPart> out;
+  if (plate.pieces.size() <= 1) {
+    LdrawPart part;
+    part.part = plate.shape != nullptr ? plate.shape->file : std::string("4268.dat");
+    part.colour = kPlateColour;
+    part.matrix = kIdentity;
+    out.push_back(part);
+    return out;
+  }
+  const Mat3 inverse = transpose(plate.matrix);
+  for (const PlatePiece& piece : plate.pieces) {
+    LdrawPart part;
+    part.part = piece.shape->file;
+    part.colour = kPlateColour;
+    part.position = {kPitch * piece.i0 + 20.0 * piece.nx - 20.0 * plate.nx + 0.0, 0.0,
+                     kPitch * piece.j0 + 20.0 * piece.nz - 20.0 * plate.nz + 0.0};
+    part.matrix = multiply(inverse, piece.matrix);
+    for (double& v : part.matrix) v = std::round(v) + 0.0;
+    out.push_back(part);
+  }
+  return out;
 }
 
 LdrawPose to_ldraw_pose(const Plate& plate, const PartShape& shape, const GridPose& pose) {

@@ -136,6 +136,13 @@ struct Layout {
                                       std::optional<std::array<int, 2>> at = std::nullopt,
                                       const LayoutOptions& options = {});
 
+// The base plates of a generated scene (--scatter, an empty scene), in LDraw, colour 71:
+// plates_for_goal gives the goal model's own plates moved so that its first lies at the origin
+// unturned (the 24x24 plate there when the goal has none); region_plates gives the plates of a
+// region laid with its centre at the origin, as make_scene_layout reads them back.
+[[nodiscard]] std::vector<LdrawPart> plates_for_goal(const LdrawModel& goal, const PartCatalogue& catalogue);
+[[nodiscard]] std::vector<LdrawPart> region_plates(const Plate& plate);
+
 // Pose of a part at a grid pose in the scene file's frame (through the plate's pose).
 struct LdrawPose {
   std::array<double, 3> position{};

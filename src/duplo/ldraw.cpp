@@ -52,6 +52,11 @@ bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
 
+bool is_model_name(std::string_view name) {
+  const std::string lowered = lower(name);
+  return ends_with(lowered, ".ldr") || ends_with(lowered, ".mpd");
+}
+
 double snap_position(double v) {
   const double r = std::round(v);
   return (std::abs(v - r) <= kPositionSnap ? r : v) + 0.0;  // + 0.0 turns -0 into 0
@@ -259,7 +264,8 @@ class Reader {
       if (auto name = file_block_name(line)) {
         current = blocks_.size();
         // The main model (the first block) is never a part; the others are when their name says so.
-        const bool known = current > 0 && (catalogue_.find(*name) != nullptr || catalogue_.known_title(*name));
+        const bool known = current > 0 && !is_model_name(*name) &&
+                           (catalogue_.find(*name) != nullptr || catalogue_.known_title(*name));
         blocks_.push_back(Block{std::string(*name), {}, known, std::nullopt});
         index_.try_emplace(submodel_key(*name), current);  // the first block of a name is the one used
         start = n;
@@ -267,7 +273,11 @@ class Reader {
         current = kNone;
       } else if (current != kNone) {
         Block& block = blocks_[current];
-        if (const auto part = ldraw_org_is_part(line); part && *part && current > 0) block.packed_part = true;
+        // A name ending .ldr or .mpd is a model's whatever its header says (write_ldraw would
+        // otherwise write a part that reads back as a missing submodel).
+        if (const auto part = ldraw_org_is_part(line); part && *part && current > 0 && !is_model_name(block.name)) {
+          block.packed_part = true;
+        }
         // A packed part's geometry and primitives are never read: its lines are not kept.
         if (!block.packed_part) keep(block, n, n - start + 1, line);
       }
@@ -356,8 +366,7 @@ class Reader {
         expand(*sub, world_position, world_matrix, world_colour, id + "/", depth + 1, out);
         continue;
       }
-      const std::string lowered = lower(ref.name);
-      if (!sub && (ends_with(lowered, ".ldr") || ends_with(lowered, ".mpd"))) {
+      if (!sub && is_model_name(ref.name)) {
         problems_.throw_with(path_, line.file_line,
                              "submodel '" + ref.name + "' not found (no '0 FILE " + ref.name + "' block in this file)");
       }

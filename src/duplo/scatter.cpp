@@ -89,16 +89,10 @@ std::vector<LdrawPart> scatter_scene(const Layout& goal, std::uint64_t seed, boo
                          " bricks do not fit flat on the plate with a free stud between them" +
                          (anywhere ? "" : " and off the goal's footprint"));
   }
-  std::vector<LdrawPart> parts;
-  LdrawPart plate;
-  plate.part = goal.plate.shape->file;
-  plate.colour = 71;
-  plate.position = {0, 0, 0};
-  plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  parts.push_back(plate);
+  std::vector<LdrawPart> parts = region_plates(goal.plate);  // the region centred on the origin
   Plate origin = goal.plate;
-  origin.position = plate.position;
-  origin.matrix = plate.matrix;
+  origin.position = {0, 0, 0};
+  origin.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   for (std::size_t k = 0; k < goal.bricks.size(); ++k) {
     const Brick& b = goal.bricks[k];
     const LdrawPose pose = to_ldraw_pose(origin, *b.shape, poses[k]);

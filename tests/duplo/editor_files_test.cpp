@@ -128,6 +128,12 @@ TEST(EditorFiles, ABlockThatSaysItIsAModelStaysASubmodel) {
   ASSERT_EQ(model.parts.size(), 2u);
   EXPECT_EQ(model.parts[1].part, "3437.dat");
   EXPECT_EQ(model.parts[1].id, "3/3");
+  // A block named as a model is one, whatever its header says.
+  const std::string ldr = "0 FILE main.ldr\n" + part_line(16, 0, -48, 0, "wall.ldr") +
+                          "0 FILE wall.ldr\n0 !LDRAW_ORG Part\n" + part_line(4, 0, 0, 0, "3437.dat");
+  const LdrawModel from_ldr = parse_ldraw(ldr, "m.mpd");
+  ASSERT_EQ(from_ldr.parts.size(), 1u);
+  EXPECT_EQ(from_ldr.parts[0].part, "3437.dat");
 }
 
 // -- 2. every problem at once --

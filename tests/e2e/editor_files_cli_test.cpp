@@ -89,6 +89,22 @@ TEST_F(EditorFiles, ASceneOnTwoPlatesPlans) {
   EXPECT_FALSE(read_json("two.json")["steps"].empty());
   r = fabplan({"validate", "two.ldr", "two-scene.ldr", "two.json"});
   EXPECT_EQ(r.status, kExitSolved) << show(r);
+  // A generated scene (scattered, or empty with feeders) is laid on the goal's two plates.
+  for (const std::vector<std::string>& scene :
+       {std::vector<std::string>{"--scatter", "1"}, std::vector<std::string>{"--feeders", "auto"}}) {
+    std::vector<std::string> args{"plan", "-q", "two.ldr", "--json", path("generated.json")};
+    args.insert(args.end(), scene.begin(), scene.end());
+    r = fabplan(args);
+    ASSERT_EQ(r.status, kExitSolved) << show(r);
+    const std::string scene_ldraw = read_json("generated.json")["scene_ldraw"].get<std::string>();
+    std::size_t plates = 0;
+    for (std::size_t at = scene_ldraw.find("4268.dat"); at != std::string::npos;
+         at = scene_ldraw.find("4268.dat", at + 1))
+      ++plates;
+    EXPECT_EQ(plates, 2u) << scene_ldraw;
+    r = fabplan({"validate", "two.ldr", "-", "generated.json"});
+    EXPECT_EQ(r.status, kExitSolved) << show(r);
+  }
 }
 
 }  // namespace
