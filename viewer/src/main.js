@@ -76,18 +76,22 @@ function boot() {
   sun.position.set(0.4, -0.6, 1.0);
   scene.add(sun);
 
-  // The plate.
+  // The plate: each base plate in its own pose when the scene has several (view.plate.pieces).
   const plateRgb = (view.colours[view.plate.color] || { rgb: '#237841' }).rgb;
-  const plate = new Mesh(plateGeometry(view.plate), new MeshLambertMaterial({ color: new Color(plateRgb) }));
-  plate.matrixAutoUpdate = false;
-  plate.matrix.copy(playback.toCell.clone().multiply(ldrawPoseMatrix(view.plate)));
-  plate.matrixWorldNeedsUpdate = true;
-  scene.add(plate);
-  plate.updateMatrixWorld(true);
+  const plateMaterial = new MeshLambertMaterial({ color: new Color(plateRgb) });
+  const plates = (view.plate.pieces || [view.plate]).map((piece) => {
+    const mesh = new Mesh(plateGeometry(piece), plateMaterial);
+    mesh.matrixAutoUpdate = false;
+    mesh.matrix.copy(playback.toCell.clone().multiply(ldrawPoseMatrix(piece)));
+    mesh.matrixWorldNeedsUpdate = true;
+    scene.add(mesh);
+    mesh.updateMatrixWorld(true);
+    return mesh;
+  });
 
   // Bricks, one group per part; ghosts of the goal.
   const bricks = new Map();
-  const pickable = [plate];
+  const pickable = [...plates];
   for (const [id, p] of playback.parts) {
     const shape = view.shapes[p.part];
     if (!shape) throw new Error(`part ${id}: unknown shape ${p.part}`);
@@ -128,7 +132,8 @@ function boot() {
 
   // Camera framing the plate (and the robots' bases).
   // With robots, look from the side so that they stand beside the plate, not in front of it.
-  const box = new Box3().setFromObject(plate);
+  const box = new Box3();
+  for (const mesh of plates) box.expandByObject(mesh);
   const plateCentre = box.getCenter(new Vector3());
   let direction = new Vector3(0.42, -0.85, 0.95);
   let distance = 0.92;
