@@ -1,0 +1,62 @@
+// The viewer's model of a scene on several base plates: the region as the plate, and each plate
+// listed to be drawn; one plate gives the model it always did.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "duplo/duplo_plan.hpp"
+#include "duplo/layout.hpp"
+#include "duplo/ldraw.hpp"
+#include "search/search_config.hpp"
+#include "sim/plan_file.hpp"
+#include "view/view_model.hpp"
+
+namespace fabplan::view {
+namespace {
+
+const duplo::PartCatalogue& catalogue() {
+  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+  return c;
+}
+
+const std::string kPlates = "1 71 0 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n1 71 960 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n";
+
+nlohmann::json view_of(const std::string& plates) {
+  const duplo::Layout scene = duplo::make_scene_layout(
+      duplo::parse_ldraw("0 s\n" + plates + "1 4 -200 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n", "s.ldr"), catalogue());
+  const duplo::Layout goal = duplo::make_goal_layout(
+      duplo::parse_ldraw("0 g\n" + plates + "1 4 200 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n", "g.ldr"), catalogue(),
+      scene.plate);
+  const auto run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{});
+  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved);
+  const plan::PlanDocument plan =
+      sim::make_plan_document(*run.problem, run.plan, sim::PlanFileInfo{"g.ldr", "s.ldr", {}, 0, {}});
+  ViewInput in;
+  in.goal = &goal;
+  in.scene = &scene;
+  in.catalogue = &catalogue();
+  return make_view_model(plan, in);
+}
+
+TEST(ViewModel, EachBasePlateIsListedToBeDrawn) {
+  const nlohmann::json model = view_of(kPlates);
+  const nlohmann::json& plate = model["plate"];
+  EXPECT_EQ(plate["nx"], 48);
+  EXPECT_EQ(plate["position"], nlohmann::json::array({480, 0, 0}));
+  ASSERT_EQ(plate["pieces"].size(), 2u);
+  EXPECT_EQ(plate["pieces"][1]["i0"], 24);
+  EXPECT_EQ(plate["pieces"][1]["nx"], 24);
+  EXPECT_EQ(plate["pieces"][1]["position"], nlohmann::json::array({960, 0, 0}));
+  EXPECT_EQ(plate["pieces"][1]["part"], "4268.dat");
+}
+
+TEST(ViewModel, OnePlateHasNoListOfPlates) {
+  const nlohmann::json model = view_of("1 71 0 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n");
+  EXPECT_FALSE(model["plate"].contains("pieces"));
+  EXPECT_EQ(model["plate"]["nx"], 24);
+}
+
+}  // namespace
+}  // namespace fabplan::view
