@@ -195,9 +195,9 @@ std::optional<bool> ldraw_org_is_part(std::string_view line) {
     return std::nullopt;
   }
   std::string_view type = trim(words);
+  if (type.rfind("unofficial", 0) == 0) type = trim(type.substr(10));  // "Unofficial Part" (older files)
+  if (!type.empty() && type[0] == '_') type.remove_prefix(1);          // "Unofficial_Part"
   type = type.substr(0, std::min(type.find_first_of(" \t"), type.size()));
-  if (type.rfind("unofficial_", 0) == 0) type.remove_prefix(11);
-  if (type.rfind("unofficial", 0) == 0) type.remove_prefix(10);
   static constexpr std::string_view kPartTypes[] = {"part",        "subpart",      "primitive",
                                                     "8_primitive", "48_primitive", "shortcut",
                                                     "alias",       "part_alias",   "shortcut_alias"};

@@ -120,6 +120,19 @@ TEST(EditorFiles, PackedPartUnknownToTheCatalogueIsAnUnknownPart) {
   EXPECT_TRUE(contains(e.what(), "unknown part myfence.dat")) << e.what();
 }
 
+TEST(EditorFiles, EveryHeaderOfAPartMakesItAPart) {
+  for (const char* header :
+       {"0 !LDRAW_ORG Part UPDATE 2004-01", "0 !LDRAW_ORG Unofficial_Part", "0 LDRAW_ORG Unofficial Part",
+        "0 !ldraw_org shortcut", "0 !LDRAW_ORG Unofficial_Subpart", "0 !LDRAW_ORG 48_Primitive",
+        "0 !LDRAW_ORG Part Alias", "0 !LDRAW_ORG Unofficial_Shortcut Physical_Colour"}) {
+    const std::string text = "0 FILE main.ldr\n" + part_line(4, 0, -48, 0, "myset.dat") + "0 FILE myset.dat\n" +
+                             header + "\n" + part_line(16, 0, 0, 0, "3437.dat");
+    const LdrawModel model = parse_ldraw(text, "m.mpd");
+    ASSERT_EQ(model.parts.size(), 1u) << header;
+    EXPECT_EQ(model.parts[0].part, "myset.dat") << header;
+  }
+}
+
 TEST(EditorFiles, ABlockThatSaysItIsAModelStaysASubmodel) {
   const std::string text = "0 FILE main.ldr\n" + part_line(71, 0, 0, 0, "4268.dat") +
                            part_line(16, 0, -48, 0, "wall.dat") + "0 FILE wall.dat\n0 !LDRAW_ORG Unofficial_Model\n" +
