@@ -628,6 +628,39 @@ void check_something_to_place(const LdrawModel& model, const std::vector<Placed>
   throw InputError(model.path, 0, reason);
 }
 
+// A goal with base plates of its own, laid on the scene's region by its first plate: its bricks in
+// the region's grid.
+std::vector<Brick> bricks_on_goal_plates(const std::vector<Placed>& parts, const Placed& first,
+                                         const Plate& scene_plate, std::optional<std::array<int, 2>> at,
+                                         InputProblems& problems) {
+  // --at would be ignored: say so rather than plan somewhere the user did not ask for.
+  if (at) {
+    problems.throw_with(first.part->file, first.part->line,
+                        "--at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) +
+                            " places a goal without a base plate; this goal has one (" + first.part->part +
+                            "), which is aligned with the scene's");
+  }
+  if (!checked(problems, [&] { checked_turn(*first.part, first.part->matrix, plate_name(first)); })) {
+    problems.throw_if_any();
+  }
+  const std::vector<PlatePiece> scene_pieces = pieces_of(scene_plate);
+  const auto onto = std::find_if(scene_pieces.begin(), scene_pieces.end(),
+                                 [&](const PlatePiece& s) { return canonical_of(s.shape) == first.shape->canonical; });
+  if (onto == scene_pieces.end()) {
+    problems.throw_with(first.part->file, first.part->line,
+                        "the goal's base plate " + first.part->part + " (" + describe_shape(*first.shape) +
+                            ") differs from the scene's base plate " + list_pieces(scene_pieces));
+  }
+  // The goal's parts in the scene's frame, its first plate laid on the scene's plate of that part.
+  const std::vector<LdrawPart> in_scene = moved(parts, lay_onto(*first.part, *onto));
+  std::vector<Placed> moved_parts;
+  moved_parts.reserve(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) moved_parts.push_back({&in_scene[k], parts[k].shape});
+  check_goal_plates(moved_parts, scene_plate, problems);
+  return bricks_on_plate(moved_parts, scene_plate.position, scene_plate.matrix, scene_plate.nx, scene_plate.nz,
+                         problems);
+}
+
 }  // namespace
 
 Extent footprint_extent(const PartShape& shape, int rot) {
@@ -689,33 +722,7 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
     check_bricks(layout, true, problems);
     return layout;
   }
-  const Placed& first = *plates.front();
-  // --at would be ignored: say so rather than plan somewhere the user did not ask for.
-  if (at) {
-    problems.throw_with(first.part->file, first.part->line,
-                        "--at " + std::to_string((*at)[0]) + "," + std::to_string((*at)[1]) +
-                            " places a goal without a base plate; this goal has one (" + first.part->part +
-                            "), which is aligned with the scene's");
-  }
-  if (!checked(problems, [&] { checked_turn(*first.part, first.part->matrix, plate_name(first)); })) {
-    problems.throw_if_any();
-  }
-  const std::vector<PlatePiece> scene_pieces = pieces_of(scene_plate);
-  const auto onto = std::find_if(scene_pieces.begin(), scene_pieces.end(),
-                                 [&](const PlatePiece& s) { return canonical_of(s.shape) == first.shape->canonical; });
-  if (onto == scene_pieces.end()) {
-    problems.throw_with(first.part->file, first.part->line,
-                        "the goal's base plate " + first.part->part + " (" + describe_shape(*first.shape) +
-                            ") differs from the scene's base plate " + list_pieces(scene_pieces));
-  }
-  // The goal's parts in the scene's frame, its first plate laid on the scene's plate of that part.
-  const std::vector<LdrawPart> in_scene = moved(parts, lay_onto(*first.part, *onto));
-  std::vector<Placed> moved_parts;
-  moved_parts.reserve(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) moved_parts.push_back({&in_scene[k], parts[k].shape});
-  check_goal_plates(moved_parts, scene_plate, problems);
-  layout.bricks =
-      bricks_on_plate(moved_parts, scene_plate.position, scene_plate.matrix, scene_plate.nx, scene_plate.nz, problems);
+  layout.bricks = bricks_on_goal_plates(parts, *plates.front(), scene_plate, at, problems);
   check_bricks(layout, false, problems);
   return layout;
 }
