@@ -26,15 +26,23 @@ std::optional<std::string> sibling_scene(const std::string& goal) {
   return scene.string();
 }
 
+// Every model read here goes to a layout, which names the reader's bad lines with its own: one
+// run shows every problem.
+duplo::LdrawReadOptions model_read_options() {
+  duplo::LdrawReadOptions options = ldraw_read_options();
+  options.keep_going = true;
+  return options;
+}
+
 }  // namespace
 
 duplo::LdrawModel read_model(const std::string& path) {
   if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path))
-    return duplo::parse_ldraw(b->text, path, ldraw_read_options());
+    return duplo::parse_ldraw(b->text, path, model_read_options());
   if (!path.empty() && path[0] == '@') {
     throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
-  return duplo::read_ldraw_file(path, ldraw_read_options());
+  return duplo::read_ldraw_file(path, model_read_options());
 }
 
 Inputs load_inputs(const InputOptions& options) {
@@ -48,21 +56,13 @@ Inputs load_inputs(const InputOptions& options) {
   const duplo::LdrawModel goal_model = read_model(options.goal);
 
   if (options.scatter_seed || options.empty_scene) {
-    // The generated scene's plate: the goal's own plate part, else the 24x24 plate.
-    std::string plate_part = "4268.dat";
-    for (const duplo::LdrawPart& p : goal_model.parts) {
-      const duplo::PartShape* s = in.catalogue.find(p.part);
-      if (s && s->kind == duplo::PartKind::kBaseplate) plate_part = s->file;
-    }
-    duplo::LdrawPart plate;
-    plate.part = plate_part;
-    plate.colour = 71;
-    plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, in.catalogue);
+    // The generated scene's plates: the goal's own, else the 24x24 plate.
+    const std::vector<duplo::LdrawPart> plates = duplo::plates_for_goal(goal_model, in.catalogue);
+    const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", plates}, in.catalogue);
     in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at);
     if (!options.scatter_seed) {
       in.scene = plate_only;
-      in.scene_ldraw = duplo::write_ldraw({plate}, "empty plate for " + options.goal);
+      in.scene_ldraw = duplo::write_ldraw(plates, "empty plate for " + options.goal);
       in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       return in;
     }
@@ -74,7 +74,7 @@ Inputs load_inputs(const InputOptions& options) {
   } else {
     duplo::LdrawModel scene_model;
     if (options.scene_text) {
-      scene_model = duplo::parse_ldraw(*options.scene_text, options.scene_text_name, ldraw_read_options());
+      scene_model = duplo::parse_ldraw(*options.scene_text, options.scene_text_name, model_read_options());
     } else {
       std::string scene = options.scene.value_or("");
       if (scene.empty()) {
@@ -120,7 +120,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene = duplo::make_scene_layout(
-        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), ldraw_read_options()), out.catalogue);
+        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), model_read_options()), out.catalogue);
     return out;
   }
   if (!plan.scene_file) {
