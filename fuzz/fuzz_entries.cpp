@@ -150,7 +150,11 @@ PlanJob plan_job(const duplo::LdrawModel& goal_model) {
   limits.max_memory_bytes = std::size_t{256} << 20;
   const duplo::PlanRun run = duplo::plan_duplo(job.goal, job.scene, *search::find_config("fast"), limits, options);
   if (run.plan.status != duplo::PlanStatus::kSolved) return job;
-  info.options = plan::PlanOptions{std::nullopt, std::nullopt, "single", "auto", std::nullopt, 1};
+  plan::PlanOptions recorded;
+  recorded.grasp = "single";
+  recorded.feeders = "auto";
+  recorded.robots = 1;
+  info.options = recorded;
   job.document = sim::make_plan_document(*run.problem, run.plan, info);
   return job;
 }

@@ -28,6 +28,7 @@ struct ExportArgs {
   std::string krl_dir;
   std::string urscript;
   std::optional<std::string> parts_file;
+  std::vector<std::string> skip_parts;
   bool force = false;
 };
 
@@ -125,7 +126,7 @@ int run_export(const ExportArgs& a) {
   if (!parts_file && recorded.parts_file) parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
   std::string cell_file = a.cell_file;
   if (cell_file.empty() && recorded.cell_file) cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file);
+  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
   const RunCell run_cell = plan_cell(plan, cell_file);
   const cell::CellDescription& cell = run_cell.cell;
   set_phase("simulating");
@@ -158,6 +159,7 @@ Command add_export_command(CLI::App& app) {
   sub->add_option("--krl", args->krl_dir, "write ROBOT.src and ROBOT.dat for each KUKA arm into this folder");
   sub->add_option("--urscript", args->urscript, "write the URScript program of the UR arm here");
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
+  add_skip_parts_option(*sub, args->skip_parts, true);
   sub->add_flag("--force", args->force, "replace program files that exist already (without it they are refused)");
   add_run_limit_options(*sub, args->limits);
   return [args] {

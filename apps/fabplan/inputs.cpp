@@ -45,7 +45,41 @@ duplo::LdrawModel read_model(const std::string& path) {
   return duplo::read_ldraw_file(path, model_read_options());
 }
 
+void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan) {
+  const std::string what =
+      "leave these parts out of the goal and the scene: 'unknown' (every part that is not a brick or plate on the "
+      "stud grid) and/or part names, comma separated";
+  sub.add_option("--skip-parts", skip_parts, from_plan ? what + "; default: as the plan records it" : what)
+      ->delimiter(',');
+}
+
+std::vector<std::string> skip_parts_or_recorded(const std::vector<std::string>& given,
+                                                const plan::PlanOptions& recorded) {
+  return given.empty() ? recorded.skip_parts : given;
+}
+
+duplo::LayoutOptions layout_options(const std::vector<std::string>& skip_parts) {
+  duplo::LayoutOptions out;
+  for (const std::string& name : skip_parts) {
+    if (name == "unknown") {
+      out.skip.unknown = true;
+    } else {
+      out.skip.names.push_back(name);
+    }
+  }
+  return out;
+}
+
+std::string describe_skipped(const duplo::Layout& layout) {
+  std::string out;
+  for (const duplo::SkippedPart& p : layout.skipped) {
+    out += p.file + ":" + std::to_string(p.line) + ": left out " + p.part + " (" + p.title + ")\n";
+  }
+  return out;
+}
+
 Inputs load_inputs(const InputOptions& options) {
+  const duplo::LayoutOptions layout = layout_options(options.skip_parts);
   const auto start = std::chrono::steady_clock::now();
   Inputs in;
   in.catalogue = duplo::PartCatalogue::builtin();
@@ -59,7 +93,7 @@ Inputs load_inputs(const InputOptions& options) {
     // The generated scene's plates: the goal's own, else the 24x24 plate.
     const std::vector<duplo::LdrawPart> plates = duplo::plates_for_goal(goal_model, in.catalogue);
     const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", plates}, in.catalogue);
-    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at);
+    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at, layout);
     if (!options.scatter_seed) {
       in.scene = plate_only;
       in.scene_ldraw = duplo::write_ldraw(plates, "empty plate for " + options.goal);
@@ -91,8 +125,8 @@ Inputs load_inputs(const InputOptions& options) {
       in.scene_file = scene;
       scene_model = read_model(scene);
     }
-    in.scene = duplo::make_scene_layout(scene_model, in.catalogue);
-    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, in.scene.plate, options.at);
+    in.scene = duplo::make_scene_layout(scene_model, in.catalogue, layout);
+    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, in.scene.plate, options.at, layout);
   }
   in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return in;
@@ -110,7 +144,8 @@ std::string file_named_in_plan(const std::string& name, const std::string& plan_
 std::string scene_ldraw_name(const std::string& plan_path) { return plan_path + " (scene_ldraw)"; }
 
 PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
-                          const std::optional<std::string>& parts_file) {
+                          const std::optional<std::string>& parts_file, const std::vector<std::string>& skip_parts) {
+  const duplo::LayoutOptions layout = layout_options(skip_parts);
   if (plan.status != plan::PlanStatus::kSolved) {
     throw InputError(plan_path, 0,
                      std::string("status: the plan is not solved (\"") + plan::to_string(plan.status) + "\")");
@@ -120,14 +155,15 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene = duplo::make_scene_layout(
-        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), model_read_options()), out.catalogue);
+        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), model_read_options()), out.catalogue,
+        layout);
     return out;
   }
   if (!plan.scene_file) {
     throw InputError(plan_path, 0, "scene_file: the plan names no scene and carries no scene_ldraw");
   }
   const std::string scene = file_named_in_plan(*plan.scene_file, plan_path);
-  out.scene = duplo::make_scene_layout(read_model(scene), out.catalogue);
+  out.scene = duplo::make_scene_layout(read_model(scene), out.catalogue, layout);
   return out;
 }
 

@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "cell/cell_file.hpp"
 #include "duplo/catalogue.hpp"
@@ -27,6 +30,7 @@ struct InputOptions {
   bool scatter_anywhere = false;
   std::optional<std::array<int, 2>> at;
   std::optional<std::string> parts_file;  // extra catalogue rows
+  std::vector<std::string> skip_parts;    // --skip-parts: "unknown" and/or part names
 };
 
 struct Inputs {
@@ -40,6 +44,16 @@ struct Inputs {
 };
 
 [[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
+
+// --skip-parts on a command; `from_plan`: a command that reads a plan, whose recorded list is the default.
+void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan);
+// The parts to leave out: as the command line gives them, else as the plan records them.
+[[nodiscard]] std::vector<std::string> skip_parts_or_recorded(const std::vector<std::string>& given,
+                                                              const plan::PlanOptions& recorded);
+// "unknown" and part names, as --skip-parts takes them, for the layout.
+[[nodiscard]] duplo::LayoutOptions layout_options(const std::vector<std::string>& skip_parts);
+// One line per part a layout left out, for the user: "farm.ldr:10: left out 31021p01.dat (Duplo Fence ...)".
+[[nodiscard]] std::string describe_skipped(const duplo::Layout& layout);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
 // A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
 [[nodiscard]] std::string file_named_in_plan(const std::string& name, const std::string& plan_path);
@@ -53,7 +67,8 @@ struct PlanScene {
   duplo::Layout scene;
 };
 [[nodiscard]] PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
-                                        const std::optional<std::string>& parts_file);
+                                        const std::optional<std::string>& parts_file,
+                                        const std::vector<std::string>& skip_parts);
 
 // The cell a plan runs in: the file; else the built-in cell with `robots` robots (--robots), or
 // as many as the plan's cell has. The built-in cell is one cell whichever way its robot count is

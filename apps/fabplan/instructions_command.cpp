@@ -36,7 +36,7 @@ void write_file(const std::filesystem::path& path, const std::function<void(std:
 
 int run_instructions(const InstructionsArgs& a) {
   const plan::PlanDocument plan = plan::read_plan_file(a.file.plan);
-  const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
+  const Inputs in = load_plan_inputs(plan, a.file);
   const nlohmann::json model = checked_view_model(in, plan, a.file.plan, nullptr, "");
   set_phase("drawing the instructions");
   io::make_folder(a.dir);

@@ -84,7 +84,7 @@ void apply_cell(const cell::CellDescription& cell, const std::string& path, cons
     if (!shape || shape->kind == duplo::PartKind::kBaseplate) {
       throw InputError(path, 0, "feeders[" + std::to_string(k) + "].part: unknown part " + f.part);
     }
-    options.feeders.push_back(duplo::Feeder{f.name, shape, f.colour, f.count});
+    options.feeders.push_back(duplo::Feeder{f.name, shape, catalogue.part_name(f.part), f.colour, f.count});
   }
 }
 
@@ -97,7 +97,7 @@ void add_auto_feeders(const duplo::Layout& goal, std::vector<duplo::Feeder>& fee
   };
   for (duplo::Feeder& f : duplo::feeders_for(goal)) {
     const bool supplied = std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& c) {
-      return !c.count && c.colour == f.colour && c.shape->canonical == f.shape->canonical;
+      return !c.count && c.colour == f.colour && c.part == f.part;
     });
     if (supplied) continue;
     const std::string base = f.name;
@@ -129,6 +129,7 @@ int run_plan(PlanArgs& a) {
 
   set_phase("reading the inputs");
   const Inputs in = load_inputs(a.input);
+  std::cerr << describe_skipped(in.goal) << describe_skipped(in.scene);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
 
   duplo::DuploOptions options;
@@ -150,6 +151,7 @@ int run_plan(PlanArgs& a) {
   plan::PlanOptions recorded;
   recorded.at = a.input.at;
   recorded.parts_file = a.input.parts_file;
+  recorded.skip_parts = a.input.skip_parts;
   recorded.grasp = a.grasp;
   if (!a.feeders.empty()) recorded.feeders = a.feeders;
   if (!a.cell_file.empty()) {
@@ -249,6 +251,7 @@ Command add_plan_command(CLI::App& app) {
       ->check(CLI::IsMember({"single", "multi"}))
       ->capture_default_str();
   sub->add_option("--parts", args->input.parts_file, "extra part catalogue rows (TSV as data/duplo/duplo_parts.tsv)");
+  add_skip_parts_option(*sub, args->input.skip_parts, false);
   sub->add_option("--feeders", args->feeders,
                   "auto: a magazine per shape and colour of the goal supplies what the scene lacks "
                   "(without --scene: everything, onto an empty plate)");

@@ -31,6 +31,7 @@ struct SimulateArgs {
   std::string json_path;
   std::string plan_out;
   std::optional<std::string> parts_file;
+  std::vector<std::string> skip_parts;
   int robots = 0;
   bool reassign = false;
 };
@@ -54,7 +55,7 @@ int run_simulate(const SimulateArgs& a) {
   std::string cell_file = a.cell_file;
   if (cell_file.empty() && recorded.cell_file && a.robots == 0)
     cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file);
+  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
   const RunCell run_cell = plan_cell(plan, cell_file, a.robots);
   const cell::CellDescription& cell = run_cell.cell;
   set_phase("simulating");
@@ -107,6 +108,7 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--json", args->json_path, "write the timeline (fabplan.timeline/1) here, '-' for standard output");
   sub->add_option("--plan-out", args->plan_out, "write the plan with the schedule (start_s, end_s per step) here");
   sub->add_option("--parts", args->parts_file, "extra part catalogue rows (TSV); default: the plan's own options");
+  add_skip_parts_option(*sub, args->skip_parts, true);
   auto* robots = sub->add_option("--robots", args->robots,
                                  "run in the built-in cell with this many robots (default: as many as the plan's "
                                  "cell has); with several, each pick and its place go to the robot that can start "

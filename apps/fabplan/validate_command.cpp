@@ -24,6 +24,7 @@ struct ValidateArgs {
   bool single_grasp = false;
   std::optional<std::string> parts_file;
   std::vector<int> at;
+  std::vector<std::string> skip_parts;
 };
 
 int run_validate(const ValidateArgs& a) {
@@ -35,6 +36,7 @@ int run_validate(const ValidateArgs& a) {
   options.goal = a.goal;
   options.parts_file = a.parts_file;
   if (!options.parts_file && recorded.parts_file) options.parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
+  options.skip_parts = skip_parts_or_recorded(a.skip_parts, recorded);
   if (a.at.size() == 2) {
     options.at = std::array<int, 2>{a.at[0], a.at[1]};
   } else {
@@ -75,6 +77,7 @@ Command add_validate_command(CLI::App& app) {
                   "stud cell I J of the minimum corner of a goal without a base plate; default: the plan's own options")
       ->expected(2)
       ->delimiter(',');
+  add_skip_parts_option(*sub, args->skip_parts, true);
   add_run_limit_options(*sub, args->limits);
   return [args] {
     enforce_run_limits(args->limits);

@@ -54,7 +54,7 @@ int run_view(const ViewArgs& a) {
     return kExitNoViewer;
   }
   const plan::PlanDocument plan = plan::read_plan_file(a.file.plan);
-  const Inputs in = load_plan_inputs(plan, a.file.plan, a.file.at, a.file.parts_file);
+  const Inputs in = load_plan_inputs(plan, a.file);
   nlohmann::json timeline;
   if (!a.timeline.empty()) timeline = io::read_json_file(a.timeline);
   write_view_page(in, plan, a.file.plan, a.timeline.empty() ? nullptr : &timeline, a.timeline, a.out);
@@ -64,13 +64,15 @@ int run_view(const ViewArgs& a) {
 
 }  // namespace
 
-Inputs load_plan_inputs(const plan::PlanDocument& plan, const std::string& plan_path, const std::vector<int>& at,
-                        const std::optional<std::string>& parts_file) {
-  // What the plan was made with (--at, --parts), unless the command line says otherwise.
+Inputs load_plan_inputs(const plan::PlanDocument& plan, const PlanFileArgs& args) {
+  // What the plan was made with (--at, --parts, --skip-parts), unless the command line says otherwise.
   const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
+  const std::string& plan_path = args.plan;
+  const std::vector<int>& at = args.at;
   InputOptions options;
   options.goal = file_named_in_plan(plan.goal_file, plan_path);
-  options.parts_file = parts_file;
+  options.parts_file = args.parts_file;
+  options.skip_parts = skip_parts_or_recorded(args.skip_parts, recorded);
   if (!options.parts_file && recorded.parts_file)
     options.parts_file = file_named_in_plan(*recorded.parts_file, plan_path);
   options.at = at.size() == 2 ? std::optional<std::array<int, 2>>(std::array<int, 2>{at[0], at[1]}) : recorded.at;
@@ -93,6 +95,7 @@ void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
       ->delimiter(',');
   sub.add_option("--parts", args.parts_file,
                  "extra part catalogue rows (TSV); default: as the plan records it (plan --parts)");
+  add_skip_parts_option(sub, args.skip_parts, true);
   add_run_limit_options(sub, args.limits);
 }
 

@@ -19,16 +19,15 @@ namespace fabplan::app {
 
 // The goal and scene a plan file names (goal_file; scene_ldraw or scene_file, found
 // as given or beside the plan file), read as fabplan plan read them.
-[[nodiscard]] Inputs load_plan_inputs(const plan::PlanDocument& plan, const std::string& plan_path,
-                                      const std::vector<int>& at, const std::optional<std::string>& parts_file);
-
 // The arguments of the commands that read a plan file (view, instructions).
 struct PlanFileArgs {
   std::string plan;
   RunLimits limits;
   std::vector<int> at;
   std::optional<std::string> parts_file;
+  std::vector<std::string> skip_parts;
 };
+[[nodiscard]] Inputs load_plan_inputs(const plan::PlanDocument& plan, const PlanFileArgs& args);
 void add_plan_file_options(CLI::App& sub, PlanFileArgs& args);
 
 // The viewer's model of a plan (and a timeline, may be null), after checking both.

@@ -346,6 +346,12 @@ const PartShape* PartCatalogue::find(std::string_view name) const {
   return nullptr;
 }
 
+std::string PartCatalogue::part_name(std::string_view name) const {
+  const std::string key = part_lookup_key(name);
+  const PartShape* shape = find_exact(key);
+  return shape != nullptr && !shape->canonical.empty() ? shape->canonical : key;
+}
+
 std::optional<std::string> PartCatalogue::known_title(std::string_view name) const {
   for (std::string key = part_lookup_key(name); !key.empty(); key = variant_base(key)) {
     if (auto it = known_.find(key); it != known_.end()) return it->second;

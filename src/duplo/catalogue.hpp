@@ -57,6 +57,10 @@ class PartCatalogue {
   // so that a part that is not a brick on the stud grid is named for what it is. A variant the
   // table lacks gets its base part's title.
   [[nodiscard]] std::optional<std::string> known_title(std::string_view name) const;
+  // The name a part is planned and shown under: an alias's target ("31460.dat" -> "3437.dat"),
+  // else the part's own catalogue key, so a printed variant keeps its print ("3437pe1" ->
+  // "3437pe1.dat"). Parts of one name and colour are interchangeable.
+  [[nodiscard]] std::string part_name(std::string_view name) const;
 
  private:
   struct AliasRow {  // a row that is planned as another part, resolved once that part is known

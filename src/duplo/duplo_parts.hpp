@@ -20,12 +20,14 @@ inline constexpr PartIndex kPlatePart = 0;
 struct Feeder {
   std::string name;  // "red-2x4"
   const PartShape* shape = nullptr;
+  std::string part;  // the part it presents (PartCatalogue::part_name)
   int colour = 16;
   std::optional<int> count;  // nothing = unlimited
 };
 
 struct DuploPart {
   const PartShape* shape = nullptr;
+  std::string part;  // PartCatalogue::part_name: a print or pattern keeps its own name
   int colour = 16;
   std::string id;  // scene id ("12")
   int line = 0;    // scene line

@@ -11,9 +11,10 @@
 namespace fabplan::duplo {
 namespace {
 
-// Parts of the same canonical shape and colour are interchangeable.
+// Parts of the same name (an alias named as its target) and colour are interchangeable; a
+// printed brick is not a plain one.
 bool same_kind(const DuploPart& part, const Brick& brick) {
-  return part.colour == brick.colour && part.shape->canonical == brick.shape->canonical;
+  return part.colour == brick.colour && part.part == brick.part;
 }
 
 }  // namespace
@@ -21,9 +22,8 @@ bool same_kind(const DuploPart& part, const Brick& brick) {
 std::vector<Feeder> feeders_for(const Layout& goal) {
   std::vector<Feeder> out;
   for (const Brick& b : goal.bricks) {
-    const bool known = std::any_of(out.begin(), out.end(), [&](const Feeder& f) {
-      return f.colour == b.colour && f.shape->canonical == b.shape->canonical;
-    });
+    const bool known =
+        std::any_of(out.begin(), out.end(), [&](const Feeder& f) { return f.colour == b.colour && f.part == b.part; });
     if (known) continue;
     // "yellow-2x4"; a second shape of that name and colour (a 2x4 plate beside the 2x4 brick)
     // keeps its kind, "white-2x4-plate", and then its part, so no two feeders share a name.
@@ -34,8 +34,8 @@ std::vector<Feeder> feeders_for(const Layout& goal) {
     };
     std::string name = full.substr(0, full.rfind('-'));  // drop "-brick" / "-plate"
     if (taken(name)) name = full;
-    if (taken(name)) name = full + "-" + b.shape->file.substr(0, b.shape->file.rfind('.'));
-    out.push_back(Feeder{name, b.shape, b.colour, std::nullopt});
+    if (taken(name)) name = full + "-" + b.part.substr(0, b.part.rfind('.'));
+    out.push_back(Feeder{name, b.shape, b.part, b.colour, std::nullopt});
   }
   return out;
 }
@@ -116,6 +116,7 @@ void DuploProblem::assign_parts(const Layout& goal, const Layout& scene) {
   for (const Brick& b : scene.bricks) {
     DuploPart part;
     part.shape = b.shape;
+    part.part = b.part;
     part.colour = b.colour;
     part.id = b.id;
     part.line = b.line;
@@ -191,7 +192,7 @@ bool DuploProblem::take_from_feeder(std::size_t slot, std::vector<int>& used) {
   std::optional<std::size_t> chosen;
   for (std::size_t f = 0; f < parts_.feeders.size(); ++f) {
     const Feeder& feeder = parts_.feeders[f];
-    if (feeder.colour != g.colour || feeder.shape->canonical != g.shape->canonical) continue;
+    if (feeder.colour != g.colour || feeder.part != g.part) continue;
     if (feeder.count && used[f] >= *feeder.count) continue;
     if (!chosen || used[f] < used[*chosen]) chosen = f;
   }
@@ -201,6 +202,7 @@ bool DuploProblem::take_from_feeder(std::size_t slot, std::vector<int>& used) {
     ++used[f];
     DuploPart part;
     part.shape = feeder.shape;
+    part.part = feeder.part;
     part.colour = feeder.colour;
     part.feeder = static_cast<int>(f);
     part.goal_slot = static_cast<int>(slot);

@@ -91,6 +91,7 @@ int checked_turn(const LdrawPart& part, const Mat3& m, const std::string& what) 
 struct Placed {
   const LdrawPart* part = nullptr;
   const PartShape* shape = nullptr;
+  std::string name;  // PartCatalogue::part_name
 };
 
 // Runs a check of one part; its InputError becomes one more problem, and false.
@@ -109,29 +110,34 @@ bool is_named(const std::vector<std::string>& names, const std::string& part) {
   return std::find(names.begin(), names.end(), part) != names.end();
 }
 
+// What a user can do about a part that is not a brick: the app's option (docs: README, Inputs).
+constexpr const char* kSkipHint = "; --skip-parts unknown leaves such parts out";
+
 // The model's buildable parts; the others are skipped (options.skip) or named as problems.
 std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& catalogue, const SkipParts& skip,
                                   InputProblems& problems, std::vector<SkippedPart>& skipped) {
   std::vector<std::string> names;
   names.reserve(skip.names.size());
-  for (const std::string& n : skip.names) names.push_back(normalise_part_name(n));
+  for (const std::string& n : skip.names) names.push_back(part_lookup_key(n));
   std::vector<Placed> out;
   out.reserve(model.parts.size());
   for (const LdrawPart& part : model.parts) {
     const PartShape* shape = catalogue.find(part.part);
-    if (shape == nullptr || is_named(names, part.part)) {
+    const bool named = is_named(names, part_lookup_key(part.part));
+    if (shape == nullptr || named) {
       const std::optional<std::string> title =
           shape != nullptr ? std::optional<std::string>(shape->title) : catalogue.known_title(part.part);
-      if (is_named(names, part.part) || skip.unknown) {
+      if (named || skip.unknown) {
         skipped.push_back({part.id, part.file, part.line, part.part, title.value_or("unknown part")});
       } else if (title) {
-        problems.add(part.file, part.line, part.part + " " + *title + " is not a brick on the stud grid");
+        problems.add(part.file, part.line, part.part + " " + *title + " is not a brick on the stud grid" + kSkipHint);
       } else {
-        problems.add(part.file, part.line, "unknown part " + part.part + " (not in the DUPLO part catalogue)");
+        problems.add(part.file, part.line,
+                     "unknown part " + part.part + " (not in the DUPLO part catalogue)" + kSkipHint);
       }
       continue;
     }
-    out.push_back({&part, shape});
+    out.push_back({&part, shape, catalogue.part_name(part.part)});
   }
   return out;
 }
@@ -215,6 +221,7 @@ Brick make_brick(const Placed& placed, const GridPose& pose) {
   brick.file = placed.part->file;
   brick.line = placed.part->line;
   brick.shape = placed.shape;
+  brick.part = placed.name;
   brick.colour = placed.part->colour;
   brick.pose = pose;
   return brick;
@@ -655,7 +662,7 @@ std::vector<Brick> bricks_on_goal_plates(const std::vector<Placed>& parts, const
   const std::vector<LdrawPart> in_scene = moved(parts, lay_onto(*first.part, *onto));
   std::vector<Placed> moved_parts;
   moved_parts.reserve(parts.size());
-  for (std::size_t k = 0; k < parts.size(); ++k) moved_parts.push_back({&in_scene[k], parts[k].shape});
+  for (std::size_t k = 0; k < parts.size(); ++k) moved_parts.push_back({&in_scene[k], parts[k].shape, parts[k].name});
   check_goal_plates(moved_parts, scene_plate, problems);
   return bricks_on_plate(moved_parts, scene_plate.position, scene_plate.matrix, scene_plate.nx, scene_plate.nz,
                          problems);

@@ -87,6 +87,7 @@ struct Brick {
   std::string file;  // for messages
   int line = 0;
   const PartShape* shape = nullptr;
+  std::string part;  // PartCatalogue::part_name: "3437pe1.dat" keeps its print, "31460.dat" is "3437.dat"
   int colour = 16;
   GridPose pose;
 };

@@ -97,7 +97,7 @@ std::vector<LdrawPart> scatter_scene(const Layout& goal, std::uint64_t seed, boo
     const Brick& b = goal.bricks[k];
     const LdrawPose pose = to_ldraw_pose(origin, *b.shape, poses[k]);
     LdrawPart part;
-    part.part = b.shape->file;
+    part.part = b.part;
     part.colour = b.colour;
     part.position = pose.position;
     part.matrix = pose.matrix;

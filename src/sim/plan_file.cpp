@@ -75,7 +75,7 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
     for (const plan::PlanFeeder& known : out.feeders) {
       if (known.name == f.name) throw std::logic_error("two feeders are named " + f.name);
     }
-    out.feeders.push_back(plan::PlanFeeder{f.name, f.shape->file, f.colour, f.count});
+    out.feeders.push_back(plan::PlanFeeder{f.name, f.part, f.colour, f.count});
   }
   const std::vector<std::string> id = part_ids(parts, plan);
 
@@ -88,7 +88,7 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
     const duplo::DuploPart& part = parts.parts[p];
     plan::PlanPart pp;
     pp.id = id[static_cast<std::size_t>(p)];
-    pp.part = part.shape->file;
+    pp.part = part.part;
     pp.colour = part.colour;
     if (part.goal_slot >= 0) {
       const duplo::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];

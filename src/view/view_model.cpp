@@ -227,18 +227,18 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
   for (const duplo::Brick& b : in.scene->bricks) {
     nlohmann::json e = pose_json(duplo::to_ldraw_pose(plate, *b.shape, b.pose));
     e["id"] = b.id;
-    e["part"] = b.shape->file;
+    e["part"] = b.part;
     e["color"] = b.colour;
-    add_shape(b.shape->file);
+    add_shape(b.part);
     colours.insert(b.colour);
     scene.push_back(std::move(e));
   }
   nlohmann::json goal = nlohmann::json::array();
   for (const duplo::Brick& b : in.goal->bricks) {
     nlohmann::json e = pose_json(duplo::to_ldraw_pose(plate, *b.shape, b.pose));
-    e["part"] = b.shape->file;
+    e["part"] = b.part;
     e["color"] = b.colour;
-    add_shape(b.shape->file);
+    add_shape(b.part);
     colours.insert(b.colour);
     goal.push_back(std::move(e));
   }

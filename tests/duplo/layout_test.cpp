@@ -344,8 +344,9 @@ TEST(Layout, Floating) {
 }
 
 TEST(Layout, UnknownPart) {
-  expect_message(scene_error(on_plate("0\n0\n0\n0\n0\n0\n1 14 0 -48 0 1 0 0 0 1 0 0 0 1 99999z.dat\n")), 9,
-                 "x.ldr:9: unknown part 99999z.dat (not in the DUPLO part catalogue)");
+  expect_message(
+      scene_error(on_plate("0\n0\n0\n0\n0\n0\n1 14 0 -48 0 1 0 0 0 1 0 0 0 1 99999z.dat\n")), 9,
+      "x.ldr:9: unknown part 99999z.dat (not in the DUPLO part catalogue); --skip-parts unknown leaves such parts out");
 }
 
 // A part the table knows but cannot build is named for what it is, with its title.
@@ -353,8 +354,9 @@ TEST(Layout, KnownPartThatIsNotABrick) {
   const std::optional<std::string> title = catalogue().known_title("3001.dat");
   ASSERT_TRUE(title.has_value());
   ASSERT_EQ(catalogue().find("3001.dat"), nullptr);
-  expect_message(scene_error(on_plate("1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3001.dat\n")), 3,
-                 "x.ldr:3: 3001.dat " + *title + " is not a brick on the stud grid");
+  expect_message(
+      scene_error(on_plate("1 14 0 -48 0 1 0 0 0 1 0 0 0 1 3001.dat\n")), 3,
+      "x.ldr:3: 3001.dat " + *title + " is not a brick on the stud grid; --skip-parts unknown leaves such parts out");
 }
 
 TEST(Layout, BasePlateCount) {

@@ -55,6 +55,7 @@ Brick brick(const std::string& id, const PartShape& shape, int colour, int i, in
   b.file = "test.ldr";
   b.line = std::stoi(id.substr(0, id.find('/')));
   b.shape = &shape;
+  b.part = shape.canonical.empty() ? shape.file : shape.canonical;
   b.colour = colour;
   b.pose = GridPose{i, j, level, rot};
   return b;

@@ -64,12 +64,14 @@ TEST(PlanReader, RoundTripWriteReadWriteIsEqual) {
 
 TEST(PlanReader, OptionsRoundTripAndAreChecked) {
   json written = house_plan(false);
-  written["options"] = {{"at", {3, 4}}, {"parts", "extra.tsv"}, {"grasp", "multi"}, {"feeders", "auto"}, {"robots", 2}};
+  written["options"] = {{"at", {3, 4}},      {"parts", "extra.tsv"}, {"grasp", "multi"},
+                        {"feeders", "auto"}, {"robots", 2},          {"skip_parts", {"unknown", "31021p01.dat"}}};
   const PlanDocument doc = read_plan(written, "plan.json");
   ASSERT_TRUE(doc.options.has_value());
   EXPECT_EQ(doc.options->at, (std::array<int, 2>{3, 4}));
   EXPECT_EQ(doc.options->parts_file, "extra.tsv");
   EXPECT_EQ(doc.options->robots, 2);
+  EXPECT_EQ(doc.options->skip_parts, (std::vector<std::string>{"unknown", "31021p01.dat"}));
   EXPECT_EQ(write_plan(doc), written);
   EXPECT_EQ(read_plan_options(written, "plan.json"), doc.options);
   struct Case {
@@ -79,7 +81,11 @@ TEST(PlanReader, OptionsRoundTripAndAreChecked) {
            {"/options/at", "[1]", "options.at: must be a stud cell [I, J], not [1]"},
            {"/options/grasp", "\"both\"", "options.grasp: must be \"single\" or \"multi\", not \"both\""},
            {"/options/robots", "0", "options.robots: must be a robot count, not 0"},
-           {"/options/speed", "1", "options.speed: unknown option (known: at, parts, grasp, feeders, cell, robots)"},
+           {"/options/skip_parts", "\"unknown\"",
+            "options.skip_parts: must be a list of part names or \"unknown\", not \"unknown\""},
+           {"/options/skip_parts/1", "7", "options.skip_parts[1]: must be a string, not 7"},
+           {"/options/speed", "1",
+            "options.speed: unknown option (known: at, parts, grasp, feeders, cell, robots, skip_parts)"},
        }) {
     json broken = written;
     broken[json::json_pointer(c.field)] = json::parse(c.value);
