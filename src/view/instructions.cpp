@@ -45,9 +45,12 @@ std::string label_of(const nlohmann::json& model, const Part& p) {
   const std::string key = std::to_string(p.color);
   const std::string colour =
       model["colours"].contains(key) ? model["colours"][key]["name"].get<std::string>() : "colour " + key;
-  const std::string shape =
-      model["shapes"].contains(p.part) ? model["shapes"][p.part]["label"].get<std::string>() : p.part;
-  return colour + " " + shape;
+  if (!model["shapes"].contains(p.part)) return colour + " " + p.part;
+  const nlohmann::json& shape = model["shapes"][p.part];
+  // A print or pattern is named, so that the builder takes the right brick.
+  const bool variant = shape.value("print", false);
+  const std::string name = p.part.substr(0, p.part.rfind('.'));
+  return colour + " " + shape["label"].get<std::string>() + (variant ? " " + name : "");
 }
 
 }  // namespace

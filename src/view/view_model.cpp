@@ -221,7 +221,8 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
     shapes[name] = {{"studs_x", s->studs_x},
                     {"studs_z", s->studs_z},
                     {"height_levels", s->height_levels},
-                    {"label", duplo::describe_shape(*s)}};
+                    {"label", duplo::describe_shape(*s)},
+                    {"print", !duplo::variant_base(duplo::part_lookup_key(name)).empty()}};
   };
   nlohmann::json scene = nlohmann::json::array();
   for (const duplo::Brick& b : in.scene->bricks) {
