@@ -10,4 +10,6 @@ function(embed_text target symbol file)
     DEPENDS "${file}" "${PROJECT_SOURCE_DIR}/cmake/embed_text_run.cmake"
     COMMENT "Embedding ${file}")
   target_sources(${target} PRIVATE "${out}")
+  # GCC and Clang take literals far longer than the 65,536 characters the standard promises.
+  set_source_files_properties("${out}" PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
 endfunction()
