@@ -1,6 +1,6 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
 # core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
-# core <- io (safe file reading and writing) <- cell, duplo, plan, apps; core, io <- ldraw <- duplo;
+# core <- io (safe file reading and writing) <- cell, duplo, plan, apps; core, io <- formats <- apps; core, io <- ldraw <- duplo;
 # cell, robot <- exec (the execution engine) <- sim, apps; duplo <- plan <- view <- apps (docs/architecture.md).
 # plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
 # DUPLO rules on stud-grid layouts: so plan sits above duplo.
@@ -16,6 +16,11 @@ fabplan_library(fabplan_core core)
 # io: reading and writing files safely (regular files only, size and depth caps, checked and whole writes).
 fabplan_library(fabplan_io io)
 target_link_libraries(fabplan_io PUBLIC fabplan_core nlohmann_json::nlohmann_json)
+
+# formats: outside model formats (APEX-MR task files, BrickGPT text) recognised by content and
+# written as LDraw text; no domain (docs/formats.md).
+fabplan_library(fabplan_formats formats)
+target_link_libraries(fabplan_formats PUBLIC fabplan_core PRIVATE fabplan_io nlohmann_json::nlohmann_json)
 
 fabplan_library(fabplan_search search)
 target_link_libraries(fabplan_search PUBLIC fabplan_core)

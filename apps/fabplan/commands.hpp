@@ -17,5 +17,6 @@ Command add_instructions_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
 Command add_catalogue_command(CLI::App& app);
+Command add_convert_command(CLI::App& app);
 
 }  // namespace fabplan::app

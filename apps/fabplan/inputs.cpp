@@ -9,6 +9,8 @@
 #include "core/input_error.hpp"
 #include "duplo/builtin_models.hpp"
 #include "duplo/scatter.hpp"
+#include "formats/apex_mr.hpp"
+#include "formats/detect.hpp"
 #include "io/file_read.hpp"
 #include "run_limits.hpp"
 
@@ -16,7 +18,9 @@ namespace fabplan::app {
 namespace {
 
 // "dir/house.ldr" -> "dir/house-scene.ldr" when that file exists.
+// An APEX-MR task (assembly_tasks/NAME.json) starts from ../env_setup/env_setup_NAME.json.
 std::optional<std::string> sibling_scene(const std::string& goal) {
+  if (auto setup = formats::apex_env_setup_for_task(goal)) return setup;
   const std::filesystem::path path(goal);
   if (path.extension().empty()) return std::nullopt;
   std::filesystem::path scene = path;
@@ -42,7 +46,12 @@ duplo::LdrawModel read_model(const std::string& path) {
   if (!path.empty() && path[0] == '@') {
     throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
   }
-  return duplo::read_ldraw_file(path, model_read_options());
+  // APEX-MR and BrickGPT files are recognised by content and read as the LDraw they convert to.
+  const std::string text = io::read_input_file(path);
+  if (const auto converted = formats::convert_to_ldraw(text, path)) {
+    return duplo::parse_ldraw(converted->ldraw, path + " (as LDraw)", model_read_options());
+  }
+  return duplo::parse_ldraw(text, path, model_read_options());
 }
 
 void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan) {

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add(add_simulate_command);
   add(add_export_command);
   add(add_catalogue_command);
+  add(add_convert_command);
 
   try {
     app.parse(argc, argv);
