@@ -14,6 +14,7 @@ endfunction()
 
 fabplan_test_suite(core_tests core fabplan_core)
 fabplan_test_suite(io_tests io fabplan_io)
+fabplan_test_suite(formats_tests formats fabplan_formats fabplan_io)
 fabplan_test_suite(search_tests search fabplan_cell fabplan_search)
 fabplan_test_suite(cell_tests cell fabplan_cell)
 fabplan_test_suite(exec_tests exec fabplan_exec)

@@ -63,11 +63,11 @@ std::optional<int> parse_int(std::string_view s) {
   return v;
 }
 
-// "b12_3" -> 12.
+// "b12_3" -> 12. After the '_' any name: a number, or "station1" for a place big_chair's set-up
+// restocks from (APEX-MR's Lego::brick_dimension_from_name reads only the id).
 std::optional<int> setup_key_brick_id(const std::string& key) {
   const std::size_t dash = key.find('_');
-  if (key.size() < 4 || key[0] != 'b' || dash == std::string::npos) return std::nullopt;
-  if (!parse_int(std::string_view(key).substr(dash + 1))) return std::nullopt;
+  if (key.size() < 4 || key[0] != 'b' || dash == std::string::npos || dash + 1 == key.size()) return std::nullopt;
   return parse_int(std::string_view(key).substr(1, dash - 1));
 }
 
@@ -239,7 +239,7 @@ ApexModel parse_apex_env_setup(std::string_view text, const std::string& file, c
   for (const auto& [key, entry] : top_object(doc, file, "an APEX-MR environment set-up").items()) {
     const std::optional<int> id = setup_key_brick_id(key);
     if (!id || !entry.is_object()) {
-      r.problem(key, "expected a brick named b<brick_id>_<n> (an object with x, y, z, ori)");
+      r.problem(key, "expected a brick named b<brick_id>_<name> (an object with x, y, z, ori)");
       continue;
     }
     ApexBrick b;

@@ -2,7 +2,7 @@
 // APEX-MR's LEGO task files (github.com/intelligent-control-lab/APEX-MR, MIT licence), read into
 // typed bricks and written as LDraw: an assembly task (assembly_tasks/NAME.json: one entry per
 // brick with x, y, z, brick_id, ori), an environment set-up (env_setup/env_setup_NAME.json:
-// b<brick_id>_<n> with x, y, z, ori and an optional "fixed"), and the brick library
+// b<brick_id>_<name> with x, y, z, ori and an optional "fixed"), and the brick library
 // (lego_library.json: brick_id -> height x width in studs).
 //
 // The footprint, as APEX-MR's Lego::calc_brick_loc places a brick (src/lego/Lego.cpp, read at

@@ -25,10 +25,10 @@ bool is_setup_key(const std::string& key) {
   if (key.size() < 4 || key[0] != 'b' || dash == std::string::npos || dash == 1 || dash + 1 == key.size()) {
     return false;
   }
-  for (std::size_t i = 1; i < key.size(); ++i) {
-    if (i != dash && (key[i] < '0' || key[i] > '9')) return false;
+  for (std::size_t i = 1; i < dash; ++i) {
+    if (key[i] < '0' || key[i] > '9') return false;
   }
-  return true;
+  return true;  // after the '_' a number or a name ("b5_station1")
 }
 
 ModelFormat json_format(std::string_view text, const std::string& file) {
@@ -43,7 +43,7 @@ ModelFormat json_format(std::string_view text, const std::string& file) {
   }
   throw InputError(file, 1,
                    "a JSON file, but not a model fabplan reads: an APEX-MR assembly task has entries with brick_id, "
-                   "an APEX-MR set-up has entries named b<brick_id>_<n>");
+                   "an APEX-MR set-up has entries named b<brick_id>_<name>");
 }
 
 }  // namespace

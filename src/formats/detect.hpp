@@ -14,7 +14,7 @@ enum class ModelFormat { kLdraw, kApexMrTask, kApexMrEnvSetup, kBrickGpt };
 [[nodiscard]] std::string_view format_name(ModelFormat format);
 
 // A JSON object whose entries carry brick_id: an APEX-MR task; one whose keys are all
-// b<brick_id>_<n>: an APEX-MR set-up; a first non-blank line "HxW (x,y,z)": BrickGPT; anything
+// b<brick_id>_<name>: an APEX-MR set-up; a first non-blank line "HxW (x,y,z)": BrickGPT; anything
 // else is LDraw (its reader names what is wrong with it). A JSON object that is neither APEX-MR
 // form, or text that is not JSON but starts with '{', is InputError.
 [[nodiscard]] ModelFormat detect_model_format(std::string_view text, const std::string& file);
