@@ -12,6 +12,7 @@
 #include "core/input_error.hpp"
 #include "formats/detect.hpp"
 #include "io/file_read.hpp"
+#include "io/json_input.hpp"
 #include "structure_check.hpp"
 #include "test_paths.hpp"
 
@@ -231,6 +232,29 @@ TEST(ApexAllTasks, TheSwappedReadingIsNotSound) {
     broken += test::check_structure(apex_goal_structure(t, s ? &*s : nullptr)).sound() ? 0 : 1;
   }
   EXPECT_EQ(broken, 11);  // all but tower and test, whose stacks of one size read the same either way
+}
+
+// APEX-MR's own hints, which fabplan does not read, as a second witness of the mapping: the stud
+// their tool presses (press_x, press_y) lies on the brick's footprint, for every brick of every
+// task; with height and width swapped, 139 of the 513 would not.
+TEST(ApexAllTasks, TheirPressStudsLieOnTheFootprints) {
+  int bricks = 0, off = 0, off_swapped = 0;
+  for (const std::string& name : kTasks) {
+    const std::string path = kApex + "/assembly_tasks/" + name + ".json";
+    const nlohmann::json raw = io::read_json_file(path);
+    for (const ApexBrick& b : task(name).bricks) {
+      const int px = raw.at(b.key).at("press_x").get<int>();
+      const int py = raw.at(b.key).at("press_y").get<int>();
+      StudBrick s = b.footprint(path);
+      ++bricks;
+      off += s.covers(px, py) ? 0 : 1;
+      std::swap(s.size_x, s.size_y);
+      off_swapped += s.covers(px, py) ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(bricks, 513);
+  EXPECT_EQ(off, 0);
+  EXPECT_EQ(off_swapped, 139);
 }
 
 TEST(ApexLdraw, TaskIsWrittenOnThe48PlateWithItsPedestal) {
