@@ -142,18 +142,22 @@ StudStructure brickgpt_structure(const std::vector<BrickGptBrick>& bricks, const
   return out;
 }
 
+namespace {
+const std::string kBrickGptNote =
+    "// format: BrickGPT (github.com/AvaLovelace1/BrickGPT, MIT licence, (c) 2025 Ava Pun): HxW (x,y,z), H along x, "
+    "z the layer";
+}  // namespace
+
 std::string brickgpt_ldraw(std::string_view text, const std::string& path) {
   const std::vector<BrickGptBrick> bricks = parse_brickgpt(text, path);
   const StudStructure s = brickgpt_structure(bricks, path);
   const std::string stem = std::filesystem::path(path).stem().string();
   const std::string plate = std::to_string(s.plate_studs);
-  return structure_ldraw(
-      s, {stem + " (BrickGPT text, as LDraw)", "Name: " + stem + ".ldr", "Author: fabplan convert",
-          "// from: " + std::filesystem::path(path).filename().string() + ", " + std::to_string(bricks.size()) +
-              " bricks, centred on a " + plate + "x" + plate + " base plate",
-          "// format: BrickGPT (github.com/AvaLovelace1/BrickGPT, MIT licence, (c) 2025 Ava Pun): HxW (x,y,z), H "
-          "along x, z the layer",
-          "// see docs/formats.md"});
+  const std::string from = "// from: " + std::filesystem::path(path).filename().string() + ", " +
+                           std::to_string(bricks.size()) + " bricks, centred on a " + plate + "x" + plate +
+                           " base plate";
+  return structure_ldraw(s, {stem + " (BrickGPT text, as LDraw)", "Name: " + stem + ".ldr", "Author: fabplan convert",
+                             from, kBrickGptNote, "// see docs/formats.md"});
 }
 
 }  // namespace fabplan::formats
