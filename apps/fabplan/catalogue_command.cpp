@@ -1,5 +1,6 @@
-// fabplan catalogue: measures the DUPLO part table (data/duplo/duplo_parts.tsv) from an LDraw
-// parts library, so the table the program ships is made by a tool, not typed.
+// fabplan catalogue: measures a stud-grid family's part table (data/duplo/duplo_parts.tsv,
+// data/system/system_parts.tsv) from an LDraw parts library, so the tables the program ships are
+// made by a tool, not typed.
 
 #include <chrono>
 #include <iostream>
@@ -17,15 +18,20 @@ namespace fabplan::app {
 namespace {
 
 struct CatalogueArgs {
+  std::string family = "duplo";
   std::string library;
   std::string output;
 };
 
-std::vector<std::string> header_comment(const CatalogueArgs& a, const duplo::MeasuredCatalogue& c) {
+std::vector<std::string> header_comment(const CatalogueArgs& a, const duplo::StudGridFamily& family,
+                                        const duplo::MeasuredCatalogue& c) {
+  // The default family is not named, so the DUPLO table's header reads as it did before families.
+  const std::string family_option = a.family == duplo::duplo_family().name ? "" : "--family " + a.family + " ";
   return {
-      "DUPLO parts measured from the LDraw parts library " + c.newest_update + " (newest part update read)",
+      family.display_name + " parts measured from the LDraw parts library " + c.newest_update +
+          " (newest part update read)",
       "LDraw parts library " + c.newest_update + ", CC BY 4.0, LDraw.org contributors, https://www.ldraw.org",
-      "made by: fabplan catalogue " + a.library + " -o " + a.output,
+      "made by: fabplan catalogue " + family_option + a.library + " -o " + a.output,
       "kind: brick, plate, baseplate (buildable); alias (planned as its target); not-buildable (known, named by title)",
   };
 }
@@ -45,15 +51,20 @@ void print_counts(const duplo::MeasuredCatalogue& c, double seconds) {
 
 Command add_catalogue_command(CLI::App& app) {
   auto args = std::make_shared<CatalogueArgs>();
-  CLI::App* sub = app.add_subcommand("catalogue", "measure the DUPLO part table from an LDraw parts library");
+  CLI::App* sub =
+      app.add_subcommand("catalogue", "measure a stud-grid family's part table from an LDraw parts library");
+  std::vector<std::string> names;
+  for (const duplo::StudGridFamily* f : duplo::stud_grid_families()) names.push_back(f->name);
+  sub->add_option("--family", args->family, "the part family to measure (default duplo)")->check(CLI::IsMember(names));
   sub->add_option("library", args->library, "LDraw library root (with parts/ and p/)")->required();
   sub->add_option("-o,--output", args->output, "the table to write (TSV as data/duplo/duplo_parts.tsv)")->required();
   return [args] {
     const auto start = std::chrono::steady_clock::now();
+    const duplo::StudGridFamily& family = *duplo::find_stud_grid_family(args->family);
     io::check_target(args->output);
     const ldraw::PartLibrary library(args->library);
-    const duplo::MeasuredCatalogue catalogue = duplo::measure_duplo_catalogue(library);
-    io::write_file(args->output, duplo::catalogue_tsv(catalogue, header_comment(*args, catalogue)));
+    const duplo::MeasuredCatalogue catalogue = duplo::measure_catalogue(library, family);
+    io::write_file(args->output, duplo::catalogue_tsv(catalogue, header_comment(*args, family, catalogue)));
     print_counts(catalogue, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return kExitSolved;
   };

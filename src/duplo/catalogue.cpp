@@ -16,11 +16,8 @@
 namespace fabplan::duplo {
 namespace {
 
-constexpr double kPitch = 40.0;           // stud spacing, LDU
-constexpr double kTolerance = 1e-6;       // for values read from the table
-constexpr double kLevel = 24.0;           // one plate's height, LDU
-constexpr double kBaseplateHeight = 4.0;  // a base plate's body, LDU
-constexpr std::size_t kColumns = 11;      // the columns every table has (the 11-column format)
+constexpr double kTolerance = 1e-6;   // for values read from the table
+constexpr std::size_t kColumns = 11;  // the columns every table has (the 11-column format)
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -42,7 +39,7 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   }
 }
 
-bool is_multiple_of_pitch(double v) { return std::abs(v / kPitch - std::round(v / kPitch)) < kTolerance; }
+bool is_multiple_of(double v, double pitch) { return std::abs(v / pitch - std::round(v / pitch)) < kTolerance; }
 
 // Parses rows of one table; throws InputError on a malformed cell.
 class RowParser {
@@ -105,10 +102,10 @@ class RowParser {
   int line_;
 };
 
-// True when the studs lie on the DUPLO pitch: spacing 40 and cell centres 20 LDU in from the edge.
-bool studs_on_pitch(const std::vector<double>& studs, double min_edge) {
+// True when the studs lie on the family's pitch: spaced by it, cell centres half a pitch in from the edge.
+bool studs_on_pitch(const std::vector<double>& studs, double min_edge, double pitch) {
   for (double s : studs) {
-    if (!is_multiple_of_pitch(s - min_edge - kPitch / 2)) return false;
+    if (!is_multiple_of(s - min_edge - pitch / 2, pitch)) return false;
   }
   return true;
 }
@@ -141,38 +138,43 @@ RowKind parse_kind(std::string_view text, const RowParser& row) {
   row.fail("kind has '" + std::string(text) + "'; expected brick, plate, baseplate, alias or not-buildable");
 }
 
-// Levels and kind from the body height: 4 base plate, 24 plate, a whole number of 24 a brick.
-void set_height(PartShape& shape, double height, const RowParser& row) {
-  const long levels = std::lround(height / kLevel);
-  if (std::abs(height - kBaseplateHeight) < kTolerance) {
+// Levels and kind from the body height in the family's units (DUPLO: 4 base plate, 24 plate, a
+// whole number of 24 a brick; System: 4 base plate, 8 plate, a whole number of 8 a brick).
+void set_height(PartShape& shape, double height, const StudGridFamily& family, const RowParser& row) {
+  const double level = family.level_ldu;
+  const long levels = std::lround(height / level);
+  if (std::abs(height - family.baseplate_ldu) < kTolerance) {
     shape.kind = PartKind::kBaseplate;
     shape.height_levels = 0;
-  } else if (levels >= 1 && std::abs(height - static_cast<double>(levels) * kLevel) < kTolerance) {
-    shape.kind = levels == 1 ? PartKind::kPlate : PartKind::kBrick;
+  } else if (levels >= 1 && std::abs(height - static_cast<double>(levels) * level) < kTolerance) {
+    shape.kind = std::abs(height - family.plate_ldu) < kTolerance ? PartKind::kPlate : PartKind::kBrick;
     shape.height_levels = static_cast<int>(levels);
   } else {
     std::ostringstream text;
-    text << "body height " << height << " LDU is not a DUPLO height (4 base plate, a whole number of 24 otherwise)";
+    text << "body height " << height << " LDU is not a " << family.display_name << " height (" << family.baseplate_ldu
+         << " base plate, a whole number of " << level << " otherwise)";
     row.fail(text.str());
   }
 }
 
-// The grid shape a row's geometry gives, or nothing when its studs are off the DUPLO grid.
-std::optional<PartShape> shape_from_geometry(const std::vector<std::string_view>& cells, const RowParser& row) {
+// The grid shape a row's geometry gives, or nothing when its studs are off the family's grid.
+std::optional<PartShape> shape_from_geometry(const std::vector<std::string_view>& cells, const StudGridFamily& family,
+                                             const RowParser& row) {
   const auto bx = row.range(cells[3], "bbox_x");
   const auto by = row.range(cells[4], "bbox_y");
   const auto bz = row.range(cells[5], "bbox_z");
   const double n_studs = row.number(cells[6], "n_top_studs");
   const std::vector<double> stud_x = row.studs(cells[8], "top_stud_x");
   const std::vector<double> stud_z = row.studs(cells[9], "top_stud_z");
-  // LEGO System parts (20 LDU pitch) and anything else off the DUPLO grid are not ours.
-  const bool on_grid = is_multiple_of_pitch(bx[1] - bx[0]) && is_multiple_of_pitch(bz[1] - bz[0]) && bx[1] > bx[0] &&
-                       bz[1] > bz[0] && studs_on_pitch(stud_x, bx[0]) && studs_on_pitch(stud_z, bz[0]);
+  // Parts of another family (LEGO System's 20 LDU pitch in a DUPLO table) are not this one's.
+  const double pitch = family.pitch_ldu;
+  const bool on_grid = is_multiple_of(bx[1] - bx[0], pitch) && is_multiple_of(bz[1] - bz[0], pitch) && bx[1] > bx[0] &&
+                       bz[1] > bz[0] && studs_on_pitch(stud_x, bx[0], pitch) && studs_on_pitch(stud_z, bz[0], pitch);
   if (!on_grid) return std::nullopt;
   PartShape shape;
-  shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / kPitch));
-  shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / kPitch));
-  set_height(shape, by[1], row);
+  shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / pitch));
+  shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / pitch));
+  set_height(shape, by[1], family, row);
   shape.studless_corners = shape.kind == PartKind::kBaseplate &&
                            std::lround(n_studs) == static_cast<long>(shape.studs_x) * shape.studs_z - 4;
   return shape;
@@ -254,7 +256,8 @@ PartCatalogue PartCatalogue::builtin() {
   return catalogue;
 }
 
-PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& source_name) {
+PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& source_name,
+                                      const StudGridFamily& family) {
   PartCatalogue catalogue;
   std::optional<Columns> columns;  // from the first non-empty row, which names the columns
   for (const auto& [row_line, raw] : table_rows(text)) {
@@ -281,7 +284,7 @@ PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& 
       catalogue.aliases_.push_back({file, title, target});
       continue;
     }
-    std::optional<PartShape> shape = shape_from_geometry(cells, row);
+    std::optional<PartShape> shape = shape_from_geometry(cells, family, row);
     if (kind != RowKind::kFromGeometry && (!shape || !kind_matches(kind, shape->kind))) {
       row.fail("its kind says " + std::string(trim(cells[*columns->kind])) + " but its box and studs say otherwise");
     }

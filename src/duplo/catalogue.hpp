@@ -10,19 +10,22 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duplo/stud_grid_family.hpp"
+
 namespace fabplan::duplo {
 
 enum class PartKind { kBrick, kPlate, kBaseplate };
 
-// Geometry of one part in stud cells (pitch 40 LDU) and levels (24 LDU).
+// Geometry of one part in stud cells and levels of its family (DUPLO: pitch 40 LDU, level 24 LDU;
+// LEGO System: pitch 20 LDU, level 8 LDU, a plate).
 struct PartShape {
   std::string file;       // normalised name, e.g. "3437.dat"
   std::string title;      // "Duplo Brick  2 x  2"
   std::string canonical;  // file of the part it is an alias of ("31460.dat" -> "3437.dat"), else == file
   PartKind kind = PartKind::kBrick;
-  int studs_x = 0;                // footprint along the part's local X
-  int studs_z = 0;                // footprint along the part's local Z
-  int height_levels = 0;          // body height in levels: brick 2 (or 4 for x2), plate 1, base plate 0
+  int studs_x = 0;        // footprint along the part's local X
+  int studs_z = 0;        // footprint along the part's local Z
+  int height_levels = 0;  // body height in levels: DUPLO brick 2 (4 for x2), System brick 3; plate 1; base plate 0
   bool studless_corners = false;  // base plate without studs on its four corner cells (4268)
 
   // Quarter turns about the vertical that map the footprint onto itself:
@@ -38,12 +41,14 @@ class PartCatalogue {
  public:
   // The table compiled into the program.
   [[nodiscard]] static PartCatalogue builtin();
-  // Parses TSV text in the format of duplo_parts.tsv (header row first). With a `kind` column
-  // (brick, plate, baseplate, alias, not-buildable; `target` names an alias's part) only rows
-  // of a buildable kind become shapes. Without one (the 11-column format), rows whose studs are
-  // not on the DUPLO pitch (LEGO System parts) are skipped and titles "=T" alias the row titled T.
-  // Every row is known by title. Throws InputError(source_name, line, reason) on a malformed row.
-  [[nodiscard]] static PartCatalogue from_tsv(std::string_view text, const std::string& source_name);
+  // Parses TSV text in the format of duplo_parts.tsv (header row first) for `family`'s grid. With
+  // a `kind` column (brick, plate, baseplate, alias, not-buildable; `target` names an alias's part)
+  // only rows of a buildable kind become shapes. Without one (the 11-column format), rows whose
+  // studs are not on the family's pitch (LEGO System parts in a DUPLO table) are skipped and titles
+  // "=T" alias the row titled T. Every row is known by title. Throws InputError(source_name, line,
+  // reason) on a malformed row.
+  [[nodiscard]] static PartCatalogue from_tsv(std::string_view text, const std::string& source_name,
+                                              const StudGridFamily& family = duplo_family());
 
   // Adds or replaces rows from another table (same format).
   void merge(const PartCatalogue& other);

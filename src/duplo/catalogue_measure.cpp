@@ -12,32 +12,28 @@
 namespace fabplan::duplo {
 namespace {
 
-constexpr double kPitch = 40.0;           // stud spacing and cell size, LDU
-constexpr double kLevel = 24.0;           // one plate's height, LDU
-constexpr double kBaseplateHeight = 4.0;  // a base plate's body, LDU
-constexpr double kStudHeight = 11.0;      // a DUPLO stud above the top face, LDU
-constexpr double kTolerance = 1e-3;       // LDU; library coordinates are written to a few decimals
+constexpr double kTolerance = 1e-3;  // LDU; library coordinates are written to a few decimals
 constexpr int kMaxAliasChain = 16;
-
-// LEGO System parts fabplan listed before there was a System family (issue 20): kept as known
-// parts so that a model using them is told what they are.
-constexpr const char* kSystemParts[] = {"3001.dat", "3003.dat", "3022.dat", "3811.dat"};
 
 bool near(double a, double b) { return std::abs(a - b) < kTolerance; }
 bool whole_multiple(double v, double unit) { return near(v / unit, std::round(v / unit)); }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
+std::string format_number(double v) {
+  if (near(v, std::round(v))) return std::to_string(std::lround(v));
+  std::ostringstream out;
+  out << std::round(v * 1000.0) / 1000.0;
+  return out.str();
 }
 
-bool mentions_duplo(std::string_view title) { return lower(title).find("duplo") != std::string::npos; }
-
-// "~Moved to 8\\stud8" -> "8/stud8.dat"; empty when the title is no move.
+// "~Moved to 8\\stud8" -> "8/stud8.dat"; empty when the title is no move. The library also
+// writes "~Moved To" (3023, Plate 1 x 2).
 std::string moved_target(std::string_view title) {
-  constexpr std::string_view kMoved = "~Moved to ";
-  if (title.substr(0, kMoved.size()) != kMoved) return {};
+  constexpr std::string_view kMoved = "~moved to ";
+  const std::string_view head = title.substr(0, kMoved.size());
+  if (!std::equal(head.begin(), head.end(), kMoved.begin(), kMoved.end(),
+                  [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; })) {
+    return {};
+  }
   std::string target = ldraw::normalise_reference(title.substr(kMoved.size()));
   if (target.size() < 4 || target.substr(target.size() - 4) != ".dat") target += ".dat";
   return target;
@@ -63,7 +59,7 @@ std::vector<ldraw::Vec3> top_studs_of(const ldraw::PartMeasurement& part, int& a
 }
 
 // Why the part's box and top are not those of a straight stud-grid part, or empty when they are.
-std::string check_grid(const CatalogueRow& row, int other_studs) {
+std::string check_grid(const CatalogueRow& row, int other_studs, const StudGridFamily& family) {
   const ldraw::Box& b = row.bbox;
   if (b.empty()) return "it has no geometry";
   if (row.top_studs.empty()) return "it has no studs on top";
@@ -75,22 +71,23 @@ std::string check_grid(const CatalogueRow& row, int other_studs) {
   if (!near(top, 0.0)) return "its top face is not at its origin";
   const double width = b.max.x - b.min.x;
   const double depth = b.max.z - b.min.z;
-  if (!whole_multiple(width, kPitch) || !whole_multiple(depth, kPitch)) {
-    return "its footprint is not a whole number of 40 LDU cells";
+  if (!whole_multiple(width, family.pitch_ldu) || !whole_multiple(depth, family.pitch_ldu)) {
+    return "its footprint is not a whole number of " + format_number(family.pitch_ldu) + " LDU cells";
   }
   if (!near(b.min.x, -b.max.x) || !near(b.min.z, -b.max.z)) return "its footprint is not centred on its origin";
-  if (!near(b.min.y, top - kStudHeight)) return "something rises above its studs, or its studs are not full height";
+  if (!near(b.min.y, top - family.stud_height_ldu))
+    return "something rises above its studs, or its studs are not full height";
   return {};
 }
 
 // Empty when the top studs sit one on every cell centre (a base plate may lack its four corners).
-std::string check_studs_fill(const CatalogueRow& row, bool& studless_corners) {
-  const long nx = std::lround((row.bbox.max.x - row.bbox.min.x) / kPitch);
-  const long nz = std::lround((row.bbox.max.z - row.bbox.min.z) / kPitch);
+std::string check_studs_fill(const CatalogueRow& row, double pitch, bool& studless_corners) {
+  const long nx = std::lround((row.bbox.max.x - row.bbox.min.x) / pitch);
+  const long nz = std::lround((row.bbox.max.z - row.bbox.min.z) / pitch);
   std::set<std::pair<long, long>> cells;
   for (const ldraw::Vec3& s : row.top_studs) {
-    const double cx = (s.x - row.bbox.min.x - kPitch / 2) / kPitch;
-    const double cz = (s.z - row.bbox.min.z - kPitch / 2) / kPitch;
+    const double cx = (s.x - row.bbox.min.x - pitch / 2) / pitch;
+    const double cz = (s.z - row.bbox.min.z - pitch / 2) / pitch;
     if (!whole_multiple(cx, 1.0) || !whole_multiple(cz, 1.0)) return "its top studs are not on cell centres";
     if (!cells.emplace(std::lround(cx), std::lround(cz)).second) return "it has two studs on one cell";
   }
@@ -106,20 +103,22 @@ std::string check_studs_fill(const CatalogueRow& row, bool& studless_corners) {
          ")";
 }
 
-// Empty when the body is a base plate (4 LDU) or a whole number of levels; sets the kind.
-std::string check_height(CatalogueRow& row, bool studless_corners) {
+// Empty when the body is a base plate or a whole number of levels; sets the kind: a plate is one
+// plate high, anything higher a brick.
+std::string check_height(CatalogueRow& row, bool studless_corners, const StudGridFamily& family) {
   const double height = row.bbox.max.y;
-  if (near(height, kBaseplateHeight)) {
+  const double level = family.level_ldu;
+  if (near(height, family.baseplate_ldu)) {
     row.kind = RowKind::kBaseplate;
     return {};
   }
   if (studless_corners) return "it lacks its corner studs but is not a base plate";
-  if (!whole_multiple(height, kLevel) || height < kLevel - kTolerance) {
+  if (!whole_multiple(height, level) || height < level - kTolerance) {
     std::ostringstream reason;
-    reason << "its body is " << height << " LDU high, not a whole number of 24 LDU levels";
+    reason << "its body is " << height << " LDU high, not a whole number of " << format_number(level) << " LDU levels";
     return reason.str();
   }
-  row.kind = near(height, kLevel) ? RowKind::kPlate : RowKind::kBrick;
+  row.kind = near(height, family.plate_ldu) ? RowKind::kPlate : RowKind::kBrick;
   return {};
 }
 
@@ -163,14 +162,14 @@ bool stands_on_whole_outline(const ldraw::PartMeasurement& part) {
                      [&](const SideLine& s) { return side_covered(part.edges, b.max.y, s); });
 }
 
-void measure_geometry(const ldraw::PartMeasurement& part, CatalogueRow& row) {
+void measure_geometry(const ldraw::PartMeasurement& part, const StudGridFamily& family, CatalogueRow& row) {
   int other_studs = 0;
   row.bbox = part.bbox;
   row.top_studs = top_studs_of(part, row.anti_studs, other_studs);
-  std::string reason = check_grid(row, other_studs);
+  std::string reason = check_grid(row, other_studs, family);
   bool studless_corners = false;
-  if (reason.empty()) reason = check_studs_fill(row, studless_corners);
-  if (reason.empty()) reason = check_height(row, studless_corners);
+  if (reason.empty()) reason = check_studs_fill(row, family.pitch_ldu, studless_corners);
+  if (reason.empty()) reason = check_height(row, studless_corners, family);
   // A base plate lies on the table and nothing stands on its rounded corners: only what stands on
   // studs must stand on its whole outline.
   if (reason.empty() && row.kind != RowKind::kBaseplate && !stands_on_whole_outline(part)) {
@@ -230,13 +229,6 @@ void sort_rows(std::vector<CatalogueRow>& rows) {
   });
 }
 
-std::string format_number(double v) {
-  if (near(v, std::round(v))) return std::to_string(std::lround(v));
-  std::ostringstream out;
-  out << std::round(v * 1000.0) / 1000.0;
-  return out.str();
-}
-
 std::string format_list(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end(), near), values.end());
@@ -289,11 +281,7 @@ const char* to_string(RowKind kind) {
   return "not-buildable";
 }
 
-ldraw::StudPrimitives duplo_stud_primitives() {
-  return {{"stud7.dat", "stud7a.dat", "stud20.dat"}, {"stud8.dat", "stud8a.dat", "stud11.dat"}};
-}
-
-CatalogueRow classify_part(const ldraw::PartMeasurement& part) {
+CatalogueRow classify_part(const ldraw::PartMeasurement& part, const StudGridFamily& family) {
   CatalogueRow row;
   row.file = part.name;
   row.title = part.header.title;
@@ -307,7 +295,7 @@ CatalogueRow classify_part(const ldraw::PartMeasurement& part) {
     if (row.kind != RowKind::kAlias) row.reason = "it is an alias of no single part";
     return row;
   }
-  measure_geometry(part, row);
+  measure_geometry(part, family, row);
   return row;
 }
 
@@ -316,39 +304,41 @@ int MeasuredCatalogue::count(RowKind kind) const {
       std::count_if(rows.begin(), rows.end(), [&](const CatalogueRow& r) { return r.kind == kind; }));
 }
 
-MeasuredCatalogue measure_duplo_catalogue(const ldraw::PartLibrary& library) {
-  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+MeasuredCatalogue measure_catalogue(const ldraw::PartLibrary& library, const StudGridFamily& family) {
+  ldraw::PartMeasurer measurer(library, family.primitives);
   MeasuredCatalogue out;
-  std::map<std::string, std::string> titles;
+  std::map<std::string, ldraw::PartSummary> summaries;
   for (const std::string& name : library.part_names()) {
     if (name.size() < 4 || name.substr(name.size() - 4) != ".dat") continue;
     ldraw::PartSummary summary = measurer.summary(name);
     out.newest_update = std::max(out.newest_update, summary.update);
-    titles.emplace(name, std::move(summary.title));
+    summaries.emplace(name, std::move(summary));
     ++out.parts_read;
   }
-  // A move leads to a DUPLO part when its chain of moves ends at one.
-  auto leads_to_duplo = [&](std::string name) {
+  // A move leads to one of the family's parts when its chain of moves ends at one.
+  auto leads_to_family = [&](std::string name) {
     for (int step = 0; step < kMaxAliasChain; ++step) {
-      auto it = titles.find(name);
-      if (it == titles.end()) return false;
-      if (moved_target(it->second).empty()) return mentions_duplo(it->second);
-      name = moved_target(it->second);
+      auto it = summaries.find(name);
+      if (it == summaries.end()) return false;
+      const ldraw::PartSummary& s = it->second;
+      if (moved_target(s.title).empty()) return family.selects(s.title, s.category);
+      name = moved_target(s.title);
     }
     return false;
   };
-  const std::set<std::string> system(std::begin(kSystemParts), std::end(kSystemParts));
-  for (const auto& [name, title] : titles) {
+  const std::set<std::string> foreign(family.foreign.files.begin(), family.foreign.files.end());
+  for (const auto& [name, summary] : summaries) {
+    const std::string& title = summary.title;
     const std::string moved = moved_target(title);
     if (!moved.empty()) {
-      if (leads_to_duplo(moved)) out.rows.push_back({name, title, "Moved", RowKind::kAlias, moved, {}, {}, {}, 0});
+      if (leads_to_family(moved)) out.rows.push_back({name, title, "Moved", RowKind::kAlias, moved, {}, {}, {}, 0});
       continue;
     }
-    if (!mentions_duplo(title) && system.count(name) == 0) continue;
-    out.rows.push_back(classify_part(measurer.measure(name)));
-    if (system.count(name)) {
+    if (!family.selects(title, summary.category) && foreign.count(name) == 0) continue;
+    out.rows.push_back(classify_part(measurer.measure(name), family));
+    if (foreign.count(name)) {
       out.rows.back().kind = RowKind::kNotBuildable;
-      out.rows.back().reason = "it is a LEGO System part, not DUPLO";
+      out.rows.back().reason = family.foreign.reason;
     }
   }
   resolve_targets(out.rows);

@@ -1,13 +1,15 @@
 #pragma once
-// Which parts of an LDraw library fabplan can build with, measured from the part files: a part
-// is a brick, plate or base plate when its box is a whole number of stud cells, studs fill every
-// cell on top, its body is a whole number of levels high (a base plate 4 LDU) and nothing sticks
-// out. Aliases and moved parts resolve to their target; every other DUPLO part is listed as
-// known but not buildable, with its title.
+// Which parts of an LDraw library fabplan can build with, measured from the part files for one
+// stud-grid family (DUPLO, LEGO System): a part is a brick, plate or base plate when its box is a
+// whole number of the family's stud cells, its studs fill every cell on top, its body is a whole
+// number of the family's levels high (or a base plate's height) and nothing sticks out. Aliases
+// and moved parts resolve to their target; every other part of the family is listed as known but
+// not buildable, with its title and the reason.
 
 #include <string>
 #include <vector>
 
+#include "duplo/stud_grid_family.hpp"
 #include "ldraw/geometry.hpp"
 #include "ldraw/library.hpp"
 #include "ldraw/measure.hpp"
@@ -30,11 +32,9 @@ struct CatalogueRow {
   int anti_studs = 0;  // tubes and sockets below
 };
 
-// The DUPLO stud and anti-stud primitives (stud7, stud7a, stud20 on top; stud8, stud8a, stud11 below).
-[[nodiscard]] ldraw::StudPrimitives duplo_stud_primitives();
-
-// The kind a measured part has on the stud grid, or kNotBuildable with the reason in `row`.
-[[nodiscard]] CatalogueRow classify_part(const ldraw::PartMeasurement& part);
+// The kind a part measured with the family's primitives has on the family's stud grid, or
+// kNotBuildable with the reason in `row`.
+[[nodiscard]] CatalogueRow classify_part(const ldraw::PartMeasurement& part, const StudGridFamily& family);
 
 struct MeasuredCatalogue {
   int parts_read = 0;              // files of parts/ whose header was read
@@ -43,12 +43,12 @@ struct MeasuredCatalogue {
   [[nodiscard]] int count(RowKind kind) const;
 };
 
-// Measures every part whose title names DUPLO, the moved parts that lead to one, and the LEGO
-// System parts fabplan used to list, so that each gets a row. Throws InputError on a bad library.
-[[nodiscard]] MeasuredCatalogue measure_duplo_catalogue(const ldraw::PartLibrary& library);
+// Measures every part the family selects (StudGridFamily::selects), the moved parts that lead to
+// one, and the family's foreign parts, so that each gets a row. Throws InputError on a bad library.
+[[nodiscard]] MeasuredCatalogue measure_catalogue(const ldraw::PartLibrary& library, const StudGridFamily& family);
 
-// The rows as TSV in the format of data/duplo/duplo_parts.tsv, after `comment` lines (each written
-// with a leading "# ").
+// The rows as TSV in the format of data/duplo/duplo_parts.tsv and data/system/system_parts.tsv, after `comment` lines
+// (each written with a leading "# ").
 [[nodiscard]] std::string catalogue_tsv(const MeasuredCatalogue& catalogue, const std::vector<std::string>& comment);
 
 }  // namespace fabplan::duplo

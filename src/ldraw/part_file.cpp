@@ -143,12 +143,14 @@ PartSummary parse_summary(std::string_view text) {
     if (type != "0") break;
     if (first) out.title = std::string(trim(rest));
     first = false;
-    if (next_word(rest) != "!LDRAW_ORG") continue;
+    const std::string_view key = next_word(rest);
+    if (key == "!CATEGORY") out.category = std::string(trim(rest));
+    if (key != "!LDRAW_ORG") continue;
     for (std::string_view word = next_word(rest); !word.empty(); word = next_word(rest)) {
       if (word == "UPDATE") out.update = std::string(next_word(rest));
     }
-    break;
   }
+  if (out.category.empty()) out.category = category_from_title(out.title);
   return out;
 }
 

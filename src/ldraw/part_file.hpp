@@ -29,11 +29,13 @@ struct PartFile {
   std::vector<SubfileRef> subfiles;
 };
 
-// What the header says without the geometry: the title (first line) and the update the file was
-// released in ("2020-03" from "0 !LDRAW_ORG Part UPDATE 2020-03"; empty for ORIGINAL or none).
+// What the header says without the geometry: the title (first line), the update the file was
+// released in ("2020-03" from "0 !LDRAW_ORG Part UPDATE 2020-03"; empty for ORIGINAL or none) and
+// the category as PartHeader has it.
 struct PartSummary {
   std::string title;
   std::string update;
+  std::string category;
 };
 [[nodiscard]] PartSummary parse_summary(std::string_view text);
 

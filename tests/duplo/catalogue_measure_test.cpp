@@ -1,6 +1,6 @@
-// The part table measured from the LDraw library: the shipped table's rows agree with the part
-// files (an excerpt of the library in tests/data/ldraw-library), and the catalogue reads both
-// the measured format and the 11-column one users pass with --parts.
+// The part tables measured from the LDraw library: the shipped DUPLO and LEGO System tables' rows
+// agree with the part files (an excerpt of the library in tests/data/ldraw-library), and the
+// catalogue reads both the measured format and the 11-column one users pass with --parts.
 
 #include "duplo/catalogue_measure.hpp"
 
@@ -26,16 +26,22 @@ namespace {
 
 const std::string kExcerpt = std::string(test_paths::kTestData) + "/ldraw-library";
 
-// The shipped table's data rows by file.
-std::map<std::string, std::string> shipped_rows() {
+// A table's data rows by file.
+std::map<std::string, std::string> rows_by_file(const std::string& tsv) {
   std::map<std::string, std::string> rows;
-  std::istringstream in{std::string(embedded::duplo_parts_tsv())};
+  std::istringstream in{tsv};
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line.front() == '#') continue;
     rows.emplace(line.substr(0, line.find('\t')), line);
   }
   return rows;
 }
+
+std::map<std::string, std::string> shipped_rows() { return rows_by_file(std::string(embedded::duplo_parts_tsv())); }
+
+const std::string kSystemTable = std::string(test_paths::kSourceDir) + "/data/system/system_parts.tsv";
+
+std::string system_table() { return io::read_input_file(kSystemTable); }
 
 std::string row_text(const CatalogueRow& row) {
   MeasuredCatalogue one;
@@ -47,8 +53,9 @@ std::string row_text(const CatalogueRow& row) {
 
 TEST(CatalogueMeasure, ShippedRowsAgreeWithThePartFiles) {
   const ldraw::PartLibrary library(kExcerpt);
-  const MeasuredCatalogue measured = measure_duplo_catalogue(library);
-  ASSERT_EQ(measured.rows.size(), 9U);
+  const MeasuredCatalogue measured = measure_catalogue(library, duplo_family());
+  // The nine DUPLO parts and the LEGO System parts 3001, 3003 and 3811 that the DUPLO table names.
+  ASSERT_EQ(measured.rows.size(), 12U);
   const std::map<std::string, std::string> shipped = shipped_rows();
   for (const CatalogueRow& row : measured.rows) {
     SCOPED_TRACE(row.file);
@@ -59,7 +66,7 @@ TEST(CatalogueMeasure, ShippedRowsAgreeWithThePartFiles) {
 
 TEST(CatalogueMeasure, KindsOfTheSample) {
   const ldraw::PartLibrary library(kExcerpt);
-  const MeasuredCatalogue measured = measure_duplo_catalogue(library);
+  const MeasuredCatalogue measured = measure_catalogue(library, duplo_family());
   std::map<std::string, const CatalogueRow*> by_file;
   for (const CatalogueRow& row : measured.rows) by_file[row.file] = &row;
   EXPECT_EQ(by_file.at("3437.dat")->kind, RowKind::kBrick);
@@ -71,7 +78,85 @@ TEST(CatalogueMeasure, KindsOfTheSample) {
   EXPECT_EQ(by_file.at("31460.dat")->target, "3437.dat");
   EXPECT_EQ(by_file.at("3664.dat")->kind, RowKind::kNotBuildable);
   EXPECT_EQ(by_file.at("4066a.dat")->bbox.max.z - by_file.at("4066a.dat")->bbox.min.z, 40.0);
+  EXPECT_EQ(by_file.at("3001.dat")->kind, RowKind::kNotBuildable);
+  EXPECT_EQ(by_file.at("3001.dat")->reason, "it is a LEGO System part, not DUPLO");
+  EXPECT_EQ(by_file.count("3020.dat"), 0U);      // a System part the DUPLO table does not name
   EXPECT_EQ(measured.newest_update, "2024-04");  // the newest file of the excerpt
+}
+
+TEST(CatalogueMeasure, SystemRowsAgreeWithThePartFiles) {
+  const ldraw::PartLibrary library(kExcerpt);
+  const MeasuredCatalogue measured = measure_catalogue(library, system_family());
+  // 3001, 3001pt1, 3003, 3020, 3023 (moved), 3023b, 3039, 3068b, 3811, 3867; not the DUPLO parts
+  // filed under Brick (3011, 3437, ...).
+  ASSERT_EQ(measured.rows.size(), 10U);
+  const std::map<std::string, std::string> shipped = rows_by_file(system_table());
+  for (const CatalogueRow& row : measured.rows) {
+    SCOPED_TRACE(row.file);
+    ASSERT_EQ(shipped.count(row.file), 1U);
+    EXPECT_EQ(row_text(row), shipped.at(row.file));
+  }
+}
+
+TEST(CatalogueMeasure, SystemKindsOfTheSample) {
+  const ldraw::PartLibrary library(kExcerpt);
+  const MeasuredCatalogue measured = measure_catalogue(library, system_family());
+  std::map<std::string, const CatalogueRow*> by_file;
+  for (const CatalogueRow& row : measured.rows) by_file[row.file] = &row;
+  EXPECT_EQ(by_file.at("3001.dat")->kind, RowKind::kBrick);
+  EXPECT_EQ(by_file.at("3001.dat")->top_studs.size(), 8U);
+  EXPECT_EQ(by_file.at("3001pt1.dat")->kind, RowKind::kBrick);
+  EXPECT_EQ(by_file.at("3003.dat")->kind, RowKind::kBrick);
+  EXPECT_EQ(by_file.at("3020.dat")->kind, RowKind::kPlate);
+  EXPECT_EQ(by_file.at("3023b.dat")->kind, RowKind::kPlate);
+  EXPECT_EQ(by_file.at("3023.dat")->kind, RowKind::kAlias);  // "~Moved To 3023b"
+  EXPECT_EQ(by_file.at("3023.dat")->target, "3023b.dat");
+  EXPECT_EQ(by_file.at("3811.dat")->kind, RowKind::kBaseplate);
+  EXPECT_EQ(by_file.at("3811.dat")->top_studs.size(), 32U * 32U);
+  EXPECT_EQ(by_file.at("3867.dat")->kind, RowKind::kBaseplate);
+  EXPECT_EQ(by_file.at("3068b.dat")->kind, RowKind::kNotBuildable);
+  EXPECT_EQ(by_file.at("3068b.dat")->reason, "it has no studs on top");
+  EXPECT_EQ(by_file.at("3039.dat")->kind, RowKind::kNotBuildable);  // a slope
+  EXPECT_EQ(by_file.count("3011.dat"), 0U);                         // DUPLO, though filed under Brick
+}
+
+TEST(CatalogueMeasure, SystemTableReadsInSystemLevels) {
+  const PartCatalogue catalogue = PartCatalogue::from_tsv(system_table(), kSystemTable, system_family());
+  const PartShape* brick = catalogue.find("3001.dat");
+  ASSERT_NE(brick, nullptr);
+  EXPECT_EQ(brick->kind, PartKind::kBrick);
+  EXPECT_EQ(brick->studs_x, 4);
+  EXPECT_EQ(brick->studs_z, 2);
+  EXPECT_EQ(brick->height_levels, system_family().brick_levels());
+  EXPECT_EQ(brick->height_levels, 3);
+  const PartShape* plate = catalogue.find("3020.dat");
+  ASSERT_NE(plate, nullptr);
+  EXPECT_EQ(plate->kind, PartKind::kPlate);
+  EXPECT_EQ(plate->height_levels, 1);
+  const PartShape* base = catalogue.find("4186.dat");
+  ASSERT_NE(base, nullptr);
+  EXPECT_EQ(base->kind, PartKind::kBaseplate);
+  EXPECT_EQ(base->studs_x, 48);
+  EXPECT_FALSE(base->studless_corners);
+  EXPECT_EQ(catalogue.find("3023")->canonical, "3023b.dat");
+  EXPECT_EQ(catalogue.find("3001p99.dat"), brick);  // a print the table lacks: its base part
+  EXPECT_EQ(catalogue.find("3068b.dat"), nullptr);
+  EXPECT_EQ(catalogue.known_title("3068b.dat"), "Tile  2 x  2 with Groove");
+  // Read on the DUPLO grid, a System brick's box and studs contradict its kind.
+  EXPECT_THROW((void)PartCatalogue::from_tsv(system_table(), kSystemTable, duplo_family()), InputError);
+}
+
+TEST(StudGridFamily, TheTwoFamilies) {
+  EXPECT_EQ(find_stud_grid_family("duplo"), &duplo_family());
+  EXPECT_EQ(find_stud_grid_family("system"), &system_family());
+  EXPECT_EQ(find_stud_grid_family("quatro"), nullptr);
+  EXPECT_EQ(duplo_family().brick_levels(), 2);
+  EXPECT_TRUE(duplo_family().selects("Duplo Brick  2 x  2", "Brick"));
+  EXPECT_FALSE(duplo_family().selects("Brick  2 x  2", "Brick"));
+  EXPECT_TRUE(system_family().selects("Brick  2 x  2", "Brick"));
+  EXPECT_TRUE(system_family().selects("Tile  2 x  2", "Tile"));
+  EXPECT_FALSE(system_family().selects("Duplo Brick  2 x  2", "Brick"));
+  EXPECT_FALSE(system_family().selects("Minifig Torso", "Minifig Torso"));
 }
 
 TEST(CatalogueMeasure, ShapesOfTheMeasuredTable) {
@@ -183,7 +268,7 @@ TEST(CatalogueMeasure, BadLibraryAndMissingSubfileAreBadInput) {
   std::filesystem::create_directories(root / "p");
   std::ofstream(root / "parts" / "9999.dat") << "0 Duplo Test\n1 16 0 0 0 1 0 0 0 1 0 0 0 1 s\\missing.dat\n";
   const ldraw::PartLibrary library(root.string());
-  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  ldraw::PartMeasurer measurer(library, duplo_family().primitives);
   try {
     (void)measurer.measure("9999.dat");
     ADD_FAILURE() << "a missing subfile was not refused";
@@ -196,7 +281,7 @@ TEST(CatalogueMeasure, BadLibraryAndMissingSubfileAreBadInput) {
 
 TEST(LdrawMeasure, ComposesTransformsAndFindsStuds) {
   const ldraw::PartLibrary library(kExcerpt);
-  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  ldraw::PartMeasurer measurer(library, duplo_family().primitives);
   const ldraw::PartMeasurement m = measurer.measure("3011.DAT");
   EXPECT_EQ(m.header.title, "Duplo Brick  2 x  4");
   EXPECT_EQ(m.header.category, "Brick");
@@ -228,14 +313,14 @@ TEST(LdrawMeasure, MalformedLineAndSelfReferenceAreBadInput) {
   std::ofstream(root / "parts" / "9999.dat") << "0 Duplo Loop\n1 16 0 0 0 1 0 0 0 1 0 0 0 1 s\\9999s01.dat\n";
   std::ofstream(root / "parts" / "s" / "9999s01.dat") << "0 ~Loop\n1 16 0 0 0 1 0 0 0 1 0 0 0 1 9999.dat\n";
   const ldraw::PartLibrary library(root.string());
-  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  ldraw::PartMeasurer measurer(library, duplo_family().primitives);
   EXPECT_THROW((void)measurer.measure("9999.dat"), InputError);
   std::filesystem::remove_all(root);
 }
 
 TEST(LdrawMeasure, RotatedSubfileMovesItsBoxAndStuds) {
   const ldraw::PartLibrary library(kExcerpt);
-  ldraw::PartMeasurer measurer(library, duplo_stud_primitives());
+  ldraw::PartMeasurer measurer(library, duplo_family().primitives);
   const ldraw::PartMeasurement brick = measurer.measure("4066a.dat");  // 1 x 2: 80 along X, 40 along Z
   EXPECT_DOUBLE_EQ(brick.bbox.max.x - brick.bbox.min.x, 80.0);
   EXPECT_DOUBLE_EQ(brick.bbox.max.z - brick.bbox.min.z, 40.0);
