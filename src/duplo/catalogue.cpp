@@ -174,6 +174,7 @@ std::optional<PartShape> shape_from_geometry(const std::vector<std::string_view>
   PartShape shape;
   shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / pitch));
   shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / pitch));
+  shape.brick_levels = family.brick_levels();
   set_height(shape, by[1], family, row);
   shape.studless_corners = shape.kind == PartKind::kBaseplate &&
                            std::lround(n_studs) == static_cast<long>(shape.studs_x) * shape.studs_z - 4;
@@ -213,6 +214,14 @@ bool is_variant_code(char marker, std::string_view suffix) {
   if (marker == 'p') return std::all_of(suffix.begin(), suffix.end(), is_alnum);
   return marker == 'd' && suffix.size() >= 2 && suffix.size() <= 3 &&
          std::all_of(suffix.begin(), suffix.end(), is_digit);
+}
+
+// levels / per_brick with up to three decimals: "2", "1.5", "0.667".
+std::string brick_count(int levels, int per_brick) {
+  if (per_brick <= 0 || levels % per_brick == 0) return std::to_string(per_brick <= 0 ? levels : levels / per_brick);
+  std::ostringstream out;
+  out << std::round(1000.0 * levels / per_brick) / 1000.0;
+  return out.str();
 }
 
 }  // namespace
@@ -372,10 +381,8 @@ std::string describe_shape(const PartShape& shape) {
     case PartKind::kPlate:
       return s + " plate";
     case PartKind::kBrick:
-      // in bricks of two levels: "2x2x2" for four levels, "2x4x1.5" for three
-      if (shape.height_levels != 2) {
-        s += "x" + std::to_string(shape.height_levels / 2) + (shape.height_levels % 2 != 0 ? ".5" : "");
-      }
+      // in standard bricks: DUPLO "2x2x2" for four levels, "2x4x1.5" for three; System "1x1x0.667"
+      if (shape.height_levels != shape.brick_levels) s += "x" + brick_count(shape.height_levels, shape.brick_levels);
       return s + " brick";
   }
   return s;

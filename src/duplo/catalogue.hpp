@@ -27,6 +27,7 @@ struct PartShape {
   int studs_z = 0;        // footprint along the part's local Z
   int height_levels = 0;  // body height in levels: DUPLO brick 2 (4 for x2), System brick 3; plate 1; base plate 0
   bool studless_corners = false;  // base plate without studs on its four corner cells (4268)
+  int brick_levels = 2;           // the family's standard brick in levels (DUPLO 2, System 3), to name heights
 
   // Quarter turns about the vertical that map the footprint onto itself:
   // 1 for a square footprint (any turn), 2 for a rectangle (half turn), used to
@@ -91,7 +92,8 @@ class PartCatalogue {
 // "3437pe1.dat" -> "3437.dat", "3011p01d01.dat" -> "3011p01.dat"; empty when there is no suffix.
 [[nodiscard]] std::string variant_base(std::string_view key);
 
-// A short human description: "2x4 brick", "2x2x2 brick", "2x4 plate", "24x24 base plate".
+// A short human description: "2x4 brick", "2x2x2 brick", "2x4 plate", "24x24 base plate"; heights
+// in standard bricks of the part's family ("2x4x1.5" DUPLO, "1x1x0.667" System).
 [[nodiscard]] std::string describe_shape(const PartShape& shape);
 
 }  // namespace fabplan::duplo

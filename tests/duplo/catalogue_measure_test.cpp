@@ -129,6 +129,9 @@ TEST(CatalogueMeasure, SystemTableReadsInSystemLevels) {
   EXPECT_EQ(brick->studs_z, 2);
   EXPECT_EQ(brick->height_levels, system_family().brick_levels());
   EXPECT_EQ(brick->height_levels, 3);
+  EXPECT_EQ(describe_shape(*brick), "2x4 brick");
+  EXPECT_EQ(describe_shape(*catalogue.find("14716.dat")), "1x1x3 brick");      // Brick 1 x 1 x 3: 9 levels
+  EXPECT_EQ(describe_shape(*catalogue.find("86996.dat")), "1x1x0.667 brick");  // Plate 1 x 1 x 0.667: 2 levels
   const PartShape* plate = catalogue.find("3020.dat");
   ASSERT_NE(plate, nullptr);
   EXPECT_EQ(plate->kind, PartKind::kPlate);
