@@ -162,6 +162,18 @@ bool stands_on_whole_outline(const ldraw::PartMeasurement& part) {
                      [&](const SideLine& s) { return side_covered(part.edges, b.max.y, s); });
 }
 
+// An underside that takes studs is open: edges at its lowest face lie inside the outline too (the
+// walls' inner side, the tubes). A closed bottom (an inverted tile) has only its outline there.
+bool has_open_underside(const ldraw::PartMeasurement& part) {
+  const ldraw::Box& b = part.bbox;
+  auto inside = [&](const ldraw::Vec3& p) {
+    return near(p.y, b.max.y) && p.x > b.min.x + kTolerance && p.x < b.max.x - kTolerance &&
+           p.z > b.min.z + kTolerance && p.z < b.max.z - kTolerance;
+  };
+  return std::any_of(part.edges.begin(), part.edges.end(),
+                     [&](const ldraw::Segment& e) { return inside(e.a) && inside(e.b); });
+}
+
 void measure_geometry(const ldraw::PartMeasurement& part, const StudGridFamily& family, CatalogueRow& row) {
   int other_studs = 0;
   row.bbox = part.bbox;
@@ -174,6 +186,9 @@ void measure_geometry(const ldraw::PartMeasurement& part, const StudGridFamily& 
   // studs must stand on its whole outline.
   if (reason.empty() && row.kind != RowKind::kBaseplate && !stands_on_whole_outline(part)) {
     reason = "its underside does not reach the whole outline";
+  }
+  if (reason.empty() && row.kind != RowKind::kBaseplate && !has_open_underside(part)) {
+    reason = "its underside is closed: it takes no studs";
   }
   if (reason.empty() && row.title.front() == '~') reason = "LDraw marks it (~) as a piece of another part";
   if (!reason.empty()) {

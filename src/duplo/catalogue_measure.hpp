@@ -2,9 +2,9 @@
 // Which parts of an LDraw library fabplan can build with, measured from the part files for one
 // stud-grid family (DUPLO, LEGO System): a part is a brick, plate or base plate when its box is a
 // whole number of the family's stud cells, its studs fill every cell on top, its body is a whole
-// number of the family's levels high (or a base plate's height) and nothing sticks out. Aliases
-// and moved parts resolve to their target; every other part of the family is listed as known but
-// not buildable, with its title and the reason.
+// number of the family's levels high (or a base plate's height), nothing sticks out and its
+// underside is open to take studs. Aliases and moved parts resolve to their target; every other
+// part of the family is listed as known but not buildable, with its title and the reason.
 
 #include <string>
 #include <vector>

@@ -87,9 +87,9 @@ TEST(CatalogueMeasure, KindsOfTheSample) {
 TEST(CatalogueMeasure, SystemRowsAgreeWithThePartFiles) {
   const ldraw::PartLibrary library(kExcerpt);
   const MeasuredCatalogue measured = measure_catalogue(library, system_family());
-  // 3001, 3001pt1, 3003, 3020, 3023 (moved), 3023b, 3039, 3068b, 3811, 3867; not the DUPLO parts
-  // filed under Brick (3011, 3437, ...).
-  ASSERT_EQ(measured.rows.size(), 10U);
+  // 3001, 3001pt1, 3003, 3020, 3023 (moved), 3023b, 3039, 3068b, 3811, 3867, 11203; not the DUPLO
+  // parts filed under Brick (3011, 3437, ...).
+  ASSERT_EQ(measured.rows.size(), 11U);
   const std::map<std::string, std::string> shipped = rows_by_file(system_table());
   for (const CatalogueRow& row : measured.rows) {
     SCOPED_TRACE(row.file);
@@ -116,8 +116,10 @@ TEST(CatalogueMeasure, SystemKindsOfTheSample) {
   EXPECT_EQ(by_file.at("3867.dat")->kind, RowKind::kBaseplate);
   EXPECT_EQ(by_file.at("3068b.dat")->kind, RowKind::kNotBuildable);
   EXPECT_EQ(by_file.at("3068b.dat")->reason, "it has no studs on top");
-  EXPECT_EQ(by_file.at("3039.dat")->kind, RowKind::kNotBuildable);  // a slope
-  EXPECT_EQ(by_file.count("3011.dat"), 0U);                         // DUPLO, though filed under Brick
+  EXPECT_EQ(by_file.at("3039.dat")->kind, RowKind::kNotBuildable);   // a slope
+  EXPECT_EQ(by_file.at("11203.dat")->kind, RowKind::kNotBuildable);  // an inverted tile: studs on top, none below
+  EXPECT_EQ(by_file.at("11203.dat")->reason, "its underside is closed: it takes no studs");
+  EXPECT_EQ(by_file.count("3011.dat"), 0U);  // DUPLO, though filed under Brick
 }
 
 TEST(CatalogueMeasure, SystemTableReadsInSystemLevels) {

@@ -19,7 +19,7 @@ class CatalogueCli : public CliTest {};
 TEST_F(CatalogueCli, MeasuresTheLibraryIntoATablePlanCanRead) {
   const Result r = fabplan({"catalogue", kLibrary, "-o", "parts.tsv"});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
-  EXPECT_NE(r.out.find("parts read: 19\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("parts read: 20\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("buildable rows: 7 (5 bricks, 1 plates, 1 base plates)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("aliases: 1\n"), std::string::npos) << r.out;
   // 3664 (curved top) and the System parts 3001, 3003 and 3811 that the DUPLO table names.
@@ -37,10 +37,11 @@ TEST_F(CatalogueCli, MeasuresTheLibraryIntoATablePlanCanRead) {
 TEST_F(CatalogueCli, MeasuresTheSystemFamily) {
   const Result r = fabplan({"catalogue", "--family", "system", kLibrary, "-o", "system.tsv"});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
-  // 3001, 3001pt1, 3003; 3020, 3023b; 3811, 3867; 3023 moved to 3023b; a tile and a slope.
+  // 3001, 3001pt1, 3003; 3020, 3023b; 3811, 3867; 3023 moved to 3023b; a tile, an inverted tile
+  // and a slope.
   EXPECT_NE(r.out.find("buildable rows: 7 (3 bricks, 2 plates, 2 base plates)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("aliases: 1\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("known, not buildable: 2\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("known, not buildable: 3\n"), std::string::npos) << r.out;
   const std::string table = read_file(path("system.tsv"));
   EXPECT_NE(table.find("# LEGO System parts measured from"), std::string::npos);
   EXPECT_NE(table.find("# made by: fabplan catalogue --family system " + kLibrary), std::string::npos);
