@@ -16,6 +16,9 @@
 #include "duplo/duplo_plan.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
+#include "formats/apex_mr.hpp"
+#include "formats/brickgpt.hpp"
+#include "formats/detect.hpp"
 #include "io/json_input.hpp"
 #include "plan/plan_checker.hpp"
 #include "plan/plan_reader.hpp"
@@ -281,13 +284,57 @@ Outcome run_timeline_reader(std::string_view input) {
   });
 }
 
+namespace {
+
+// APEX-MR's brick library (the sizes of its lego_library.json, tests/data/apex-mr/, MIT): the
+// fuzzed tasks look their brick_id up in it.
+constexpr const char* kApexLibrary =
+    R"({"2":{"height":2,"width":4},"3":{"height":2,"width":6},"4":{"height":1,"width":8},"5":{"height":1,"width":4},"6":{"height":1,"width":6},"7":{"height":1,"width":4},"8":{"height":1,"width":4},"9":{"height":1,"width":2},"10":{"height":1,"width":1},"11":{"height":1,"width":2},"12":{"height":2,"width":2}})";
+
+// What a converter wrote must read back as LDraw: its own output is never bad input.
+void read_back(const std::string& ldraw) {
+  try {
+    static_cast<void>(duplo::parse_ldraw(ldraw, "converted.ldr"));
+  } catch (const InputError& e) {
+    finding(std::string("parse_ldraw refused what a converter wrote: ") + e.what());
+  }
+}
+
+}  // namespace
+
+Outcome run_model_formats(std::string_view input) {
+  return guarded([&] {
+    static const formats::ApexLibrary library = formats::parse_apex_library(kApexLibrary, "lego_library.json");
+    switch (formats::detect_model_format(input, kJsonName)) {
+      case formats::ModelFormat::kApexMrTask: {
+        const formats::ApexModel task = formats::parse_apex_task(input, kJsonName, library);
+        read_back(formats::structure_ldraw(formats::apex_goal_structure(task, nullptr), {"fuzzed task"}));
+        break;
+      }
+      case formats::ModelFormat::kApexMrEnvSetup: {
+        const formats::ApexModel setup = formats::parse_apex_env_setup(input, kJsonName, library);
+        read_back(formats::structure_ldraw(formats::apex_setup_structure(setup), {"fuzzed set-up"}));
+        break;
+      }
+      case formats::ModelFormat::kBrickGpt: {
+        const auto bricks = formats::parse_brickgpt(input, "fuzz.txt");
+        read_back(formats::structure_ldraw(formats::brickgpt_structure(bricks, "fuzz.txt"), {"fuzzed text"}));
+        break;
+      }
+      case formats::ModelFormat::kLdraw:
+        break;  // the ldraw_reader target's
+    }
+  });
+}
+
 std::span<const FuzzTarget> fuzz_targets() {
-  static constexpr std::array<FuzzTarget, 5> kTargets{{
+  static constexpr std::array<FuzzTarget, 6> kTargets{{
       {"ldraw_reader", run_ldraw_reader},
       {"plan_reader", run_plan_reader},
       {"cell_reader", run_cell_reader},
       {"timeline_reader", run_timeline_reader},
       {"plan_pipeline", run_plan_pipeline},
+      {"model_formats", run_model_formats},
   }};
   return kTargets;
 }

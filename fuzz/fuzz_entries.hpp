@@ -30,6 +30,10 @@ Outcome run_timeline_reader(std::string_view input);
 // planned with small limits, written, read back and checked.
 Outcome run_plan_pipeline(std::string_view input);
 
+// A model in an outside format (APEX-MR task or set-up, BrickGPT text; detect_model_format), parsed
+// and converted to LDraw, which must read back.
+Outcome run_model_formats(std::string_view input);
+
 inline constexpr std::size_t kMaxPipelineBytes = 4096;
 inline constexpr std::size_t kMaxPipelineParts = 30;
 

@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-all_targets=(ldraw_reader plan_reader cell_reader timeline_reader plan_pipeline)
+all_targets=(ldraw_reader plan_reader cell_reader timeline_reader plan_pipeline model_formats)
 seconds=${1:-60}
 if ! [[ $seconds =~ ^[1-9][0-9]*$ ]]; then
   echo "usage: scripts/fuzz.sh [SECONDS] [TARGET...] (targets: ${all_targets[*]})" >&2
@@ -24,7 +24,7 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j2
 
 out=build/fuzz
-dictionary_of() { case $1 in ldraw_reader | plan_pipeline) echo ldraw ;; *) echo json ;; esac; }
+dictionary_of() { case $1 in ldraw_reader | plan_pipeline) echo ldraw ;; *) echo json ;; esac; }  # model_formats: JSON mostly
 max_len_of() { case $1 in plan_reader | timeline_reader) echo 16384 ;; *) echo 4096 ;; esac; }
 
 # One target for `seconds`; prints its executions and returns 1 when it left a crash.
