@@ -175,6 +175,7 @@ std::optional<PartShape> shape_from_geometry(const std::vector<std::string_view>
   shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / pitch));
   shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / pitch));
   shape.brick_levels = family.brick_levels();
+  shape.family = &family;
   set_height(shape, by[1], family, row);
   shape.studless_corners = shape.kind == PartKind::kBaseplate &&
                            std::lround(n_studs) == static_cast<long>(shape.studs_x) * shape.studs_z - 4;

@@ -28,6 +28,7 @@ struct PartShape {
   int height_levels = 0;  // body height in levels: DUPLO brick 2 (4 for x2), System brick 3; plate 1; base plate 0
   bool studless_corners = false;  // base plate without studs on its four corner cells (4268)
   int brick_levels = 2;           // the family's standard brick in levels (DUPLO 2, System 3), to name heights
+  const StudGridFamily* family = &duplo_family();  // the grid of its cells and levels (from_tsv's family)
 
   // Quarter turns about the vertical that map the footprint onto itself:
   // 1 for a square footprint (any turn), 2 for a rectangle (half turn), used to
@@ -46,8 +47,8 @@ class PartCatalogue {
   // a `kind` column (brick, plate, baseplate, alias, not-buildable; `target` names an alias's part)
   // only rows of a buildable kind become shapes. Without one (the 11-column format), rows whose
   // studs are not on the family's pitch (LEGO System parts in a DUPLO table) are skipped and titles
-  // "=T" alias the row titled T. Every row is known by title. Throws InputError(source_name, line,
-  // reason) on a malformed row.
+  // "=T" alias the row titled T. Every row is known by title; every shape points at `family` (one
+  // of the static families). Throws InputError(source_name, line, reason) on a malformed row.
   [[nodiscard]] static PartCatalogue from_tsv(std::string_view text, const std::string& source_name,
                                               const StudGridFamily& family = duplo_family());
 

@@ -49,6 +49,8 @@ std::string describe_part(const DuploParts& parts, PartIndex p) {
 DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions options)
     : options_(std::move(options)) {
   assign_parts(goal, scene);
+  // The fingers work on the plate's grid: their span and housing are counted in its cells.
+  if (parts_.plate.shape != nullptr) options_.fingers.family = parts_.plate.shape->family;
   context_.parts = &parts_;
   context_.table = &table_;
   context_.types = DuploAttributeTypes::register_in(table_);
@@ -236,7 +238,7 @@ std::optional<std::string> DuploProblem::ungrippable_parts() const {
     const PartShape& shape = *part.shape;
     if (fingers.can_span(shape.studs_x) || fingers.can_span(shape.studs_z)) continue;
     const Brick& g = parts_.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
-    const double narrow_mm = std::min(shape.studs_x, shape.studs_z) * kLduPerStud * kMillimetresPerLdu;
+    const double narrow_mm = std::min(shape.studs_x, shape.studs_z) * shape.family->pitch_ldu * kMillimetresPerLdu;
     why << (count++ == 0 ? "" : "; ") << "goal line " << g.line << " (" << colour_name(g.colour) << " "
         << describe_shape(shape) << ") is " << narrow_mm << " mm across its narrow side";
   }

@@ -5,10 +5,9 @@
 // Default: Schunk WSG 50-110 (110 mm stroke, housing 146 x 50 mm) with 100 mm
 // fingers one stud cell wide, gripping 8 mm above their tips.
 
-namespace fabplan::duplo {
+#include "duplo/stud_grid_family.hpp"
 
-inline constexpr double kMillimetresPerLdu = 0.4;
-inline constexpr int kLduPerStud = 40;
+namespace fabplan::duplo {
 
 struct FingerGeometry {
   double max_opening_mm = 110.0;     // WSG 50-110 stroke
@@ -16,9 +15,14 @@ struct FingerGeometry {
   double body_along_mm = 146.0;      // housing length along the jaw axis, centred on the grip
   double body_across_mm = 50.0;      // ... and across it
   double body_above_grip_mm = 92.0;  // the housing's underside above the grip point
+  // The grid the fingers work on (its pitch sizes the jaws' span and the housing in cells); the
+  // problem sets it to its plate's family.
+  const StudGridFamily* family = &duplo_family();
 
   // Whether the jaws can close on a part `cells` studs long along the jaw axis.
-  [[nodiscard]] bool can_span(int cells) const { return cells * kLduPerStud * kMillimetresPerLdu <= max_opening_mm; }
+  [[nodiscard]] bool can_span(int cells) const {
+    return cells * family->pitch_ldu * kMillimetresPerLdu <= max_opening_mm;
+  }
 };
 
 }  // namespace fabplan::duplo

@@ -15,12 +15,12 @@ int ceil_int(double x) {
 }  // namespace
 
 Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
-  constexpr double kCellMm = kLduPerStud * kMillimetresPerLdu;
-  constexpr double kLevelMm = 24 * kMillimetresPerLdu;
+  const double cell_mm = fingers.family->pitch_mm();
+  const double level_mm = fingers.family->level_mm();
   // The tool grips half the part's height below its top, at the footprint's centre (tool_poses.cpp).
-  const double grip_mm = (box.top() - box.height / 2.0) * kLevelMm;
-  const double half_i = (axis == 0 ? fingers.body_along_mm : fingers.body_across_mm) / 2 / kCellMm;
-  const double half_j = (axis == 0 ? fingers.body_across_mm : fingers.body_along_mm) / 2 / kCellMm;
+  const double grip_mm = (box.top() - box.height / 2.0) * level_mm;
+  const double half_i = (axis == 0 ? fingers.body_along_mm : fingers.body_across_mm) / 2 / cell_mm;
+  const double half_j = (axis == 0 ? fingers.body_across_mm : fingers.body_along_mm) / 2 / cell_mm;
   const double ci = box.i + box.ex / 2.0;
   const double cj = box.j + box.ez / 2.0;
   Box h;
@@ -28,7 +28,7 @@ Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
   h.j = floor_int(cj - half_j);
   h.ex = ceil_int(ci + half_i) - h.i;
   h.ez = ceil_int(cj + half_j) - h.j;
-  h.level = floor_int((grip_mm + fingers.body_above_grip_mm) / kLevelMm);
+  h.level = floor_int((grip_mm + fingers.body_above_grip_mm) / level_mm);
   h.height = kMaxLevels - h.level;
   return h;
 }

@@ -13,8 +13,6 @@
 namespace fabplan::duplo {
 namespace {
 
-constexpr double kPitch = 40.0;          // LDU per stud cell
-constexpr double kLevel = 24.0;          // LDU per level
 constexpr double kGridTolerance = 0.05;  // in cells / levels
 // Cells or levels from the plate's origin beyond which no part can be on its grid (and its index
 // would not fit an int): refused before rounding.
@@ -178,9 +176,11 @@ ContinuousPose continuous_pose(const Placed& placed, const Vec3& position, const
   const int k = checked_turn(*placed.part, matrix, "part " + placed.part->part);
   out.rot = k % shape.symmetry_period();
   const Extent ext = footprint_extent(shape, k);
-  out.i = (position[0] - 20.0 * ext.x + 20.0 * nx) / kPitch;
-  out.j = (position[2] - 20.0 * ext.z + 20.0 * nz) / kPitch;
-  out.level = -position[1] / kLevel - shape.height_levels;
+  const StudGridFamily& grid = *shape.family;
+  const double half = grid.half_pitch_ldu();
+  out.i = (position[0] - half * ext.x + half * nx) / grid.pitch_ldu;
+  out.j = (position[2] - half * ext.z + half * nz) / grid.pitch_ldu;
+  out.level = -position[1] / grid.level_ldu - shape.height_levels;
   return out;
 }
 
@@ -198,10 +198,11 @@ int snap_to_grid(const LdrawPart& part, double value, double unit, const char* a
 
 GridPose snap_pose(const Placed& placed, const ContinuousPose& c) {
   const LdrawPart& part = *placed.part;
+  const StudGridFamily& grid = *placed.shape->family;
   GridPose pose;
-  pose.i = snap_to_grid(part, c.i, kPitch, "X", "a stud position");
-  pose.j = snap_to_grid(part, c.j, kPitch, "Z", "a stud position");
-  pose.level = snap_to_grid(part, c.level, kLevel, "Y", "a level");
+  pose.i = snap_to_grid(part, c.i, grid.pitch_ldu, "X", "a stud position");
+  pose.j = snap_to_grid(part, c.j, grid.pitch_ldu, "Z", "a stud position");
+  pose.level = snap_to_grid(part, c.level, grid.level_ldu, "Y", "a level");
   pose.rot = c.rot;
   return pose;
 }
@@ -453,12 +454,12 @@ PlatePiece piece_on_grid(const Placed& p, const Vec3& first_position, const Mat3
   }
   if (std::abs(c.i - ri) > kGridTolerance || std::abs(c.j - rj) > kGridTolerance) {
     fail(part, plate_name(p) + " is not on the first base plate's stud grid (it is off by " +
-                   format_ldu(std::max(std::abs(c.i - ri), std::abs(c.j - rj)) * kPitch) +
+                   format_ldu(std::max(std::abs(c.i - ri), std::abs(c.j - rj)) * p.shape->family->pitch_ldu) +
                    " LDU): plates side by side share one grid");
   }
   if (std::abs(c.level) > kGridTolerance) {
     fail(part, plate_name(p) + " is not at the height of the first base plate (" +
-                   format_ldu(std::abs(c.level) * kLevel) + " LDU from it)");
+                   format_ldu(std::abs(c.level) * p.shape->family->level_ldu) + " LDU from it)");
   }
   const Extent e = footprint_extent(*p.shape, k);
   PlatePiece piece;
@@ -523,8 +524,10 @@ Plate make_region(const std::vector<const Placed*>& plates, InputProblems& probl
   plate.nz = max_j - min_j;
   plate.matrix = m0;
   // The centre of the bounding rectangle, in the first plate's frame, then in the file's.
-  const Vec3 centre{kPitch * min_i + 20.0 * plate.nx - 20.0 * first.shape->studs_x, 0.0,
-                    kPitch * min_j + 20.0 * plate.nz - 20.0 * first.shape->studs_z};
+  const StudGridFamily& grid = *first.shape->family;
+  const double half = grid.half_pitch_ldu();
+  const Vec3 centre{grid.pitch_ldu * min_i + half * plate.nx - half * first.shape->studs_x, 0.0,
+                    grid.pitch_ldu * min_j + half * plate.nz - half * first.shape->studs_z};
   const Vec3 turned = rotate(m0, centre);
   for (int k = 0; k < 3; ++k) plate.position[k] = p0[k] + turned[k] + 0.0;
   for (PlatePiece& piece : pieces) {
@@ -782,8 +785,10 @@ std::vector<LdrawPart> region_plates(const Plate& plate) {
     LdrawPart part;
     part.part = piece.shape->file;
     part.colour = kPlateColour;
-    part.position = {kPitch * piece.i0 + 20.0 * piece.nx - 20.0 * plate.nx + 0.0, 0.0,
-                     kPitch * piece.j0 + 20.0 * piece.nz - 20.0 * plate.nz + 0.0};
+    const StudGridFamily& grid = *piece.shape->family;
+    const double half = grid.half_pitch_ldu();
+    part.position = {grid.pitch_ldu * piece.i0 + half * piece.nx - half * plate.nx + 0.0, 0.0,
+                     grid.pitch_ldu * piece.j0 + half * piece.nz - half * plate.nz + 0.0};
     part.matrix = multiply(inverse, piece.matrix);
     for (double& v : part.matrix) v = std::round(v) + 0.0;
     out.push_back(part);
@@ -793,8 +798,11 @@ std::vector<LdrawPart> region_plates(const Plate& plate) {
 
 LdrawPose to_ldraw_pose(const Plate& plate, const PartShape& shape, const GridPose& pose) {
   const Extent ext = footprint_extent(shape, pose.rot);
-  const Vec3 local{kPitch * pose.i + 20.0 * ext.x - 20.0 * plate.nx, -kLevel * (pose.level + shape.height_levels),
-                   kPitch * pose.j + 20.0 * ext.z - 20.0 * plate.nz};
+  const StudGridFamily& grid = *shape.family;
+  const double half = grid.half_pitch_ldu();
+  const Vec3 local{grid.pitch_ldu * pose.i + half * ext.x - half * plate.nx,
+                   -grid.level_ldu * (pose.level + shape.height_levels),
+                   grid.pitch_ldu * pose.j + half * ext.z - half * plate.nz};
   const Vec3 turned = rotate(plate.matrix, local);
   LdrawPose out;
   for (int k = 0; k < 3; ++k) out.position[k] = turned[k] + plate.position[k] + 0.0;

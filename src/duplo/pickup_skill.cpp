@@ -107,7 +107,7 @@ void PickupSkill::know_goal_cells() const {
       g.box = context_->parts->goal_box(q);
       // The housing is centred on the grip: half its length from the box's centre, and a cell for rounding.
       const FingerGeometry& f = context_->fingers;
-      const double half_cells = std::max(f.body_along_mm, f.body_across_mm) / 2 / (kLduPerStud * kMillimetresPerLdu);
+      const double half_cells = std::max(f.body_along_mm, f.body_across_mm) / 2 / f.family->pitch_mm();
       const int grow = static_cast<int>(std::ceil(half_cells)) + 1 + f.strip_cells;
       g.reach = Box{g.box.i - grow, g.box.j - grow, g.box.ex + 2 * grow, g.box.ez + 2 * grow, 0, kMaxLevels};
       g.in_grid = world.grid().contains(g.box);

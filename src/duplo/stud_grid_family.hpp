@@ -13,6 +13,9 @@
 
 namespace fabplan::duplo {
 
+// LDraw's unit, the same for every family: 1 LDU = 0.4 mm.
+inline constexpr double kMillimetresPerLdu = 0.4;
+
 // Which parts of an LDraw library a family's catalogue lists: a part whose title names one of
 // `title_words` (any case), or whose LDraw category is one of `categories`, unless its title names
 // one of `other_family_words` (a part of another family filed under the same category).
@@ -44,6 +47,14 @@ struct StudGridFamily {
 
   // A standard brick's height in levels: DUPLO 2, System 3.
   [[nodiscard]] int brick_levels() const;
+  // Half the pitch: from a footprint's edge to its first stud's centre.
+  [[nodiscard]] double half_pitch_ldu() const { return pitch_ldu / 2.0; }
+  [[nodiscard]] double pitch_mm() const { return pitch_ldu * kMillimetresPerLdu; }
+  [[nodiscard]] double level_mm() const { return level_ldu * kMillimetresPerLdu; }
+  // A level in metres, rounded once from whole LDU (24 LDU -> 0.0096 m exactly as written).
+  [[nodiscard]] double level_m() const { return level_ldu * 4.0 / 10000.0; }
+  // Half the pitch in metres, rounded the same way (DUPLO 0.008 m).
+  [[nodiscard]] double half_pitch_m() const { return pitch_ldu * 2.0 / 10000.0; }
   // True when the part with this title and LDraw category belongs to the family's catalogue.
   [[nodiscard]] bool selects(std::string_view title, std::string_view category) const;
 };

@@ -28,7 +28,7 @@ Eigen::Isometry3d plate_frame_pose(const Plate& plate, const PartShape& shape, c
 
 cell::ContactPoses contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose, bool along_x,
                                  double grip_depth) {
-  const double h = shape.height_levels * kMetresPerLevel;
+  const double h = shape.height_levels * shape.family->level_m();
   const double below_top = std::max(0.002, std::min(h / 2, h - grip_depth - 0.001));
   cell::ContactPoses out;
   for (int turn = 0; turn < 2; ++turn) {

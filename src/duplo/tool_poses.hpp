@@ -16,8 +16,6 @@
 
 namespace fabplan::duplo {
 
-inline constexpr double kMetresPerLevel = 0.0096;
-
 // P <- an LDraw pose.
 [[nodiscard]] Eigen::Isometry3d plate_frame_pose(const std::array<double, 3>& position,
                                                  const std::array<double, 9>& matrix);

@@ -24,8 +24,6 @@
 namespace fabplan::plan {
 namespace {
 
-constexpr double kLevelLdu = 24.0;   // LDU per level
-constexpr double kStudPitch = 40.0;  // LDU per stud cell
 constexpr double kMatrixTol = 1e-3;  // matrix entries must be this close to integers
 constexpr double kGridTol = 0.05;    // cells and levels must be this close to integers
 
@@ -264,11 +262,13 @@ std::optional<Box> Replay::pose_box(const PartState& part, const LdrawPartPose& 
     why = "not upright on the plate grid";
     return std::nullopt;
   }
-  const double half = kStudPitch / 2.0;
+  // The plate's family gives the grid (its pitch and level in LDU).
+  const duplo::StudGridFamily& grid = *scene_.plate.shape->family;
+  const double half = grid.half_pitch_ldu();
   const double x0 = lp[0] - half * ex + half * scene_.plate.nx;
   const double z0 = lp[2] - half * ez + half * scene_.plate.nz;
-  const double bottom = -(lp[1] + kLevelLdu * part.h) / kLevelLdu;
-  const double vals[3] = {x0 / kStudPitch, z0 / kStudPitch, bottom};
+  const double bottom = -(lp[1] + grid.level_ldu * part.h) / grid.level_ldu;
+  const double vals[3] = {x0 / grid.pitch_ldu, z0 / grid.pitch_ldu, bottom};
   int iv[3];
   for (int k = 0; k < 3; ++k) {
     const double rounded = std::nearbyint(vals[k]);

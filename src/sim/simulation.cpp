@@ -17,8 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kLevel = duplo::kMetresPerLevel;
-constexpr double kHalfStud = 0.008;     // m, half the 16 mm pitch
 constexpr double kPlay = 0.0001;        // m a brick is smaller than its cells on each side
 constexpr double kContactGap = 0.0005;  // m standing boxes shrink by, so that touching is no collision
 
@@ -29,10 +27,12 @@ struct PartState {
 };
 
 exec::Box body_box(const PartState& p, double shrink) {
-  const double h = p.shape->height_levels * kLevel;
+  const duplo::StudGridFamily& grid = *p.shape->family;
+  const double h = p.shape->height_levels * grid.level_m();
+  const double half_cell = grid.half_pitch_m();
   exec::Box b;
   b.pose = p.pose * Eigen::Translation3d(0, 0, -h / 2);
-  b.half = Eigen::Vector3d(p.shape->studs_x * kHalfStud - kPlay - shrink, p.shape->studs_z * kHalfStud - kPlay - shrink,
+  b.half = Eigen::Vector3d(p.shape->studs_x * half_cell - kPlay - shrink, p.shape->studs_z * half_cell - kPlay - shrink,
                            h / 2 - shrink);
   return b;
 }
@@ -130,7 +130,8 @@ Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name
   }
   exec::Box plate_box;
   plate_box.pose = plate * Eigen::Translation3d(0, 0, -0.005);
-  plate_box.half = Eigen::Vector3d(scene.plate.nx * kHalfStud - kContactGap, scene.plate.nz * kHalfStud - kContactGap,
+  const double half_cell = scene.plate.shape->family->half_pitch_m();
+  plate_box.half = Eigen::Vector3d(scene.plate.nx * half_cell - kContactGap, scene.plate.nz * half_cell - kContactGap,
                                    0.005 - kContactGap);
 
   std::map<std::string, std::size_t> pick_of;  // gripped part -> job of its pick
@@ -172,7 +173,7 @@ Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name
       }
       const auto shape = shapes.find(gripped);
       if (shape == shapes.end()) throw InputError(name, 0, where + ": part " + gripped + " is not in the plan's parts");
-      at.translate(Eigen::Vector3d(0, 0, shape->second->height_levels * kLevel));
+      at.translate(Eigen::Vector3d(0, 0, shape->second->height_levels * shape->second->family->level_m()));
       parts[gripped] = PartState{shape->second, at, true};
     }
     for (const std::string& id : job.parts) {
