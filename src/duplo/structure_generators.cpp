@@ -5,6 +5,7 @@
 
 #include "core/enum_names.hpp"
 #include "duplo/scatter.hpp"
+#include "duplo/stud_grid_family.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -24,8 +25,13 @@ LdrawPart to_part(const Placed& b, int colour) {
   LdrawPart p;
   p.part = b.wide ? "3011.dat" : "3437.dat";
   p.colour = colour;
+  // DUPLO bricks on the 24x24 plate 4268, whose centre is the origin.
+  const StudGridFamily& grid = duplo_family();
+  const double half = grid.half_pitch_ldu();
+  const double corner = -half * kPlate;
   const int ex = b.wide ? 4 : 2;
-  p.position = {-480.0 + 40 * b.i + 20 * ex, -24.0 * (b.level + 2), -480.0 + 40 * b.j + 40};
+  p.position = {corner + grid.pitch_ldu * b.i + half * ex, -grid.level_ldu * (b.level + grid.brick_levels()),
+                corner + grid.pitch_ldu * b.j + half * 2};
   p.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   return p;
 }
