@@ -41,6 +41,7 @@ target_link_libraries(fabplan_ldraw PUBLIC fabplan_core PRIVATE fabplan_io)
 fabplan_library(fabplan_duplo duplo)
 target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_ldraw fabplan_core PRIVATE fabplan_io Eigen3::Eigen)
 embed_text(fabplan_duplo duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
+embed_text(fabplan_duplo system_parts_tsv "${PROJECT_SOURCE_DIR}/data/system/system_parts.tsv")
 embed_text(fabplan_duplo ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
 # The case-study models travel with the program: `fabplan plan` with no model plans @house.ldr.
 embed_text(fabplan_duplo example_house_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house.ldr")

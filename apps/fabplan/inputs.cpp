@@ -87,16 +87,39 @@ std::string describe_skipped(const duplo::Layout& layout) {
   return out;
 }
 
+namespace {
+
+// The DUPLO table, and every family's when the goal has a part that is not a DUPLO brick (so a
+// DUPLO model pays nothing for reading the much longer System table).
+duplo::PartCatalogue catalogue_for(const duplo::LdrawModel& goal) {
+  duplo::PartCatalogue duplo_only = duplo::PartCatalogue::builtin();
+  const bool all_duplo = std::all_of(goal.parts.begin(), goal.parts.end(),
+                                     [&](const duplo::LdrawPart& p) { return duplo_only.find(p.part) != nullptr; });
+  return all_duplo ? duplo_only : duplo::PartCatalogue::builtin_families();
+}
+
+// LEGO System models are read (layout, convert) but not planned yet.
+void refuse_unbuildable_family(const duplo::LdrawModel& goal, const duplo::PartCatalogue& catalogue,
+                               const duplo::LayoutOptions& layout) {
+  const duplo::StudGridFamily* family = duplo::model_family(goal, catalogue, layout);
+  if (family == nullptr || family == &duplo::duplo_family()) return;
+  throw InputError(goal.path, 0,
+                   family->display_name + " models are read, but no cell has a gripper for them yet: issue 20");
+}
+
+}  // namespace
+
 Inputs load_inputs(const InputOptions& options) {
   const duplo::LayoutOptions layout = layout_options(options.skip_parts);
   const auto start = std::chrono::steady_clock::now();
   Inputs in;
-  in.catalogue = duplo::PartCatalogue::builtin();
+  in.goal_file = options.goal;
+  const duplo::LdrawModel goal_model = read_model(options.goal);
+  in.catalogue = catalogue_for(goal_model);
   if (options.parts_file) {
     in.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*options.parts_file), *options.parts_file));
   }
-  in.goal_file = options.goal;
-  const duplo::LdrawModel goal_model = read_model(options.goal);
+  if (options.only_buildable_families) refuse_unbuildable_family(goal_model, in.catalogue, layout);
 
   if (options.scatter_seed || options.empty_scene) {
     // The generated scene's plates: the goal's own, else the 24x24 plate.
@@ -160,7 +183,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
                      std::string("status: the plan is not solved (\"") + plan::to_string(plan.status) + "\")");
   }
   PlanScene out;
-  out.catalogue = duplo::PartCatalogue::builtin();
+  out.catalogue = duplo::PartCatalogue::builtin();  // plans are made for DUPLO only (issue 20)
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene = duplo::make_scene_layout(

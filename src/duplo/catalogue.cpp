@@ -266,6 +266,15 @@ PartCatalogue PartCatalogue::builtin() {
   return catalogue;
 }
 
+PartCatalogue PartCatalogue::builtin_families() {
+  static const PartCatalogue catalogue = [] {
+    PartCatalogue both = builtin();
+    both.merge(from_tsv(embedded::system_parts_tsv(), "system_parts.tsv", system_family()));
+    return both;
+  }();
+  return catalogue;
+}
+
 PartCatalogue PartCatalogue::from_tsv(std::string_view text, const std::string& source_name,
                                       const StudGridFamily& family) {
   PartCatalogue catalogue;

@@ -43,6 +43,9 @@ class PartCatalogue {
  public:
   // The table compiled into the program.
   [[nodiscard]] static PartCatalogue builtin();
+  // Every family's table compiled in: DUPLO, then LEGO System (whose rows win for the System parts
+  // the DUPLO table names as foreign). A model's family is then chosen from its parts.
+  [[nodiscard]] static PartCatalogue builtin_families();
   // Parses TSV text in the format of duplo_parts.tsv (header row first) for `family`'s grid. With
   // a `kind` column (brick, plate, baseplate, alias, not-buildable; `target` names an alias's part)
   // only rows of a buildable kind become shapes. Without one (the 11-column format), rows whose

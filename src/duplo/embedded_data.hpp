@@ -5,6 +5,7 @@
 
 namespace fabplan::embedded {
 std::string_view duplo_parts_tsv();
+std::string_view system_parts_tsv();
 std::string_view ldraw_colours_tsv();
 std::string_view example_house_ldr();
 std::string_view example_house_scene_ldr();

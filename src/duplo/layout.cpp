@@ -140,6 +140,36 @@ std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& 
   return out;
 }
 
+std::string where(const LdrawPart& part) { return part.file + ":" + std::to_string(part.line); }
+
+// The family all of a model's known parts belong to, nullptr when it has none; a model that mixes
+// families is bad input, named by a part of each.
+const StudGridFamily* one_family(const std::vector<Placed>& parts, InputProblems& problems) {
+  const Placed* first = nullptr;
+  for (const Placed& p : parts) {
+    if (first == nullptr) {
+      first = &p;
+    } else if (p.shape->family != first->shape->family) {
+      problems.throw_with(p.part->file, p.part->line,
+                          "part " + p.part->part + " is " + p.shape->family->display_name + ", but " +
+                              where(*first->part) + " (" + first->part->part + ") is " +
+                              first->shape->family->display_name + ": a model is built of one family's parts");
+    }
+  }
+  return first != nullptr ? first->shape->family : nullptr;
+}
+
+// A goal is built on a plate of its own family.
+void check_goal_family(const std::vector<Placed>& parts, const Plate& scene_plate, InputProblems& problems) {
+  const StudGridFamily* family = one_family(parts, problems);
+  if (family == nullptr || scene_plate.shape == nullptr || family == scene_plate.shape->family) return;
+  const LdrawPart& first = *parts.front().part;
+  problems.throw_with(first.file, first.line,
+                      "the goal's parts are " + family->display_name + ", the scene's base plate " +
+                          scene_plate.shape->file + " (line " + std::to_string(scene_plate.line) + ") is " +
+                          scene_plate.shape->family->display_name);
+}
+
 std::string list_base_plates(const PartCatalogue& catalogue) {
   std::vector<std::string> names;
   for (const PartShape& shape : catalogue.shapes()) {
@@ -708,6 +738,7 @@ Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue
   Layout layout;
   layout.path = model.path;
   const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
+  (void)one_family(parts, problems);
   const std::vector<const Placed*> plates = base_plates(parts);
   if (plates.empty()) problems.throw_with(model.path, 0, "no base plate (" + list_base_plates(catalogue) + ")");
   layout.plate = make_region(plates, problems);
@@ -724,6 +755,7 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
   layout.path = model.path;
   layout.plate = scene_plate;
   const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
+  check_goal_family(parts, scene_plate, problems);
   const std::vector<const Placed*> plates = base_plates(parts);
   check_something_to_place(model, parts, plates, layout, problems);
   if (plates.empty()) {
@@ -735,6 +767,13 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
   layout.bricks = bricks_on_goal_plates(parts, *plates.front(), scene_plate, at, problems);
   check_bricks(layout, false, problems);
   return layout;
+}
+
+const StudGridFamily* model_family(const LdrawModel& model, const PartCatalogue& catalogue,
+                                   const LayoutOptions& options) {
+  InputProblems problems;
+  std::vector<SkippedPart> skipped;
+  return one_family(resolve_parts(model, catalogue, options.skip, problems, skipped), problems);
 }
 
 std::vector<LdrawPart> plates_for_goal(const LdrawModel& goal, const PartCatalogue& catalogue) {

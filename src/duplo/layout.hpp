@@ -137,6 +137,11 @@ struct Layout {
                                       std::optional<std::array<int, 2>> at = std::nullopt,
                                       const LayoutOptions& options = {});
 
+// The family of the model's known parts (those options.skip keeps), nullptr when it has none.
+// InputError when they are of two families, naming a part of each.
+[[nodiscard]] const StudGridFamily* model_family(const LdrawModel& model, const PartCatalogue& catalogue,
+                                                 const LayoutOptions& options = {});
+
 // The base plates of a generated scene (--scatter, an empty scene), in LDraw, colour 71:
 // plates_for_goal gives the goal model's own plates moved so that its first lies at the origin
 // unturned (the 24x24 plate there when the goal has none); region_plates gives the plates of a

@@ -340,7 +340,13 @@ std::vector<BadCase> bad_cases() {
   };
   const std::string leocad = kData + "/ldraw/leocad_tutorial1.ldr";
   return {
-      BadCase{"unknown_part", {"plan", leocad, "--scene", house_scene}, leocad, 2, "3710"},
+      scene("unknown_part", 3, "unknown part 99999.dat"),
+      // LEGO System parts are read (issue 20), but not planned yet.
+      BadCase{"system_model",
+              {"plan", leocad, "--scene", house_scene},
+              leocad,
+              0,
+              "LEGO System models are read, but no cell has a gripper for them yet"},
       scene("tilted_part", 9, "tilt|rotat|vertical|turn"),
       scene("off_grid_part", 9, "grid|stud"),
       scene("overlapping_parts", 9, "overlap"),
