@@ -170,10 +170,14 @@ void check_goal_family(const std::vector<Placed>& parts, const Plate& scene_plat
                           scene_plate.shape->family->display_name);
 }
 
-std::string list_base_plates(const PartCatalogue& catalogue) {
+// The base plates of `family` the catalogue knows (of every family when it is null).
+std::string list_base_plates(const PartCatalogue& catalogue, const StudGridFamily* family) {
   std::vector<std::string> names;
   for (const PartShape& shape : catalogue.shapes()) {
-    if (shape.kind == PartKind::kBaseplate && shape.canonical == shape.file) names.push_back(shape.file);
+    if (shape.kind == PartKind::kBaseplate && shape.canonical == shape.file &&
+        (family == nullptr || shape.family == family)) {
+      names.push_back(shape.file);
+    }
   }
   std::string out;
   for (std::size_t k = 0; k < names.size(); ++k) {
@@ -738,9 +742,11 @@ Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue
   Layout layout;
   layout.path = model.path;
   const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
-  (void)one_family(parts, problems);
+  const StudGridFamily* family = one_family(parts, problems);
   const std::vector<const Placed*> plates = base_plates(parts);
-  if (plates.empty()) problems.throw_with(model.path, 0, "no base plate (" + list_base_plates(catalogue) + ")");
+  if (plates.empty()) {
+    problems.throw_with(model.path, 0, "no base plate (" + list_base_plates(catalogue, family) + ")");
+  }
   layout.plate = make_region(plates, problems);
   layout.bricks =
       bricks_on_plate(parts, layout.plate.position, layout.plate.matrix, layout.plate.nx, layout.plate.nz, problems);

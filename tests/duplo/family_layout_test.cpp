@@ -69,6 +69,17 @@ TEST(FamilyLayout, MixingFamiliesNamesALineOfEach) {
   }
 }
 
+TEST(FamilyLayout, NoBasePlateListsTheModelsFamilysPlates) {
+  try {
+    (void)make_scene_layout(parse_ldraw("0 t\n1 4 0 -24 0 1 0 0 0 1 0 0 0 1 3001.dat\n", "t.ldr"), both());
+    ADD_FAILURE() << "a scene without a base plate was read";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("4186.dat"), std::string::npos) << what;
+    EXPECT_EQ(what.find("4268.dat"), std::string::npos) << what;
+  }
+}
+
 TEST(FamilyLayout, SystemGoalOnADuploPlateIsBadInput) {
   const std::string scene = "0 s\n1 71 0 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n";
   const std::string goal = "0 g\n1 4 0 -24 0 1 0 0 0 1 0 0 0 1 3001.dat\n";
