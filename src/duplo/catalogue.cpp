@@ -374,6 +374,16 @@ std::string PartCatalogue::part_name(std::string_view name) const {
   return shape != nullptr && !shape->canonical.empty() ? shape->canonical : key;
 }
 
+std::string PartCatalogue::family_names() const {
+  std::vector<const StudGridFamily*> seen;
+  for (const PartShape& shape : shapes_) {
+    if (std::find(seen.begin(), seen.end(), shape.family) == seen.end()) seen.push_back(shape.family);
+  }
+  std::string out;
+  for (std::size_t k = 0; k < seen.size(); ++k) out += (k == 0 ? "" : " or ") + seen[k]->display_name;
+  return out;
+}
+
 std::optional<std::string> PartCatalogue::known_title(std::string_view name) const {
   for (std::string key = part_lookup_key(name); !key.empty(); key = variant_base(key)) {
     if (auto it = known_.find(key); it != known_.end()) return it->second;

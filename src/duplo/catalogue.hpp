@@ -63,6 +63,8 @@ class PartCatalogue {
   // the table lacks ("3437pe1", "3011p01", "3011d01", "4066bp0a") gets its base part's shape.
   [[nodiscard]] const PartShape* find(std::string_view name) const;
   [[nodiscard]] const std::vector<PartShape>& shapes() const { return shapes_; }
+  // The display names of the families of its shapes, in table order: "DUPLO", "DUPLO or LEGO System".
+  [[nodiscard]] std::string family_names() const;
   // The LDraw title of any part the table lists, buildable or not ("3001.dat" -> "Brick  2 x  4"),
   // so that a part that is not a brick on the stud grid is named for what it is. A variant the
   // table lacks gets its base part's title.

@@ -130,8 +130,9 @@ std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& 
       } else if (title) {
         problems.add(part.file, part.line, part.part + " " + *title + " is not a brick on the stud grid" + kSkipHint);
       } else {
-        problems.add(part.file, part.line,
-                     "unknown part " + part.part + " (not in the DUPLO part catalogue)" + kSkipHint);
+        problems.add(
+            part.file, part.line,
+            "unknown part " + part.part + " (not in the " + catalogue.family_names() + " part catalogue)" + kSkipHint);
       }
       continue;
     }

@@ -122,8 +122,8 @@ struct Layout {
 // not overlapping, and connected to a plate through parts (InputError otherwise, naming every
 // bad part). A part that is not a buildable brick is bad input, named with its LDraw title when
 // the catalogue knows it ("31021p01.dat Duplo Fence 1 x 6 x 2 is not a brick on the stud grid"),
-// else "unknown part X (not in the DUPLO part catalogue)", unless options.skip leaves it out.
-// Parts are skipped before the float check: a brick left standing on nothing is refused.
+// else "unknown part X (not in the DUPLO part catalogue)" (the catalogue's families), unless options.skip leaves it
+// out. Parts are skipped before the float check: a brick left standing on nothing is refused.
 [[nodiscard]] Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue,
                                        const LayoutOptions& options = {});
 

@@ -80,6 +80,21 @@ TEST(FamilyLayout, NoBasePlateListsTheModelsFamilysPlates) {
   }
 }
 
+TEST(FamilyLayout, UnknownPartNamesTheCataloguesFamilies) {
+  EXPECT_EQ(PartCatalogue::builtin().family_names(), "DUPLO");
+  EXPECT_EQ(both().family_names(), "DUPLO or LEGO System");
+  try {
+    (void)make_scene_layout(
+        parse_ldraw("0 t\n1 71 0 0 0 1 0 0 0 1 0 0 0 1 4186.dat\n1 4 0 -24 0 1 0 0 0 1 0 0 0 1 99999z.dat\n", "t.ldr"),
+        both());
+    ADD_FAILURE() << "an unknown part was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown part 99999z.dat (not in the DUPLO or LEGO System part catalogue)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(FamilyLayout, SystemGoalOnADuploPlateIsBadInput) {
   const std::string scene = "0 s\n1 71 0 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n";
   const std::string goal = "0 g\n1 4 0 -24 0 1 0 0 0 1 0 0 0 1 3001.dat\n";
