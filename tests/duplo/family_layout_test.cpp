@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "core/input_error.hpp"
 #include "duplo/layout.hpp"
+#include "formats/detect.hpp"
+#include "io/file_read.hpp"
+#include "test_paths.hpp"
 
 namespace fabplan::duplo {
 namespace {
@@ -40,6 +44,33 @@ TEST(FamilyLayout, SystemModelReadsOnTheSystemGrid) {
   EXPECT_DOUBLE_EQ(back.position[0], -440.0);
   EXPECT_DOUBLE_EQ(back.position[1], -48.0);
   EXPECT_DOUBLE_EQ(back.position[2], -420.0);
+}
+
+// Every APEX-MR task and start layout, converted to LDraw, reads on the System grid: each part
+// stud-connected on a 48x48 plate region and written back where it stood.
+TEST(FamilyLayout, ApexMrTasksAndSetupsReadOnTheSystemGrid) {
+  int files = 0;
+  for (const char* folder : {"/apex-mr/assembly_tasks", "/apex-mr/env_setup"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(test_paths::kTestData) + folder)) {
+      const std::string path = entry.path().string();
+      const auto converted = formats::convert_to_ldraw(io::read_input_file(path), path);
+      ASSERT_TRUE(converted) << path;
+      const LdrawModel model = parse_ldraw(converted->ldraw, path);
+      const Layout layout = make_scene_layout(model, both());
+      EXPECT_EQ(layout.plate.shape->family, &system_family()) << path;
+      EXPECT_EQ(layout.plate.nx % 48, 0) << path;
+      ASSERT_FALSE(layout.bricks.empty()) << path;
+      for (const Brick& b : layout.bricks) {
+        const LdrawPose back = to_ldraw_pose(layout.plate, *b.shape, b.pose);
+        const LdrawPart* part = nullptr;
+        for (const LdrawPart& p : model.parts) part = p.line == b.line ? &p : part;
+        ASSERT_NE(part, nullptr) << path << ":" << b.line;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(back.position[k], part->position[k], 1e-6) << path << ":" << b.line;
+      }
+      ++files;
+    }
+  }
+  EXPECT_EQ(files, 25);  // 13 tasks, 12 start layouts
 }
 
 TEST(FamilyLayout, DuploModelStaysDuplo) {
