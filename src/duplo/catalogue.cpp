@@ -175,6 +175,7 @@ std::optional<PartShape> shape_from_geometry(const std::vector<std::string_view>
   shape.studs_x = static_cast<int>(std::lround((bx[1] - bx[0]) / pitch));
   shape.studs_z = static_cast<int>(std::lround((bz[1] - bz[0]) / pitch));
   shape.brick_levels = family.brick_levels();
+  shape.family = &family;
   set_height(shape, by[1], family, row);
   shape.studless_corners = shape.kind == PartKind::kBaseplate &&
                            std::lround(n_studs) == static_cast<long>(shape.studs_x) * shape.studs_z - 4;
@@ -262,6 +263,15 @@ std::string normalise_part_name(std::string_view name) {
 
 PartCatalogue PartCatalogue::builtin() {
   static const PartCatalogue catalogue = from_tsv(embedded::duplo_parts_tsv(), "duplo_parts.tsv");
+  return catalogue;
+}
+
+PartCatalogue PartCatalogue::builtin_families() {
+  static const PartCatalogue catalogue = [] {
+    PartCatalogue both = builtin();
+    both.merge(from_tsv(embedded::system_parts_tsv(), "system_parts.tsv", system_family()));
+    return both;
+  }();
   return catalogue;
 }
 
@@ -362,6 +372,16 @@ std::string PartCatalogue::part_name(std::string_view name) const {
   const std::string key = part_lookup_key(name);
   const PartShape* shape = find_exact(key);
   return shape != nullptr && !shape->canonical.empty() ? shape->canonical : key;
+}
+
+std::string PartCatalogue::family_names() const {
+  std::vector<const StudGridFamily*> seen;
+  for (const PartShape& shape : shapes_) {
+    if (std::find(seen.begin(), seen.end(), shape.family) == seen.end()) seen.push_back(shape.family);
+  }
+  std::string out;
+  for (std::size_t k = 0; k < seen.size(); ++k) out += (k == 0 ? "" : " or ") + seen[k]->display_name;
+  return out;
 }
 
 std::optional<std::string> PartCatalogue::known_title(std::string_view name) const {

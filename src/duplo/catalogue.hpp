@@ -28,6 +28,7 @@ struct PartShape {
   int height_levels = 0;  // body height in levels: DUPLO brick 2 (4 for x2), System brick 3; plate 1; base plate 0
   bool studless_corners = false;  // base plate without studs on its four corner cells (4268)
   int brick_levels = 2;           // the family's standard brick in levels (DUPLO 2, System 3), to name heights
+  const StudGridFamily* family = &duplo_family();  // the grid of its cells and levels (from_tsv's family)
 
   // Quarter turns about the vertical that map the footprint onto itself:
   // 1 for a square footprint (any turn), 2 for a rectangle (half turn), used to
@@ -42,12 +43,15 @@ class PartCatalogue {
  public:
   // The table compiled into the program.
   [[nodiscard]] static PartCatalogue builtin();
+  // Every family's table compiled in: DUPLO, then LEGO System (whose rows win for the System parts
+  // the DUPLO table names as foreign). A model's family is then chosen from its parts.
+  [[nodiscard]] static PartCatalogue builtin_families();
   // Parses TSV text in the format of duplo_parts.tsv (header row first) for `family`'s grid. With
   // a `kind` column (brick, plate, baseplate, alias, not-buildable; `target` names an alias's part)
   // only rows of a buildable kind become shapes. Without one (the 11-column format), rows whose
   // studs are not on the family's pitch (LEGO System parts in a DUPLO table) are skipped and titles
-  // "=T" alias the row titled T. Every row is known by title. Throws InputError(source_name, line,
-  // reason) on a malformed row.
+  // "=T" alias the row titled T. Every row is known by title; every shape points at `family` (one
+  // of the static families). Throws InputError(source_name, line, reason) on a malformed row.
   [[nodiscard]] static PartCatalogue from_tsv(std::string_view text, const std::string& source_name,
                                               const StudGridFamily& family = duplo_family());
 
@@ -59,6 +63,8 @@ class PartCatalogue {
   // the table lacks ("3437pe1", "3011p01", "3011d01", "4066bp0a") gets its base part's shape.
   [[nodiscard]] const PartShape* find(std::string_view name) const;
   [[nodiscard]] const std::vector<PartShape>& shapes() const { return shapes_; }
+  // The display names of the families of its shapes, in table order: "DUPLO", "DUPLO or LEGO System".
+  [[nodiscard]] std::string family_names() const;
   // The LDraw title of any part the table lists, buildable or not ("3001.dat" -> "Brick  2 x  4"),
   // so that a part that is not a brick on the stud grid is named for what it is. A variant the
   // table lacks gets its base part's title.

@@ -13,8 +13,6 @@
 namespace fabplan::duplo {
 namespace {
 
-constexpr double kPitch = 40.0;          // LDU per stud cell
-constexpr double kLevel = 24.0;          // LDU per level
 constexpr double kGridTolerance = 0.05;  // in cells / levels
 // Cells or levels from the plate's origin beyond which no part can be on its grid (and its index
 // would not fit an int): refused before rounding.
@@ -132,8 +130,9 @@ std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& 
       } else if (title) {
         problems.add(part.file, part.line, part.part + " " + *title + " is not a brick on the stud grid" + kSkipHint);
       } else {
-        problems.add(part.file, part.line,
-                     "unknown part " + part.part + " (not in the DUPLO part catalogue)" + kSkipHint);
+        problems.add(
+            part.file, part.line,
+            "unknown part " + part.part + " (not in the " + catalogue.family_names() + " part catalogue)" + kSkipHint);
       }
       continue;
     }
@@ -142,10 +141,44 @@ std::vector<Placed> resolve_parts(const LdrawModel& model, const PartCatalogue& 
   return out;
 }
 
-std::string list_base_plates(const PartCatalogue& catalogue) {
+std::string where(const LdrawPart& part) { return part.file + ":" + std::to_string(part.line); }
+
+// The family all of a model's known parts belong to, nullptr when it has none; a model that mixes
+// families is bad input, named by a part of each.
+const StudGridFamily* one_family(const std::vector<Placed>& parts, InputProblems& problems) {
+  const Placed* first = nullptr;
+  for (const Placed& p : parts) {
+    if (first == nullptr) {
+      first = &p;
+    } else if (p.shape->family != first->shape->family) {
+      problems.throw_with(p.part->file, p.part->line,
+                          "part " + p.part->part + " is " + p.shape->family->display_name + ", but " +
+                              where(*first->part) + " (" + first->part->part + ") is " +
+                              first->shape->family->display_name + ": a model is built of one family's parts");
+    }
+  }
+  return first != nullptr ? first->shape->family : nullptr;
+}
+
+// A goal is built on a plate of its own family.
+void check_goal_family(const std::vector<Placed>& parts, const Plate& scene_plate, InputProblems& problems) {
+  const StudGridFamily* family = one_family(parts, problems);
+  if (family == nullptr || scene_plate.shape == nullptr || family == scene_plate.shape->family) return;
+  const LdrawPart& first = *parts.front().part;
+  problems.throw_with(first.file, first.line,
+                      "the goal's parts are " + family->display_name + ", the scene's base plate " +
+                          scene_plate.shape->file + " (line " + std::to_string(scene_plate.line) + ") is " +
+                          scene_plate.shape->family->display_name);
+}
+
+// The base plates of `family` the catalogue knows (of every family when it is null).
+std::string list_base_plates(const PartCatalogue& catalogue, const StudGridFamily* family) {
   std::vector<std::string> names;
   for (const PartShape& shape : catalogue.shapes()) {
-    if (shape.kind == PartKind::kBaseplate && shape.canonical == shape.file) names.push_back(shape.file);
+    if (shape.kind == PartKind::kBaseplate && shape.canonical == shape.file &&
+        (family == nullptr || shape.family == family)) {
+      names.push_back(shape.file);
+    }
   }
   std::string out;
   for (std::size_t k = 0; k < names.size(); ++k) {
@@ -178,9 +211,11 @@ ContinuousPose continuous_pose(const Placed& placed, const Vec3& position, const
   const int k = checked_turn(*placed.part, matrix, "part " + placed.part->part);
   out.rot = k % shape.symmetry_period();
   const Extent ext = footprint_extent(shape, k);
-  out.i = (position[0] - 20.0 * ext.x + 20.0 * nx) / kPitch;
-  out.j = (position[2] - 20.0 * ext.z + 20.0 * nz) / kPitch;
-  out.level = -position[1] / kLevel - shape.height_levels;
+  const StudGridFamily& grid = *shape.family;
+  const double half = grid.half_pitch_ldu();
+  out.i = (position[0] - half * ext.x + half * nx) / grid.pitch_ldu;
+  out.j = (position[2] - half * ext.z + half * nz) / grid.pitch_ldu;
+  out.level = -position[1] / grid.level_ldu - shape.height_levels;
   return out;
 }
 
@@ -198,10 +233,11 @@ int snap_to_grid(const LdrawPart& part, double value, double unit, const char* a
 
 GridPose snap_pose(const Placed& placed, const ContinuousPose& c) {
   const LdrawPart& part = *placed.part;
+  const StudGridFamily& grid = *placed.shape->family;
   GridPose pose;
-  pose.i = snap_to_grid(part, c.i, kPitch, "X", "a stud position");
-  pose.j = snap_to_grid(part, c.j, kPitch, "Z", "a stud position");
-  pose.level = snap_to_grid(part, c.level, kLevel, "Y", "a level");
+  pose.i = snap_to_grid(part, c.i, grid.pitch_ldu, "X", "a stud position");
+  pose.j = snap_to_grid(part, c.j, grid.pitch_ldu, "Z", "a stud position");
+  pose.level = snap_to_grid(part, c.level, grid.level_ldu, "Y", "a level");
   pose.rot = c.rot;
   return pose;
 }
@@ -453,12 +489,12 @@ PlatePiece piece_on_grid(const Placed& p, const Vec3& first_position, const Mat3
   }
   if (std::abs(c.i - ri) > kGridTolerance || std::abs(c.j - rj) > kGridTolerance) {
     fail(part, plate_name(p) + " is not on the first base plate's stud grid (it is off by " +
-                   format_ldu(std::max(std::abs(c.i - ri), std::abs(c.j - rj)) * kPitch) +
+                   format_ldu(std::max(std::abs(c.i - ri), std::abs(c.j - rj)) * p.shape->family->pitch_ldu) +
                    " LDU): plates side by side share one grid");
   }
   if (std::abs(c.level) > kGridTolerance) {
     fail(part, plate_name(p) + " is not at the height of the first base plate (" +
-                   format_ldu(std::abs(c.level) * kLevel) + " LDU from it)");
+                   format_ldu(std::abs(c.level) * p.shape->family->level_ldu) + " LDU from it)");
   }
   const Extent e = footprint_extent(*p.shape, k);
   PlatePiece piece;
@@ -523,8 +559,10 @@ Plate make_region(const std::vector<const Placed*>& plates, InputProblems& probl
   plate.nz = max_j - min_j;
   plate.matrix = m0;
   // The centre of the bounding rectangle, in the first plate's frame, then in the file's.
-  const Vec3 centre{kPitch * min_i + 20.0 * plate.nx - 20.0 * first.shape->studs_x, 0.0,
-                    kPitch * min_j + 20.0 * plate.nz - 20.0 * first.shape->studs_z};
+  const StudGridFamily& grid = *first.shape->family;
+  const double half = grid.half_pitch_ldu();
+  const Vec3 centre{grid.pitch_ldu * min_i + half * plate.nx - half * first.shape->studs_x, 0.0,
+                    grid.pitch_ldu * min_j + half * plate.nz - half * first.shape->studs_z};
   const Vec3 turned = rotate(m0, centre);
   for (int k = 0; k < 3; ++k) plate.position[k] = p0[k] + turned[k] + 0.0;
   for (PlatePiece& piece : pieces) {
@@ -705,8 +743,11 @@ Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue
   Layout layout;
   layout.path = model.path;
   const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
+  const StudGridFamily* family = one_family(parts, problems);
   const std::vector<const Placed*> plates = base_plates(parts);
-  if (plates.empty()) problems.throw_with(model.path, 0, "no base plate (" + list_base_plates(catalogue) + ")");
+  if (plates.empty()) {
+    problems.throw_with(model.path, 0, "no base plate (" + list_base_plates(catalogue, family) + ")");
+  }
   layout.plate = make_region(plates, problems);
   layout.bricks =
       bricks_on_plate(parts, layout.plate.position, layout.plate.matrix, layout.plate.nx, layout.plate.nz, problems);
@@ -721,6 +762,7 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
   layout.path = model.path;
   layout.plate = scene_plate;
   const std::vector<Placed> parts = resolve_parts(model, catalogue, options.skip, problems, layout.skipped);
+  check_goal_family(parts, scene_plate, problems);
   const std::vector<const Placed*> plates = base_plates(parts);
   check_something_to_place(model, parts, plates, layout, problems);
   if (plates.empty()) {
@@ -732,6 +774,13 @@ Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue,
   layout.bricks = bricks_on_goal_plates(parts, *plates.front(), scene_plate, at, problems);
   check_bricks(layout, false, problems);
   return layout;
+}
+
+const StudGridFamily* model_family(const LdrawModel& model, const PartCatalogue& catalogue,
+                                   const LayoutOptions& options) {
+  InputProblems problems;
+  std::vector<SkippedPart> skipped;
+  return one_family(resolve_parts(model, catalogue, options.skip, problems, skipped), problems);
 }
 
 std::vector<LdrawPart> plates_for_goal(const LdrawModel& goal, const PartCatalogue& catalogue) {
@@ -782,8 +831,10 @@ std::vector<LdrawPart> region_plates(const Plate& plate) {
     LdrawPart part;
     part.part = piece.shape->file;
     part.colour = kPlateColour;
-    part.position = {kPitch * piece.i0 + 20.0 * piece.nx - 20.0 * plate.nx + 0.0, 0.0,
-                     kPitch * piece.j0 + 20.0 * piece.nz - 20.0 * plate.nz + 0.0};
+    const StudGridFamily& grid = *piece.shape->family;
+    const double half = grid.half_pitch_ldu();
+    part.position = {grid.pitch_ldu * piece.i0 + half * piece.nx - half * plate.nx + 0.0, 0.0,
+                     grid.pitch_ldu * piece.j0 + half * piece.nz - half * plate.nz + 0.0};
     part.matrix = multiply(inverse, piece.matrix);
     for (double& v : part.matrix) v = std::round(v) + 0.0;
     out.push_back(part);
@@ -793,8 +844,11 @@ std::vector<LdrawPart> region_plates(const Plate& plate) {
 
 LdrawPose to_ldraw_pose(const Plate& plate, const PartShape& shape, const GridPose& pose) {
   const Extent ext = footprint_extent(shape, pose.rot);
-  const Vec3 local{kPitch * pose.i + 20.0 * ext.x - 20.0 * plate.nx, -kLevel * (pose.level + shape.height_levels),
-                   kPitch * pose.j + 20.0 * ext.z - 20.0 * plate.nz};
+  const StudGridFamily& grid = *shape.family;
+  const double half = grid.half_pitch_ldu();
+  const Vec3 local{grid.pitch_ldu * pose.i + half * ext.x - half * plate.nx,
+                   -grid.level_ldu * (pose.level + shape.height_levels),
+                   grid.pitch_ldu * pose.j + half * ext.z - half * plate.nz};
   const Vec3 turned = rotate(plate.matrix, local);
   LdrawPose out;
   for (int k = 0; k < 3; ++k) out.position[k] = turned[k] + plate.position[k] + 0.0;

@@ -122,8 +122,8 @@ struct Layout {
 // not overlapping, and connected to a plate through parts (InputError otherwise, naming every
 // bad part). A part that is not a buildable brick is bad input, named with its LDraw title when
 // the catalogue knows it ("31021p01.dat Duplo Fence 1 x 6 x 2 is not a brick on the stud grid"),
-// else "unknown part X (not in the DUPLO part catalogue)", unless options.skip leaves it out.
-// Parts are skipped before the float check: a brick left standing on nothing is refused.
+// else "unknown part X (not in the DUPLO part catalogue)" (the catalogue's families), unless options.skip leaves it
+// out. Parts are skipped before the float check: a brick left standing on nothing is refused.
 [[nodiscard]] Layout make_scene_layout(const LdrawModel& model, const PartCatalogue& catalogue,
                                        const LayoutOptions& options = {});
 
@@ -136,6 +136,11 @@ struct Layout {
 [[nodiscard]] Layout make_goal_layout(const LdrawModel& model, const PartCatalogue& catalogue, const Plate& scene_plate,
                                       std::optional<std::array<int, 2>> at = std::nullopt,
                                       const LayoutOptions& options = {});
+
+// The family of the model's known parts (those options.skip keeps), nullptr when it has none.
+// InputError when they are of two families, naming a part of each.
+[[nodiscard]] const StudGridFamily* model_family(const LdrawModel& model, const PartCatalogue& catalogue,
+                                                 const LayoutOptions& options = {});
 
 // The base plates of a generated scene (--scatter, an empty scene), in LDraw, colour 71:
 // plates_for_goal gives the goal model's own plates moved so that its first lies at the origin
