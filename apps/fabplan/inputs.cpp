@@ -104,7 +104,9 @@ void refuse_unbuildable_family(const duplo::LdrawModel& goal, const duplo::PartC
   const duplo::StudGridFamily* family = duplo::model_family(goal, catalogue, layout);
   if (family == nullptr || family == &duplo::duplo_family()) return;
   throw InputError(goal.path, 0,
-                   family->display_name + " models are read, but no cell has a gripper for them yet: issue 20");
+                   family->display_name +
+                       " models are read and converted, but not planned yet: fabplan plans DUPLO models (no cell has a "
+                       "gripper for System bricks)");
 }
 
 }  // namespace
@@ -183,7 +185,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
                      std::string("status: the plan is not solved (\"") + plan::to_string(plan.status) + "\")");
   }
   PlanScene out;
-  out.catalogue = duplo::PartCatalogue::builtin();  // plans are made for DUPLO only (issue 20)
+  out.catalogue = duplo::PartCatalogue::builtin();  // plans are made for DUPLO only
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene = duplo::make_scene_layout(

@@ -31,7 +31,7 @@ struct InputOptions {
   std::optional<std::array<int, 2>> at;
   std::optional<std::string> parts_file;  // extra catalogue rows
   std::vector<std::string> skip_parts;    // --skip-parts: "unknown" and/or part names
-  // Refuse a goal of a family no cell can build yet (LEGO System: no gripper, issue 20), before
+  // Refuse a goal of a family no cell can build yet (LEGO System: no gripper yet), before
   // looking for its scene.
   bool only_buildable_families = false;
 };

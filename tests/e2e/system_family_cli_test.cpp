@@ -21,7 +21,7 @@ TEST_F(SystemFamilyCli, PlanRefusesASystemModelWithItsReason) {
   for (const bool scatter : {true, false}) {
     r = fabplan({"plan", path("tower.ldr"), scatter ? "--scatter" : "--scene", scatter ? "1" : path("tower.ldr")});
     EXPECT_EQ(r.status, kExitBadInput) << show(r);
-    EXPECT_NE(r.err.find("tower.ldr: LEGO System models are read, but no cell has a gripper for them yet: issue 20"),
+    EXPECT_NE(r.err.find("tower.ldr: LEGO System models are read and converted, but not planned yet"),
               std::string::npos)
         << r.err;
   }
