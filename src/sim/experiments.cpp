@@ -333,7 +333,9 @@ std::string summaries_to_table(const std::vector<ExperimentSummary>& summaries) 
     char avg[64];
     std::snprintf(avg, sizeof avg, "%s (+-%s)", time_text(s.avg_ms).c_str(), time_text(s.std_ms).c_str());
     std::string speedup = "-";
-    if (e && e->paper.avg_ms && s.solved > 0 && s.avg_ms > 0) {
+    if (s.config != "paper") {
+      speedup = "other search";  // a speed-up only where the search is the paper's
+    } else if (e && e->paper.avg_ms && s.solved > 0 && s.avg_ms > 0) {
       char b[32];
       std::snprintf(b, sizeof b, "%.0fx", *e->paper.avg_ms / s.avg_ms);
       speedup = b;
