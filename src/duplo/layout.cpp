@@ -151,10 +151,11 @@ const StudGridFamily* one_family(const std::vector<Placed>& parts, InputProblems
     if (first == nullptr) {
       first = &p;
     } else if (p.shape->family != first->shape->family) {
-      problems.throw_with(p.part->file, p.part->line,
-                          "part " + p.part->part + " is " + p.shape->family->display_name + ", but " +
-                              where(*first->part) + " (" + first->part->part + ") is " +
-                              first->shape->family->display_name + ": a model is built of one family's parts");
+      problems.throw_with(
+          p.part->file, p.part->line,
+          "part " + p.part->part + " is " + p.shape->family->display_name + ", but " + where(*first->part) + " (" +
+              first->part->part + ") is " + first->shape->family->display_name +
+              ": a model is built of one family's parts (--skip-parts " + p.part->part + " leaves it out)");
     }
   }
   return first != nullptr ? first->shape->family : nullptr;
