@@ -87,6 +87,8 @@ std::string describe_skipped(const duplo::Layout& layout) {
   return out;
 }
 
+bool family_is_planned(const duplo::StudGridFamily& family) { return &family == &duplo::duplo_family(); }
+
 namespace {
 
 // The DUPLO table, and every family's when the goal has a part that is not a DUPLO brick (so a
@@ -102,7 +104,7 @@ duplo::PartCatalogue catalogue_for(const duplo::LdrawModel& goal) {
 void refuse_unbuildable_family(const duplo::LdrawModel& goal, const duplo::PartCatalogue& catalogue,
                                const duplo::LayoutOptions& layout) {
   const duplo::StudGridFamily* family = duplo::model_family(goal, catalogue, layout);
-  if (family == nullptr || family == &duplo::duplo_family()) return;
+  if (family == nullptr || family_is_planned(*family)) return;
   throw InputError(goal.path, 0,
                    family->display_name +
                        " models are read and converted, but not planned yet: fabplan plans DUPLO models (no cell has a "

@@ -47,6 +47,8 @@ struct Inputs {
 };
 
 [[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
+// Whether `plan` plans models of this family (DUPLO); the others are read and converted only.
+[[nodiscard]] bool family_is_planned(const duplo::StudGridFamily& family);
 
 // --skip-parts on a command; `from_plan`: a command that reads a plan, whose recorded list is the default.
 void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan);

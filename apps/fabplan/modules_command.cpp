@@ -5,7 +5,9 @@
 #include "commands.hpp"
 #include "core/registry.hpp"
 #include "duplo/register_duplo.hpp"
+#include "duplo/stud_grid_family.hpp"
 #include "exit_codes.hpp"
+#include "inputs.hpp"
 #include "search/search_config.hpp"
 
 namespace fabplan::app {
@@ -23,6 +25,12 @@ Command add_modules_command(CLI::App& app) {
           std::cout << "      " << o.name << (o.values.empty() ? "" : " " + o.values) << ": " << o.meaning << "\n";
         }
       }
+    }
+    std::cout << "part families:\n";
+    for (const duplo::StudGridFamily* f : duplo::stud_grid_families()) {
+      std::cout << "  " << f->name << ": " << f->display_name << ", stud pitch " << f->pitch_ldu << " LDU, levels of "
+                << f->level_ldu << " LDU (a brick is " << f->brick_levels() << "); "
+                << (family_is_planned(*f) ? "planned" : "read and converted, not planned yet") << "\n";
     }
     std::cout << "search configurations:\n";
     for (const search::SearchConfig& c : search::standard_configs()) {

@@ -523,6 +523,11 @@ TEST_F(Cli, ModulesListsPickupAndConfigs) {
   EXPECT_NE(r.out.find("duplo.pickup"), std::string::npos) << show(r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bfast\\b"))) << show(r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bpaper\\b"))) << show(r);
+  EXPECT_NE(r.out.find("duplo: DUPLO, stud pitch 40 LDU, levels of 24 LDU (a brick is 2); planned"), std::string::npos)
+      << show(r);
+  EXPECT_NE(r.out.find("system: LEGO System, stud pitch 20 LDU, levels of 8 LDU (a brick is 3); read and converted"),
+            std::string::npos)
+      << show(r);
 }
 
 TEST_F(Cli, HelpExitsZero) {
