@@ -346,7 +346,7 @@ std::vector<BadCase> bad_cases() {
               {"plan", leocad, "--scene", house_scene},
               leocad,
               0,
-              "LEGO System models are read, but no cell has a gripper for them yet"},
+              "LEGO System models are read and converted, but not planned yet"},
       scene("tilted_part", 9, "tilt|rotat|vertical|turn"),
       scene("off_grid_part", 9, "grid|stud"),
       scene("overlapping_parts", 9, "overlap"),
