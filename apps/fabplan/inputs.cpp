@@ -87,28 +87,21 @@ std::string describe_skipped(const duplo::Layout& layout) {
   return out;
 }
 
-bool family_is_planned(const duplo::StudGridFamily& family) { return &family == &duplo::duplo_family(); }
 
 namespace {
 
-// The DUPLO table, and every family's when the goal has a part that is not a DUPLO brick (so a
-// DUPLO model pays nothing for reading the much longer System table).
-duplo::PartCatalogue catalogue_for(const duplo::LdrawModel& goal) {
+// The DUPLO table, and every family's when a part is not a DUPLO brick (so a DUPLO model pays
+// nothing for reading the much longer System table).
+template <typename Parts, typename NameOf>
+duplo::PartCatalogue catalogue_for(const Parts& parts, NameOf name_of) {
   duplo::PartCatalogue duplo_only = duplo::PartCatalogue::builtin();
-  const bool all_duplo = std::all_of(goal.parts.begin(), goal.parts.end(),
-                                     [&](const duplo::LdrawPart& p) { return duplo_only.find(p.part) != nullptr; });
+  const bool all_duplo =
+      std::all_of(parts.begin(), parts.end(), [&](const auto& p) { return duplo_only.find(name_of(p)) != nullptr; });
   return all_duplo ? duplo_only : duplo::PartCatalogue::builtin_families();
 }
 
-// LEGO System models are read (layout, convert) but not planned yet.
-void refuse_unbuildable_family(const duplo::LdrawModel& goal, const duplo::PartCatalogue& catalogue,
-                               const duplo::LayoutOptions& layout) {
-  const duplo::StudGridFamily* family = duplo::model_family(goal, catalogue, layout);
-  if (family == nullptr || family_is_planned(*family)) return;
-  throw InputError(goal.path, 0,
-                   family->display_name +
-                       " models are read and converted, but not planned yet: fabplan plans DUPLO models (no cell has a "
-                       "gripper for System bricks)");
+duplo::PartCatalogue catalogue_for(const duplo::LdrawModel& goal) {
+  return catalogue_for(goal.parts, [](const duplo::LdrawPart& p) -> const std::string& { return p.part; });
 }
 
 }  // namespace
@@ -123,7 +116,6 @@ Inputs load_inputs(const InputOptions& options) {
   if (options.parts_file) {
     in.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*options.parts_file), *options.parts_file));
   }
-  if (options.only_buildable_families) refuse_unbuildable_family(goal_model, in.catalogue, layout);
 
   if (options.scatter_seed || options.empty_scene) {
     // The generated scene's plates: the goal's own, else the 24x24 plate.
@@ -187,7 +179,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
                      std::string("status: the plan is not solved (\"") + plan::to_string(plan.status) + "\")");
   }
   PlanScene out;
-  out.catalogue = duplo::PartCatalogue::builtin();  // plans are made for DUPLO only
+  out.catalogue = catalogue_for(plan.parts, [](const plan::PlanPart& p) -> const std::string& { return p.part; });
   if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
     out.scene = duplo::make_scene_layout(

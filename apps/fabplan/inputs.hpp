@@ -31,9 +31,6 @@ struct InputOptions {
   std::optional<std::array<int, 2>> at;
   std::optional<std::string> parts_file;  // extra catalogue rows
   std::vector<std::string> skip_parts;    // --skip-parts: "unknown" and/or part names
-  // Refuse a goal of a family no cell can build yet (LEGO System: no gripper yet), before
-  // looking for its scene.
-  bool only_buildable_families = false;
 };
 
 struct Inputs {
@@ -47,8 +44,6 @@ struct Inputs {
 };
 
 [[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
-// Whether `plan` plans models of this family (DUPLO); the others are read and converted only.
-[[nodiscard]] bool family_is_planned(const duplo::StudGridFamily& family);
 
 // --skip-parts on a command; `from_plan`: a command that reads a plan, whose recorded list is the default.
 void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan);

@@ -29,8 +29,7 @@ Command add_modules_command(CLI::App& app) {
     std::cout << "part families:\n";
     for (const duplo::StudGridFamily* f : duplo::stud_grid_families()) {
       std::cout << "  " << f->name << ": " << f->display_name << ", stud pitch " << f->pitch_ldu << " LDU, levels of "
-                << f->level_ldu << " LDU (a brick is " << f->brick_levels() << "); "
-                << (family_is_planned(*f) ? "planned" : "read and converted, not planned yet") << "\n";
+                << f->level_ldu << " LDU (a brick is " << f->brick_levels() << ")\n";
     }
     std::cout << "search configurations:\n";
     for (const search::SearchConfig& c : search::standard_configs()) {

@@ -128,7 +128,6 @@ int run_plan(PlanArgs& a) {
   if (any_feeders && !a.input.scene && !a.input.scatter_seed) a.input.empty_scene = true;
 
   set_phase("reading the inputs");
-  a.input.only_buildable_families = true;
   const Inputs in = load_inputs(a.input);
   std::cerr << describe_skipped(in.goal) << describe_skipped(in.scene);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);

@@ -341,12 +341,12 @@ std::vector<BadCase> bad_cases() {
   const std::string leocad = kData + "/ldraw/leocad_tutorial1.ldr";
   return {
       scene("unknown_part", 3, "unknown part 99999.dat"),
-      // LEGO System parts are read (issue 20), but not planned yet.
-      BadCase{"system_model",
+      // A LEGO System goal on a DUPLO scene: the families differ.
+      BadCase{"system_model_on_duplo_scene",
               {"plan", leocad, "--scene", house_scene},
               leocad,
-              0,
-              "LEGO System models are read and converted, but not planned yet"},
+              2,
+              "the goal's parts are LEGO System, the scene's base plate 4268.dat \\(line 6\\) is DUPLO"},
       scene("tilted_part", 9, "tilt|rotat|vertical|turn"),
       scene("off_grid_part", 9, "grid|stud"),
       scene("overlapping_parts", 9, "overlap"),
@@ -523,9 +523,9 @@ TEST_F(Cli, ModulesListsPickupAndConfigs) {
   EXPECT_NE(r.out.find("duplo.pickup"), std::string::npos) << show(r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bfast\\b"))) << show(r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bpaper\\b"))) << show(r);
-  EXPECT_NE(r.out.find("duplo: DUPLO, stud pitch 40 LDU, levels of 24 LDU (a brick is 2); planned"), std::string::npos)
+  EXPECT_NE(r.out.find("duplo: DUPLO, stud pitch 40 LDU, levels of 24 LDU (a brick is 2)\n"), std::string::npos)
       << show(r);
-  EXPECT_NE(r.out.find("system: LEGO System, stud pitch 20 LDU, levels of 8 LDU (a brick is 3); read and converted"),
+  EXPECT_NE(r.out.find("system: LEGO System, stud pitch 20 LDU, levels of 8 LDU (a brick is 3)\n"),
             std::string::npos)
       << show(r);
 }

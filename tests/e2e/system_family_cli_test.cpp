@@ -1,6 +1,5 @@
-// End-to-end: a LEGO System model is read on the System grid, but `fabplan plan` refuses it with
-// its reason until a cell has a gripper for System bricks (issue 20); a model that mixes DUPLO and
-// System parts is bad input naming a line of each.
+// End-to-end: a LEGO System model is planned on the System grid and its plan validates; a model
+// that mixes DUPLO and System parts is bad input naming a line of each.
 
 #include <gtest/gtest.h>
 
@@ -14,17 +13,18 @@ using namespace fabplan::e2e;  // NOLINT(google-build-using-namespace): the e2e 
 
 class SystemFamilyCli : public CliTest {};
 
-TEST_F(SystemFamilyCli, PlanRefusesASystemModelWithItsReason) {
+TEST_F(SystemFamilyCli, PlansASystemModelOnItsOwnGridAndValidatesIt) {
   Result r = fabplan({"convert", kData + "/apex-mr/assembly_tasks/tower.json", "-o", "tower.ldr"});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
-  // Refused before its scene is read: on a scattered scene or its own.
-  for (const bool scatter : {true, false}) {
-    r = fabplan({"plan", path("tower.ldr"), scatter ? "--scatter" : "--scene", scatter ? "1" : path("tower.ldr")});
-    EXPECT_EQ(r.status, kExitBadInput) << show(r);
-    EXPECT_NE(r.err.find("tower.ldr: LEGO System models are read and converted, but not planned yet"),
-              std::string::npos)
-        << r.err;
+  r = fabplan({"plan", path("tower.ldr"), "--scatter", "1", "--json", "tower-plan.json"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  // Five 2x4 bricks stacked: levels of a plate, three to a brick.
+  for (const char* level : {"level 0 (goal)", "level 3 (goal)", "level 12 (goal)"}) {
+    EXPECT_NE(r.out.find(level), std::string::npos) << r.out;
   }
+  r = fabplan({"validate", path("tower.ldr"), "-", path("tower-plan.json")});
+  EXPECT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("VALID steps=10"), std::string::npos) << r.out;
 }
 
 TEST_F(SystemFamilyCli, MixedModelNamesALineOfEachFamily) {
