@@ -6,6 +6,7 @@
 // plan/plan_writer.hpp.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -25,6 +26,14 @@ enum class PlaceTarget { kGoal, kIntermediate };  // every placed part in its go
 [[nodiscard]] const char* to_string(PlanAction action);
 [[nodiscard]] const char* to_string(JawAxis axis);
 [[nodiscard]] const char* to_string(PlaceTarget target);
+
+// A number of the file within 1e-9 of a whole number is that number: rotation maths leaves such
+// noise on poses, and the writer prints it as the whole number. The reader takes it the same
+// way, so that a plan read, written and read again is the same plan.
+[[nodiscard]] inline double snapped_number(double v) {
+  const double whole = std::round(v);
+  return std::abs(v - whole) < 1e-9 && std::abs(whole) < 1e15 ? whole : v;
+}
 
 // An LDraw pose in the scene file's frame: position in LDU, rotation row-major
 // as on a type-1 line.

@@ -81,7 +81,7 @@ class Reader {
   }
   double number(const json& v, const std::string& where) const {
     if (!v.is_number() || !std::isfinite(v.get<double>())) fail(where, "must be a number, not " + v.dump());
-    return v.get<double>();
+    return snapped_number(v.get<double>());
   }
   template <std::size_t N>
   std::array<double, N> numbers(const json& v, const std::string& where) const {

@@ -9,8 +9,8 @@ using nlohmann::json;
 
 // Integral values are written as integers: poses stay as readable as LDraw lines.
 json number(double v) {
-  const double r = std::round(v);
-  if (std::abs(v - r) < 1e-9 && std::abs(r) < 1e15) return static_cast<long long>(r);
+  const double r = snapped_number(v);
+  if (r == std::round(r) && std::abs(r) < 1e15) return static_cast<long long>(r);
   return v;
 }
 
