@@ -127,7 +127,7 @@ int run_export(const ExportArgs& a) {
   std::string cell_file = a.cell_file;
   if (cell_file.empty() && recorded.cell_file) cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
-  const RunCell run_cell = plan_cell(plan, cell_file);
+  const RunCell run_cell = plan_cell(plan, a.plan, scene, cell_file);
   const cell::CellDescription& cell = run_cell.cell;
   set_phase("simulating");
   const sim::Simulation simulation =

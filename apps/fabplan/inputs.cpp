@@ -87,7 +87,6 @@ std::string describe_skipped(const duplo::Layout& layout) {
   return out;
 }
 
-
 namespace {
 
 // The DUPLO table, and every family's when a part is not a DUPLO brick (so a DUPLO model pays
@@ -195,15 +194,43 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
   return out;
 }
 
-RunCell plan_cell(const plan::PlanDocument& plan, const std::string& cell_file, int robots) {
-  if (!cell_file.empty()) return RunCell{cell::read_cell_file(cell_file), false};
-  if (robots <= 0) {
-    robots = static_cast<int>(
-        std::count_if(plan.manipulators.begin(), plan.manipulators.end(),
-                      [](const plan::PlanManipulator& m) { return m.kind == ManipulatorKind::kRobot; }));
-    robots = std::max(1, robots);
+namespace {
+
+// A plan made with one tool is not run with the other: its grips would not fit.
+void check_plan_tools(const plan::PlanDocument& plan, const std::string& plan_path, const cell::CellDescription& cell,
+                      const std::string& cell_name) {
+  const bool top = std::any_of(plan.manipulators.begin(), plan.manipulators.end(), [](const plan::PlanManipulator& m) {
+    return m.tool == plan::GripperTool::kInsertTwist;
+  });
+  for (const cell::GripperSpec& g : cell.grippers) {
+    if (g.top_tool() == top) continue;
+    throw InputError(plan_path, 0,
+                     std::string("the plan was made for ") + (top ? "an insert_twist top tool" : "side jaws") +
+                         ", but gripper " + g.name + " of " + cell_name + " is " +
+                         (g.top_tool() ? "an insert_twist top tool" : "a WSG 50 with side jaws"));
   }
-  return RunCell{cell::default_cell_description(robots), robots > 1};
+}
+
+}  // namespace
+
+RunCell plan_cell(const plan::PlanDocument& plan, const std::string& plan_path, const PlanScene& scene,
+                  const std::string& cell_file, int robots) {
+  RunCell out;
+  if (!cell_file.empty()) {
+    out.cell = cell::read_cell_file(cell_file);
+  } else {
+    if (robots <= 0) {
+      robots = static_cast<int>(
+          std::count_if(plan.manipulators.begin(), plan.manipulators.end(),
+                        [](const plan::PlanManipulator& m) { return m.kind == ManipulatorKind::kRobot; }));
+      robots = std::max(1, robots);
+    }
+    // The built-in cell, with fingers for the plan's family.
+    out.cell = cell::default_cell_description(robots, scene.scene.plate.shape->family->name);
+    out.reassign = robots > 1;
+  }
+  check_plan_tools(plan, plan_path, out.cell, cell_file.empty() ? "the built-in cell" : cell_file);
+  return out;
 }
 
 }  // namespace fabplan::app

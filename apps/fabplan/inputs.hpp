@@ -78,6 +78,9 @@ struct RunCell {
   cell::CellDescription cell;
   bool reassign = false;
 };
-[[nodiscard]] RunCell plan_cell(const plan::PlanDocument& plan, const std::string& cell_file, int robots = 0);
+// The built-in cell has fingers for the plan's family; a cell whose tool is not the plan's is
+// refused.
+[[nodiscard]] RunCell plan_cell(const plan::PlanDocument& plan, const std::string& plan_path, const PlanScene& scene,
+                                const std::string& cell_file, int robots = 0);
 
 }  // namespace fabplan::app

@@ -58,23 +58,35 @@ void write_text_file(const std::string& path, const std::string& text) {
   io::write_file(path, text);
 }
 
-// The cell file's robots, grippers and feeders into the domain's options.
-void apply_cell(const cell::CellDescription& cell, const std::string& path, const duplo::PartCatalogue& catalogue,
-                duplo::DuploOptions& options) {
-  options.cell = cell.manipulators;
+// One tool for the whole cell, with fingers sized for the model's family.
+void check_cell_tools(const cell::CellDescription& cell, const std::string& path, const duplo::StudGridFamily& family) {
   const cell::GripperSpec& first = cell.grippers.front();
   for (const cell::GripperSpec& g : cell.grippers) {
-    if (g.max_opening_mm != first.max_opening_mm || g.finger_strip_cells != first.finger_strip_cells ||
-        g.fingers.length != first.fingers.length || g.fingers.grip_depth != first.fingers.grip_depth) {
+    if (g.type != first.type || g.max_opening_mm != first.max_opening_mm ||
+        g.finger_strip_cells != first.finger_strip_cells || g.fingers.length != first.fingers.length ||
+        g.fingers.grip_depth != first.fingers.grip_depth || g.top.band_studs != first.top.band_studs) {
       throw InputError(path, 0,
-                       "gripper " + g.name +
-                           ": all grippers of a cell must have the same finger geometry "
-                           "as " +
+                       "gripper " + g.name + ": all grippers of a cell must be of one type with the same geometry as " +
                            first.name + " (for now)");
     }
+    if (!g.top_tool() && g.finger_set != family.name) {
+      throw InputError(path, 0,
+                       "gripper " + g.name + " has the \"" + g.finger_set + "\" finger set, but the model is " +
+                           family.display_name + ": give it \"fingers\": {\"set\": \"" + family.name + "\"}");
+    }
   }
+}
+
+// The cell's robots, grippers and feeders into the domain's options.
+void apply_cell(const cell::CellDescription& cell, const std::string& path, const duplo::PartCatalogue& catalogue,
+                const duplo::StudGridFamily& family, duplo::DuploOptions& options) {
+  check_cell_tools(cell, path, family);
+  options.cell = cell.manipulators;
+  const cell::GripperSpec& first = cell.grippers.front();
+  options.fingers.tool = first.top_tool() ? duplo::GripTool::kTopPress : duplo::GripTool::kSideJaws;
+  options.fingers.band_cells = first.top.band_studs;
   options.fingers.max_opening_mm = first.max_opening_mm;
-  options.fingers.strip_cells = first.finger_strip_cells;
+  options.fingers.strip_cells = first.top_tool() ? 0 : first.finger_strip_cells;
   options.fingers.body_along_mm = first.body.x() * 1000;
   options.fingers.body_across_mm = first.body.y() * 1000;
   options.fingers.body_above_grip_mm = (first.fingers.length - first.fingers.grip_depth) * 1000;
@@ -134,13 +146,14 @@ int run_plan(PlanArgs& a) {
 
   duplo::DuploOptions options;
   options.multi_grasp = a.grasp == "multi";
-  options.cell = cell::default_cell(a.robots);
-  if (cell_description) apply_cell(*cell_description, a.cell_file, in.catalogue, options);
+  // Without a cell file, the built-in cell with fingers for the model's family.
+  const duplo::StudGridFamily& family = *in.scene.plate.shape->family;
+  const cell::CellDescription robot_cell =
+      cell_description ? *cell_description : cell::default_cell_description(a.robots, family.name);
+  apply_cell(robot_cell, cell_description ? a.cell_file : "the built-in cell", in.catalogue, family, options);
   if (a.feeders == "auto") add_auto_feeders(in.goal, options.feeders);
   // Reachability: on with a cell file (its kinematics), with --reach for the built-in cell.
   const bool reach = a.cell_file.empty() ? a.reach : !a.no_reach;
-  const cell::CellDescription robot_cell =
-      cell_description ? *cell_description : cell::default_cell_description(a.robots);
   if (reach) options.robot_cell = &robot_cell;
   set_phase("searching");
   duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, search_limits_within(a.limits, limits), options);

@@ -56,7 +56,7 @@ int run_simulate(const SimulateArgs& a) {
   if (cell_file.empty() && recorded.cell_file && a.robots == 0)
     cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
   const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
-  const RunCell run_cell = plan_cell(plan, cell_file, a.robots);
+  const RunCell run_cell = plan_cell(plan, a.plan, scene, cell_file, a.robots);
   const cell::CellDescription& cell = run_cell.cell;
   set_phase("simulating");
   const sim::Simulation simulation =

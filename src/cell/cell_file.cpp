@@ -4,6 +4,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/input_error.hpp"
 #include "io/file_read.hpp"
@@ -149,7 +150,14 @@ Eigen::Isometry3d default_plate() {
 
 }  // namespace
 
+std::optional<FingerSpec> finger_set(const std::string& name) {
+  if (name == "duplo") return FingerSpec{};
+  if (name == "system") return FingerSpec{0.10, 0.008, 0.004, 0.004};
+  return std::nullopt;
+}
+
 Eigen::Isometry3d GripperSpec::tcp() const {
+  if (top_tool()) return mount * Eigen::Translation3d(0, 0, top.length);
   return mount * Eigen::Translation3d(0, 0, jaw_height + fingers.length - fingers.grip_depth);
 }
 
@@ -179,9 +187,16 @@ void read_overrides(const Reader& r, const json& o, MotionSettings& motion) {
   if (o.contains("clearance")) motion.clearance = r.between(o["clearance"], "overrides.clearance", 0.001, 0.5);
 }
 
-void read_fingers(const Reader& r, const json& f, const std::string& fw, FingerSpec& fingers) {
+void read_fingers(const Reader& r, const json& f, const std::string& fw, GripperSpec& spec) {
   if (!f.is_object()) r.fail(fw, "must be an object");
-  r.known_keys(f, fw, {"length", "width", "thickness", "grip_depth"});
+  r.known_keys(f, fw, {"set", "length", "width", "thickness", "grip_depth"});
+  FingerSpec& fingers = spec.fingers;
+  if (f.contains("set")) {
+    spec.finger_set = r.text(f["set"], fw + ".set");
+    const auto set = finger_set(spec.finger_set);
+    if (!set) r.fail(fw + ".set", "unknown finger set " + f["set"].dump() + " (known: duplo, system)");
+    fingers = *set;
+  }
   if (f.contains("length")) fingers.length = r.positive(f["length"], fw + ".length");
   if (f.contains("width")) fingers.width = r.positive(f["width"], fw + ".width");
   if (f.contains("thickness")) fingers.thickness = r.positive(f["thickness"], fw + ".thickness");
@@ -191,14 +206,38 @@ void read_fingers(const Reader& r, const json& f, const std::string& fw, FingerS
   }
 }
 
+void read_top_tool(const Reader& r, const json& t, const std::string& tw, TopToolSpec& tool) {
+  if (!t.is_object()) r.fail(tw, "must be an object");
+  r.known_keys(t, tw, {"band_studs", "length", "body"});
+  if (t.contains("band_studs")) tool.band_studs = r.whole(t["band_studs"], tw + ".band_studs", 1);
+  if (t.contains("length")) tool.length = r.between(t["length"], tw + ".length", 0.01, 0.5);
+  if (t.contains("body")) {
+    const json& b = t["body"];
+    if (!b.is_array() || b.size() != 3) r.fail(tw + ".body", "must be three lengths in m, not " + b.dump());
+    for (int k = 0; k < 3; ++k) tool.body[k] = r.between(b[k], tw + ".body[" + std::to_string(k) + "]", 0.001, 0.5);
+  }
+}
+
+// The keys that only the WSG 50 (jaws) or only the top tool takes.
+void check_tool_keys(const Reader& r, const json& g, const std::string& gw, const GripperSpec& spec) {
+  const std::vector<std::string> jaws_only{"max_opening_mm", "finger_strip_cells", "fingers"};
+  for (const std::string& key : jaws_only) {
+    if (spec.top_tool() && g.contains(key)) r.fail(gw + "." + key, "an insert_twist tool has no jaws");
+  }
+  if (!spec.top_tool() && g.contains("tool")) r.fail(gw + ".tool", "only an insert_twist gripper takes \"tool\"");
+}
+
 GripperSpec read_gripper(const Reader& r, const json& g, const std::string& gw, NameSet& names) {
   if (!g.is_object()) r.fail(gw, "must be an object");
-  r.known_keys(g, gw, {"name", "type", "max_opening_mm", "finger_strip_cells", "mount", "fingers"});
+  r.known_keys(g, gw, {"name", "type", "max_opening_mm", "finger_strip_cells", "mount", "fingers", "tool"});
   GripperSpec spec;
   spec.name = r.text(r.member(g, gw, "name"), gw + ".name");
   names.add(spec.name, gw + ".name");
   if (g.contains("type")) spec.type = r.text(g["type"], gw + ".type");
-  if (spec.type != "wsg50") r.fail(gw + ".type", "unknown gripper type \"" + spec.type + "\" (known: wsg50)");
+  if (spec.type != "wsg50" && spec.type != "insert_twist") {
+    r.fail(gw + ".type", "unknown gripper type \"" + spec.type + "\" (known: wsg50, insert_twist)");
+  }
+  check_tool_keys(r, g, gw, spec);
   if (g.contains("max_opening_mm")) spec.max_opening_mm = r.positive(g["max_opening_mm"], gw + ".max_opening_mm");
   if (spec.max_opening_mm > 110) {
     r.fail(gw + ".max_opening_mm", "the WSG 50-110 opens at most 110 mm, not " + g["max_opening_mm"].dump());
@@ -207,7 +246,8 @@ GripperSpec read_gripper(const Reader& r, const json& g, const std::string& gw, 
     spec.finger_strip_cells = r.whole(g["finger_strip_cells"], gw + ".finger_strip_cells", 1);
   }
   if (g.contains("mount")) spec.mount = r.pose(g["mount"], gw + ".mount");
-  if (g.contains("fingers")) read_fingers(r, g["fingers"], gw + ".fingers", spec.fingers);
+  if (g.contains("fingers")) read_fingers(r, g["fingers"], gw + ".fingers", spec);
+  if (g.contains("tool")) read_top_tool(r, g["tool"], gw + ".tool", spec.top);
   return spec;
 }
 
@@ -297,14 +337,16 @@ CellDescription parse_cell(const std::string& text, const std::string& name) {
   return cell;
 }
 
-CellDescription default_cell_description(int robots) {
+CellDescription default_cell_description(int robots, const std::string& finger_set) {
+  if (!cell::finger_set(finger_set)) throw std::invalid_argument("no finger set named " + finger_set);
   std::string text = R"({"schema": "fabplan.cell/1", "robots": [)";
   // Several robots wait at the plate's edge, out of each other's way: the tool down 0.33 m in
   // front of the base (the plate begins at 0.36 m), 0.25 m up.
   const std::string home = robots > 1 ? R"(, "home": [0, -80, 142, 0, 28, 0])" : "";
   for (int k = 1; k <= robots; ++k) {
     text += (k > 1 ? "," : "") + std::string(R"({"name": "robot)") + std::to_string(k) +
-            R"(", "gripper": {"name": "gripper)" + std::to_string(k) + R"("})" + home + "}";
+            R"(", "gripper": {"name": "gripper)" + std::to_string(k) + R"(", "fingers": {"set": ")" + finger_set +
+            R"("}})" + home + "}";
   }
   return parse_cell(text + "]}", "the built-in cell");
 }

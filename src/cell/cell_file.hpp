@@ -39,9 +39,23 @@ struct FingerSpec {
   double grip_depth = 0.008;  // m, tip below the TCP
 };
 
+// Finger sets for the WSG 50 ("fingers": {"set": NAME}): "duplo", the paper's fingers one 16 mm
+// stud cell wide; "system", scaled to LEGO System's 8 mm pitch and 9.6 mm bricks.
+[[nodiscard]] std::optional<FingerSpec> finger_set(const std::string& name);
+
+// The insert-and-twist top tool (Liu et al. 2023, as on APEX-MR's arms): a narrow body whose tip
+// engages a band of a part's top studs; the tool centre point is the tip, on the studs' base.
+struct TopToolSpec {
+  int band_studs = 2;                         // rows of studs it engages at one end of a part's long side
+  double length = 0.065;                      // m, mounting face to tip
+  Eigen::Vector3d body{0.016, 0.016, 0.065};  // m, envelope centred on the tool axis (across, along, up)
+};
+
 struct GripperSpec {
   std::string name;
-  std::string type = "wsg50";
+  std::string type = "wsg50";  // or "insert_twist"
+  std::string finger_set = "duplo";
+  TopToolSpec top;  // type "insert_twist"
   double max_opening_mm = 110.0;
   int finger_strip_cells = 1;
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();  // flange <- gripper base
@@ -52,6 +66,9 @@ struct GripperSpec {
   double settle = 0.15;        // s for the grip force to build up
   // Body envelope (WSG 50-110 housing), centred on the gripper z axis: along jaws, across, height.
   Eigen::Vector3d body{0.146, 0.05, 0.0735};
+  [[nodiscard]] bool top_tool() const { return type == "insert_twist"; }
+  // How far what the tool moves reaches below the tool centre point: finger tips, or nothing.
+  [[nodiscard]] double reach_below_tcp() const { return top_tool() ? 0.0 : fingers.grip_depth; }
   // flange <- tool centre point.
   [[nodiscard]] Eigen::Isometry3d tcp() const;
 };
@@ -96,6 +113,7 @@ struct CellDescription {
 // The paper's cell with n robots (robot1/gripper1, ...): KR 6 R900 sixx arms with
 // WSG 50 grippers, the plate centred 0.55 m in front of the first; a second robot
 // faces it from the opposite side.
-[[nodiscard]] CellDescription default_cell_description(int robots);
+// `finger_set`: the WSG 50's fingers, for the model's family (finger_set()).
+[[nodiscard]] CellDescription default_cell_description(int robots, const std::string& finger_set = "duplo");
 
 }  // namespace fabplan::cell

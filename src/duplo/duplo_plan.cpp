@@ -20,6 +20,7 @@ DuploStep describe_step(DuploProblem& problem, const search::PlanStep& s, const 
     step.axis = scene_axis(pick.axis);
     step.from_feeder = pick.from_feeder;
     if (step.from_feeder || !world.lifted_with(step.grip_part, step.parts)) step.parts = {step.grip_part};
+    if (problem.context().fingers.top_press()) step.press_end = 0;  // it twists off holding the low end
     return step;
   }
   const PlaceParameters place = place_parameters(s.action);
@@ -32,6 +33,10 @@ DuploStep describe_step(DuploProblem& problem, const search::PlanStep& s, const 
     step.poses.push_back(carried_pose(world, step.grip_part, m, step.target));
     const auto& goal = parts.parts[m].goal_pose;
     step.to_goal = step.to_goal && goal && *goal == step.poses.back();
+  }
+  const FingerGeometry& tool = problem.context().fingers;
+  if (tool.top_press()) {
+    step.press_end = supported_press_end(world, tool, box_of(*parts.parts[step.grip_part].shape, step.target));
   }
   return step;
 }

@@ -2,6 +2,7 @@
 // Planning a DUPLO problem end to end, and the plan in domain terms: each step
 // names its parts, gripper, jaw axis and, for a place, the target pose.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct DuploStep {
   GridPose target;               // place: pose of grip_part
   bool to_goal = false;          // place: every placed part lands in its goal pose
   bool from_feeder = false;      // pick: taken from the part's feeder
+  // The top tool: the end of the part, along `axis`, whose band of studs it engages (0: low, 1: high).
+  std::optional<int> press_end;
 };
 
 struct DuploPlan {

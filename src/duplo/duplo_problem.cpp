@@ -1,4 +1,5 @@
 #include "duplo/duplo_problem.hpp"
+#include "duplo/grip_rules.hpp"
 
 #include "duplo/tool_poses.hpp"
 
@@ -92,8 +93,7 @@ DuploProblem::DuploProblem(const Layout& goal, const Layout& scene, DuploOptions
   if (options_.robot_cell) {
     const Eigen::Isometry3d plate = plate_frame_pose(parts_.plate.position, parts_.plate.matrix);
     reach_ = std::make_unique<cell::Reachability>(*options_.robot_cell, options_.robot_cell->plate * plate.inverse());
-    geometry_ =
-        std::make_unique<DuploActionGeometry>(context_, options_.robot_cell->grippers.front().fingers.grip_depth);
+    geometry_ = std::make_unique<DuploActionGeometry>(context_, tool_contact(options_.robot_cell->grippers.front()));
   }
   manipulators_ = std::make_unique<cell::RobotGripperModule>(options_.cell, reach_.get(), geometry_.get());
 
@@ -249,9 +249,76 @@ std::optional<std::string> DuploProblem::ungrippable_parts() const {
   return text.str();
 }
 
+std::string DuploProblem::goal_part_words(PartIndex p) const {
+  const Brick& g = parts_.goal_bricks[static_cast<std::size_t>(parts_.parts[p].goal_slot)];
+  return "goal line " + std::to_string(g.line) + " (" + colour_name(g.colour) + " " + describe_shape(*g.shape) +
+         ", level " + std::to_string(g.pose.level) + ")";
+}
+
+bool DuploProblem::goal_cell_supported(PartIndex p, int i, int j) const {
+  const Box box = parts_.goal_box(p);
+  if (box.level == 0) return parts_.plate.has_stud(i, j);
+  for (PartIndex q = 1; q < static_cast<PartIndex>(parts_.parts.size()); ++q) {
+    if (q == p || parts_.parts[q].goal_slot < 0) continue;
+    const Box b = parts_.goal_box(q);
+    if (b.top() == box.level && i >= b.i && i < b.i + b.ex && j >= b.j && j < b.j + b.ez) return true;
+  }
+  return false;
+}
+
+// Goal parts with nothing under them, held only by what stands on them: every tool here puts a
+// part down from above onto what it plugs into, so no order of steps places them.
+std::optional<std::string> DuploProblem::hanging_parts() const {
+  std::string list;
+  int count = 0;
+  for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
+    if (parts_.parts[p].goal_slot < 0) continue;
+    const Box box = parts_.goal_box(p);
+    bool under = false;
+    for (int j = box.j; j < box.j + box.ez && !under; ++j) {
+      for (int i = box.i; i < box.i + box.ex && !under; ++i) under = goal_cell_supported(p, i, j);
+    }
+    if (under) continue;
+    list += (count++ == 0 ? "" : "; ") + goal_part_words(p);
+  }
+  if (count == 0) return std::nullopt;
+  return std::to_string(count) +
+         " goal part(s) hang from the parts above them, with nothing below to be put down on (" +
+         "the robots place parts from above; a part pushed up from below, as APEX-MR's handover does, is not " +
+         "planned): " + list;
+}
+
+// The top tool presses the band of studs at one end of a part's long side; where neither end's
+// band stands wholly over support in the goal, pressing would push the part off.
+std::optional<std::string> DuploProblem::unpressable_parts() const {
+  const FingerGeometry& tool = options_.fingers;
+  if (!tool.top_press()) return std::nullopt;
+  std::string list;
+  int count = 0;
+  for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
+    const DuploPart& part = parts_.parts[p];
+    if (part.goal_slot < 0 || (part.feeder < 0 && part.goal_pose && part.scene_pose == *part.goal_pose)) continue;
+    bool pressable = false;
+    for (int end = 0; end < 2 && !pressable; ++end) {
+      const Box band = press_band(tool, parts_.goal_box(p), end);
+      pressable = true;
+      for (int j = band.j; j < band.j + band.ez && pressable; ++j) {
+        for (int i = band.i; i < band.i + band.ex && pressable; ++i) pressable = goal_cell_supported(p, i, j);
+      }
+    }
+    if (!pressable) list += (count++ == 0 ? "" : "; ") + goal_part_words(p);
+  }
+  if (count == 0) return std::nullopt;
+  return "the top tool presses the " + std::to_string(tool.band_cells) +
+         " rows of studs at one end of a part, and for " + std::to_string(count) +
+         " goal part(s) neither end stands wholly over support: " + list;
+}
+
 void DuploProblem::check_feasibility() {
   if (infeasible_) return;
   infeasible_ = ungrippable_parts();
+  if (!infeasible_) infeasible_ = hanging_parts();
+  if (!infeasible_) infeasible_ = unpressable_parts();
   if (infeasible_) return;
   const std::vector<char> nothing_built(parts_.parts.size(), 0);
   const std::vector<PartIndex> stuck = order_check_->stuck_parts(nothing_built);
@@ -259,16 +326,14 @@ void DuploProblem::check_feasibility() {
   std::ostringstream why;
   why << "no order of single-part insertions builds the goal: ";
   why << stuck.size() << " goal brick(s) can never go in, because whichever of them goes in last finds "
-      << "something on top of it or no free strip beside it for the gripper's fingers:";
+      << (options_.fingers.top_press()
+              ? "something on top of it:"
+              : "something on top of it or no free strip beside it for the gripper's fingers:");
   std::vector<PartIndex> sorted = stuck;
   std::sort(sorted.begin(), sorted.end(), [&](PartIndex a, PartIndex b) {
     return parts_.goal_bricks[parts_.parts[a].goal_slot].line < parts_.goal_bricks[parts_.parts[b].goal_slot].line;
   });
-  for (PartIndex p : sorted) {
-    const Brick& g = parts_.goal_bricks[static_cast<std::size_t>(parts_.parts[p].goal_slot)];
-    why << " goal line " << g.line << " (" << colour_name(g.colour) << " " << describe_shape(*g.shape) << ", level "
-        << g.pose.level << ");";
-  }
+  for (PartIndex p : sorted) why << " " << goal_part_words(p) << ";";
   std::string text = why.str();
   text.pop_back();
   infeasible_ = text;

@@ -57,6 +57,11 @@ class DuploProblem {
   void find_goal_supports();
   void check_feasibility();
   [[nodiscard]] std::optional<std::string> ungrippable_parts() const;
+  [[nodiscard]] std::optional<std::string> hanging_parts() const;
+  [[nodiscard]] std::optional<std::string> unpressable_parts() const;
+  // Goal part p's cell (i, j) at its bottom stands on the plate's studs or on another goal part.
+  [[nodiscard]] bool goal_cell_supported(PartIndex p, int i, int j) const;
+  [[nodiscard]] std::string goal_part_words(PartIndex p) const;
 
   DuploOptions options_;
   DuploParts parts_;

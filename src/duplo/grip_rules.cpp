@@ -1,5 +1,7 @@
 #include "duplo/grip_rules.hpp"
 
+#include <algorithm>
+
 namespace fabplan::duplo {
 
 namespace {
@@ -34,11 +36,41 @@ Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
 }
 
 bool housing_clear(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis) {
+  if (fingers.top_press()) return true;  // no housing beside the part
   const Box h = housing_region(fingers, box, axis);
   return !grid.rect_any_at_or_above(h.i, h.j, h.ex, h.ez, h.level);
 }
 
+Box press_band(const FingerGeometry& tool, const Box& box, int end) {
+  Box band = box;
+  const int axis = long_axis(box);
+  int& start = axis == 0 ? band.i : band.j;
+  int& length = axis == 0 ? band.ex : band.ez;
+  const int rows = std::min(tool.band_cells, length);
+  if (end == 1) start += length - rows;
+  length = rows;
+  return band;
+}
+
+std::optional<int> supported_press_end(const DuploWorld& world, const FingerGeometry& tool, const Box& box) {
+  for (int end = 0; end < 2; ++end) {
+    const Box band = press_band(tool, box, end);
+    bool supported = true;
+    for (int j = band.j; j < band.j + band.ez && supported; ++j) {
+      for (int i = band.i; i < band.i + band.ex && supported; ++i) {
+        const Box stud{i, j, 1, 1, box.level, box.height};
+        supported = box.level == 0 ? world.on_plate_studs(stud) : world.any_part_below(stud);
+      }
+    }
+    if (supported) return end;
+  }
+  return std::nullopt;
+}
+
 bool fingers_fit(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis) {
+  // The top tool's body stands over the band, inside the footprint: the pick and place rules'
+  // "nothing above the part" is its room.
+  if (fingers.top_press()) return axis == long_axis(box);
   const int span = axis == 0 ? box.ex : box.ez;
   return fingers.can_span(span) && grid.finger_strips_free(box, axis, fingers.strip_cells) &&
          housing_clear(grid, fingers, box, axis);
@@ -90,6 +122,7 @@ std::optional<int> place_axis(const DuploWorld& world, const FingerGeometry& fin
   const PartShape& shape = *world.parts().parts[p].shape;
   const Box box = box_of(shape, pose);
   if (!place_cells_fit(world, box)) return std::nullopt;
+  if (fingers.top_press() && !supported_press_end(world, fingers, box)) return std::nullopt;
   return free_axis(world.grid(), fingers, shape, box, local_axis, pose.rot);
 }
 
@@ -99,6 +132,7 @@ std::optional<int> lift_axis(DuploWorld& world, const FingerGeometry& fingers, P
   if (world.state(p) != PartState::kStanding || p == kPlatePart) return std::nullopt;
   if (!world.lifted_with(p, lifted)) return std::nullopt;  // it would tear parts off the plate
   if (lifted.size() == 1) return pick_axis(world, fingers, p, local_axis);
+  if (fingers.top_press()) return std::nullopt;  // it twists one part off what it stands on
   // The fingers close beside p with the whole set still standing.
   const Box box = world.box(p);
   const auto axis = free_axis(world.grid(), fingers, *world.parts().parts[p].shape, box, local_axis, world.pose(p).rot);

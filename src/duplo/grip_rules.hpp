@@ -14,6 +14,15 @@ namespace fabplan::duplo {
 // turned by `rot` quarter turns.
 [[nodiscard]] inline int scene_axis(int local_axis, int rot) { return (local_axis + rot) % 2; }
 
+// The top tool: the scene axis of a footprint's long side (the band runs across it; a square's: X),
+// and the band of cells it presses at end `end` (0: the low end along that axis, 1: the high end).
+[[nodiscard]] inline int long_axis(const Box& box) { return box.ex >= box.ez ? 0 : 1; }
+[[nodiscard]] Box press_band(const FingerGeometry& tool, const Box& box, int end);
+// The first end whose pressed studs all stand over support (the plate's studs or a part's top)
+// for `box` put down where it is, or nothing: pressing there would push the part off.
+[[nodiscard]] std::optional<int> supported_press_end(const DuploWorld& world, const FingerGeometry& tool,
+                                                     const Box& box);
+
 // The jaws fit and both finger strips are free for this box and scene axis.
 // Where the gripper's housing is over the fingers gripping `box` along `axis`: cells, and the
 // lowest level it reaches down to. Whether it passes above everything standing around there

@@ -7,6 +7,7 @@
 #include "duplo/action_parameters.hpp"
 #include "duplo/duplo_problem.hpp"
 #include "duplo/duplo_world.hpp"
+#include "duplo/grip_rules.hpp"
 
 namespace fabplan::duplo {
 
@@ -46,20 +47,44 @@ cell::ContactPoses contact_poses(const PartShape& shape, const Eigen::Isometry3d
   return out;
 }
 
+ToolContact tool_contact(const cell::GripperSpec& gripper) {
+  ToolContact out;
+  out.top = gripper.top_tool();
+  out.grip_depth = gripper.fingers.grip_depth;
+  out.band_studs = gripper.top.band_studs;
+  return out;
+}
+
+cell::ContactPoses tool_contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose, bool along_x,
+                                      int press_end, const ToolContact& tool) {
+  if (!tool.top) return contact_poses(shape, part_pose, along_x, tool.grip_depth);
+  const int long_side = std::max(shape.studs_x, shape.studs_z);
+  const double off_centre = (long_side - std::min(tool.band_studs, long_side)) * shape.family->half_pitch_m();
+  const Eigen::Vector3d axis = along_x ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  cell::ContactPoses out = contact_poses(shape, part_pose, along_x, tool.grip_depth);
+  for (int c = 0; c < out.count; ++c) {  // the tip on the studs' base, over the band
+    out.pose[static_cast<std::size_t>(c)].translation() =
+        part_pose.translation() + (press_end == 0 ? -off_centre : off_centre) * axis;
+  }
+  return out;
+}
+
 bool DuploActionGeometry::contact_poses(const ProcessAction& action, const Situation&, cell::ContactPoses& out) const {
   const DuploParts& parts = *context_->parts;
   if (action.kind == kActionPick) {
     const PickParameters pick = pick_parameters(action);
     if (pick.from_feeder) return false;  // the feeder presents it where the cell says
     const PartShape& shape = *parts.parts[static_cast<std::size_t>(pick.part)].shape;
-    out = duplo::contact_poses(shape, plate_frame_pose(parts.plate, shape, context_->world->pose(pick.part)),
-                               pick.axis == JawAxis::kX, grip_depth_);
+    out = tool_contact_poses(shape, plate_frame_pose(parts.plate, shape, context_->world->pose(pick.part)),
+                             pick.axis == JawAxis::kX, 0, tool_);
     return true;
   }
   const PlaceParameters place = place_parameters(action);
   const PartShape& shape = *parts.parts[static_cast<std::size_t>(place.part)].shape;
-  out = duplo::contact_poses(shape, plate_frame_pose(parts.plate, shape, place.target), place.axis == JawAxis::kX,
-                             grip_depth_);
+  const auto end = tool_.top ? supported_press_end(*context_->world, context_->fingers, box_of(shape, place.target))
+                             : std::optional<int>(0);
+  out = tool_contact_poses(shape, plate_frame_pose(parts.plate, shape, place.target), place.axis == JawAxis::kX,
+                           end.value_or(0), tool_);
   return true;
 }
 
@@ -79,12 +104,13 @@ std::vector<std::string> unreachable_parts(const DuploParts& parts, const cell::
       if (!w.pose) continue;
       const Eigen::Isometry3d pose = plate_frame_pose(parts.plate, *part.shape, *w.pose);
       for (std::size_t r = 0; r < reach.robots(); ++r) {
-        const double depth = cell.grippers[r].fingers.grip_depth;
-        // Either jaw axis will do; the planner picks the one the fingers allow.
-        if (reach.reaches(r, duplo::contact_poses(*part.shape, pose, true, depth)) ||
-            reach.reaches(r, duplo::contact_poses(*part.shape, pose, false, depth))) {
-          continue;
+        const ToolContact tool = tool_contact(cell.grippers[r]);
+        // Either jaw axis will do, and either end of the top tool; the planner picks what the rules allow.
+        bool reached = false;
+        for (int way = 0; way < 4 && !reached; ++way) {
+          reached = reach.reaches(r, tool_contact_poses(*part.shape, pose, way % 2 == 0, way / 2, tool));
         }
+        if (reached) continue;
         out.push_back(cell.robots[r].name + " cannot reach " + describe_part(parts, p) + " at cell " +
                       std::to_string(w.pose->i) + "," + std::to_string(w.pose->j) + " level " +
                       std::to_string(w.pose->level) + " (" + w.what + ")");

@@ -28,15 +28,30 @@ namespace fabplan::duplo {
 [[nodiscard]] cell::ContactPoses contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose, bool along_x,
                                                double grip_depth);
 
+// How a cell's gripper meets a part: between its jaws `grip_depth` above the finger tips, or
+// (the top tool) with its tip on a band of `band_studs` rows of the part's top studs.
+struct ToolContact {
+  bool top = false;
+  double grip_depth = 0.008;
+  int band_studs = 2;
+};
+[[nodiscard]] ToolContact tool_contact(const cell::GripperSpec& gripper);
+
+// The TCP on a part at `part_pose` for either tool, either way round: contact_poses for the jaws;
+// for the top tool, on the part's top face over the band at end `press_end` (0: low, 1: high)
+// of its long side, which lies along the plate frame's x (`along_x`) or y axis.
+[[nodiscard]] cell::ContactPoses tool_contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose,
+                                                    bool along_x, int press_end, const ToolContact& tool);
+
 // Contact poses of the DUPLO actions in the situation the world has loaded.
 class DuploActionGeometry final : public cell::ActionGeometry {
  public:
-  DuploActionGeometry(const DuploContext& context, double grip_depth) : context_(&context), grip_depth_(grip_depth) {}
+  DuploActionGeometry(const DuploContext& context, const ToolContact& tool) : context_(&context), tool_(tool) {}
   bool contact_poses(const ProcessAction& action, const Situation& situation, cell::ContactPoses& out) const override;
 
  private:
   const DuploContext* context_;
-  double grip_depth_;
+  ToolContact tool_;
 };
 
 // "robot2 cannot reach yellow 2x4 brick (scene line 12) at cell 20,17 level 0 (where it stands)", for every

@@ -60,6 +60,13 @@ Eigen::AlignedBox3d bounds(const Box& b) {
 
 void gripper_boxes(const cell::GripperSpec& g, const Eigen::Isometry3d& tcp, double opening, std::vector<Box>& out) {
   // TCP frame: x along the jaws, z out of the flange (down onto the work).
+  if (g.top_tool()) {  // one narrow body up from the tip
+    Box body;
+    body.pose = tcp * Eigen::Translation3d(0, 0, -g.top.body.z() / 2);
+    body.half = g.top.body / 2;
+    out.push_back(body);
+    return;
+  }
   const cell::FingerSpec& f = g.fingers;
   const double finger_z = f.grip_depth - f.length / 2;
   for (double side : {-1.0, 1.0}) {

@@ -205,7 +205,7 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
 Eigen::Isometry3d Runner::above_of(const Job& job, const std::vector<Box>& held,
                                    const Eigen::Isometry3d& contact) const {
   const cell::GripperSpec& g = cell_.grippers[job.robot];
-  double depth = g.fingers.grip_depth;  // how far the moving things reach below the TCP
+  double depth = g.reach_below_tcp();  // how far the moving things reach below the TCP
   for (const Box& b : held) {
     const Box in_plate{contact * b.pose, b.half};
     const double low = in_plate.pose.translation().z() - (in_plate.pose.linear().cwiseAbs() * b.half).z();

@@ -186,6 +186,9 @@ class Replay {
   // A standing part (not excluded) with a cell above the lowest of `boxes` in a column.
   [[nodiscard]] int part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const;
   // nullopt when free, else the reason; `rank` orders candidate blockers.
+  // The top tool: the studs it presses at the grip's end must all stand over support.
+  [[nodiscard]] std::optional<std::string> press_unsupported(const Box& grip, JawAxis axis, PressEnd end,
+                                                             int band_studs) const;
   [[nodiscard]] std::optional<std::string> fingers_blocked(const Box& grip, JawAxis axis,
                                                            const std::vector<int>& rank) const;
   // Standing parts (among those `member` says) not connected to the plate, sorted by id.
@@ -328,6 +331,28 @@ std::optional<std::string> Replay::fingers_blocked(const Box& g, JawAxis axis, c
           best = p;
   if (best < 0) return std::nullopt;
   return "finger strip blocked by part " + parts_[static_cast<std::size_t>(best)].id;
+}
+
+std::optional<std::string> Replay::press_unsupported(const Box& g, JawAxis axis, PressEnd end, int band_studs) const {
+  const bool along_x = axis == JawAxis::kX;
+  const int length = along_x ? g.ex : g.ez;
+  if (length < (along_x ? g.ez : g.ex)) return "the top tool's band runs across the part's long side";
+  const int rows = std::min(band_studs, length);
+  const int first = (along_x ? g.x0 : g.z0) + (end == PressEnd::kHigh ? length - rows : 0);
+  for (int r = first; r < first + rows; ++r) {
+    for (int c = along_x ? g.z0 : g.x0; c < (along_x ? g.z0 + g.ez : g.x0 + g.ex); ++c) {
+      const int x = along_x ? r : c;
+      const int z = along_x ? c : r;
+      bool supported = g.l0 == 0 && on_plate_studs(Box{x, z, g.l0, 1, 1, g.h});
+      if (const auto* col = column(x, z); col && !supported) {
+        for (int p : *col) supported = supported || parts_[static_cast<std::size_t>(p)].box.top() == g.l0;
+      }
+      if (!supported) {
+        return "the top tool presses stud " + std::to_string(x) + "," + std::to_string(z) + " with nothing under it";
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 std::set<std::string> Replay::unsupported(const std::vector<char>& member) const {
@@ -492,8 +517,11 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
   }
 
   std::set<std::string> grippers;
+  std::map<std::string, int> top_tools;  // an insert_twist gripper's band of studs
   for (const PlanManipulator& m : plan.manipulators)
     if (m.kind == ManipulatorKind::kGripper) grippers.insert(m.name);
+  for (const PlanManipulator& m : plan.manipulators)
+    if (m.tool == GripperTool::kInsertTwist) top_tools[m.name] = m.band_studs;
   if (grippers.empty()) return fail0("cell lists no gripper");
 
   result.steps = static_cast<int>(plan.steps.size());
@@ -514,6 +542,11 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
     const std::string& gpart = st.grip.part;
     const JawAxis axis = st.grip.axis;
     const std::set<std::string> parts(st.parts.begin(), st.parts.end());
+    const auto top_tool = top_tools.find(gripper);
+    const bool top = top_tool != top_tools.end();
+    if (top != st.grip.press.has_value()) {
+      return fail(top ? "the top tool's grip names no \"press\" end" : "\"press\" is for a top tool, not side jaws");
+    }
 
     if (st.action == PlanAction::kPick && st.feeder) {
       ++result.picks;
@@ -588,7 +621,9 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
       for (int a : comp) lifted.push_back(parts_[static_cast<std::size_t>(a)].box);
       if (const int blk = part_above(lifted, in_comp); blk >= 0)
         return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the lifted parts");
-      if (auto why = fingers_blocked(parts_[static_cast<std::size_t>(gp)].box, axis, where_rank()))
+      if (top && comp.size() != 1)
+        return fail("the top tool twists one part off, but " + py_list(comp_ids) + " come up");
+      if (auto why = top ? std::nullopt : fingers_blocked(parts_[static_cast<std::size_t>(gp)].box, axis, where_rank()))
         return fail("pick " + gpart + ": " + *why);
       std::vector<char> rest = standing_mask();
       for (int a : comp) rest[static_cast<std::size_t>(a)] = 0;
@@ -661,6 +696,11 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
       const std::vector<char> none(parts_.size(), 0);
       if (const int blk = part_above(fresh, none); blk >= 0)
         return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the placed parts (no way down)");
+      if (top) {
+        const auto at = std::find(h.parts.begin(), h.parts.end(), h.grip_part) - h.parts.begin();
+        if (auto why = press_unsupported(fresh[static_cast<std::size_t>(at)], axis, *st.grip.press, top_tool->second))
+          return fail("place " + hpart + ": " + *why);
+      }
       // `after`: the standing parts in order, then the placed ones.
       std::vector<int> rank = where_rank();
       const int base = static_cast<int>(parts_.size());
@@ -672,7 +712,9 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
         add(a);
         if (a == h.grip_part) grip_box = fresh[q];
       }
-      if (auto why = fingers_blocked(grip_box, axis, rank)) return fail("place " + hpart + ": " + *why);
+      if (auto why = top ? std::nullopt : fingers_blocked(grip_box, axis, rank)) {
+        return fail("place " + hpart + ": " + *why);
+      }
       if (auto loose = all_connected_ ? unconnected_placed(h.parts) : unsupported(standing_mask()); !loose.empty())
         return fail("parts " + py_list(loose) + " stand unconnected to the plate");
       all_connected_ = true;

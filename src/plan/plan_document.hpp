@@ -21,11 +21,17 @@ enum class PlanStatus { kSolved, kNoPlan, kLimitReached, kInvalidInput };
 enum class PlanAction { kPick, kPlace };
 enum class JawAxis { kX, kZ };                    // the scene axis along which the jaws close
 enum class PlaceTarget { kGoal, kIntermediate };  // every placed part in its goal pose, or not
+// A gripper's tool: parallel jaws that close on two side faces (the paper's WSG 50), or an
+// insert-and-twist tool that engages a band of the part's top studs at one end.
+enum class GripperTool { kSideJaws, kInsertTwist };
+enum class PressEnd { kLow, kHigh };  // the end of the part, along grip.axis, the top tool engages
 
 [[nodiscard]] const char* to_string(PlanStatus status);
 [[nodiscard]] const char* to_string(PlanAction action);
 [[nodiscard]] const char* to_string(JawAxis axis);
 [[nodiscard]] const char* to_string(PlaceTarget target);
+[[nodiscard]] const char* to_string(GripperTool tool);
+[[nodiscard]] const char* to_string(PressEnd end);
 
 // A number of the file within 1e-9 of a whole number is that number: rotation maths leaves such
 // noise on poses, and the writer prints it as the whole number. The reader takes it the same
@@ -46,7 +52,9 @@ struct LdrawPartPose {
 struct PlanManipulator {
   std::string name;
   ManipulatorKind kind = ManipulatorKind::kRobot;
-  std::optional<std::string> mounted_on;  // a gripper's robot
+  std::optional<std::string> mounted_on;      // a gripper's robot
+  GripperTool tool = GripperTool::kSideJaws;  // a gripper's ("tool", written when not the side jaws)
+  int band_studs = 0;                         // the top tool: rows of studs it engages (and presses)
   friend bool operator==(const PlanManipulator&, const PlanManipulator&) = default;
 };
 
@@ -69,8 +77,9 @@ struct PlanPart {
 };
 
 struct Grip {
-  std::string part;  // the part held between the jaws
-  JawAxis axis = JawAxis::kX;
+  std::string part;               // the part held between the jaws, or by the top tool
+  JawAxis axis = JawAxis::kX;     // the jaws' axis; for the top tool, the part's long side
+  std::optional<PressEnd> press;  // top tool: the end whose band of studs it engages
   friend bool operator==(const Grip&, const Grip&) = default;
 };
 

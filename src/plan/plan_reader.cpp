@@ -19,6 +19,8 @@ const char* to_string(PlanStatus status) { return enum_name(status, kPlanStatusN
 const char* to_string(PlanAction action) { return action == PlanAction::kPick ? "pick" : "place"; }
 const char* to_string(JawAxis axis) { return axis == JawAxis::kX ? "x" : "z"; }
 const char* to_string(PlaceTarget target) { return target == PlaceTarget::kGoal ? "goal" : "intermediate"; }
+const char* to_string(GripperTool tool) { return tool == GripperTool::kSideJaws ? "side_jaws" : "insert_twist"; }
+const char* to_string(PressEnd end) { return end == PressEnd::kLow ? "low" : "high"; }
 
 namespace {
 
@@ -126,6 +128,11 @@ PlanStep Reader::step(const json& s, const std::string& where) const {
   } else {
     fail(at(gw, "axis"), "must be \"x\" or \"z\", not " + grip["axis"].dump());
   }
+  if (const json* press = find(grip, "press")) {
+    const std::string end = text(*press, at(gw, "press"));
+    if (end != "low" && end != "high") fail(at(gw, "press"), "must be \"low\" or \"high\", not " + press->dump());
+    out.grip.press = end == "low" ? PressEnd::kLow : PressEnd::kHigh;
+  }
   if (const json* f = find(s, "feeder")) {
     if (out.action != PlanAction::kPick) fail(at(where, "feeder"), "only a pick takes from a feeder");
     out.feeder = text(*f, at(where, "feeder"));
@@ -200,6 +207,22 @@ PlanDocument Reader::read(const json& doc) const {
       fail(w + ".kind", "must be \"robot\" or \"gripper\", not " + mans[k]["kind"].dump());
     }
     m.mounted_on = text_or_null(find(mans[k], "mounted_on"), w + ".mounted_on");
+    if (const json* tool = find(mans[k], "tool")) {
+      const std::string name = text(*tool, w + ".tool");
+      if (m.kind != ManipulatorKind::kGripper) fail(w + ".tool", "only a gripper has a tool");
+      if (name != "side_jaws" && name != "insert_twist") {
+        fail(w + ".tool", "must be \"side_jaws\" or \"insert_twist\", not " + tool->dump());
+      }
+      m.tool = name == "side_jaws" ? GripperTool::kSideJaws : GripperTool::kInsertTwist;
+    }
+    if (const json* band = find(mans[k], "band_studs")) {
+      if (m.tool != GripperTool::kInsertTwist) fail(w + ".band_studs", "only an insert_twist tool engages studs");
+      m.band_studs = integer(*band, w + ".band_studs", "a stud count");
+      if (m.band_studs < 1) fail(w + ".band_studs", "must be a stud count, not " + band->dump());
+    }
+    if (m.tool == GripperTool::kInsertTwist && m.band_studs == 0) {
+      fail(w + ".band_studs", "an insert_twist tool needs the rows of studs it engages");
+    }
     out.manipulators.push_back(std::move(m));
   }
   if (const json* feeders = find(cell, "feeders")) {

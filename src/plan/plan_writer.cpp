@@ -34,6 +34,7 @@ json step_json(const PlanStep& s) {
   json grip = json::object();
   grip["part"] = s.grip.part;
   grip["axis"] = to_string(s.grip.axis);
+  if (s.grip.press) grip["press"] = to_string(*s.grip.press);
   j["grip"] = std::move(grip);
   if (s.feeder) j["feeder"] = *s.feeder;
   j["parts"] = s.parts;
@@ -71,6 +72,10 @@ json write_plan(const PlanDocument& plan) {
     j["name"] = m.name;
     j["kind"] = fabplan::to_string(m.kind);
     if (m.mounted_on) j["mounted_on"] = *m.mounted_on;
+    if (m.tool != GripperTool::kSideJaws) {
+      j["tool"] = to_string(m.tool);
+      j["band_studs"] = m.band_studs;
+    }
     manipulators.push_back(std::move(j));
   }
   json feeders = json::array();

@@ -65,9 +65,16 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
   }
   if (!plan.reason.empty()) out.reason = plan.reason;
   out.config = plan.config;
+  const bool top_tool = problem.context().fingers.top_press();
   for (const Manipulator& m : cell) {
-    plan::PlanManipulator pm{m.name, m.kind, std::nullopt};
+    plan::PlanManipulator pm;
+    pm.name = m.name;
+    pm.kind = m.kind;
     if (m.mounted_on != kNoManipulator) pm.mounted_on = cell[static_cast<std::size_t>(m.mounted_on)].name;
+    if (top_tool && m.kind == ManipulatorKind::kGripper) {
+      pm.tool = plan::GripperTool::kInsertTwist;
+      pm.band_studs = problem.context().fingers.band_cells;
+    }
     out.manipulators.push_back(std::move(pm));
   }
   for (const duplo::Feeder& f : parts.feeders) {
@@ -105,6 +112,7 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
     for (ManipulatorId m : s.manipulators) step.manipulators.push_back(cell[static_cast<std::size_t>(m)].name);
     step.grip.part = id[static_cast<std::size_t>(s.grip_part)];
     step.grip.axis = s.axis == 0 ? plan::JawAxis::kX : plan::JawAxis::kZ;
+    if (s.press_end) step.grip.press = *s.press_end == 0 ? plan::PressEnd::kLow : plan::PressEnd::kHigh;
     if (s.from_feeder) {
       step.feeder = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
     }
@@ -160,9 +168,13 @@ std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploP
     }
     std::string team;
     for (ManipulatorId m : s.manipulators) team += (team.empty() ? "" : " ") + cell[static_cast<std::size_t>(m)].name;
+    // The top tool: which end's studs it holds ("studs at high x").
+    const std::string grip = s.press_end
+                                 ? std::string("studs at ") + (*s.press_end == 0 ? "low " : "high ") + axis_name(s.axis)
+                                 : std::string("jaws along ") + axis_name(s.axis);
     char line[256];
-    std::snprintf(line, sizeof line, "%4d  %-5s  %-28s %-30s jaws along %s   %s\n", s.index,
-                  s.kind == duplo::kActionPick ? "pick" : "place", what.c_str(), move.c_str(), axis_name(s.axis),
+    std::snprintf(line, sizeof line, "%4d  %-5s  %-28s %-30s %s   %s\n", s.index,
+                  s.kind == duplo::kActionPick ? "pick" : "place", what.c_str(), move.c_str(), grip.c_str(),
                   team.c_str());
     out << line;
   }

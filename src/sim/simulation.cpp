@@ -53,13 +53,15 @@ json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v
 
 // The two contact poses of the jaws on `gripped` (the jaw axis either way round) and the held
 // parts relative to each.
-void add_contacts(exec::Job& job, const std::map<std::string, PartState>& parts, const std::string& gripped,
-                  plan::JawAxis axis, double grip_depth) {
-  const PartState& g = parts.at(gripped);
+void add_contacts(exec::Job& job, const std::map<std::string, PartState>& parts, const plan::Grip& grip,
+                  const cell::GripperSpec& gripper) {
+  const PartState& g = parts.at(grip.part);
   const Eigen::Vector3d extent = g.pose.linear().cwiseAbs() * body_box(g, 0).half;
-  const bool along_x = axis == plan::JawAxis::kX;
+  const bool along_x = grip.axis == plan::JawAxis::kX;
   job.grip_width = 2 * (along_x ? extent.x() : extent.y());
-  const cell::ContactPoses contacts = duplo::contact_poses(*g.shape, g.pose, along_x, grip_depth);
+  const int press_end = grip.press == plan::PressEnd::kHigh ? 1 : 0;
+  const cell::ContactPoses contacts =
+      duplo::tool_contact_poses(*g.shape, g.pose, along_x, press_end, duplo::tool_contact(gripper));
   for (int c = 0; c < contacts.count; ++c) {
     const Eigen::Isometry3d& tcp = contacts.pose[static_cast<std::size_t>(c)];
     job.tcp_candidates.push_back(tcp);
@@ -194,10 +196,10 @@ Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name
         landed[id] = parts[id];
         landed[id].pose = plate_pose(pose->second);
       }
-      add_contacts(job, landed, gripped, step.grip.axis, cell.grippers[job.robot].fingers.grip_depth);
+      add_contacts(job, landed, step.grip, cell.grippers[job.robot]);
       job.pick_job = static_cast<int>(pick_of[gripped]);
     } else {
-      add_contacts(job, parts, gripped, step.grip.axis, cell.grippers[job.robot].fingers.grip_depth);
+      add_contacts(job, parts, step.grip, cell.grippers[job.robot]);
       pick_of[gripped] = sim.jobs.size();
     }
     for (const std::string& id : job.parts) parts[id].standing = false;
@@ -343,9 +345,18 @@ void add_schedule(plan::PlanDocument& plan, const Simulation& sim, const cell::C
   std::vector<plan::PlanStep>& steps = plan.steps;
   plan.manipulators.clear();
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {
-    plan.manipulators.push_back(plan::PlanManipulator{cell.robots[r].name, ManipulatorKind::kRobot, std::nullopt});
-    plan.manipulators.push_back(
-        plan::PlanManipulator{cell.grippers[r].name, ManipulatorKind::kGripper, cell.robots[r].name});
+    plan::PlanManipulator robot;
+    robot.name = cell.robots[r].name;
+    plan.manipulators.push_back(std::move(robot));
+    plan::PlanManipulator gripper;
+    gripper.name = cell.grippers[r].name;
+    gripper.kind = ManipulatorKind::kGripper;
+    gripper.mounted_on = cell.robots[r].name;
+    if (cell.grippers[r].top_tool()) {
+      gripper.tool = plan::GripperTool::kInsertTwist;
+      gripper.band_studs = cell.grippers[r].top.band_studs;
+    }
+    plan.manipulators.push_back(std::move(gripper));
   }
   for (std::size_t k = 0; k < steps.size() && k < sim.execution.parallel.size(); ++k) {
     const std::size_t r = sim.execution.robot_of[k];

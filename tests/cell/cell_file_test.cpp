@@ -54,11 +54,40 @@ TEST(CellFile, BadValuesNameTheKeyTheValueAndWhy) {
   EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","grip":{}}]})"),
             "cell.json: robots[0]: unknown key \"grip\"");
   EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","type":"robotiq"}}]})"),
-            "cell.json: robots[0].gripper.type: unknown gripper type \"robotiq\" (known: wsg50)");
+            "cell.json: robots[0].gripper.type: unknown gripper type \"robotiq\" (known: wsg50, insert_twist)");
   EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g"}}],
                          "feeders":[{"name":"f","part":"3011.dat","color":4,"count":-1}]})"),
             "cell.json: feeders[0].count: must be a whole number of at least 0, not -1");
   EXPECT_NE(error_of("{\n\"schema\": \n}").find("cell.json:3: not valid JSON"), std::string::npos);
+}
+
+TEST(CellFile, FingerSetsAndTheTopTool) {
+  const CellDescription cell = parse_cell(R"({"schema": "fabplan.cell/1", "robots": [
+      { "name": "a", "gripper": { "name": "ga", "fingers": { "set": "system", "length": 0.08 } } },
+      { "name": "b", "gripper": { "name": "gb", "type": "insert_twist",
+                                  "tool": { "band_studs": 1, "length": 0.05, "body": [0.01, 0.02, 0.05] } } } ] })",
+                                          "cell.json");
+  const GripperSpec& jaws = cell.grippers[0];
+  EXPECT_EQ(jaws.finger_set, "system");
+  EXPECT_FALSE(jaws.top_tool());
+  EXPECT_DOUBLE_EQ(jaws.fingers.width, 0.008);  // the set's, scaled to the 8 mm pitch
+  EXPECT_DOUBLE_EQ(jaws.fingers.length, 0.08);  // and what the file says over it
+  const GripperSpec& top = cell.grippers[1];
+  EXPECT_TRUE(top.top_tool());
+  EXPECT_EQ(top.top.band_studs, 1);
+  EXPECT_DOUBLE_EQ(top.reach_below_tcp(), 0.0);
+  // The tool centre point is the tip, `length` out from the mount.
+  EXPECT_NEAR(top.tcp().translation().z(), 0.05, 1e-12);
+  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","fingers":{"set":"x"}}}]})"),
+            "cell.json: robots[0].gripper.fingers.set: unknown finger set \"x\" (known: duplo, system)");
+  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","type":"insert_twist",
+                         "max_opening_mm": 50}}]})"),
+            "cell.json: robots[0].gripper.max_opening_mm: an insert_twist tool has no jaws");
+  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","tool":{}}}]})"),
+            "cell.json: robots[0].gripper.tool: only an insert_twist gripper takes \"tool\"");
+  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","type":"insert_twist",
+                         "tool":{"band_studs":0}}}]})"),
+            "cell.json: robots[0].gripper.tool.band_studs: must be a whole number of at least 1, not 0");
 }
 
 TEST(CellFile, RobotTypesPosesHomesAndOverrides) {
