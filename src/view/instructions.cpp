@@ -55,7 +55,18 @@ std::string label_of(const nlohmann::json& model, const Part& p) {
 
 }  // namespace
 
+PictureGrid picture_grid(const nlohmann::json& model) {
+  const nlohmann::json& grid = model["grid"];
+  PictureGrid g;
+  g.pitch = grid["pitch_ldu"].get<double>();
+  g.level = grid["level_ldu"].get<double>();
+  g.stud_radius = grid["stud_radius_ldu"].get<double>();
+  g.stud_height = grid["stud_height_ldu"].get<double>();
+  return g;
+}
+
 GridBox grid_box(const nlohmann::json& model, const std::string& part, const nlohmann::json& pose) {
+  const PictureGrid grid = picture_grid(model);
   const nlohmann::json& plate = model["plate"];
   const nlohmann::json& shape = model["shapes"][part];
   double p[3];
@@ -79,9 +90,11 @@ GridBox grid_box(const nlohmann::json& model, const std::string& part, const nlo
   box.height = shape["height_levels"].get<int>();
   const int nx = plate["nx"].get<int>();
   const int nz = plate["nz"].get<int>();
-  box.i = static_cast<int>(std::lround((local[0] - 20.0 * box.size_i + 20.0 * nx) / iso::kCell));
-  box.j = static_cast<int>(std::lround((local[2] - 20.0 * box.size_j + 20.0 * nz) / iso::kCell));
-  box.level = static_cast<int>(std::lround(-local[1] / iso::kLevel)) - box.height;
+  // The plate's centre is its origin; a part's is the centre of its footprint.
+  const double half = grid.pitch / 2.0;
+  box.i = static_cast<int>(std::lround((local[0] - half * box.size_i + half * nx) / grid.pitch));
+  box.j = static_cast<int>(std::lround((local[2] - half * box.size_j + half * nz) / grid.pitch));
+  box.level = static_cast<int>(std::lround(-local[1] / grid.level)) - box.height;
   return box;
 }
 
@@ -182,7 +195,7 @@ class StepWalk {
       : model_(model),
         parts_(part_table(model, plan)),
         slots_(model),
-        chain_(defs, slots_.boxes(), every_box(model, plan, parts_, slots_.boxes())) {
+        chain_(defs, picture_grid(model), slots_.boxes(), every_box(model, plan, parts_, slots_.boxes())) {
     for (const nlohmann::json& s : model["scene"]) {
       const std::string id = s["id"].get<std::string>();
       const nlohmann::json pose{{"position", s["position"]}, {"matrix", s["matrix"]}};
@@ -303,8 +316,9 @@ void write_head(std::ostream& html, const nlohmann::json& model, const plan::Pla
   html << "</p>\n";
 }
 
-void write_figure(std::ostream& html, const InstructionStep& page, const std::string& layers, const iso::Extent& e) {
-  const double margin = 16;
+void write_figure(std::ostream& html, const InstructionStep& page, const std::string& layers, const iso::Extent& e,
+                  const PictureGrid& grid) {
+  const double margin = 16 * grid.scale();
   const double w = e.max_x - e.min_x + 2 * margin;
   const double h = e.max_y - e.min_y + 2 * margin;
   html << "<figure id=\"" << page.id << "\"><svg viewBox=\"" << iso::fmt(e.min_x - margin) << " "
@@ -336,7 +350,8 @@ std::vector<InstructionStep> write_instructions(std::ostream& out, const nlohman
     pictures.push_back(std::move(picture));
   }
   out << "</defs></svg>\n<h2>Steps</h2>\n<div class=\"steps\">\n";
-  for (std::size_t k = 0; k < pages.size(); ++k) write_figure(out, pages[k], pictures[k], walk.frame());
+  const PictureGrid grid = picture_grid(model);
+  for (std::size_t k = 0; k < pages.size(); ++k) write_figure(out, pages[k], pictures[k], walk.frame(), grid);
   out << "</div>\n" << kAttachScript << "</body>\n</html>\n";
   return pages;
 }

@@ -36,11 +36,28 @@ struct GridBox {
   friend bool operator==(const GridBox&, const GridBox&) = default;
 };
 
-// The box a part takes at an LDraw pose, from the model's plate and shapes.
+// The grid the pictures are drawn on, in LDU, as the model's "grid" gives it (its family's stud
+// pitch and level, the size of its studs). Outlines, margins and captions are drawn at `scale()`
+// times their widths on DUPLO's grid, so that a System picture looks like a DUPLO one of the same
+// studs at its true, smaller size.
+struct PictureGrid {
+  double pitch = 0;  // a stud cell's side
+  double level = 0;  // a level's height
+  double stud_radius = 0;
+  double stud_height = 0;
+  static constexpr double kReferencePitch = 40.0;  // DUPLO's, at which scale() is 1
+  [[nodiscard]] double scale() const { return pitch / kReferencePitch; }
+};
+
+// The model's grid (view_model.hpp).
+[[nodiscard]] PictureGrid picture_grid(const nlohmann::json& model);
+
+// The box a part takes at an LDraw pose, from the model's grid, plate and shapes.
 [[nodiscard]] GridBox grid_box(const nlohmann::json& model, const std::string& part, const nlohmann::json& pose);
 
 // A stand-alone isometric picture of boxes (painter's algorithm over unit cells, studs on top faces).
-[[nodiscard]] std::string render_svg(const std::vector<GridBox>& boxes, const std::string& caption);
+[[nodiscard]] std::string render_svg(const std::vector<GridBox>& boxes, const PictureGrid& grid,
+                                     const std::string& caption);
 
 struct InstructionStep {
   int place_number = 0;  // 1 for the first placement

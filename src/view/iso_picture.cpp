@@ -39,12 +39,12 @@ struct FaceStyle {
   std::string opacity;
 };
 
-FaceStyle face_style(GridBox::Style style) {
+FaceStyle face_style(const PictureGrid& grid, GridBox::Style style) {
   FaceStyle f;
   f.ghost = style == GridBox::Style::kGhost;
   f.cls = f.ghost ? "ghost" : style == GridBox::Style::kNew ? "new" : "built";
   f.line = style == GridBox::Style::kNew ? "#E0007A" : f.ghost ? "#9AA1AB" : "#1D2430";
-  f.width = style == GridBox::Style::kNew ? "3" : "1";
+  f.width = scaled(grid, style == GridBox::Style::kNew ? 3 : 1);
   f.opacity = f.ghost ? " fill-opacity=\"0.12\"" : "";
   return f;
 }
@@ -52,17 +52,22 @@ FaceStyle face_style(GridBox::Style style) {
 // The elements of one unit cell at stud cell (i, j) and `level`, in absolute coordinates.
 class CellPainter {
  public:
-  CellPainter(std::ostream& out, GridBox::Style style, std::string rgb)
-      : out_(out), style_(face_style(style)), rgb_(std::move(rgb)) {}
+  CellPainter(std::ostream& out, const PictureGrid& grid, GridBox::Style style, std::string rgb)
+      : out_(out),
+        grid_(grid),
+        style_(face_style(grid, style)),
+        rgb_(std::move(rgb)),
+        hairline_(scaled(grid, 0.6)),
+        dashes_(scaled(grid, 3)) {}
 
   // The visible faces (+X, +Z, top) and the stud on a top face.
   void cell(int i, int j, int level, const CellEdges& e) {
-    const double x0 = i * kCell;
-    const double x1 = x0 + kCell;
-    const double z0 = j * kCell;
-    const double z1 = z0 + kCell;
-    const double ytop = -(level + 1) * kLevel;
-    const double ybot = -level * kLevel;
+    const double x0 = i * grid_.pitch;
+    const double x1 = x0 + grid_.pitch;
+    const double z0 = j * grid_.pitch;
+    const double z1 = z0 + grid_.pitch;
+    const double ytop = -(level + 1) * grid_.level;
+    const double ybot = -level * grid_.level;
     if (e.face_x) {
       face({project(x1, ybot, z0), project(x1, ytop, z0), project(x1, ytop, z1), project(x1, ybot, z1)},
            shade(rgb_, 0.78), {e.lo_j, e.top, e.face_z, e.lo_l});
@@ -82,7 +87,8 @@ class CellPainter {
   void face(const std::vector<Point>& pts, const std::string& fill, const std::vector<bool>& edges) {
     // Built faces get a hairline of their own colour against seams; translucent ghosts get none.
     out_ << "<polygon class=\"" << style_.cls << "\" points=\"" << polygon(pts) << "\" fill=\"" << fill << "\""
-         << (style_.ghost ? std::string(" stroke=\"none\"") : " stroke=\"" + fill + "\" stroke-width=\"0.6\"")
+         << (style_.ghost ? std::string(" stroke=\"none\"")
+                          : " stroke=\"" + fill + "\" stroke-width=\"" + hairline_ + "\"")
          << style_.opacity << "/>\n";
     for (std::size_t e = 0; e < pts.size(); ++e) {
       if (!edges[e]) continue;
@@ -90,27 +96,33 @@ class CellPainter {
       const Point& b = pts[(e + 1) % pts.size()];
       out_ << "<line x1=\"" << fmt(a.x) << "\" y1=\"" << fmt(a.y) << "\" x2=\"" << fmt(b.x) << "\" y2=\"" << fmt(b.y)
            << "\" stroke=\"" << style_.line << "\" stroke-width=\"" << style_.width << "\" stroke-linecap=\"round\""
-           << (style_.ghost ? " stroke-opacity=\"0.6\" stroke-dasharray=\"3 3\"" : "") << "/>\n";
+           << (style_.ghost ? " stroke-opacity=\"0.6\" stroke-dasharray=\"" + dashes_ + " " + dashes_ + "\"" : "")
+           << "/>\n";
     }
   }
 
-  // A stud on the top face of the cell at (x0, z0): its side (darker), then its top,
-  // as ellipses of the projected circle.
+  // A stud on the top face of the cell at (x0, z0), in the middle, of the grid's size: its side
+  // (darker), then its top, as ellipses of the projected circle.
   void stud(double x0, double ytop, double z0) {
-    const Point base = project(x0 + 20, ytop, z0 + 20);
-    const Point lid = project(x0 + 20, ytop - 11, z0 + 20);
-    const double rx = 11.7 * std::sqrt(2.0) * kCos30;
-    const double ry = 11.7 * std::sqrt(2.0) * 0.5;
+    const double middle = grid_.pitch / 2;
+    const Point base = project(x0 + middle, ytop, z0 + middle);
+    const Point lid = project(x0 + middle, ytop - grid_.stud_height, z0 + middle);
+    const double rx = grid_.stud_radius * std::sqrt(2.0) * kCos30;
+    const double ry = grid_.stud_radius * std::sqrt(2.0) * 0.5;
     out_ << "<path class=\"stud\" d=\"M" << fmt(base.x - rx) << "," << fmt(base.y) << " A" << fmt(rx) << "," << fmt(ry)
          << " 0 0 0 " << fmt(base.x + rx) << "," << fmt(base.y) << " L" << fmt(lid.x + rx) << "," << fmt(lid.y) << " L"
          << fmt(lid.x - rx) << "," << fmt(lid.y) << " Z\" fill=\"" << shade(rgb_, 0.8) << "\"/>\n";
     out_ << "<ellipse cx=\"" << fmt(lid.x) << "\" cy=\"" << fmt(lid.y) << "\" rx=\"" << fmt(rx) << "\" ry=\"" << fmt(ry)
-         << "\" fill=\"" << shade(rgb_, 1.08) << "\" stroke=\"" << shade(rgb_, 0.7) << "\" stroke-width=\"0.6\"/>\n";
+         << "\" fill=\"" << shade(rgb_, 1.08) << "\" stroke=\"" << shade(rgb_, 0.7) << "\" stroke-width=\"" << hairline_
+         << "\"/>\n";
   }
 
   std::ostream& out_;
+  const PictureGrid& grid_;
   FaceStyle style_;
   std::string rgb_;
+  std::string hairline_;  // the width of seams and stud outlines
+  std::string dashes_;    // of a ghost's outline
 };
 
 // One unit cell (a stud cell at one level) of a box.
@@ -139,7 +151,7 @@ std::vector<Cell> painter_cells(const std::vector<GridBox>& boxes) {
   return cells;
 }
 
-std::vector<Point> plate_outline(const std::vector<GridBox>& boxes) {
+std::vector<Point> plate_outline(const PictureGrid& grid, const std::vector<GridBox>& boxes) {
   int i0 = 0;
   int j0 = 0;
   int i1 = 1;
@@ -158,14 +170,16 @@ std::vector<Point> plate_outline(const std::vector<GridBox>& boxes) {
   --j0;
   ++i1;
   ++j1;
-  return {project(i0 * kCell, 0, j0 * kCell), project(i1 * kCell, 0, j0 * kCell), project(i1 * kCell, 0, j1 * kCell),
-          project(i0 * kCell, 0, j1 * kCell)};
+  const double c = grid.pitch;
+  return {project(i0 * c, 0, j0 * c), project(i1 * c, 0, j0 * c), project(i1 * c, 0, j1 * c),
+          project(i0 * c, 0, j1 * c)};
 }
 
 // The SVG element around a picture's body: white background, caption above.
-std::string svg_document(const std::string& body, const Extent& e, const std::string& caption) {
-  const double margin = 16;
-  const double caption_h = caption.empty() ? 0 : 28;
+std::string svg_document(const PictureGrid& grid, const std::string& body, const Extent& e,
+                         const std::string& caption) {
+  const double margin = 16 * grid.scale();
+  const double caption_h = caption.empty() ? 0 : 28 * grid.scale();
   const double w = e.max_x - e.min_x + 2 * margin;
   const double h = e.max_y - e.min_y + 2 * margin + caption_h;
   const double x = e.min_x - margin;
@@ -177,7 +191,7 @@ std::string svg_document(const std::string& body, const Extent& e, const std::st
       << "\" fill=\"#FFFFFF\"/>\n";
   if (!caption.empty()) {
     svg << "<text x=\"" << fmt(e.min_x) << "\" y=\"" << fmt(e.min_y - margin)
-        << "\" font-family=\"sans-serif\" font-size=\"18\""
+        << "\" font-family=\"sans-serif\" font-size=\"" << scaled(grid, 18) << "\""
         << " fill=\"#1D2430\">" << html_escape(caption) << "</text>\n";
   }
   svg << body << "</svg>\n";
@@ -188,11 +202,19 @@ std::string svg_document(const std::string& body, const Extent& e, const std::st
 
 Point project(double x, double y, double z) { return {(x - z) * kCos30, (x + z) * 0.5 + y}; }
 
-Point cell_origin(int i, int j, int level) { return project(i * kCell, -level * kLevel, j * kCell); }
+Point cell_origin(const PictureGrid& grid, int i, int j, int level) {
+  return project(i * grid.pitch, -level * grid.level, j * grid.pitch);
+}
 
 std::string fmt(double v) {
   char out[32];
   std::snprintf(out, sizeof out, "%.1f", v);
+  return out;
+}
+
+std::string scaled(const PictureGrid& grid, double duplo_width) {
+  char out[32];
+  std::snprintf(out, sizeof out, "%g", duplo_width * grid.scale());
   return out;
 }
 
@@ -213,16 +235,18 @@ bool Extent::overlaps(const Extent& e) const {
   return min_x <= e.max_x && e.min_x <= max_x && min_y <= e.max_y && e.min_y <= max_y;
 }
 
-Extent cell_extent(int i, int j, int level) {
-  // The hexagon of the cell's cube; the stud stays inside it; outlines reach 1.5 beyond.
-  const double pad = 2;
-  const double x0 = i * kCell;
-  const double z0 = j * kCell;
+Extent cell_extent(const PictureGrid& grid, int i, int j, int level) {
+  // The hexagon of the cell's box; the stud stays inside it (it stands lower than half a pitch);
+  // outlines reach at most 1.5 beyond.
+  const double pad = cell_pad(grid);
+  const double c = grid.pitch;
+  const double x0 = i * c;
+  const double z0 = j * c;
   Extent e;
-  e.see(project(x0 + kCell, -level * kLevel, z0));
-  e.see(project(x0, -level * kLevel, z0 + kCell));
-  e.see(project(x0 + kCell, -level * kLevel, z0 + kCell));
-  e.see(project(x0, -(level + 1) * kLevel, z0));
+  e.see(project(x0 + c, -level * grid.level, z0));
+  e.see(project(x0, -level * grid.level, z0 + c));
+  e.see(project(x0 + c, -level * grid.level, z0 + c));
+  e.see(project(x0, -(level + 1) * grid.level, z0));
   e.min_x -= pad;
   e.min_y -= pad;
   e.max_x += pad;
@@ -245,33 +269,34 @@ CellEdges cell_edges(const GridBox& g, int i, int j, int level) {
   return e;
 }
 
-std::string cell_drawing(GridBox::Style style, const std::string& rgb, const CellEdges& edges) {
+std::string cell_drawing(const PictureGrid& grid, GridBox::Style style, const std::string& rgb,
+                         const CellEdges& edges) {
   std::ostringstream out;
-  CellPainter(out, style, rgb).cell(0, 0, 0, edges);
+  CellPainter(out, grid, style, rgb).cell(0, 0, 0, edges);
   return out.str();
 }
 
-std::string plate_drawing(const std::vector<GridBox>& boxes, Extent& extent) {
-  const std::vector<Point> outline = plate_outline(boxes);
+std::string plate_drawing(const PictureGrid& grid, const std::vector<GridBox>& boxes, Extent& extent) {
+  const std::vector<Point> outline = plate_outline(grid, boxes);
   for (const Point& q : outline) extent.see(q);
   return "<polygon class=\"plate\" points=\"" + polygon(outline) +
-         "\" fill=\"#D9DDE3\" stroke=\"#AEB4BD\" stroke-width=\"1\"/>\n";
+         "\" fill=\"#D9DDE3\" stroke=\"#AEB4BD\" stroke-width=\"" + scaled(grid, 1) + "\"/>\n";
 }
 
 }  // namespace fabplan::view::iso
 
 namespace fabplan::view {
 
-std::string render_svg(const std::vector<GridBox>& boxes, const std::string& caption) {
+std::string render_svg(const std::vector<GridBox>& boxes, const PictureGrid& grid, const std::string& caption) {
   iso::Extent extent;
   std::ostringstream body;
-  body << iso::plate_drawing(boxes, extent);
+  body << iso::plate_drawing(grid, boxes, extent);
   for (const iso::Cell& c : iso::painter_cells(boxes)) {
     const GridBox& g = boxes[c.box];
-    iso::CellPainter(body, g.style, g.rgb).cell(c.i, c.j, c.level, iso::cell_edges(g, c.i, c.j, c.level));
-    extent.see(iso::cell_extent(c.i, c.j, c.level));
+    iso::CellPainter(body, grid, g.style, g.rgb).cell(c.i, c.j, c.level, iso::cell_edges(g, c.i, c.j, c.level));
+    extent.see(iso::cell_extent(grid, c.i, c.j, c.level));
   }
-  return iso::svg_document(body.str(), extent, caption);
+  return iso::svg_document(grid, body.str(), extent, caption);
 }
 
 }  // namespace fabplan::view

@@ -27,8 +27,6 @@ void each_cell(const GridBox& g, Visit visit) {
   }
 }
 
-const double kColumn = iso::kCell * std::sqrt(3.0) / 2.0;  // projected x per unit of i - j
-
 std::string clip_path(const std::string& id, const iso::Extent& e) {
   return "<clipPath id=\"" + id + "\"><rect x=\"" + iso::fmt(e.min_x) + "\" y=\"" + iso::fmt(e.min_y) + "\" width=\"" +
          iso::fmt(e.max_x - e.min_x) + "\" height=\"" + iso::fmt(e.max_y - e.min_y) + "\"/></clipPath>\n";
@@ -45,14 +43,15 @@ struct PictureChain::Draw {
   GridBox::Style style = GridBox::Style::kBuilt;
 };
 
-PictureChain::PictureChain(std::ostream& defs, const std::vector<GridBox>& goal, const std::vector<GridBox>& all)
-    : defs_(defs) {
-  const std::string plate = iso::plate_drawing(all, frame_);
+PictureChain::PictureChain(std::ostream& defs, const PictureGrid& grid, const std::vector<GridBox>& goal,
+                           const std::vector<GridBox>& all)
+    : defs_(defs), grid_(grid) {
+  const std::string plate = iso::plate_drawing(grid_, all, frame_);
   for (const GridBox& g : all) {
-    frame_.see(iso::cell_extent(g.i, g.j, g.level));
-    frame_.see(iso::cell_extent(g.i + g.size_i - 1, g.j + g.size_j - 1, g.level + g.height - 1));
-    frame_.see(iso::cell_extent(g.i + g.size_i - 1, g.j, g.level));
-    frame_.see(iso::cell_extent(g.i, g.j + g.size_j - 1, g.level));
+    frame_.see(iso::cell_extent(grid_, g.i, g.j, g.level));
+    frame_.see(iso::cell_extent(grid_, g.i + g.size_i - 1, g.j + g.size_j - 1, g.level + g.height - 1));
+    frame_.see(iso::cell_extent(grid_, g.i + g.size_i - 1, g.j, g.level));
+    frame_.see(iso::cell_extent(grid_, g.i, g.j + g.size_j - 1, g.level));
   }
   std::vector<Draw> ghosts;
   for (const GridBox& g : goal) {
@@ -73,9 +72,9 @@ std::string PictureChain::use_cell(const GridBox& box, GridBox::Style style, int
   auto [it, added] = symbols_.try_emplace(key);
   if (added) {
     it->second = new_id('c');
-    defs_ << "<g id=\"" << it->second << "\">\n" << iso::cell_drawing(style, box.rgb, edges) << "</g>\n";
+    defs_ << "<g id=\"" << it->second << "\">\n" << iso::cell_drawing(grid_, style, box.rgb, edges) << "</g>\n";
   }
-  const iso::Point at = iso::cell_origin(i, j, level);
+  const iso::Point at = iso::cell_origin(grid_, i, j, level);
   return "<use href=\"#" + it->second + "\" x=\"" + iso::fmt(at.x) + "\" y=\"" + iso::fmt(at.y) + "\"/>\n";
 }
 
@@ -127,16 +126,23 @@ void PictureChain::remove_built(std::uint32_t handle) {
 // clip are looked at: stud columns i - j under it and, per level, the few i + j on it.
 std::vector<PictureChain::Draw> PictureChain::built_in_front(const iso::Extent& clip, long long min_key) const {
   std::vector<Draw> found;
-  const int c0 = static_cast<int>(std::floor(clip.min_x / kColumn)) - 2;
-  const int c1 = static_cast<int>(std::ceil(clip.max_x / kColumn)) + 2;
-  // A cell's drawing spans y in [20 s - 24 (level + 1), 20 s + 40 - 24 level] (s = i + j), and the
-  // built cells' s lie in [min_sum_, max_sum_]: so only a band of levels, as wide as the plate
-  // allows and not as tall as the structure, can reach the clip.
-  const int low = std::max(min_level_, static_cast<int>(std::floor((20.0 * min_sum_ - 24 - clip.max_y - 2) / 24)));
-  const int high = std::min(max_level_, static_cast<int>(std::ceil((20.0 * max_sum_ + 42 - clip.min_y) / 24)));
+  const double column = grid_.pitch * std::sqrt(3.0) / 2.0;  // projected x per unit of i - j
+  const double half = grid_.pitch / 2.0;                     // projected y per unit of i + j
+  const double level_h = grid_.level;
+  const double pad = iso::cell_pad(grid_);
+  const int c0 = static_cast<int>(std::floor(clip.min_x / column)) - 2;
+  const int c1 = static_cast<int>(std::ceil(clip.max_x / column)) + 2;
+  // A cell's drawing spans y in [h s - L (level + 1), h s + 2 h - L level] (s = i + j, h half a
+  // pitch, L a level; DUPLO: 20 s - 24 (level + 1) to 20 s + 40 - 24 level), padded, and the built
+  // cells' s lie in [min_sum_, max_sum_]: so only a band of levels, as wide as the plate allows
+  // and not as tall as the structure, can reach the clip.
+  const int low =
+      std::max(min_level_, static_cast<int>(std::floor((half * min_sum_ - level_h - clip.max_y - pad) / level_h)));
+  const int high =
+      std::min(max_level_, static_cast<int>(std::ceil((half * max_sum_ + grid_.pitch + pad - clip.min_y) / level_h)));
   for (int level = low; level <= high; ++level) {
-    const int s0 = static_cast<int>(std::floor((clip.min_y - 44 + iso::kLevel * level) / 20.0)) - 1;
-    const int s1 = static_cast<int>(std::ceil((clip.max_y + 4 + iso::kLevel * (level + 1)) / 20.0)) + 1;
+    const int s0 = static_cast<int>(std::floor((clip.min_y - grid_.pitch - 2 * pad + level_h * level) / half)) - 1;
+    const int s1 = static_cast<int>(std::ceil((clip.max_y + 2 * pad + level_h * (level + 1)) / half)) + 1;
     for (int c = c0; c <= c1; ++c) {
       for (int s = s0; s <= s1; ++s) {
         if ((s + c) % 2 != 0) continue;
@@ -144,7 +150,7 @@ std::vector<PictureChain::Draw> PictureChain::built_in_front(const iso::Extent& 
         const int j = (s - c) / 2;
         const auto at = occupied_.find(cell_key(i, j, level));
         if (at == occupied_.end() || painter_key(i, j, level) <= min_key) continue;
-        if (!iso::cell_extent(i, j, level).overlaps(clip)) continue;
+        if (!iso::cell_extent(grid_, i, j, level).overlaps(clip)) continue;
         for (const std::uint32_t h : at->second) found.push_back({painter_key(i, j, level), i, j, level, &bricks_[h]});
       }
     }
@@ -189,7 +195,7 @@ StepPicture PictureChain::picture(const std::vector<FreshBrick>& fresh) {
     const GridBox& g = f.box;
     each_cell(g, [&](int i, int j, int l) {
       added.push_back({painter_key(i, j, l), i, j, l, &f.box, GridBox::Style::kNew});
-      clip.see(iso::cell_extent(i, j, l));
+      clip.see(iso::cell_extent(grid_, i, j, l));
       min_key = std::min(min_key, painter_key(i, j, l));
     });
   }

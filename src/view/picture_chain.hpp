@@ -46,9 +46,10 @@ struct StepPicture {
 
 class PictureChain {
  public:
-  // `defs` receives the definitions as they are made. `goal` are the backdrop's outlines,
-  // `all` every box any picture shows (they size the plate and the frame).
-  PictureChain(std::ostream& defs, const std::vector<GridBox>& goal, const std::vector<GridBox>& all);
+  // `defs` receives the definitions as they are made, drawn on `grid`. `goal` are the backdrop's
+  // outlines, `all` every box any picture shows (they size the plate and the frame).
+  PictureChain(std::ostream& defs, const PictureGrid& grid, const std::vector<GridBox>& goal,
+               const std::vector<GridBox>& all);
 
   // A brick built before the first step (the scene's bricks in goal poses).
   std::uint32_t add_built(const GridBox& box);
@@ -71,6 +72,7 @@ class PictureChain {
   void occupy(std::uint32_t handle, bool on);
 
   std::ostream& defs_;
+  PictureGrid grid_;
   iso::Extent frame_;
   std::map<std::string, std::string> symbols_;  // cell drawing key -> id
   std::deque<GridBox> bricks_;                  // by handle; a deque keeps Draw pointers valid

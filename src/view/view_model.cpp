@@ -5,6 +5,7 @@
 
 #include "core/input_error.hpp"
 #include "duplo/colours.hpp"
+#include "duplo/stud_grid_family.hpp"
 #include "plan/plan_writer.hpp"
 
 namespace fabplan::view {
@@ -24,7 +25,25 @@ nlohmann::json pose_json(const duplo::LdrawPose& pose) {
   return {{"position", pose.position}, {"matrix", pose.matrix}};
 }
 
+// A stud's radius as drawn: the family describes how high a stud stands but not how wide it is,
+// so the pictures take the real parts' (a DUPLO stud is 9.4 mm across, a System stud 4.8 mm, the
+// LDraw primitives' 6 LDU); another family gets the System proportion of its pitch.
+double stud_radius_ldu(const duplo::StudGridFamily& family) {
+  if (&family == &duplo::duplo_family()) return 11.7;
+  if (&family == &duplo::system_family()) return 6.0;
+  return 0.3 * family.pitch_ldu;
+}
+
 }  // namespace
+
+nlohmann::json grid_json(const duplo::StudGridFamily& family) {
+  return {{"family", family.name},
+          {"pitch_ldu", family.pitch_ldu},
+          {"level_ldu", family.level_ldu},
+          {"brick_ldu", family.brick_ldu},
+          {"stud_radius_ldu", stud_radius_ldu(family)},
+          {"stud_height_ldu", family.stud_height_ldu}};
+}
 
 void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& scene,
                          const duplo::PartCatalogue& catalogue, const std::string& source) {
@@ -33,7 +52,7 @@ void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& sc
   for (const duplo::Brick& b : scene.bricks) known.insert(b.id);
   for (std::size_t k = 0; k < plan.parts.size(); ++k) {
     const plan::PlanPart& p = plan.parts[k];
-    if (!catalogue.find(p.part)) fail("parts[" + std::to_string(k) + "].part: needs a known DUPLO part file");
+    if (!catalogue.find(p.part)) fail("parts[" + std::to_string(k) + "].part: needs a known part file");
     known.insert(p.id);
   }
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
@@ -190,6 +209,7 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
   const duplo::Plate& plate = in.scene->plate;
   nlohmann::json model;
   model["schema"] = "fabplan.view/1";
+  model["grid"] = grid_json(*plate.shape->family);
   model["plate"] = {{"part", plate.shape->file},
                     {"nx", plate.nx},
                     {"nz", plate.nz},

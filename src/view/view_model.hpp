@@ -1,8 +1,9 @@
 #pragma once
-// What the viewer page shows, as one JSON document (fabplan.view/1): the plate,
-// the scene's bricks with their poses, the goal (drawn as a ghost), the part
-// shapes and LDraw colours the page needs, the plan (as plan::write_plan writes
-// it) and the timeline as given.
+// What the viewer page shows, as one JSON document (fabplan.view/1): the grid of
+// the model's part family (stud pitch, level, brick height and stud size in LDU),
+// the plate, the scene's bricks with their poses, the goal (drawn as a ghost), the
+// part shapes and LDraw colours the page needs, the plan (as plan::write_plan
+// writes it) and the timeline as given.
 // The page (viewer/src) computes every motion from this.
 
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "duplo/catalogue.hpp"
 #include "duplo/layout.hpp"
+#include "duplo/stud_grid_family.hpp"
 #include "plan/plan_document.hpp"
 
 namespace fabplan::view {
@@ -27,6 +29,11 @@ void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& sc
 // Checks a fabplan.timeline/1 document against docs/timeline-format.md and the
 // plan (every plan step has its timed step). Throws InputError(source, 0, reason).
 void check_timeline(const nlohmann::json& timeline, const plan::PlanDocument& plan, const std::string& source);
+
+// The model's "grid": what the page and the pictures draw a family's parts with, in LDU
+// (family, pitch_ldu, level_ldu, brick_ldu, stud_radius_ldu, stud_height_ldu). A model is of one
+// family, its plate's.
+[[nodiscard]] nlohmann::json grid_json(const duplo::StudGridFamily& family);
 
 struct ViewInput {
   const duplo::Layout* goal = nullptr;

@@ -29,11 +29,22 @@ namespace fabplan::view {
 namespace {
 
 const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
+const std::string kViewData = std::string(fabplan::test_paths::kSourceDir) + "/tests/data/view/";
 
 const duplo::PartCatalogue& catalogue() {
   static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
   return c;
 }
+
+// DUPLO's and LEGO System's tables, as a model of either family is read.
+const duplo::PartCatalogue& both_families() {
+  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin_families();
+  return c;
+}
+
+PictureGrid grid_of(const duplo::StudGridFamily& family) { return picture_grid({{"grid", grid_json(family)}}); }
+const PictureGrid kDuplo = grid_of(duplo::duplo_family());
+const PictureGrid kSystem = grid_of(duplo::system_family());
 
 struct Planned {
   duplo::Layout scene;
@@ -42,10 +53,12 @@ struct Planned {
   nlohmann::json model;
 };
 
-Planned plan_model(const std::string& name) {
+// Plans NAME.ldr on NAME-scene.ldr, both in `dir`, and makes the view model.
+Planned plan_model(const std::string& name, const std::string& dir = kExamples,
+                   const duplo::PartCatalogue& parts = catalogue()) {
   Planned p;
-  p.scene = duplo::make_scene_layout(duplo::read_ldraw_file(kExamples + name + "-scene.ldr"), catalogue());
-  p.goal = duplo::make_goal_layout(duplo::read_ldraw_file(kExamples + name + ".ldr"), catalogue(), p.scene.plate);
+  p.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), parts);
+  p.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + name + ".ldr"), parts, p.scene.plate);
   const auto run = duplo::plan_duplo(p.goal, p.scene, *search::find_config("fast"), search::SearchLimits{});
   EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved);
   p.plan =
@@ -53,10 +66,12 @@ Planned plan_model(const std::string& name) {
   ViewInput in;
   in.goal = &p.goal;
   in.scene = &p.scene;
-  in.catalogue = &catalogue();
+  in.catalogue = &parts;
   p.model = make_view_model(p.plan, in);
   return p;
 }
+
+Planned plan_system_steps() { return plan_model("system_steps", kViewData, both_families()); }
 
 std::vector<GridBox> goal_boxes(const nlohmann::json& model) {
   std::vector<GridBox> boxes;
@@ -86,6 +101,28 @@ TEST(ViewModel, HoldsTheSceneTheGoalAndTheColoursOfTheHouse) {
   EXPECT_NO_THROW(check_plan_for_view(p.plan, p.scene, catalogue(), "plan.json"));
 }
 
+// The page draws on the model's grid: its family's pitch, level, brick and studs, in LDU.
+TEST(ViewModel, CarriesTheGridOfTheModelsFamily) {
+  const nlohmann::json duplo_grid = plan_model("house").model["grid"];
+  EXPECT_EQ(duplo_grid["family"], "duplo");
+  EXPECT_EQ(duplo_grid["pitch_ldu"], 40.0);
+  EXPECT_EQ(duplo_grid["level_ldu"], 24.0);
+  EXPECT_EQ(duplo_grid["brick_ldu"], 48.0);
+  EXPECT_EQ(duplo_grid["stud_height_ldu"], 11.0);
+  EXPECT_EQ(duplo_grid["stud_radius_ldu"], 11.7);
+  const Planned system = plan_system_steps();
+  const nlohmann::json& grid = system.model["grid"];
+  EXPECT_EQ(grid["family"], "system");
+  EXPECT_EQ(grid["pitch_ldu"], 20.0);
+  EXPECT_EQ(grid["level_ldu"], 8.0);
+  EXPECT_EQ(grid["brick_ldu"], 24.0);
+  EXPECT_EQ(grid["stud_height_ldu"], 4.0);
+  EXPECT_EQ(grid["stud_radius_ldu"], 6.0);
+  EXPECT_EQ(system.model["shapes"]["3001.dat"]["height_levels"], 3) << "a System brick is three levels";
+  EXPECT_EQ(system.model["shapes"]["3022.dat"]["height_levels"], 1) << "and a plate one";
+  EXPECT_NO_THROW(check_plan_for_view(system.plan, system.scene, both_families(), "plan.json"));
+}
+
 TEST(ViewModel, PageEscapesTheDataAndInlinesTheBundle) {
   nlohmann::json model = {{"text", "</script><script>alert(1)</script>"}};
   const std::string page = make_view_page(model, "console.log('bundle')", "a <b> title");
@@ -104,28 +141,43 @@ TEST(ViewModel, JsonForScriptEscapesWhatHtmlReads) {
   EXPECT_EQ(nlohmann::json::parse(text), value);
 }
 
-TEST(GridBox, InvertsTheLayoutsPoseOnAnyPlate) {
-  const duplo::PartShape* plate_shape = catalogue().find("4268.dat");
-  const duplo::PartShape* brick = catalogue().find("3011.dat");
-  ASSERT_TRUE(plate_shape && brick);
-  for (const bool turned_plate : {false, true}) {
-    duplo::Plate plate;
-    plate.shape = plate_shape;
-    plate.nx = plate.nz = 24;
-    plate.position = {40, 0, -80};
-    plate.matrix = turned_plate ? std::array<double, 9>{0, 0, 1, 0, 1, 0, -1, 0, 0}
-                                : std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1};
-    nlohmann::json model = {{"plate", {{"nx", 24}, {"nz", 24}, {"position", plate.position}, {"matrix", plate.matrix}}},
-                            {"shapes", {{"3011.dat", {{"studs_x", 4}, {"studs_z", 2}, {"height_levels", 2}}}}}};
-    for (const duplo::GridPose g : {duplo::GridPose{3, 5, 0, 0}, duplo::GridPose{10, 2, 4, 1}}) {
-      const duplo::LdrawPose pose = duplo::to_ldraw_pose(plate, *brick, g);
-      const GridBox box = grid_box(model, "3011.dat", {{"position", pose.position}, {"matrix", pose.matrix}});
-      EXPECT_EQ(box.i, g.i);
-      EXPECT_EQ(box.j, g.j);
-      EXPECT_EQ(box.level, g.level);
-      EXPECT_EQ(box.size_i, g.rot == 0 ? 4 : 2);
-      EXPECT_EQ(box.size_j, g.rot == 0 ? 2 : 4);
-      EXPECT_EQ(box.height, 2);
+// A DUPLO 2x4 on a 24x24 plate and a System 2x4 on a 32x32 plate: the grid box is the cell, level
+// and footprint the layout put the part at, on its own family's grid.
+TEST(GridBox, InvertsTheLayoutsPoseOnAnyPlateOfEitherFamily) {
+  struct Case {
+    const char* plate_part;
+    int plate_studs;
+    const char* brick_part;
+    const duplo::StudGridFamily* family;
+  };
+  for (const Case& c : {Case{"4268.dat", 24, "3011.dat", &duplo::duplo_family()},
+                        Case{"3811.dat", 32, "3001.dat", &duplo::system_family()}}) {
+    const duplo::PartShape* plate_shape = both_families().find(c.plate_part);
+    const duplo::PartShape* brick = both_families().find(c.brick_part);
+    ASSERT_TRUE(plate_shape && brick);
+    ASSERT_EQ(brick->family, c.family);
+    for (const bool turned_plate : {false, true}) {
+      duplo::Plate plate;
+      plate.shape = plate_shape;
+      plate.nx = plate.nz = c.plate_studs;
+      plate.position = {40, 0, -80};
+      plate.matrix = turned_plate ? std::array<double, 9>{0, 0, 1, 0, 1, 0, -1, 0, 0}
+                                  : std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1};
+      const nlohmann::json model = {
+          {"grid", grid_json(*c.family)},
+          {"plate",
+           {{"nx", c.plate_studs}, {"nz", c.plate_studs}, {"position", plate.position}, {"matrix", plate.matrix}}},
+          {"shapes", {{c.brick_part, {{"studs_x", 4}, {"studs_z", 2}, {"height_levels", brick->height_levels}}}}}};
+      for (const duplo::GridPose g : {duplo::GridPose{3, 5, 0, 0}, duplo::GridPose{10, 2, 4, 1}}) {
+        const duplo::LdrawPose pose = duplo::to_ldraw_pose(plate, *brick, g);
+        const GridBox box = grid_box(model, c.brick_part, {{"position", pose.position}, {"matrix", pose.matrix}});
+        EXPECT_EQ(box.i, g.i) << c.brick_part;
+        EXPECT_EQ(box.j, g.j) << c.brick_part;
+        EXPECT_EQ(box.level, g.level) << c.brick_part;
+        EXPECT_EQ(box.size_i, g.rot == 0 ? 4 : 2) << c.brick_part;
+        EXPECT_EQ(box.size_j, g.rot == 0 ? 2 : 4) << c.brick_part;
+        EXPECT_EQ(box.height, c.family->brick_levels()) << c.brick_part;
+      }
     }
   }
 }
@@ -135,7 +187,7 @@ TEST(RenderSvg, DrawsFarBoxesFirstAndBoxesOnTopLast) {
   const GridBox near{2, 0, 0, 2, 2, 2, "#222222", GridBox::Style::kBuilt};
   const GridBox above{0, 0, 2, 2, 2, 2, "#333333", GridBox::Style::kBuilt};
   for (const auto& boxes : {std::vector<GridBox>{near, far, above}, std::vector<GridBox>{above, far, near}}) {
-    const std::string svg = render_svg(boxes, "x");
+    const std::string svg = render_svg(boxes, kDuplo, "x");
     const std::size_t a = svg.find("fill=\"#111111\"");
     const std::size_t b = svg.find("fill=\"#222222\"");
     const std::size_t c = svg.find("fill=\"#333333\"");
@@ -145,10 +197,74 @@ TEST(RenderSvg, DrawsFarBoxesFirstAndBoxesOnTopLast) {
     EXPECT_LT(a, b) << "the box behind is drawn before the one in front";
     EXPECT_LT(a, c) << "the box below is drawn before the one on top";
   }
-  const std::string one = render_svg({far}, "");
+  const std::string one = render_svg({far}, kDuplo, "");
   EXPECT_EQ(count(one, "class=\"stud\""), 4U) << "a 2x2 brick shows four studs";
   EXPECT_EQ(one.rfind("<svg", 0), 0U);
   EXPECT_NE(one.find("</svg>"), std::string::npos);
+}
+
+// What a picture's faces and studs cover, in projected LDU.
+struct Drawn {
+  iso::Extent faces;                  // the brick's polygons
+  std::vector<iso::Point> stud_tops;  // the studs' top ellipses' centres
+  std::vector<double> stud_radii;     // and their horizontal radii
+  std::string outline_width;          // of the brick's outlines
+};
+
+Drawn drawn_in(const std::string& svg) {
+  Drawn d;
+  const std::regex polygon("<polygon class=\"built\" points=\"([^\"]*)\"");
+  for (std::sregex_iterator m(svg.begin(), svg.end(), polygon), end; m != end; ++m) {
+    std::istringstream points((*m)[1]);
+    double x = 0;
+    double y = 0;
+    char comma = 0;
+    while (points >> x >> comma >> y) d.faces.see(iso::Point{x, y});
+  }
+  const std::regex lid("<ellipse cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" rx=\"([0-9.]+)\"");
+  for (std::sregex_iterator m(svg.begin(), svg.end(), lid), end; m != end; ++m) {
+    d.stud_tops.push_back({std::stod((*m)[1]), std::stod((*m)[2])});
+    d.stud_radii.push_back(std::stod((*m)[3]));
+  }
+  std::smatch line;
+  if (std::regex_search(svg, line, std::regex("<line [^>]*stroke-width=\"([0-9.]+)\""))) d.outline_width = line[1];
+  return d;
+}
+
+// A 2x4 brick is 160 x 48 x 80 LDU in DUPLO and 80 x 24 x 40 in System: its picture is the
+// projection of that box, studs of the family's size stand on its cells, its outlines scale.
+TEST(RenderSvg, DrawsABrickAtItsFamilysSize) {
+  struct Case {
+    PictureGrid grid;
+    int levels;
+    double long_side, short_side, height;
+    const char* outline;
+  };
+  const double cos30 = std::sqrt(3.0) / 2.0;
+  for (const Case& c : {Case{kDuplo, 2, 160, 80, 48, "1"}, Case{kSystem, 3, 80, 40, 24, "0.5"}}) {
+    const Drawn d = drawn_in(render_svg({GridBox{0, 0, 0, 4, 2, c.levels, "#B40000"}}, c.grid, ""));
+    // The box x in [0, long], z in [0, short], y in [-height, 0] projects to this hexagon's bounds.
+    EXPECT_NEAR(d.faces.min_x, -c.short_side * cos30, 0.06);
+    EXPECT_NEAR(d.faces.max_x, c.long_side * cos30, 0.06);
+    EXPECT_NEAR(d.faces.min_y, -c.height, 0.06);
+    EXPECT_NEAR(d.faces.max_y, (c.long_side + c.short_side) / 2, 0.06);
+    EXPECT_EQ(d.outline_width, c.outline);
+    ASSERT_EQ(d.stud_tops.size(), 8U);
+    for (std::size_t k = 0; k < d.stud_tops.size(); ++k) {
+      // Stud centres at the middle of each cell, a pitch apart, their tops a stud height up.
+      bool on_a_cell = false;
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 2; ++j) {
+          const iso::Point at =
+              iso::project((i + 0.5) * c.grid.pitch, -c.height - c.grid.stud_height, (j + 0.5) * c.grid.pitch);
+          on_a_cell =
+              on_a_cell || (std::abs(at.x - d.stud_tops[k].x) < 0.06 && std::abs(at.y - d.stud_tops[k].y) < 0.06);
+        }
+      }
+      EXPECT_TRUE(on_a_cell) << d.stud_tops[k].x << "," << d.stud_tops[k].y;
+      EXPECT_NEAR(d.stud_radii[k], c.grid.stud_radius * std::sqrt(2.0) * cos30, 0.06);
+    }
+  }
 }
 
 // The page's pictures taken apart: groups, merged groups, clips and each figure's layers.
@@ -215,10 +331,12 @@ void flatten(const ParsedPage& p, const std::string& id, std::vector<Placed>& ou
   }
 }
 
-// Whether a point lies inside the projected cube of the cell drawn at origin (x, y).
-bool in_cell(double x, double y, double px, double py) {
-  const double w = 40.0 * std::sqrt(3.0) / 2.0;
-  const double hex[6][2] = {{w, 20}, {0, 40}, {-w, 20}, {-w, -4}, {0, -24}, {w, -4}};
+// Whether a point lies inside the projected box of the cell drawn at origin (x, y).
+bool in_cell(const PictureGrid& grid, double x, double y, double px, double py) {
+  const double c = grid.pitch;
+  const double l = grid.level;
+  const double w = c * std::sqrt(3.0) / 2.0;
+  const double hex[6][2] = {{w, c / 2}, {0, c}, {-w, c / 2}, {-w, c / 2 - l}, {0, -l}, {w, c / 2 - l}};
   for (int k = 0; k < 6; ++k) {
     const double* a = hex[k];
     const double* b = hex[(k + 1) % 6];
@@ -237,13 +355,13 @@ struct StandingCell {
   iso::Point origin;
 };
 
-std::vector<StandingCell> cells_of(const std::vector<GridBox>& boxes) {
+std::vector<StandingCell> cells_of(const PictureGrid& grid, const std::vector<GridBox>& boxes) {
   std::vector<StandingCell> out;
   for (const GridBox& g : boxes) {
     for (int i = g.i; i < g.i + g.size_i; ++i) {
       for (int j = g.j; j < g.j + g.size_j; ++j) {
         for (int l = g.level; l < g.level + g.height; ++l) {
-          out.push_back({(i + j + l) * 1000LL + l, iso::cell_origin(i, j, l)});
+          out.push_back({(i + j + l) * 1000LL + l, iso::cell_origin(grid, i, j, l)});
         }
       }
     }
@@ -253,21 +371,22 @@ std::vector<StandingCell> cells_of(const std::vector<GridBox>& boxes) {
 
 // At points all over the standing cells, the last drawing of the picture that covers the
 // point must be the cell a full painter's drawing puts on top there.
-void expect_painted_in_order(const std::vector<Placed>& drawn, const std::vector<StandingCell>& standing,
-                             const std::string& what) {
+// The points are given on DUPLO's grid and scaled to `grid`'s.
+void expect_painted_in_order(const PictureGrid& grid, const std::vector<Placed>& drawn,
+                             const std::vector<StandingCell>& standing, const std::string& what) {
   const double offsets[][2] = {{1.3, 8.7}, {17.9, 4.1}, {-19.3, 11.2}, {2.2, -13.1}, {-3.7, 29.3}, {24.1, 17.6}};
   int checked = 0;
   for (const StandingCell& c : standing) {
     for (const auto& o : offsets) {
-      const double px = c.origin.x + o[0];
-      const double py = c.origin.y + o[1];
+      const double px = c.origin.x + o[0] * grid.scale();
+      const double py = c.origin.y + o[1] * grid.scale();
       const StandingCell* top = nullptr;
       for (const StandingCell& s : standing) {
-        if (in_cell(s.origin.x, s.origin.y, px, py) && (!top || s.key > top->key)) top = &s;
+        if (in_cell(grid, s.origin.x, s.origin.y, px, py) && (!top || s.key > top->key)) top = &s;
       }
       const Placed* last = nullptr;
       for (const Placed& d : drawn) {
-        if (in_cell(d.x, d.y, px, py) && in_clip(d.clip, px, py)) last = &d;
+        if (in_cell(grid, d.x, d.y, px, py) && in_clip(d.clip, px, py)) last = &d;
       }
       ASSERT_TRUE(top && last) << what;
       EXPECT_NEAR(last->x, top->origin.x, 0.06) << what << " at " << px << "," << py;
@@ -306,8 +425,10 @@ TEST(Instructions, OnePicturePerPlacementWithNewBuiltAndComingBricks) {
   EXPECT_NE(index.find("class=\"ghost\""), std::string::npos);
 }
 
-TEST(Instructions, EachPictureShowsWhatStandsInPaintersOrder) {
-  const Planned p = plan_model("house");
+// Every picture of the plan shows what stands after its step, each point painted by the cell a
+// full painter's drawing puts on top there.
+void expect_pictures_in_painters_order(const Planned& p) {
+  const PictureGrid grid = picture_grid(p.model);
   std::ostringstream out;
   const std::vector<InstructionStep> pages = write_instructions(out, p.model, p.plan);
   const ParsedPage parsed = parse_page(out.str());
@@ -327,10 +448,37 @@ TEST(Instructions, EachPictureShowsWhatStandsInPaintersOrder) {
     EXPECT_EQ(layers.front(), "backdrop") << "the goal's outlines lie under every picture";
     std::vector<Placed> drawn;
     for (std::size_t k = 1; k < layers.size(); ++k) flatten(parsed, layers[k], drawn);
-    expect_painted_in_order(drawn, cells_of(standing), pages[picture].caption);
+    expect_painted_in_order(grid, drawn, cells_of(grid, standing), pages[picture].caption);
     ++picture;
   }
   EXPECT_EQ(picture, pages.size());
+}
+
+TEST(Instructions, EachPictureShowsWhatStandsInPaintersOrder) {
+  expect_pictures_in_painters_order(plan_model("house"));
+}
+
+TEST(Instructions, EachSystemPictureShowsWhatStandsInPaintersOrderOnItsGrid) {
+  expect_pictures_in_painters_order(plan_system_steps());
+}
+
+// The System model's pictures are drawn on its grid: a cell is 20 LDU, a level 8, and the 2x4
+// bricks' top faces carry eight studs of System size.
+TEST(Instructions, SystemPicturesUseTheSystemGrid) {
+  const Planned p = plan_system_steps();
+  std::ostringstream out;
+  const std::vector<InstructionStep> pages = write_instructions(out, p.model, p.plan);
+  ASSERT_EQ(pages.size(), 6U);
+  const std::string page = out.str();
+  const double w = 20 * std::sqrt(3.0) / 2.0;
+  // The built top face of a unit cell, drawn at its origin: a 20 x 20 square, 8 up.
+  EXPECT_NE(page.find("points=\"0.0,-8.0 " + iso::fmt(w) + ",2.0 0.0,12.0 " + iso::fmt(-w) + ",2.0\""),
+            std::string::npos);
+  EXPECT_EQ(page.find("points=\"0.0,-24.0 "), std::string::npos) << "no DUPLO-sized cell";
+  EXPECT_NE(page.find("rx=\"" + iso::fmt(6 * std::sqrt(2.0) * std::sqrt(3.0) / 2.0) + "\""), std::string::npos)
+      << "System studs";
+  EXPECT_NE(page.find("stroke-width=\"1.5\""), std::string::npos) << "the new brick's outline at half width";
+  EXPECT_NE(page.find("1 x yellow 2x2 plate"), std::string::npos) << "the parts list names the plate";
 }
 
 TEST(Instructions, ThePageGrowsWithTheBricksNotWithStepsTimesBricks) {
@@ -361,7 +509,7 @@ TEST(PictureChain, TakingABuiltBrickAwayStartsANewBaseAndSetAsideBricksDoNotStay
   const GridBox on_a{0, 0, 2, 2, 2, 2, "#333333"};
   const GridBox aside{10, 10, 0, 2, 2, 2, "#444444"};
   std::ostringstream defs;
-  PictureChain chain(defs, {a, b, on_a}, {a, b, on_a, aside});
+  PictureChain chain(defs, kDuplo, {a, b, on_a}, {a, b, on_a, aside});
   (void)chain.add_built(a);
   const std::uint32_t b_handle = chain.add_built(b);
   const StepPicture first = chain.picture({{on_a, true}});
@@ -378,11 +526,11 @@ TEST(PictureChain, TakingABuiltBrickAwayStartsANewBaseAndSetAsideBricksDoNotStay
   EXPECT_EQ(first_layers[1][0], 'b');
   EXPECT_EQ(second_layers[1][0], 'b');
   EXPECT_NE(first_layers[1], second_layers[1]) << "a new full drawing once b is gone";
-  expect_painted_in_order(drawn_by(page, first), cells_of({a, b, on_a}), "first");
-  expect_painted_in_order(drawn_by(page, second), cells_of({a, on_a, aside}), "second");
-  expect_painted_in_order(drawn_by(page, third), cells_of({a, on_a}), "third");
+  expect_painted_in_order(kDuplo, drawn_by(page, first), cells_of(kDuplo, {a, b, on_a}), "first");
+  expect_painted_in_order(kDuplo, drawn_by(page, second), cells_of(kDuplo, {a, on_a, aside}), "second");
+  expect_painted_in_order(kDuplo, drawn_by(page, third), cells_of(kDuplo, {a, on_a}), "third");
   for (const Placed& d : drawn_by(page, third)) {
-    for (const StandingCell& gone : cells_of({b, aside})) {
+    for (const StandingCell& gone : cells_of(kDuplo, {b, aside})) {
       EXPECT_FALSE(std::abs(d.x - gone.origin.x) < 0.06 && std::abs(d.y - gone.origin.y) < 0.06) << "drawn again";
     }
   }

@@ -16,7 +16,8 @@ import {
   WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { ldrawPoseMatrix } from './frames.js';
+import { METRES_PER_LDU, ldrawPoseMatrix } from './frames.js';
+import { gridOf } from './grid.js';
 import {
   brickMesh,
   fingerMesh,
@@ -39,6 +40,7 @@ window.addEventListener('unhandledrejection', (e) => errors.push(String(e.reason
 
 function boot() {
   const view = JSON.parse(document.getElementById('fabplan-data').textContent);
+  const grid = gridOf(view);
   const timeline = view.timeline ? checkTimeline(view.timeline) : null;
   const playback = new Playback(view, timeline);
   view.partTable = playback.parts;
@@ -80,7 +82,7 @@ function boot() {
   const plateRgb = (view.colours[view.plate.color] || { rgb: '#237841' }).rgb;
   const plateMaterial = new MeshLambertMaterial({ color: new Color(plateRgb) });
   const plates = (view.plate.pieces || [view.plate]).map((piece) => {
-    const mesh = new Mesh(plateGeometry(piece), plateMaterial);
+    const mesh = new Mesh(plateGeometry(piece, grid), plateMaterial);
     mesh.matrixAutoUpdate = false;
     mesh.matrix.copy(playback.toCell.clone().multiply(ldrawPoseMatrix(piece)));
     mesh.matrixWorldNeedsUpdate = true;
@@ -95,13 +97,13 @@ function boot() {
   for (const [id, p] of playback.parts) {
     const shape = view.shapes[p.part];
     if (!shape) throw new Error(`part ${id}: unknown shape ${p.part}`);
-    const g = brickMesh(shape, (view.colours[p.color] || { rgb: '#808080' }).rgb, id);
+    const g = brickMesh(shape, grid, (view.colours[p.color] || { rgb: '#808080' }).rgb, id);
     scene.add(g);
     bricks.set(id, g);
     pickable.push(g.children[0]);
   }
   const ghosts = view.goal.map((goal) => {
-    const g = ghostMesh(view.shapes[goal.part], (view.colours[goal.color] || { rgb: '#808080' }).rgb);
+    const g = ghostMesh(view.shapes[goal.part], grid, (view.colours[goal.color] || { rgb: '#808080' }).rgb);
     g.matrix.copy(playback.toCell.clone().multiply(ldrawPoseMatrix(goal)));
     g.renderOrder = 1;
     g.matrixWorldNeedsUpdate = true;
@@ -194,7 +196,7 @@ function boot() {
       // The part's matrix without its turn (the jaws close along a scene axis), then the jaws' layout.
       const at = new Vector3().setFromMatrixPosition(grip.matrix);
       gripper.matrix.copy(playback.toCell).setPosition(at);
-      setGripper(gripper, grip);
+      setGripper(gripper, grip, grid);
       gripper.matrixWorldNeedsUpdate = true;
     }
     const done = filled[playback.completed(time)];
@@ -306,9 +308,9 @@ function boot() {
       draw();
       const part = playback.parts.get(id);
       const shape = view.shapes[part.part];
-      const hx = 20 * shape.studs_x + 0.3;
-      const hz = 20 * shape.studs_z + 0.3;
-      const mid = 12 * shape.height_levels;
+      const hx = grid.half * shape.studs_x + 0.3;
+      const hz = grid.half * shape.studs_z + 0.3;
+      const mid = (grid.level * shape.height_levels) / 2;
       // The top face's centre (between the studs), then the middles of the four sides.
       const candidates = [[0, -0.3, 0], [hx, mid, 0], [-hx, mid, 0], [0, mid, hz], [0, mid, -hz]];
       const rect = page.canvas.getBoundingClientRect();
@@ -338,6 +340,14 @@ function boot() {
         };
       }
       return { id, visible: false };
+    },
+    // The drawn size of a part (studs included) along the scene's axes, in LDU; null when hidden.
+    size: (id) => {
+      const g = bricks.get(id);
+      if (!g || !g.visible) return null;
+      g.updateMatrixWorld(true);
+      const s = new Box3().setFromObject(g.children[0]).getSize(new Vector3()).divideScalar(METRES_PER_LDU);
+      return { x: s.x, y: s.y, z: s.z };
     },
     parts: () => [...bricks.keys()],
     colours: () => view.colours,

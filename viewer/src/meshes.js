@@ -1,5 +1,6 @@
-// DUPLO-looking meshes: bodies with studs on top, in the part's LDraw frame
-// (LDU, y down, origin at the top centre of the body), and simple robot shapes.
+// Brick meshes on the model's grid (grid.js): bodies with studs on top, in the
+// part's LDraw frame (LDU, y down, origin at the top centre of the body), and
+// simple robot shapes.
 import {
   BoxGeometry,
   Color,
@@ -16,17 +17,18 @@ import {
 } from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 
-export const STUD_RADIUS = 11.7; // LDU (about 4.7 mm)
-export const STUD_HEIGHT = 11; // LDU (about 4.4 mm)
-const PLATE_THICKNESS = 10; // LDU below the plate's top face
+// The plate's slab below its top face, a quarter pitch (DUPLO 10 LDU): drawn, not measured.
+const plateThickness = (grid) => grid.pitch / 4;
 
-function studs(sx, sz, skip = () => false) {
+// Studs of the grid's size, one per cell of a footprint of sx x sz cells centred on the origin.
+function studs(grid, sx, sz, skip = () => false) {
   const parts = [];
+  const { half, pitch, studRadius: r, studHeight: h } = grid;
   for (let i = 0; i < sx; ++i) {
     for (let j = 0; j < sz; ++j) {
       if (skip(i, j)) continue;
-      const c = new CylinderGeometry(STUD_RADIUS, STUD_RADIUS, STUD_HEIGHT, 16);
-      c.translate(-20 * sx + 20 + 40 * i, -STUD_HEIGHT / 2, -20 * sz + 20 + 40 * j);
+      const c = new CylinderGeometry(r, r, h, 16);
+      c.translate(-half * sx + half + pitch * i, -h / 2, -half * sz + half + pitch * j);
       parts.push(c);
     }
   }
@@ -41,27 +43,30 @@ function clean(g) {
 }
 
 const cache = new Map();
-// Body plus studs of a brick of sx x sz studs and h levels, as one geometry; also its edges.
-export function brickGeometry(shape) {
-  const key = `${shape.studs_x}x${shape.studs_z}x${shape.height_levels}`;
+// Body plus studs of a brick of sx x sz studs and h levels on the grid, as one geometry; also its
+// edges. The body is a hair smaller than its cells, so that neighbours' edges show.
+export function brickGeometry(shape, grid) {
+  const key = `${shape.studs_x}x${shape.studs_z}x${shape.height_levels}@${grid.pitch}/${grid.level}`;
   if (cache.has(key)) return cache.get(key);
   const sx = shape.studs_x;
   const sz = shape.studs_z;
-  const h = 24 * shape.height_levels;
-  const body = new BoxGeometry(40 * sx - 1, h - 0.5, 40 * sz - 1);
+  const h = grid.level * shape.height_levels;
+  const gap = grid.scale;
+  const body = new BoxGeometry(grid.pitch * sx - gap, h - gap / 2, grid.pitch * sz - gap);
   body.translate(0, h / 2, 0);
-  const geometry = mergeGeometries([body, ...studs(sx, sz)].map(clean));
+  const geometry = mergeGeometries([body, ...studs(grid, sx, sz)].map(clean));
   const edges = new EdgesGeometry(body);
   const entry = { geometry, edges, body };
   cache.set(key, entry);
   return entry;
 }
 
-export function plateGeometry(plate) {
-  const body = new BoxGeometry(40 * plate.nx, PLATE_THICKNESS, 40 * plate.nz);
-  body.translate(0, PLATE_THICKNESS / 2, 0);
+export function plateGeometry(plate, grid) {
+  const thickness = plateThickness(grid);
+  const body = new BoxGeometry(grid.pitch * plate.nx, thickness, grid.pitch * plate.nz);
+  body.translate(0, thickness / 2, 0);
   const corner = (i, j) => plate.studless_corners && (i === 0 || i === plate.nx - 1) && (j === 0 || j === plate.nz - 1);
-  return mergeGeometries([body, ...studs(plate.nx, plate.nz, corner)].map(clean));
+  return mergeGeometries([body, ...studs(grid, plate.nx, plate.nz, corner)].map(clean));
 }
 
 const materials = new Map();
@@ -72,8 +77,8 @@ export function brickMaterial(rgb) {
 const edgeMaterial = new LineBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.35 });
 
 // A brick: a group whose matrix the caller sets (matrixAutoUpdate off).
-export function brickMesh(shape, rgb, id) {
-  const { geometry, edges } = brickGeometry(shape);
+export function brickMesh(shape, grid, rgb, id) {
+  const { geometry, edges } = brickGeometry(shape, grid);
   const group = new Group();
   const mesh = new Mesh(geometry, brickMaterial(rgb));
   mesh.userData.partId = id;
@@ -84,12 +89,12 @@ export function brickMesh(shape, rgb, id) {
   return group;
 }
 
-export function ghostMesh(shape, rgb) {
-  const { body } = brickGeometry(shape);
+export function ghostMesh(shape, grid, rgb) {
+  const { body, edges } = brickGeometry(shape, grid);
   const mesh = new Mesh(body, new MeshBasicMaterial({ color: new Color(rgb), transparent: true, opacity: 0.22, depthWrite: false }));
   const group = new Group();
   group.add(mesh);
-  group.add(new LineSegments(brickGeometry(shape).edges, new LineBasicMaterial({ color: new Color(rgb), transparent: true, opacity: 0.6 })));
+  group.add(new LineSegments(edges, new LineBasicMaterial({ color: new Color(rgb), transparent: true, opacity: 0.6 })));
   group.matrixAutoUpdate = false;
   return group;
 }
@@ -127,7 +132,8 @@ export function spanBox(mesh, a, b, thickness) {
 }
 
 // A parallel gripper in LDU (LDraw axes, y down), origin at the gripped part's
-// top centre: two jaws beside the part, a bridge above it and a wrist.
+// top centre: two jaws beside the part, a bridge above it and a wrist; sized for
+// DUPLO and scaled with the grid's pitch (setGripper).
 export function gripperMesh() {
   const group = new Group();
   const grey = new MeshLambertMaterial({ color: 0x8a8f99 });
@@ -140,25 +146,29 @@ export function gripperMesh() {
   return group;
 }
 
-// Lays the jaws out for a grip: along LDraw x or z, just outside the part's faces.
-export function setGripper(group, grip) {
+// Lays the jaws out for a grip: along LDraw x or z, just outside the part's faces
+// (grip.half and grip.height in LDU), at the grid's scale.
+export function setGripper(group, grip, grid) {
   const [jawA, jawB, bridge, wrist] = group.children;
-  const t = 8;
+  const s = grid.scale;
+  const t = 8 * s;
   const span = grip.half + t;
-  const depth = 36;
-  const jawHeight = grip.height * 0.8 + 30;
+  const depth = 36 * s;
+  const above = 30 * s; // how far the jaws reach above the part's top
+  const jawHeight = grip.height * 0.8 + above;
   for (const [jaw, sign] of [[jawA, 1], [jawB, -1]]) {
     if (grip.axis === 'x') {
       jaw.scale.set(t, jawHeight, depth);
-      jaw.position.set(sign * (span - t / 2 + t), jawHeight / 2 - 30, 0);
+      jaw.position.set(sign * (span - t / 2 + t), jawHeight / 2 - above, 0);
     } else {
       jaw.scale.set(depth, jawHeight, t);
-      jaw.position.set(0, jawHeight / 2 - 30, sign * (span - t / 2 + t));
+      jaw.position.set(0, jawHeight / 2 - above, sign * (span - t / 2 + t));
     }
   }
   const width = 2 * (span + t);
-  if (grip.axis === 'x') bridge.scale.set(width, 16, depth);
-  else bridge.scale.set(depth, 16, width);
-  bridge.position.set(0, -38, 0);
-  wrist.position.set(0, -46 - 80, 0);
+  if (grip.axis === 'x') bridge.scale.set(width, 16 * s, depth);
+  else bridge.scale.set(depth, 16 * s, width);
+  bridge.position.set(0, -38 * s, 0);
+  wrist.scale.set(s, s, s);
+  wrist.position.set(0, (-46 - 80) * s, 0);
 }

@@ -3,6 +3,7 @@
 // second and held parts move along a lifted path (up, across, down).
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { ldrawPoseMatrix, ldrawToPlate, matrixFromRows } from './frames.js';
+import { gridOf } from './grid.js';
 import { feederPose, partTable, planStates } from './plan_state.js';
 import { forward, makeChain } from './kinematics.js';
 import { duration, sampleTrack, trackAt } from './timeline.js';
@@ -29,6 +30,7 @@ export class Playback {
   // timeline: as checkTimeline returns it, or null.
   constructor(view, timeline = null) {
     this.view = view;
+    this.grid = gridOf(view);
     this.timeline = timeline;
     this.parts = partTable(view);
     this.states = planStates(view);
@@ -42,7 +44,7 @@ export class Playback {
     if (timeline) this.events = this.#events();
   }
 
-  // The LDraw Y (negative is up) at which held parts travel: well above everything.
+  // The LDraw Y (negative is up) at which held parts travel: three standard bricks above everything.
   #travelHeight() {
     let top = this.view.plate.position[1];
     const see = (p) => {
@@ -51,7 +53,7 @@ export class Playback {
     this.view.scene.forEach(see);
     this.view.goal.forEach(see);
     for (const s of this.steps) for (const p of Object.values(s.poses || {})) see(p);
-    return top - 24 * 6;
+    return top - 3 * this.grid.brick;
   }
 
   #stepTimes() {
@@ -121,8 +123,8 @@ export class Playback {
     const state = this.states[Math.min(k + 1, n)].get(id) || this.states[k].get(id);
     const turned = state && Math.abs(state.pose.matrix[0]) < 0.5;
     const alongX = step.grip.axis !== 'z';
-    const half = 20 * (alongX !== turned ? shape.studs_x : shape.studs_z);
-    return { id, axis: alongX ? 'x' : 'z', half, height: 24 * shape.height_levels, matrix };
+    const half = this.grid.half * (alongX !== turned ? shape.studs_x : shape.studs_z);
+    return { id, axis: alongX ? 'x' : 'z', half, height: this.grid.level * shape.height_levels, matrix };
   }
 
   // Robots at t: per chain, the forward kinematics and the jaw opening.

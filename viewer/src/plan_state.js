@@ -1,5 +1,6 @@
 // What the plan says about every part at every step boundary: state 0 is the
 // scene, state k the situation after step k. Pure data, no drawing.
+import { gridOf } from './grid.js';
 
 // A part's resting pose: {position, matrix}; held parts keep the pose they had
 // before the pick (or null for a part that came from a feeder).
@@ -10,18 +11,20 @@ function samePose(a, b) {
   return true;
 }
 
-// Where a feeder presents its parts: beside the plate's +X edge, one slot per feeder.
+// Where a feeder presents its parts: beside the plate's +X edge, one slot per feeder, spaced in
+// stud pitches of the model's grid.
 export function feederPose(view, feederName) {
   const feeders = (view.plan.cell && view.plan.cell.feeders) || [];
   const k = Math.max(0, feeders.findIndex((f) => f.name === feederName));
   const plate = view.plate;
+  const grid = gridOf(view);
   const shapeName = feeders[k] ? feeders[k].part : null;
-  const shape = (shapeName && view.shapes[shapeName]) || { height_levels: 2 };
+  const levels = shapeName && view.shapes[shapeName] ? view.shapes[shapeName].height_levels : grid.brick / grid.level;
   return {
     position: [
-      plate.position[0] + plate.nx * 20 + 100,
-      plate.position[1] - 24 * shape.height_levels,
-      plate.position[2] - plate.nz * 20 + 60 + k * 140,
+      plate.position[0] + plate.nx * grid.half + 2.5 * grid.pitch,
+      plate.position[1] - grid.level * levels,
+      plate.position[2] - plate.nz * grid.half + 1.5 * grid.pitch + k * 3.5 * grid.pitch,
     ],
     matrix: [1, 0, 0, 0, 1, 0, 0, 0, 1],
   };

@@ -36,6 +36,7 @@ function fabplan(...args) {
 }
 
 // Pages to test: the README's main command, a timeline page, feeders on an empty plate.
+const source = resolve('..');
 const housePlan = join(out, 'house-plan.json');
 const houseHtml = join(out, 'house.html');
 const printed = fabplan('plan', '-q', '--json', housePlan, '--view', houseHtml);
@@ -61,6 +62,11 @@ fabplan('view', housePlan, '--timeline', simulatedFile, '-o', simulatedHtml);
 // Multi grasp: the diamond built on its yellow brick where it lies, then moved whole.
 const multiHtml = join(out, 'diamond-multi.html');
 fabplan('plan', '@diamond.ldr', '-q', '--grasp', 'multi', '--config', 'paper', '--no-bottom-up', '--view', multiHtml);
+// LEGO System: bricks and plates mixed on a 32x32 plate, and an APEX-MR task on its start layout.
+const systemHtml = join(out, 'system-steps.html');
+fabplan('plan', join(source, 'tests/data/view/system_steps.ldr'), '-q', '--view', systemHtml);
+const bridgeHtml = join(out, 'apex-mr-bridge.html');
+fabplan('plan', join(source, 'tests/data/apex-mr/assembly_tasks/bridge.json'), '-q', '--view', bridgeHtml);
 
 // Colours in sRGB 0..255; shading scales a colour, so compare the direction (chromaticity) and brightness.
 const hex = (h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16));
@@ -83,6 +89,31 @@ const browser = await chromium.launch({
   executablePath: chromiumPath,
   args: ['--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--no-sandbox'],
 });
+
+// Every brick shown (at the end of the plan) is drawn at its family's size: studs times the pitch across (in
+// either turn), levels times the level plus a stud high, within the hair the page leaves between
+// neighbours.
+async function checkSizes(page, data, name) {
+  const grid = data.grid;
+  const ids = await page.evaluate(() => window.fabplanViewer.parts());
+  const parts = new Map([...data.scene.map((s) => [s.id, s.part]), ...(data.plan.parts || []).map((p) => [p.id, p.part])]);
+  let measured = 0;
+  for (const id of ids) {
+    const size = await page.evaluate((i) => window.fabplanViewer.size(i), id);
+    if (!size) continue;
+    const shape = data.shapes[parts.get(id)];
+    const across = [shape.studs_x, shape.studs_z].map((n) => n * grid.pitch_ldu);
+    const high = shape.height_levels * grid.level_ldu + grid.stud_height_ldu;
+    const close = (a, b) => Math.abs(a - b) <= grid.pitch_ldu / 40 + 1e-3;
+    const fits = (close(size.x, across[0]) && close(size.y, across[1])) || (close(size.x, across[1]) && close(size.y, across[0]));
+    if (!fits || !close(size.z, high)) {
+      check(false, `${name}: brick ${id} (${parts.get(id)}) is drawn ${size.x.toFixed(1)} x ${size.y.toFixed(1)} x ${size.z.toFixed(1)} LDU, expected ${across.join(' x ')} x ${high}`);
+    }
+    ++measured;
+  }
+  check(measured > 0, `${name}: some brick's size is measured`);
+  console.log(`${name}: ${measured} bricks drawn at ${grid.family} size (pitch ${grid.pitch_ldu}, level ${grid.level_ldu} LDU)`);
+}
 
 async function testPage(file, name, expect) {
   const started = Date.now();
@@ -118,6 +149,7 @@ async function testPage(file, name, expect) {
   }
   const end = await page.evaluate(() => window.fabplanViewer.state());
   check(end.completed === steps && end.ghosts === 0, `${name}: at the end every goal brick is filled (${end.ghosts} ghosts left)`);
+  await checkSizes(page, data, name);
   const back = await page.evaluate(() => window.fabplanViewer.stepBack());
   check(back.currentStep === steps - 1, `${name}: a step back shows step ${back.currentStep}`);
   // Play a little at 8x through the UI controls.
@@ -170,6 +202,8 @@ try {
   await testPage(simulatedHtml, 'house-simulated', { bricks: 26, steps: 52, timeline: true, visibleAtStart: 26, minVisible: 10, minVisibleEnd: 8 });
   await testPage(feederHtml, 'diamond-feeders', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 0, minVisible: 1, minVisibleEnd: 3 });
   await testPage(multiHtml, 'diamond-multi', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 4, minVisible: 1, minVisibleEnd: 3 });
+  await testPage(systemHtml, 'system-steps', { bricks: 6, steps: 12, timeline: false, visibleAtStart: 6, minVisible: 1, minVisibleEnd: 1 });
+  await testPage(bridgeHtml, 'apex-mr-bridge', { bricks: 38, steps: 76, timeline: false, visibleAtStart: 38, minVisible: 1, minVisibleEnd: 1 });
 } finally {
   await browser.close();
 }
