@@ -47,11 +47,15 @@ PictureChain::PictureChain(std::ostream& defs, const PictureGrid& grid, const st
                            const std::vector<GridBox>& all)
     : defs_(defs), grid_(grid) {
   const std::string plate = iso::plate_drawing(grid_, all, frame_);
+  // A box's drawing lies in the hull of its corner cells' extents, top and bottom: the top back
+  // corner is its highest point (the top of a tall box was cut off when only the front cell of
+  // its top level was seen).
   for (const GridBox& g : all) {
-    frame_.see(iso::cell_extent(grid_, g.i, g.j, g.level));
-    frame_.see(iso::cell_extent(grid_, g.i + g.size_i - 1, g.j + g.size_j - 1, g.level + g.height - 1));
-    frame_.see(iso::cell_extent(grid_, g.i + g.size_i - 1, g.j, g.level));
-    frame_.see(iso::cell_extent(grid_, g.i, g.j + g.size_j - 1, g.level));
+    for (const int level : {g.level, g.level + g.height - 1}) {
+      for (const int i : {g.i, g.i + g.size_i - 1}) {
+        for (const int j : {g.j, g.j + g.size_j - 1}) frame_.see(iso::cell_extent(grid_, i, j, level));
+      }
+    }
   }
   std::vector<Draw> ghosts;
   for (const GridBox& g : goal) {

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_helpers.hpp"
 
@@ -31,6 +34,19 @@ class ViewSystemCli : public CliTest {
   }
   [[nodiscard]] std::string index_of(const std::string& dir) const { return read_file(dir_ / dir / "index.html"); }
 };
+
+// Every figure's view box: x, y, width, height.
+std::vector<std::vector<double>> view_boxes(const std::string& index) {
+  std::vector<std::vector<double>> boxes;
+  const std::regex figure("<figure id=\"step-[0-9]+\"><svg viewBox=\"([^\"]*)\"");
+  for (std::sregex_iterator m(index.begin(), index.end(), figure), end; m != end; ++m) {
+    std::istringstream in((*m)[1]);
+    std::vector<double> box(4);
+    for (double& v : box) in >> v;
+    boxes.push_back(box);
+  }
+  return boxes;
+}
 
 TEST_F(ViewSystemCli, TheSystemPageCarriesTheSystemGridAndShapes) {
   const Result planned = fabplan({"plan", kData + "/apex-mr/assembly_tasks/bridge.json", "-q", "--json", "plan.json"});
@@ -77,6 +93,26 @@ TEST_F(ViewSystemCli, SystemPicturesDrawCellsStudsAndOutlinesAtSystemSize) {
   // The new brick's outline scales with the picture.
   EXPECT_NE(duplo.find("stroke=\"#E0007A\" stroke-width=\"3\""), std::string::npos);
   EXPECT_NE(system.find("stroke=\"#E0007A\" stroke-width=\"1.5\""), std::string::npos);
+}
+
+// The twins' bricks are the same studs and bricks, so the System pictures frame the same
+// drawing at half the size: the whole tower, its top back corner included, at any height.
+TEST_F(ViewSystemCli, SystemPicturesAreTheirDuploTwinsAtHalfSize) {
+  instructions_of("duplo_tower.ldr", "duplo");
+  instructions_of("system_tower.ldr", "system");
+  const auto duplo = view_boxes(index_of("duplo"));
+  const auto system = view_boxes(index_of("system"));
+  ASSERT_EQ(duplo.size(), 3U);
+  ASSERT_EQ(system.size(), 3U);
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t v = 0; v < 4; ++v) {
+      EXPECT_NEAR(system[k][v], duplo[k][v] / 2, 0.11) << "figure " << k + 1 << ", view box value " << v;
+    }
+  }
+  // The top back corner of the top brick (stud cell 4,4, projected to x 0) and its stud are in
+  // the frame: the top face's back corner at y = (4 + 4) pitch / 2 - 3 bricks, less the margin.
+  EXPECT_LE(duplo[0][1], 8 * 20.0 - 144 - 16);
+  EXPECT_LE(system[0][1], 8 * 10.0 - 72 - 8);
 }
 
 }  // namespace

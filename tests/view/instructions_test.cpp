@@ -503,6 +503,22 @@ std::vector<Placed> drawn_by(const ParsedPage& page, const StepPicture& picture)
   return drawn;
 }
 
+// The frame holds every box's whole drawing: a tall box's top back corner is its highest point.
+TEST(PictureChain, TheFrameHoldsTheTopOfTallBoxes) {
+  for (const PictureGrid& grid : {kDuplo, kSystem}) {
+    const GridBox tall{3, 2, 1, 2, 3, 6, "#111111"};
+    std::ostringstream defs;
+    const PictureChain chain(defs, grid, {tall}, {tall});
+    const iso::Point top_back = iso::project(3 * grid.pitch, -7 * grid.level, 2 * grid.pitch);
+    EXPECT_LE(chain.frame().min_y, top_back.y - iso::cell_pad(grid) + 1e-9) << grid.pitch;
+    const iso::Extent drawn = drawn_in(render_svg({tall}, grid, "")).faces;
+    EXPECT_LE(chain.frame().min_x, drawn.min_x);
+    EXPECT_GE(chain.frame().max_x, drawn.max_x);
+    EXPECT_LE(chain.frame().min_y, drawn.min_y);
+    EXPECT_GE(chain.frame().max_y, drawn.max_y);
+  }
+}
+
 TEST(PictureChain, TakingABuiltBrickAwayStartsANewBaseAndSetAsideBricksDoNotStay) {
   const GridBox a{0, 0, 0, 2, 2, 2, "#111111"};
   const GridBox b{4, 0, 0, 2, 2, 2, "#222222"};
