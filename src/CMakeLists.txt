@@ -1,6 +1,6 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
 # core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
-# core <- io (safe file reading and writing) <- cell, duplo, plan, apps; core, io <- formats <- apps; core, io <- ldraw <- duplo;
+# core <- io (safe file reading and writing) <- cell, duplo, plan, apps; core, io <- formats <- sim, apps; core, io <- ldraw <- duplo;
 # cell, robot <- exec (the execution engine) <- sim, apps; duplo <- plan <- view <- apps (docs/architecture.md).
 # plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
 # DUPLO rules on stud-grid layouts: so plan sits above duplo.
@@ -53,7 +53,20 @@ fabplan_library(fabplan_plan plan)
 target_link_libraries(fabplan_plan PUBLIC fabplan_duplo fabplan_core nlohmann_json::nlohmann_json PRIVATE fabplan_io)
 
 fabplan_library(fabplan_sim sim)
-target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json
+                      PRIVATE fabplan_formats)
+# The APEX-MR tasks travel with the program for `fabplan bench --experiment apex-mr` (one copy of the
+# data, tests/data/apex-mr, its MIT licence beside it and compiled in with it).
+set(apex_mr_data "${PROJECT_SOURCE_DIR}/tests/data/apex-mr")
+# The lists match src/sim/apex_mr_experiment.cpp: a file missing here fails the build.
+foreach(task R S big_chair bridge cliff faucet fish_high guitar rss stairs_rotated tower vessel)
+  embed_text(fabplan_sim apex_mr_task_${task} "${apex_mr_data}/assembly_tasks/${task}.json")
+endforeach()
+foreach(task R S big_chair bridge cliff faucet fish_high guitar rss stairs_rotated vessel)  # tower has no set-up
+  embed_text(fabplan_sim apex_mr_setup_${task} "${apex_mr_data}/env_setup/env_setup_${task}.json")
+endforeach()
+embed_text(fabplan_sim apex_mr_library "${apex_mr_data}/lego_library.json")
+embed_text(fabplan_sim apex_mr_licence "${apex_mr_data}/LICENSE")
 
 fabplan_library(fabplan_view view)
 target_link_libraries(fabplan_view PUBLIC fabplan_plan fabplan_duplo nlohmann_json::nlohmann_json)

@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -13,6 +15,9 @@
 #include "exit_codes.hpp"
 #include "io/file_write.hpp"
 #include "option_checks.hpp"
+#include "plan/plan_writer.hpp"
+#include "search/search_config.hpp"
+#include "sim/apex_mr_experiment.hpp"
 #include "sim/experiments.hpp"
 
 namespace fabplan::app {
@@ -25,6 +30,7 @@ struct BenchArgs {
   std::string jsonl;
   double time_limit_s = 10;
   double max_memory_mb = 4096;
+  std::string plans_dir;  // apex-mr: write each solved row's plan here
 };
 
 std::string cpu_name() {
@@ -73,8 +79,83 @@ int run_scale(const BenchArgs& a) {
   return kExitSolved;
 }
 
+nlohmann::json apex_record(const sim::ApexRow& r, const std::string& config, const std::string& host,
+                           const std::string& cpu) {
+  const auto or_null = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  return {{"experiment", "apex-mr"},
+          {"task", r.task},
+          {"robots", r.cell.robots},
+          {"cell_file", r.cell.cell_file},
+          {"config", config},
+          {"status", r.status},
+          {"reason", r.reason},
+          {"goal_bricks", r.goal_bricks},
+          {"steps", r.steps},
+          {"expanded", r.expanded},
+          {"generated", r.generated},
+          {"time_ms", r.time_ms},
+          {"cycle_s", or_null(r.cycle_s)},
+          {"sequential_s", or_null(r.sequential_s)},
+          {"ratio", or_null(r.ratio())},
+          {"issues", r.issues},
+          {"plan_file", r.plan ? nlohmann::json(sim::apex_plan_file_name(r)) : nlohmann::json()},
+          {"fabplan_version", "0.1.0"},
+          {"host", host},
+          {"cpu", cpu}};
+}
+
+int run_apex_mr(const BenchArgs& a) {
+  const std::string config = a.config == "both" ? "fast" : a.config;
+  if (!search::find_config(config)) {
+    throw InputError("--config", 0, "unknown configuration '" + a.config + "' (known: fast, paper, both)");
+  }
+  if (!a.plans_dir.empty() && !std::filesystem::is_directory(a.plans_dir)) {
+    throw InputError(a.plans_dir, 0, "--plans: not a folder");
+  }
+  std::optional<io::OutputFile> jsonl;
+  if (!a.jsonl.empty()) jsonl.emplace(a.jsonl);
+  const std::string cpu = cpu_name();
+  const std::string host = host_name();
+  sim::ApexOptions options;
+  options.runs = a.runs;
+  options.config = config;
+  options.limits.time_limit_s = a.time_limit_s;
+  options.limits.max_memory_bytes = static_cast<std::size_t>(a.max_memory_mb * 1024 * 1024);
+  options.on_row = [&](const sim::ApexRow& r, int done, int total) {
+    if (jsonl) jsonl->append(apex_record(r, config, host, cpu).dump() + "\n");
+    if (!a.plans_dir.empty() && r.plan) {
+      io::write_file((std::filesystem::path(a.plans_dir) / sim::apex_plan_file_name(r)).string(),
+                     plan::write_plan(*r.plan).dump(1) + "\n");
+    }
+    sim::RunRecord shown;
+    shown.experiment = "apex-mr " + r.task;
+    shown.config = std::to_string(r.cell.robots) + (r.cell.robots == 1 ? " robot" : " robots");
+    progress(shown, done, total);
+  };
+  const sim::ApexMrExperiment& experiment = sim::apex_mr_experiment();
+  const sim::ApexSeries series = sim::run_apex_mr(experiment, options);
+  if (jsonl) jsonl->commit();
+  std::cout << "fabplan bench --experiment apex-mr on " << cpu << " (" << host << "): " << experiment.tasks.size()
+            << " APEX-MR tasks from their start layouts, config " << config << "\n"
+            << sim::apex_mr_to_table(series, experiment);
+  if (series.invalid > 0) {
+    std::cout << series.invalid << " plan(s) failed the replay checker\n";
+    return kExitPlanInvalid;
+  }
+  return kExitSolved;
+}
+
 int run_bench(const BenchArgs& a) {
-  if (a.experiments.size() == 1 && a.experiments[0] == "scale") return run_scale(a);
+  const auto alone = [&](const char* name) {
+    const bool named = std::find(a.experiments.begin(), a.experiments.end(), name) != a.experiments.end();
+    if (named && a.experiments.size() > 1) {
+      throw InputError("--experiment", 0, std::string(name) + " runs alone, not with other experiments");
+    }
+    return named;
+  };
+  if (alone("apex-mr")) return run_apex_mr(a);
+  if (!a.plans_dir.empty()) throw InputError("--plans", 0, "only the apex-mr experiment writes its plans");
+  if (alone("scale")) return run_scale(a);
   std::vector<const sim::Experiment*> chosen;
   if (a.experiments.empty()) {
     for (const sim::Experiment& e : sim::paper_experiments()) chosen.push_back(&e);
@@ -84,6 +165,7 @@ int run_bench(const BenchArgs& a) {
     if (!e) {
       std::string known;
       for (const sim::Experiment& x : sim::paper_experiments()) known += (known.empty() ? "" : ", ") + x.name;
+      known += ", scale, apex-mr";
       throw InputError("--experiment", 0, "unknown experiment '" + name + "' (known: " + known + ")");
     }
     chosen.push_back(e);
@@ -153,11 +235,15 @@ Command add_bench_command(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("bench", "run the paper's experiments (Tables 1 and 2) and print ours beside theirs");
   sub->add_option("--experiment", args->experiments,
-                  "diamond, house-1 ... house-6 (repeatable; default: all), or scale alone: the scale series");
-  sub->add_option("--runs", args->runs, "runs per experiment, seeds 1..N (default: the paper's count)")
+                  "diamond, house-1 ... house-6 (repeatable; default: all); or alone: scale (the scale series), "
+                  "apex-mr (the 12 APEX-MR tasks with one and two robots, executed in the cell)");
+  sub->add_option("--runs", args->runs,
+                  "runs per experiment, seeds 1..N (default: the paper's count); apex-mr: plans per task and "
+                  "cell, the median time reported (default: 3)")
       ->check(whole_number_up_to(INT32_MAX));
   sub->add_option("--config", args->config, "paper, fast or both")->capture_default_str();
-  sub->add_option("--jsonl", args->jsonl, "write one JSON record per run to this file");
+  sub->add_option("--jsonl", args->jsonl, "write one JSON record per run (apex-mr: per task and cell) to this file");
+  sub->add_option("--plans", args->plans_dir, "apex-mr: write each solved plan (TASK-NROBOTS.json) into this folder");
   sub->add_option("--time-limit", args->time_limit_s, "seconds per run before it is stopped (reported, not dropped)")
       ->check(kPositiveNumber)
       ->capture_default_str();
