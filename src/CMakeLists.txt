@@ -67,6 +67,8 @@ foreach(task R S big_chair bridge cliff faucet fish_high guitar rss stairs_rotat
 endforeach()
 embed_text(fabplan_sim apex_mr_library "${apex_mr_data}/lego_library.json")
 embed_text(fabplan_sim apex_mr_licence "${apex_mr_data}/LICENSE")
+embed_text(fabplan_sim system_one_robot_cell "${PROJECT_SOURCE_DIR}/examples/cells/system-one-robot.json")
+embed_text(fabplan_sim system_two_robots_cell "${PROJECT_SOURCE_DIR}/examples/cells/system-two-robots.json")
 
 fabplan_library(fabplan_view view)
 target_link_libraries(fabplan_view PUBLIC fabplan_plan fabplan_duplo nlohmann_json::nlohmann_json)

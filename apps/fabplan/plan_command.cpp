@@ -11,6 +11,7 @@
 #include "cell/robot_gripper_module.hpp"
 #include "commands.hpp"
 #include "core/input_error.hpp"
+#include "duplo/cell_options.hpp"
 #include "duplo/duplo_plan.hpp"
 #include "duplo/tool_poses.hpp"
 #include "exit_codes.hpp"
@@ -58,67 +59,6 @@ void write_text_file(const std::string& path, const std::string& text) {
   io::write_file(path, text);
 }
 
-// One tool for the whole cell, with fingers sized for the model's family.
-void check_cell_tools(const cell::CellDescription& cell, const std::string& path, const duplo::StudGridFamily& family) {
-  const cell::GripperSpec& first = cell.grippers.front();
-  for (const cell::GripperSpec& g : cell.grippers) {
-    if (g.type != first.type || g.max_opening_mm != first.max_opening_mm ||
-        g.finger_strip_cells != first.finger_strip_cells || g.fingers.length != first.fingers.length ||
-        g.fingers.grip_depth != first.fingers.grip_depth || g.top.band_studs != first.top.band_studs) {
-      throw InputError(path, 0,
-                       "gripper " + g.name + ": all grippers of a cell must be of one type with the same geometry as " +
-                           first.name + " (for now)");
-    }
-    if (!g.top_tool() && g.finger_set != family.name) {
-      throw InputError(path, 0,
-                       "gripper " + g.name + " has the \"" + g.finger_set + "\" finger set, but the model is " +
-                           family.display_name + ": give it \"fingers\": {\"set\": \"" + family.name + "\"}");
-    }
-  }
-}
-
-// The cell's robots, grippers and feeders into the domain's options.
-void apply_cell(const cell::CellDescription& cell, const std::string& path, const duplo::PartCatalogue& catalogue,
-                const duplo::StudGridFamily& family, duplo::DuploOptions& options) {
-  check_cell_tools(cell, path, family);
-  options.cell = cell.manipulators;
-  const cell::GripperSpec& first = cell.grippers.front();
-  options.fingers.tool = first.top_tool() ? duplo::GripTool::kTopPress : duplo::GripTool::kSideJaws;
-  options.fingers.band_cells = first.top.band_studs;
-  options.fingers.max_opening_mm = first.max_opening_mm;
-  options.fingers.strip_cells = first.top_tool() ? 0 : first.finger_strip_cells;
-  options.fingers.body_along_mm = first.body.x() * 1000;
-  options.fingers.body_across_mm = first.body.y() * 1000;
-  options.fingers.body_above_grip_mm = (first.fingers.length - first.fingers.grip_depth) * 1000;
-  for (std::size_t k = 0; k < cell.feeders.size(); ++k) {
-    const cell::FeederSpec& f = cell.feeders[k];
-    const duplo::PartShape* shape = catalogue.find(f.part);
-    if (!shape || shape->kind == duplo::PartKind::kBaseplate) {
-      throw InputError(path, 0, "feeders[" + std::to_string(k) + "].part: unknown part " + f.part);
-    }
-    options.feeders.push_back(duplo::Feeder{f.name, shape, catalogue.part_name(f.part), f.colour, f.count});
-  }
-}
-
-// `--feeders auto`: an unlimited magazine per shape and colour of the goal, besides the cell's
-// feeders. A kind an unlimited cell feeder supplies needs none; a name a cell feeder has gets
-// "-auto", because the plan names a feeder (and its parts NAME/K) by name alone.
-void add_auto_feeders(const duplo::Layout& goal, std::vector<duplo::Feeder>& feeders) {
-  const auto taken = [&](const std::string& name) {
-    return std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& f) { return f.name == name; });
-  };
-  for (duplo::Feeder& f : duplo::feeders_for(goal)) {
-    const bool supplied = std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& c) {
-      return !c.count && c.colour == f.colour && c.part == f.part;
-    });
-    if (supplied) continue;
-    const std::string base = f.name;
-    if (taken(f.name)) f.name = base + "-auto";
-    for (int k = 2; taken(f.name); ++k) f.name = base + "-auto-" + std::to_string(k);
-    feeders.push_back(std::move(f));
-  }
-}
-
 int run_plan(PlanArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   const search::SearchConfig* base = search::find_config(a.config);
@@ -150,8 +90,8 @@ int run_plan(PlanArgs& a) {
   const duplo::StudGridFamily& family = *in.scene.plate.shape->family;
   const cell::CellDescription robot_cell =
       cell_description ? *cell_description : cell::default_cell_description(a.robots, family.name);
-  apply_cell(robot_cell, cell_description ? a.cell_file : "the built-in cell", in.catalogue, family, options);
-  if (a.feeders == "auto") add_auto_feeders(in.goal, options.feeders);
+  duplo::apply_cell(robot_cell, cell_description ? a.cell_file : "the built-in cell", in.catalogue, family, options);
+  if (a.feeders == "auto") duplo::add_auto_feeders(in.goal, options.feeders);
   // Reachability: on with a cell file (its kinematics), with --reach for the built-in cell.
   const bool reach = a.cell_file.empty() ? a.reach : !a.no_reach;
   if (reach) options.robot_cell = &robot_cell;

@@ -9,6 +9,7 @@
 #include "cell/robot_gripper_module.hpp"
 #include "core/input_error.hpp"
 #include "duplo/catalogue.hpp"
+#include "duplo/cell_options.hpp"
 #include "duplo/duplo_plan.hpp"
 #include "duplo/layout.hpp"
 #include "duplo/ldraw.hpp"
@@ -46,6 +47,8 @@ std::string_view apex_mr_setup_guitar();
 std::string_view apex_mr_setup_rss();
 std::string_view apex_mr_setup_stairs_rotated();
 std::string_view apex_mr_setup_vessel();
+std::string_view system_one_robot_cell();
+std::string_view system_two_robots_cell();
 }  // namespace fabplan::embedded
 
 namespace fabplan::sim {
@@ -67,9 +70,9 @@ const ApexMrExperiment& apex_mr_experiment() {
           {"tower", e::apex_mr_task_tower(), std::nullopt, true},
           {"vessel", e::apex_mr_task_vessel(), e::apex_mr_setup_vessel(), false},
       },
-      // The cells: the built-in one for now; System cells with the top tool go here as
-      // {1, "examples/cells/system-one-robot.json"}, {2, "examples/cells/system-two-robots.json"}.
-      {{1, ""}, {2, ""}},
+      // The System cells with the top tool, as APEX-MR's arms carry (examples/cells/, compiled in).
+      {{1, "examples/cells/system-one-robot.json", e::system_one_robot_cell()},
+       {2, "examples/cells/system-two-robots.json", e::system_two_robots_cell()}},
   };
   return experiment;
 }
@@ -115,55 +118,29 @@ ApexProblem load_task(const ApexTask& task) {
   return p;
 }
 
-// A cell choice as `plan` takes it: the built-in cell (--robots N), or a cell file (--cell FILE,
-// as apply_cell in apps/fabplan/plan_command.cpp reads it: its manipulators, finger geometry and
-// feeders; reachability on).
+// A cell choice as `plan` takes it: the built-in cell (--robots N), or a cell file (--cell FILE:
+// its manipulators, tool and feeders; reachability on).
 struct RowCell {
   cell::CellDescription description;
   duplo::DuploOptions options;
-  bool reassign = false;  // as `simulate` runs a plan of the built-in cell with several robots
+  // Several robots: each pick (and its place) goes to the robot that can start it first, as
+  // `simulate` runs a plan of the built-in cell (--reassign).
+  bool reassign = false;
 };
 
 RowCell row_cell(const ApexCellChoice& choice) {
   RowCell c;
+  c.reassign = choice.robots > 1;
   if (choice.cell_file.empty()) {
-    c.description = cell::default_cell_description(choice.robots);
-    c.options.cell = cell::default_cell(choice.robots);
-    c.reassign = choice.robots > 1;
-    return c;
+    c.description = cell::default_cell_description(choice.robots, duplo::system_family().name);
+  } else if (!choice.cell_text.empty()) {
+    c.description = cell::parse_cell(std::string(choice.cell_text), choice.cell_file);
+  } else {
+    c.description = cell::read_cell_file(choice.cell_file);
   }
-  c.description = cell::read_cell_file(choice.cell_file);
-  c.options.cell = c.description.manipulators;
-  const cell::GripperSpec& first = c.description.grippers.front();
-  c.options.fingers.max_opening_mm = first.max_opening_mm;
-  c.options.fingers.strip_cells = first.finger_strip_cells;
-  c.options.fingers.body_along_mm = first.body.x() * 1000;
-  c.options.fingers.body_across_mm = first.body.y() * 1000;
-  c.options.fingers.body_above_grip_mm = (first.fingers.length - first.fingers.grip_depth) * 1000;
-  for (const cell::FeederSpec& f : c.description.feeders) {
-    const duplo::PartShape* shape = catalogue().find(f.part);
-    if (!shape) throw InputError(choice.cell_file, 0, "feeder " + f.name + ": unknown part " + f.part);
-    c.options.feeders.push_back(duplo::Feeder{f.name, shape, catalogue().part_name(f.part), f.colour, f.count});
-  }
+  duplo::apply_cell(c.description, choice.cell_file.empty() ? "the built-in cell" : choice.cell_file, catalogue(),
+                    duplo::system_family(), c.options);
   return c;
-}
-
-// As `plan --feeders auto`: a magazine per shape and colour of the goal that no unlimited feeder
-// of the cell supplies, named apart from the cell's.
-void add_goal_feeders(const duplo::Layout& goal, std::vector<duplo::Feeder>& feeders) {
-  const auto taken = [&](const std::string& name) {
-    return std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& f) { return f.name == name; });
-  };
-  for (duplo::Feeder& f : duplo::feeders_for(goal)) {
-    const bool supplied = std::any_of(feeders.begin(), feeders.end(), [&](const duplo::Feeder& c) {
-      return !c.count && c.colour == f.colour && c.part == f.part;
-    });
-    if (supplied) continue;
-    const std::string base = f.name;
-    if (taken(f.name)) f.name = base + "-auto";
-    for (int k = 2; taken(f.name); ++k) f.name = base + "-auto-" + std::to_string(k);
-    feeders.push_back(std::move(f));
-  }
 }
 
 plan::PlanOptions recorded_options(const ApexTask& task, const ApexCellChoice& choice) {
@@ -213,7 +190,7 @@ void execute(ApexRow& row, const ApexProblem& p, const RowCell& c) {
 ApexRow run_row(const ApexTask& task, const ApexProblem& p, const ApexCellChoice& choice,
                 const search::SearchConfig& config, const ApexOptions& options, int runs) {
   RowCell c = row_cell(choice);
-  if (task.feeders) add_goal_feeders(p.goal, c.options.feeders);
+  if (task.feeders) duplo::add_auto_feeders(p.goal, c.options.feeders);
   if (!choice.cell_file.empty()) c.options.robot_cell = &c.description;
   ApexRow row;
   row.task = task.name;

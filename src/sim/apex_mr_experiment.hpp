@@ -32,7 +32,8 @@ struct ApexTask {
 // experiment's `cells` below.
 struct ApexCellChoice {
   int robots = 1;
-  std::string cell_file;  // empty: the built-in cell with `robots` robots (--robots N); else as `plan --cell FILE`
+  std::string cell_file;       // empty: the built-in cell with `robots` robots (--robots N); else as `plan --cell FILE`
+  std::string_view cell_text;  // the file's text when compiled in (the System cells); else it is read
 };
 
 struct ApexMrExperiment {

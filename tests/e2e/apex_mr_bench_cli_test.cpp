@@ -20,9 +20,12 @@ class ApexMrBenchCli : public CliTest {};
 
 const std::set<std::string> kTasks = {"R",         "S",      "big_chair", "bridge",         "cliff", "faucet",
                                       "fish_high", "guitar", "rss",       "stairs_rotated", "tower", "vessel"};
-// What the side grip of the built-in cell builds today. With the System cells' top tool (the
-// experiment's `cells`), this becomes every task.
-const std::set<std::string> kSolvedWithSideGrip = {"bridge", "guitar", "stairs_rotated", "tower"};
+// What the System cells' top tool builds. The others are refused before any search, with the
+// reason: bricks that hang from the bricks above them (APEX-MR pushes them up from below in a
+// handover), or bricks whose pressed studs stand over nothing at both ends (APEX-MR has the other
+// arm support them; the support step is not planned yet).
+const std::set<std::string> kSolvedWithTopTool = {"big_chair", "bridge", "stairs_rotated", "tower"};
+const std::set<std::string> kHanging = {"S", "cliff", "faucet", "fish_high", "rss"};
 
 std::vector<json> read_records(const std::string& text) {
   std::vector<json> records;
@@ -52,8 +55,13 @@ TEST_F(ApexMrBenchCli, RunsEveryTaskWithOneAndTwoRobotsAndItsPlansValidate) {
     EXPECT_TRUE(cells_of_task[task].insert(robots).second) << "a row twice: " << rec.dump();
     // The table shows every row.
     EXPECT_NE(r.out.find("\n" + task + " "), std::string::npos) << r.out;
-    if (kSolvedWithSideGrip.count(task)) {
+    if (kSolvedWithTopTool.count(task)) {
       EXPECT_EQ(status, "solved") << rec.dump();
+    } else {
+      const std::string reason = rec.at("reason").get<std::string>();
+      EXPECT_NE(reason.find(kHanging.count(task) ? "hang from the parts above them" : "neither end stands wholly over"),
+                std::string::npos)
+          << rec.dump();
     }
     if (status != "solved") {
       // A refusal proven by the analysis, with its reason: never a limit or a rejected plan.

@@ -39,7 +39,7 @@ TEST(ApexMrExperiment, HoldsTheTwelveTasksAndTheLicence) {
 }
 
 TEST(ApexMrExperiment, TowerFromFeedersWithOneAndTwoRobotsOfTheBuiltInCell) {
-  const ApexSeries s = run_apex_mr(only("tower", {{1, ""}, {2, ""}}), one_run());
+  const ApexSeries s = run_apex_mr(only("tower", {{1, "", {}}, {2, "", {}}}), one_run());
   ASSERT_EQ(s.rows.size(), 2u);
   for (const ApexRow& r : s.rows) {
     SCOPED_TRACE(r.cell.robots);
@@ -59,9 +59,9 @@ TEST(ApexMrExperiment, TowerFromFeedersWithOneAndTwoRobotsOfTheBuiltInCell) {
 TEST(ApexMrExperiment, ACellFileIsOneValueOfTheExperiment) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "fabplan_apex_two_robots.json";
   std::ofstream(file) << R"({"schema": "fabplan.cell/1", "robots": [
-    {"name": "left", "type": "kr6_r900_sixx", "gripper": {"name": "left-gripper", "type": "wsg50"}},
-    {"name": "right", "type": "kr6_r900_sixx", "gripper": {"name": "right-gripper", "type": "wsg50"}}]})";
-  const ApexSeries s = run_apex_mr(only("tower", {{2, file.string()}}), one_run());
+    {"name": "left", "type": "kr6_r900_sixx", "gripper": {"name": "left-gripper", "type": "wsg50", "fingers": {"set": "system"}}},
+    {"name": "right", "type": "kr6_r900_sixx", "gripper": {"name": "right-gripper", "type": "wsg50", "fingers": {"set": "system"}}}]})";
+  const ApexSeries s = run_apex_mr(only("tower", {{2, file.string(), {}}}), one_run());
   std::filesystem::remove(file);
   ASSERT_EQ(s.rows.size(), 1u);
   const ApexRow& r = s.rows.front();
@@ -80,21 +80,21 @@ TEST(ApexMrExperiment, TableSetsTwoRobotsAgainstSequentialAndAgainstOneRobot) {
   s.runs = 3;
   ApexRow one;
   one.task = "bridge";
-  one.cell = {1, ""};
+  one.cell = {1, "", {}};
   one.status = "solved";
   one.cycle_s = 100;
   one.sequential_s = 100;
   ApexRow two = one;
-  two.cell = {2, ""};
+  two.cell = {2, "", {}};
   two.cycle_s = 60;
   two.sequential_s = 120;
   ApexRow refused;
   refused.task = "R";
-  refused.cell = {1, ""};
+  refused.cell = {1, "", {}};
   refused.status = "no_plan";
   refused.reason = "no order builds the goal: goal line 4 (a); goal line 6 (b)";
   ApexRow refused_too = refused;
-  refused_too.cell = {2, ""};
+  refused_too.cell = {2, "", {}};
   s.rows = {refused, refused_too, one, two};
   const std::string table = apex_mr_to_table(s, apex_mr_experiment());
   EXPECT_NE(table.find("two arms asynchronous: 0.52"), std::string::npos) << table;
