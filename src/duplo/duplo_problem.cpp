@@ -317,7 +317,8 @@ std::optional<std::string> DuploProblem::unpressable_parts() const {
 void DuploProblem::check_feasibility() {
   if (infeasible_) return;
   infeasible_ = ungrippable_parts();
-  if (!infeasible_) infeasible_ = hanging_parts();
+  // Multi grasp may build a hanging part aside on what holds it and bring them in together.
+  if (!infeasible_ && !options_.multi_grasp) infeasible_ = hanging_parts();
   if (!infeasible_) infeasible_ = unpressable_parts();
   if (infeasible_) return;
   const std::vector<char> nothing_built(parts_.parts.size(), 0);
