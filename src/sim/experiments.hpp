@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
 #include "search/limits.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
 
 namespace fabplan::sim {
 
