@@ -49,7 +49,7 @@ Outcome guarded(Body&& body) {
 [[noreturn]] void finding(const std::string& what) { throw std::logic_error("fuzz finding: " + what); }
 
 const studgrid::PartCatalogue& catalogue() {
-  static const studgrid::PartCatalogue instance = studgrid::PartCatalogue::builtin();
+  static const studgrid::PartCatalogue instance = studgrid::PartCatalogue::builtin_families();
   return instance;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The parameters of the DUPLO skills' process actions, by name and type. A pick
+// The parameters of the stud-grid skills' process actions, by name and type. A pick
 // and a place keep them in the action's payload; this header alone packs them
 // into it and unpacks them, for the skills, the hints, the filters and the plan.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The DUPLO domain's three attribute types (paper, section 6) and how their
+// The stud-grid domain's three attribute types (paper, section 6) and how their
 // fields are laid out in the core's AttributeKey:
 //  - Fixpoint(plate): the base plate is fixed in the world.
 //  - Placement(upper on lower): upper is plugged on lower; data = the offset of

@@ -1,5 +1,5 @@
 #pragma once
-// The DUPLO part catalogue: which LDraw part files fabplan knows and their grid
+// The stud-grid part catalogue (every family's tables): which LDraw part files fabplan knows and their grid
 // geometry. Loaded from a TSV table (data/duplo/duplo_parts.tsv, measured from the LDraw
 // library by `fabplan catalogue` and compiled in), extensible at run time with more rows.
 

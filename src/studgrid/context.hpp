@@ -1,5 +1,5 @@
 #pragma once
-// What the DUPLO modules of one problem share: the parts, the attribute table
+// What the stud-grid modules of one problem share: the parts, the attribute table
 // and types, the world model they read, the gripper geometry, and the goal's
 // placements per part (where a held part may go).
 

@@ -1,5 +1,5 @@
 #pragma once
-// From placed LDraw parts to the DUPLO grid: every part becomes a grid pose on
+// From placed LDraw parts to the stud grid: every part becomes a grid pose on
 // the base plate (stud cell, level, quarter turn). This is where tilted, mirrored,
 // off-grid, overlapping, floating and unknown parts are rejected, with the line.
 // Every bad part is named, not only the first (InputError carries them all, up to

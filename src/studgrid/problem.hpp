@@ -1,5 +1,5 @@
 #pragma once
-// One DUPLO planning problem, set up from a goal and a scene: the parts and
+// One stud-grid planning problem, set up from a goal and a scene: the parts and
 // which scene part fills which goal brick, the attribute table, the initial and
 // goal situations from the brick analyzer, and the domain's modules wired into
 // a core PlanningProblem.

@@ -1,5 +1,5 @@
 #pragma once
-// Planning a DUPLO problem end to end, and the plan in domain terms: each step
+// Planning a stud-grid problem end to end, and the plan in domain terms: each step
 // names its parts, gripper, jaw axis and, for a place, the target pose.
 
 #include <optional>
@@ -11,7 +11,7 @@
 
 namespace fabplan::studgrid {
 
-// A DUPLO plan's outcome is the search's (solved, no plan, a limit reached).
+// A plan's outcome is the search's (solved, no plan, a limit reached).
 using PlanStatus = search::SearchStatus;
 using search::to_string;
 

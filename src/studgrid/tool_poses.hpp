@@ -1,5 +1,5 @@
 #pragma once
-// Where the jaws go on a DUPLO part: the plate frame P of a plan (its LDraw
+// Where the tool goes on a part: the plate frame P of a plan (its LDraw
 // frame scaled to metres, z up: (x, y, z) LDU -> 0.0004 (x, z, -y)), the
 // contact poses of the gripper's TCP on a part (docs/timeline-format.md), and
 // the domain's answer to the cell's reachability question for pick and place
@@ -43,7 +43,7 @@ struct ToolContact {
 [[nodiscard]] cell::ContactPoses tool_contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose,
                                                     bool along_x, int press_end, const ToolContact& tool);
 
-// Contact poses of the DUPLO actions in the situation the world has loaded.
+// Contact poses of the pick and place actions in the situation the world has loaded.
 class StudGridActionGeometry final : public cell::ActionGeometry {
  public:
   StudGridActionGeometry(const StudGridContext& context, const ToolContact& tool) : context_(&context), tool_(tool) {}

@@ -1,5 +1,5 @@
 #pragma once
-// The DUPLO world model of one situation: where every part is (standing on the
+// The stud-grid world model of one situation: where every part is (standing on the
 // grid, held by a gripper, or not there), the occupancy of the stud columns,
 // and which attributes involve each part. Derived from the situation's
 // attributes once per expanded situation; skills and filters read it.
