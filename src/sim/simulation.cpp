@@ -51,6 +51,15 @@ json matrix_json(const Eigen::Isometry3d& t) {
 
 json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+// The top tool's size, for a viewer to draw it (docs/timeline-format.md, "tool").
+json top_tool_json(const cell::TopToolSpec& tool) {
+  json out = json::object();
+  out["band_studs"] = tool.band_studs;
+  out["length_m"] = tool.length;
+  out["body_m"] = vector_json(tool.body);
+  return out;
+}
+
 // The two contact poses of the jaws on `gripped` (the jaw axis either way round) and the held
 // parts relative to each.
 void add_contacts(exec::Job& job, const std::map<std::string, PartState>& parts, const plan::Grip& grip,
@@ -253,6 +262,7 @@ json timeline_to_json(const Simulation& sim, const cell::CellDescription& cell, 
     gripper["name"] = cell.grippers[r].name;
     gripper["type"] = cell.grippers[r].type;
     gripper["max_width_mm"] = cell.grippers[r].max_opening_mm;
+    if (cell.grippers[r].top_tool()) gripper["tool"] = top_tool_json(cell.grippers[r].top);
     json robot = json::object();
     robot["name"] = spec.name;
     robot["type"] = spec.model.type;

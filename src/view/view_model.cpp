@@ -1,5 +1,6 @@
 #include "view/view_model.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -121,7 +122,30 @@ class TimelineChecker {
     }
     for (std::size_t j = 0; j < chain->size(); ++j)
       check_joint((*chain)[j], where + ".chain[" + std::to_string(j) + "]");
+    if (const nlohmann::json* gripper = member(r, "gripper")) check_gripper(*gripper, where + ".gripper");
     joints_[r["name"].get<std::string>()] = chain->size();
+  }
+
+  // A top tool ("insert_twist") carries the size the page draws it at.
+  void check_gripper(const nlohmann::json& g, const std::string& where) const {
+    if (!g.is_object()) fail(where + ": needs an object");
+    if (g.value("type", nlohmann::json()) != "insert_twist") return;
+    const nlohmann::json* tool = member(g, "tool");
+    if (!tool || !tool->is_object())
+      fail(where + ".tool: an insert_twist gripper needs band_studs, length_m and body_m");
+    const nlohmann::json* band = member(*tool, "band_studs");
+    if (!band || !band->is_number_integer() || band->get<long long>() < 1) {
+      fail(where + ".tool.band_studs: needs a whole number of stud rows, at least 1");
+    }
+    const nlohmann::json* length = member(*tool, "length_m");
+    if (!length || !length->is_number() || !(length->get<double>() > 0)) {
+      fail(where + ".tool.length_m: needs a length in metres above 0");
+    }
+    const nlohmann::json* body = member(*tool, "body_m");
+    if (!body || !is_number_array(*body, 3) ||
+        std::any_of(body->begin(), body->end(), [](const nlohmann::json& v) { return !(v.get<double>() > 0); })) {
+      fail(where + ".tool.body_m: needs 3 sizes in metres above 0 (across, along, up)");
+    }
   }
 
   void check_joint(const nlohmann::json& joint, const std::string& where) const {

@@ -5,10 +5,12 @@ import {
   Box3,
   Color,
   DirectionalLight,
+  Matrix4,
   HemisphereLight,
   Mesh,
   MeshLambertMaterial,
   PerspectiveCamera,
+  Quaternion,
   Raycaster,
   Scene,
   Vector2,
@@ -27,11 +29,15 @@ import {
   linkMesh,
   plateGeometry,
   setGripper,
+  setTopTool,
   spanBox,
+  topToolMesh,
+  wristMesh,
 } from './meshes.js';
 import { Playback } from './motion.js';
 import { filledGoals } from './plan_state.js';
 import { checkTimeline } from './timeline.js';
+import { TOP_TOOL } from './tools.js';
 import { buildPage } from './ui.js';
 
 const errors = [];
@@ -113,24 +119,35 @@ function boot() {
     return g;
   });
 
-  // Robots: a box per link, a cylinder per joint, two fingers.
-  const robotParts = playback.chains.map((chain) => {
+  // Robots: a box per link, a cylinder per joint, and their gripper: two fingers, or the top tool
+  // at its size (metres, in the TCP frame) with no jaws.
+  const robotParts = playback.chains.map((chain, k) => {
     const links = chain.joints.map(() => linkMesh());
     links.push(linkMesh());
-    const joints = chain.joints.map(() => jointMesh());
-    const fingers = [fingerMesh(), fingerMesh()];
-    for (const m of [...links, ...joints, ...fingers]) {
+    const joints = chain.joints.map((_, i) => (i === chain.joints.length - 1 ? wristMesh() : jointMesh()));
+    // Each joint's cylinder turned from its z onto the joint's axis.
+    const zToAxis = chain.joints.map((j) => new Matrix4().makeRotationFromQuaternion(new Quaternion().setFromUnitVectors(new Vector3(0, 0, 1), j.axis)));
+    const top = playback.grippers[k].top;
+    const fingers = top ? [] : [fingerMesh(), fingerMesh()];
+    const tool = top ? topToolMesh() : null;
+    if (tool) setTopTool(tool, top.body);
+    for (const m of [...links, ...joints, ...fingers, ...(tool ? [tool] : [])]) {
       scene.add(m);
-      pickable.push(m);
+      pickable.push(...(m === tool ? tool.children.slice(0, 2) : [m]));
     }
-    return { links, joints, fingers };
+    return { links, joints, zToAxis, fingers, tool };
   });
 
-  // Without a timeline, a gripper (two jaws and a wrist) appears at the gripped part.
+  // Without a timeline, the step's gripper appears at the gripped part: two jaws and a wrist, or
+  // the top tool on the band of studs it engages.
   const gripper = gripperMesh();
   gripper.visible = false;
   scene.add(gripper);
   pickable.push(...gripper.children);
+  const planTool = topToolMesh();
+  planTool.visible = false;
+  scene.add(planTool);
+  pickable.push(...planTool.children.slice(0, 2));
 
   // Camera framing the plate (and the robots' bases).
   // With robots, look from the side so that they stand beside the plate, not in front of it.
@@ -179,7 +196,7 @@ function boot() {
   window.addEventListener('resize', resize);
   resize();
 
-  const axisY = new Vector3();
+  const fingerOffset = new Matrix4();
   function pose(time) {
     const mats = playback.partMatrices(time);
     for (const [id, g] of bricks) {
@@ -191,8 +208,13 @@ function boot() {
       }
     }
     const grip = playback.gripAt(time);
-    gripper.visible = !!grip;
-    if (grip) {
+    gripper.visible = !!grip && !grip.topTool;
+    planTool.visible = !!grip && !!grip.topTool;
+    if (planTool.visible) {
+      planTool.matrix.copy(grip.topTool.tip);
+      setTopTool(planTool, grip.topTool.body);
+      planTool.matrixWorldNeedsUpdate = true;
+    } else if (grip) {
       // The part's matrix without its turn (the jaws close along a scene axis), then the jaws' layout.
       const at = new Vector3().setFromMatrixPosition(grip.matrix);
       gripper.matrix.copy(playback.toCell).setPosition(at);
@@ -211,13 +233,19 @@ function boot() {
         link.matrixWorldNeedsUpdate = true;
       });
       parts.joints.forEach((j, i) => {
-        j.matrix.copy(r.joints[i]);
+        if (i === parts.joints.length - 1) j.matrix.copy(r.flange);
+        else j.matrix.copy(r.joints[i]).multiply(parts.zToAxis[i]);
         j.matrixWorldNeedsUpdate = true;
       });
+      if (parts.tool) {
+        parts.tool.matrix.copy(r.tcp);
+        parts.tool.matrixWorldNeedsUpdate = true;
+      }
       const half = (r.opening ?? 0.05) / 2 + 0.006;
       parts.fingers.forEach((f, i) => {
-        axisY.set(0, i === 0 ? half : -half, 0);
-        f.matrix.copy(r.tcp).multiply(new (r.tcp.constructor)().makeTranslation(axisY.x, axisY.y, axisY.z));
+        // The jaws close along the TCP's x axis (docs/timeline-format.md, src/exec/collision_boxes.cpp).
+        fingerOffset.makeTranslation(i === 0 ? half : -half, 0, 0);
+        f.matrix.copy(r.tcp).multiply(fingerOffset);
         f.matrixWorldNeedsUpdate = true;
       });
     });
@@ -263,6 +291,34 @@ function boot() {
     return true;
   };
   const firstHit = () => raycaster.intersectObjects(pickable, false).find((h) => shown(h.object));
+
+  // A drawn tool as the test hook reports it: where its tip is (cell frame, metres), which way its
+  // x axis points, and its body's drawn size in metres (across, along, up).
+  const toolReport = (group) => {
+    group.updateMatrixWorld(true);
+    const envelope = group.children[2];
+    const position = new Vector3();
+    const scale = new Vector3();
+    envelope.matrixWorld.decompose(position, new Quaternion(), scale);
+    const tip = new Vector3().setFromMatrixPosition(group.matrixWorld);
+    const axis = new Vector3().setFromMatrixColumn(group.matrixWorld, 0).normalize();
+    return { visible: shown(group), tip: tip.toArray(), axis: axis.toArray(), body_m: scale.toArray() };
+  };
+  // Every gripper drawn at the current time: each robot's (with a timeline), else the plan's.
+  const drawnTools = () => {
+    draw();
+    if (!timeline) {
+      if (planTool.visible) return [{ robot: null, type: TOP_TOOL, fingers: 0, ...toolReport(planTool) }];
+      return [{ robot: null, type: 'wsg50', visible: gripper.visible, fingers: gripper.visible ? 2 : 0 }];
+    }
+    const robots = playback.robots(t);
+    return robotParts.map((p, k) => {
+      const base = { robot: playback.chains[k].name, type: playback.grippers[k].type, fingers: p.fingers.filter(shown).length };
+      if (p.tool) return { ...base, ...toolReport(p.tool) };
+      return { ...base, visible: base.fingers > 0, tip: new Vector3().setFromMatrixPosition(robots[k].tcp).toArray() };
+    });
+  };
+  const toolGroups = () => (timeline ? robotParts.map((p) => p.tool) : [planTool]);
   window.fabplanViewer = {
     state: () => ({
       bricks: bricks.size,
@@ -348,6 +404,33 @@ function boot() {
       g.updateMatrixWorld(true);
       const s = new Box3().setFromObject(g.children[0]).getSize(new Vector3()).divideScalar(METRES_PER_LDU);
       return { x: s.x, y: s.y, z: s.z };
+    },
+    // The grippers drawn now (drawnTools), and where the k-th top tool's body shows on the page:
+    // its middle's pixel when the camera sees the tool there first.
+    tools: () => drawnTools(),
+    probeTool: (k) => {
+      const group = toolGroups()[k];
+      if (!group || !shown(group)) return { visible: false };
+      draw();
+      const body = group.children[0];
+      const ndc = new Vector3().setFromMatrixPosition(body.matrixWorld).project(camera);
+      raycaster.setFromCamera(new Vector2(ndc.x, ndc.y), camera);
+      const hit = firstHit();
+      const rect = page.canvas.getBoundingClientRect();
+      return {
+        visible: !!hit && hit.object.parent === group && Math.abs(ndc.x) < 1 && Math.abs(ndc.y) < 1,
+        x: rect.left + ((ndc.x + 1) / 2) * rect.width,
+        y: rect.top + ((1 - ndc.y) / 2) * rect.height,
+      };
+    },
+    // Points the camera at a cell-frame point (metres) from `distance` away, from the direction
+    // `from` (cell frame; default: the direction it looks from now).
+    look: (target, distance, from = null) => {
+      const away = from ? new Vector3(...from).normalize() : camera.position.clone().sub(controls.target).normalize();
+      controls.target.set(...target);
+      camera.position.copy(controls.target).addScaledVector(away, distance);
+      controls.update();
+      draw();
     },
     parts: () => [...bricks.keys()],
     colours: () => view.colours,

@@ -109,8 +109,21 @@ export function linkMesh() {
   m.matrixAutoUpdate = false;
   return m;
 }
+// A joint: a cylinder along its local z (the caller turns z onto the joint's axis).
 export function jointMesh() {
-  const m = new Mesh(new CylinderGeometry(0.045, 0.045, 0.09, 20), jointMaterial);
+  const g = new CylinderGeometry(0.045, 0.045, 0.09, 20);
+  g.rotateX(Math.PI / 2);
+  const m = new Mesh(g, jointMaterial);
+  m.matrixAutoUpdate = false;
+  return m;
+}
+// The wrist's last joint: a slimmer cylinder behind the flange (its local z out of the flange),
+// ending at the flange, so that what is mounted there shows.
+export function wristMesh() {
+  const g = new CylinderGeometry(0.032, 0.032, 0.06, 20);
+  g.rotateX(Math.PI / 2);
+  g.translate(0, 0, -0.03);
+  const m = new Mesh(g, jointMaterial);
   m.matrixAutoUpdate = false;
   return m;
 }
@@ -129,6 +142,37 @@ export function spanBox(mesh, a, b, thickness) {
   const dir = d.clone().normalize();
   const quat = new Quaternion().setFromUnitVectors(up, dir);
   mesh.matrix.compose(mid, quat, new Vector3(thickness, len, thickness));
+}
+
+// The top tool (insert_twist): a narrow body standing on its tip, in the frame of its tip (the
+// TCP: x along the grip axis, z down into the part), with its engaging end darker. Its parts are
+// unit boxes that setTopTool sizes, in the units of the matrix the caller gives the group.
+export function topToolMesh() {
+  const group = new Group();
+  const body = new Mesh(new BoxGeometry(1, 1, 1), new MeshLambertMaterial({ color: 0xb4bac4 }));
+  const tip = new Mesh(new BoxGeometry(1, 1, 1), new MeshLambertMaterial({ color: 0x30353d }));
+  for (const m of [body, tip]) {
+    m.userData.tool = true;
+    group.add(m);
+  }
+  group.add(new LineSegments(new EdgesGeometry(new BoxGeometry(1, 1, 1)), edgeMaterial));
+  group.matrixAutoUpdate = false;
+  return group;
+}
+
+// The tip's share of the tool's height drawn dark: the end that meets the studs.
+const TIP_SHARE = 0.15;
+
+// Sizes the top tool: body [across, along, up] from the tip (z = 0) up to z = -up.
+export function setTopTool(group, [across, along, up]) {
+  const [body, tip, edges] = group.children;
+  const tipHeight = TIP_SHARE * up;
+  body.scale.set(across, along, up - tipHeight);
+  body.position.set(0, 0, -tipHeight - (up - tipHeight) / 2);
+  tip.scale.set(across, along, tipHeight);
+  tip.position.set(0, 0, -tipHeight / 2);
+  edges.scale.set(across, along, up);
+  edges.position.set(0, 0, -up / 2);
 }
 
 // A parallel gripper in LDU (LDraw axes, y down), origin at the gripped part's

@@ -7,6 +7,7 @@ import { gridOf } from './grid.js';
 import { feederPose, partTable, planStates } from './plan_state.js';
 import { forward, makeChain } from './kinematics.js';
 import { duration, sampleTrack, trackAt } from './timeline.js';
+import { TOP_TOOL, bandOffset, planGrippers, planTopToolBody, stepTool } from './tools.js';
 
 const smooth = (u) => u * u * (3 - 2 * u);
 
@@ -38,6 +39,8 @@ export class Playback {
     this.plateFrame = timeline ? matrixFromRows(timeline.plate.frame) : new Matrix4();
     this.toCell = this.plateFrame.clone().multiply(ldrawToPlate());
     this.chains = timeline ? timeline.robots.map(makeChain) : [];
+    this.grippers = timeline ? timeline.robots.map((r) => r.gripper) : [];
+    this.planGrippers = planGrippers(view.plan);
     this.travelY = this.#travelHeight();
     this.times = this.#stepTimes();
     this.duration = timeline ? duration(timeline) : this.steps.length;
@@ -105,8 +108,9 @@ export class Playback {
   }
 
   // Without a timeline: the gripper at t, drawn at the gripped part (null when it holds nothing
-  // and no pick or place is running). Returns the part, the scene axis the jaws close along and
-  // the part's half width along it in LDU.
+  // and no pick or place is running). Returns the part, the scene axis the jaws close along, the
+  // part's half width along it in LDU and the step's tool (tools.js stepTool); for a top tool
+  // also its tip frame (topTool).
   gripAt(t) {
     if (this.timeline) return null;
     const n = this.steps.length;
@@ -123,16 +127,34 @@ export class Playback {
     const state = this.states[Math.min(k + 1, n)].get(id) || this.states[k].get(id);
     const turned = state && Math.abs(state.pose.matrix[0]) < 0.5;
     const alongX = step.grip.axis !== 'z';
-    const half = this.grid.half * (alongX !== turned ? shape.studs_x : shape.studs_z);
-    return { id, axis: alongX ? 'x' : 'z', half, height: this.grid.level * shape.height_levels, matrix };
+    const studs = alongX !== turned ? shape.studs_x : shape.studs_z;
+    const half = this.grid.half * studs;
+    const tool = stepTool(this.planGrippers, step);
+    const grip = { id, axis: alongX ? 'x' : 'z', half, height: this.grid.level * shape.height_levels, matrix, tool };
+    if (tool.type === TOP_TOOL) grip.topTool = this.#topToolAt(grip, studs, step.grip.press);
+    return grip;
   }
 
-  // Robots at t: per chain, the forward kinematics and the jaw opening.
+  // The top tool on a gripped part (no timeline): its tip frame in the cell frame, in LDU scaled to
+  // metres as the parts' matrices are (x along the grip axis, z down into the part, origin on the
+  // part's top face over the band it engages), and its body in LDU (across, along, up).
+  #topToolAt(grip, studs, press) {
+    const toScene = this.toCell.clone().invert();
+    const top = new Vector3().setFromMatrixPosition(grip.matrix).applyMatrix4(toScene);
+    const x = grip.axis === 'x' ? new Vector3(1, 0, 0) : new Vector3(0, 0, 1);
+    const z = new Vector3(0, 1, 0); // LDraw y points down
+    const y = new Vector3().crossVectors(z, x);
+    const tip = top.addScaledVector(x, bandOffset(this.grid, studs, grip.tool.bandStuds, press));
+    const frame = new Matrix4().makeBasis(x, y, z).setPosition(tip);
+    return { tip: this.toCell.clone().multiply(frame), body: planTopToolBody(this.grid, grip.tool.bandStuds) };
+  }
+
+  // Robots at t: per chain, the forward kinematics, the jaw opening and the gripper it carries.
   robots(t) {
-    return this.chains.map((chain) => {
+    return this.chains.map((chain, k) => {
       const track = trackAt(this.timeline, chain.name, t);
       const { q, opening } = track ? sampleTrack(track, t) : { q: chain.joints.map(() => 0), opening: null };
-      return { name: chain.name, q, opening, ...forward(chain, q) };
+      return { name: chain.name, q, opening, gripper: this.grippers[k], ...forward(chain, q) };
     });
   }
 

@@ -1,5 +1,6 @@
 // Reading a fabplan.timeline/1 file (docs/timeline-format.md): checks it, turns
 // its samples into one track per robot, and samples a track at any time.
+import { timelineGripper } from './tools.js';
 
 function fail(reason) {
   throw new Error(`timeline: ${reason}`);
@@ -7,7 +8,7 @@ function fail(reason) {
 
 // Checks a timeline against docs/timeline-format.md (throws an Error naming the
 // first field that breaks it) and returns it in the form the viewer plays:
-// { plate, robots: [{name, base, joints: chain, flange, tcp}], tracks: per robot
+// { plate, robots: [{name, base, joints: chain, flange, tcp, gripper (tools.js timelineGripper)}], tracks: per robot
 // {robot, t[], q[], opening[] (metres)}, steps: {index, robot, start, grip, end},
 // cycleTime, sequentialTime }.
 export function checkTimeline(tl) {
@@ -34,7 +35,8 @@ export function checkTimeline(tl) {
       }
     });
     joints.set(r.name, r.chain.length);
-    return { name: r.name, base: r.base, joints: r.chain, flange: r.flange, tcp: r.tcp };
+    const gripper = timelineGripper(r.gripper, `robots[${k}].gripper`);
+    return { name: r.name, base: r.base, joints: r.chain, flange: r.flange, tcp: r.tcp, gripper };
   });
   if (!Array.isArray(tl.samples)) fail('samples: needs a list');
   const tracks = new Map();
