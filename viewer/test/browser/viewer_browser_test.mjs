@@ -67,8 +67,20 @@ const systemHtml = join(out, 'system-steps.html');
 fabplan('plan', join(source, 'tests/data/view/system_steps.ldr'), '-q', '--view', systemHtml);
 const bridgeHtml = join(out, 'apex-mr-bridge.html');
 fabplan('plan', join(source, 'tests/data/apex-mr/assembly_tasks/bridge.json'), '-q', '--view', bridgeHtml);
+// The top tool (insert_twist) of a System cell: the ring as fabplan simulate runs it, and without a
+// timeline a 1x4 placed over a 2x2 at its high end (picked by its low band, placed pressing its high one).
+const topToolCell = join(source, 'examples/cells/system-one-robot.json');
+const ringPlan = join(out, 'ring-plan.json');
+fabplan('plan', join(source, 'examples/system/ring.ldr'), '-q', '--feeders', 'auto', '--cell', topToolCell, '--json', ringPlan);
+const ringTimeline = join(out, 'ring-timeline.json');
+fabplan('simulate', ringPlan, '--json', ringTimeline);
+const ringHtml = join(out, 'ring-top-tool.html');
+fabplan('view', ringPlan, '--timeline', ringTimeline, '-o', ringHtml);
+const overhangHtml = join(out, 'overhang-top-tool.html');
+fabplan('plan', join(source, 'tests/data/view/top_tool_overhang.ldr'), '-q', '--feeders', 'auto', '--cell', topToolCell, '--view', overhangHtml);
 
-// Colours in sRGB 0..255; shading scales a colour, so compare the direction (chromaticity) and brightness.
+// Colours in sRGB 0..255; shading scales a colour, so compare the direction (chromaticity), and
+// between colours of the same direction (white and grey) the brightness.
 const hex = (h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16));
 function nearestColour(pixel, palette) {
   const norm = (c) => {
@@ -76,13 +88,15 @@ function nearestColour(pixel, palette) {
     return c.map((v) => v / n);
   };
   const p = norm(pixel);
-  let best = null;
-  for (const [code, entry] of Object.entries(palette)) {
-    const q = norm(hex(entry.rgb));
-    const d = Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
-    if (!best || d < best.d) best = { code: Number(code), d };
-  }
-  return best;
+  const candidates = Object.entries(palette).map(([code, entry]) => {
+    const rgb = hex(entry.rgb);
+    const q = norm(rgb);
+    return { code: Number(code), d: Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), brightness: Math.hypot(...rgb) };
+  });
+  const closest = Math.min(...candidates.map((c) => c.d));
+  const seen = Math.hypot(...pixel);
+  const alike = candidates.filter((c) => c.d <= closest + 0.02);
+  return alike.reduce((a, b) => (Math.abs(b.brightness - seen) < Math.abs(a.brightness - seen) ? b : a));
 }
 
 const browser = await chromium.launch({
@@ -113,6 +127,65 @@ async function checkSizes(page, data, name) {
   }
   check(measured > 0, `${name}: some brick's size is measured`);
   console.log(`${name}: ${measured} bricks drawn at ${grid.family} size (pitch ${grid.pitch_ldu}, level ${grid.level_ldu} LDU)`);
+}
+
+// Where the plan puts the top tool's tip at a step (cell frame, metres): on the placed part's top
+// face, over the band of band_studs rows at the grip's press end of the grip axis.
+function plannedTip(data, step, frame) {
+  const gripper = data.plan.cell.manipulators.find((m) => m.kind === 'gripper' && step.manipulators.includes(m.name));
+  const pose = step.poses[step.grip.part];
+  const part = [...data.scene, ...(data.plan.parts || [])].find((p) => p.id === step.grip.part).part;
+  const shape = data.shapes[part];
+  const alongX = step.grip.axis !== 'z';
+  const turned = Math.abs(pose.matrix[0]) < 0.5;
+  const studs = alongX !== turned ? shape.studs_x : shape.studs_z;
+  const off = ((studs - Math.min(gripper.band_studs, studs)) * data.grid.pitch_ldu) / 2;
+  const signed = step.grip.press === 'high' ? off : -off;
+  const [x, y, z] = [pose.position[0] + (alongX ? signed : 0), pose.position[1], pose.position[2] + (alongX ? 0 : signed)];
+  const p = [0.0004 * x, 0.0004 * z, -0.0004 * y, 1];
+  return [0, 1, 2].map((r) => [0, 1, 2, 3].reduce((sum, c) => sum + frame[4 * r + c] * p[c], 0));
+}
+
+// The top tool is drawn as what it is at every place: a narrow body of its size (the timeline's
+// body_m, or band_studs pitches square and 65 mm without one) with its tip where the plan presses,
+// no fingers, and the camera sees it; a close screenshot over the brick for the eye.
+async function checkTopTool(page, data, name) {
+  const timeline = data.timeline;
+  const gripper = data.plan.cell.manipulators.find((m) => m.kind === 'gripper');
+  const body = timeline
+    ? timeline.robots[0].gripper.tool.body_m
+    : [gripper.band_studs * data.grid.pitch_ldu * 0.0004, gripper.band_studs * data.grid.pitch_ldu * 0.0004, 0.065];
+  const frame = timeline ? timeline.plate.frame : [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+  let places = 0;
+  let highs = 0;
+  for (const [k, step] of data.plan.steps.entries()) {
+    if (step.action !== 'place') continue;
+    const t = timeline ? timeline.steps.find((s) => s.index === step.index).grip_s : k + 0.9999;
+    await page.evaluate((v) => window.fabplanViewer.setTime(v), t);
+    const [tool] = await page.evaluate(() => window.fabplanViewer.tools());
+    const where = `${name} step ${step.index}`;
+    check(tool.type === 'insert_twist' && tool.visible && tool.fingers === 0, `${where}: the top tool is drawn without fingers (${JSON.stringify(tool)})`);
+    if (!tool.tip) continue;
+    const expected = plannedTip(data, step, frame);
+    const miss = Math.hypot(...tool.tip.map((v, i) => v - expected[i]));
+    check(miss < 5e-4, `${where}: the tool's tip is ${(1000 * miss).toFixed(2)} mm from the band the plan presses (press ${step.grip.press})`);
+    const size = Math.max(...tool.body_m.map((v, i) => Math.abs(v - body[i])));
+    check(size < 1e-6, `${where}: the tool is drawn ${tool.body_m.map((v) => (1000 * v).toFixed(1)).join(' x ')} mm, expected ${body.map((v) => 1000 * v).join(' x ')}`);
+    ++places;
+    if (step.grip.press === 'high') ++highs;
+  }
+  check(places > 0, `${name}: the top tool is checked at some place`);
+  // At a place halfway through the plan, close up over the brick: the camera sees the tool.
+  const place = data.plan.steps.filter((s) => s.action === 'place')[Math.floor(places / 2)];
+  const k = data.plan.steps.indexOf(place);
+  await page.evaluate((v) => window.fabplanViewer.setTime(v), timeline ? timeline.steps.find((s) => s.index === place.index).grip_s : k + 0.9999);
+  const [tool] = await page.evaluate(() => window.fabplanViewer.tools());
+  await page.evaluate((tip) => window.fabplanViewer.look(tip, 0.14, [0.3, -1, 0.35]), tool.tip);
+  const seen = await page.evaluate(() => window.fabplanViewer.probeTool(0));
+  check(seen.visible, `${name} step ${place.index}: the camera sees the top tool close up`);
+  const shot = join(out, `${name}-top-tool.png`);
+  await page.screenshot({ path: shot });
+  console.log(`${name}: the top tool checked at ${places} places (${highs} pressing the high end); close-up in ${shot}`);
 }
 
 async function testPage(file, name, expect) {
@@ -188,6 +261,7 @@ async function testPage(file, name, expect) {
     });
     console.log(`${name}: ${label} step ${k}: ${seen.length} bricks checked by colour in ${shot}`);
   }
+  if (expect.topTool) await checkTopTool(page, data, name);
   check(jsErrors.length === 0, `${name}: JavaScript errors: ${jsErrors.join(' | ')}`);
   const finalState = await page.evaluate(() => window.fabplanViewer.state());
   check(finalState.errors.length === 0, `${name}: the page reports errors: ${finalState.errors.join(' | ')}`);
@@ -204,6 +278,9 @@ try {
   await testPage(multiHtml, 'diamond-multi', { bricks: 4, steps: 8, timeline: false, visibleAtStart: 4, minVisible: 1, minVisibleEnd: 3 });
   await testPage(systemHtml, 'system-steps', { bricks: 6, steps: 12, timeline: false, visibleAtStart: 6, minVisible: 1, minVisibleEnd: 1 });
   await testPage(bridgeHtml, 'apex-mr-bridge', { bricks: 38, steps: 76, timeline: false, visibleAtStart: 38, minVisible: 1, minVisibleEnd: 1 });
+  // After the first step the only brick shown is the 1x2 under the tool, which hides it from above.
+  await testPage(ringHtml, 'ring-top-tool', { bricks: 14, steps: 28, timeline: true, visibleAtStart: 0, minVisible: 0, minVisibleEnd: 1, topTool: true });
+  await testPage(overhangHtml, 'overhang-top-tool', { bricks: 2, steps: 4, timeline: false, visibleAtStart: 0, minVisible: 1, minVisibleEnd: 1, topTool: true });
 } finally {
   await browser.close();
 }
