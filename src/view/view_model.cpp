@@ -128,8 +128,7 @@ class TimelineChecker {
 
   // A top tool ("insert_twist") carries the size the page draws it at.
   void check_gripper(const nlohmann::json& g, const std::string& where) const {
-    if (!g.is_object()) fail(where + ": needs an object");
-    if (g.value("type", nlohmann::json()) != "insert_twist") return;
+    if (!g.is_object() || g.value("type", nlohmann::json()) != "insert_twist") return;  // drawn as jaws
     const nlohmann::json* tool = member(g, "tool");
     if (!tool || !tool->is_object())
       fail(where + ".tool: an insert_twist gripper needs band_studs, length_m and body_m");
