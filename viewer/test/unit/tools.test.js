@@ -94,6 +94,21 @@ test('without a timeline the top tool stands on the band the step presses', () =
   assert.ok(Math.abs(tip[0] - (centre.x - 20)) < 1e-6 && Math.abs(tip[2] - centre.y) < 1e-6, `pick tip ${tip}`);
 });
 
+test('without a timeline the band of a turned part runs along scene z', () => {
+  // The same 1x4 placed a quarter turn round, its long side along z (-50..30): the high band is z -10..30.
+  const view = overhang();
+  const place = view.plan.steps[3];
+  place.grip.axis = 'z';
+  place.poses[place.grip.part].matrix = [0, 0, 1, 0, 1, 0, -1, 0, 0];
+  const grip = new Playback(view).gripAt(3.9999);
+  const [x, y, z] = tipLdu(grip);
+  assert.ok(Math.abs(x) < 0.05 && Math.abs(y + 48) < 0.05 && Math.abs(z - 10) < 0.05, `tip at ${[x, y, z]}`);
+  const e = grip.topTool.tip.elements;
+  assert.ok(Math.abs(e[1] - 0.0004) < 1e-12, 'its x along the plate y (scene z)');
+  place.grip.press = 'low';
+  assert.ok(Math.abs(tipLdu(new Playback(view).gripAt(3.9999))[2] + 30) < 0.05, 'the low band at z -50..-10');
+});
+
 test('without a timeline a jaw plan draws jaws, not the top tool', () => {
   const pb = new Playback(load('diamond-view.json'));
   const grip = pb.gripAt(0.5);
