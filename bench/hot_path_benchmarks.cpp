@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "duplo/duplo_plan.hpp"
+#include "studgrid/solve.hpp"
 #include "search/cost_model.hpp"
 #include "search/search_config.hpp"
 #include "search/successor_generator.hpp"
@@ -17,15 +17,15 @@ namespace {
 using namespace fabplan;
 
 struct House {
-  duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
-  duplo::Layout scene;
-  duplo::Layout goal;
-  std::unique_ptr<duplo::DuploProblem> problem;
+  studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
+  studgrid::Layout scene;
+  studgrid::Layout goal;
+  std::unique_ptr<studgrid::StudGridProblem> problem;
   House() {
     const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
-    scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
-    goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
-    problem = std::make_unique<duplo::DuploProblem>(goal, scene, duplo::DuploOptions{});
+    scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
+    goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
+    problem = std::make_unique<studgrid::StudGridProblem>(goal, scene, studgrid::StudGridOptions{});
   }
 };
 

@@ -9,8 +9,8 @@
 
 #include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/ldraw.hpp"
 #include "robot/kinematics.hpp"
 #include "search/search_config.hpp"
 #include "test_paths.hpp"
@@ -86,18 +86,18 @@ namespace {
 
 void BM_PlanHouseReach(benchmark::State& state) {
   using namespace fabplan;
-  const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  const studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
   const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
-  const duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
-  const duplo::Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
+  const studgrid::Layout scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
+  const studgrid::Layout goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
   const int robots = static_cast<int>(state.range(1));
   const cell::CellDescription robot_cell = cell::default_cell_description(robots);
-  duplo::DuploOptions options;
+  studgrid::StudGridOptions options;
   options.cell = cell::default_cell(robots);
   if (state.range(0) != 0) options.robot_cell = &robot_cell;
   for (auto _ : state) {
-    duplo::PlanRun run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
-    if (run.plan.status != duplo::PlanStatus::kSolved) state.SkipWithError("no plan");
+    studgrid::PlanRun run = studgrid::plan_stud_grid(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+    if (run.plan.status != studgrid::PlanStatus::kSolved) state.SkipWithError("no plan");
     benchmark::DoNotOptimize(run);
   }
 }

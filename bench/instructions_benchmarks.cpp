@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "duplo/catalogue.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "test_paths.hpp"
@@ -49,17 +49,17 @@ struct WallCase {
 // The plan of the wall's first `bricks` bricks, every part from a feeder, and its view model.
 const WallCase& wall(int bricks) {
   static std::map<int, WallCase> cases;
-  static const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  static const studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
   auto [it, inserted] = cases.try_emplace(bricks);
   if (!inserted) return it->second;
   const std::string file = std::string(fabplan::test_paths::kSourceDir) + "/tests/data/walls/wall-2000.ldr";
-  duplo::LdrawModel model = duplo::read_ldraw_file(file);
+  studgrid::LdrawModel model = studgrid::read_ldraw_file(file);
   model.parts.resize(static_cast<std::size_t>(bricks) + 1);  // the plate, then the bricks
-  const duplo::Layout scene = duplo::make_scene_layout(duplo::LdrawModel{"empty", {model.parts.front()}}, catalogue);
-  const duplo::Layout goal = duplo::make_goal_layout(model, catalogue, scene.plate);
-  duplo::DuploOptions options;
-  options.feeders = duplo::feeders_for(goal);
-  const auto run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+  const studgrid::Layout scene = studgrid::make_scene_layout(studgrid::LdrawModel{"empty", {model.parts.front()}}, catalogue);
+  const studgrid::Layout goal = studgrid::make_goal_layout(model, catalogue, scene.plate);
+  studgrid::StudGridOptions options;
+  options.feeders = studgrid::feeders_for(goal);
+  const auto run = studgrid::plan_stud_grid(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
   WallCase& c = it->second;
   c.plan = sim::make_plan_document(*run.problem, run.plan, sim::PlanFileInfo{"wall.ldr", "", {}, 0, {}});
   view::ViewInput in;

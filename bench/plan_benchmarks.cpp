@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "duplo/catalogue.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
-#include "duplo/structure_generators.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
+#include "studgrid/structure_generators.hpp"
 #include "search/search_config.hpp"
 #include "test_paths.hpp"
 
@@ -21,9 +21,9 @@ namespace {
 using namespace fabplan;
 
 struct Case {
-  duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
-  duplo::Layout scene;
-  duplo::Layout goal;
+  studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
+  studgrid::Layout scene;
+  studgrid::Layout goal;
 };
 
 const Case& load(const std::string& name) {
@@ -32,8 +32,8 @@ const Case& load(const std::string& name) {
   if (inserted) {
     const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
     Case& c = it->second;
-    c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), c.catalogue);
-    c.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + name + ".ldr"), c.catalogue, c.scene.plate);
+    c.scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + name + "-scene.ldr"), c.catalogue);
+    c.goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + name + ".ldr"), c.catalogue, c.scene.plate);
   }
   return it->second;
 }
@@ -46,10 +46,10 @@ void plan_case(benchmark::State& state, const std::string& name, const std::stri
   std::uint64_t expanded = 0;
   std::size_t steps = 0;
   for (auto _ : state) {
-    duplo::PlanRun run = duplo::plan_duplo(c.goal, c.scene, config, search::SearchLimits{});
+    studgrid::PlanRun run = studgrid::plan_stud_grid(c.goal, c.scene, config, search::SearchLimits{});
     expanded = run.plan.stats.expanded;
     steps = run.plan.steps.size();
-    if (run.plan.status != duplo::PlanStatus::kSolved) state.SkipWithError("no plan");
+    if (run.plan.status != studgrid::PlanStatus::kSolved) state.SkipWithError("no plan");
     benchmark::DoNotOptimize(run);
   }
   state.counters["expanded"] = static_cast<double>(expanded);
@@ -59,20 +59,20 @@ void plan_case(benchmark::State& state, const std::string& name, const std::stri
 // The scale series' structures (walls), every part from a feeder, `fast`:
 // time per situation against bricks is what incremental work must keep flat.
 void plan_scale_walls(benchmark::State& state) {
-  static const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  static const studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
   const auto bricks = static_cast<int>(state.range(0));
-  const duplo::Layout plate_only = duplo::make_scene_layout(
-      duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue);
-  const std::string text = duplo::write_ldraw(duplo::generate_structure(duplo::StructureKind::kWalls, bricks), "w");
-  const duplo::Layout goal = duplo::make_goal_layout(duplo::parse_ldraw(text, "w.ldr"), catalogue, plate_only.plate);
-  duplo::DuploOptions options;
-  options.feeders = duplo::feeders_for(goal);
+  const studgrid::Layout plate_only = studgrid::make_scene_layout(
+      studgrid::LdrawModel{"empty", {studgrid::generate_structure(studgrid::StructureKind::kWalls, 0).front()}}, catalogue);
+  const std::string text = studgrid::write_ldraw(studgrid::generate_structure(studgrid::StructureKind::kWalls, bricks), "w");
+  const studgrid::Layout goal = studgrid::make_goal_layout(studgrid::parse_ldraw(text, "w.ldr"), catalogue, plate_only.plate);
+  studgrid::StudGridOptions options;
+  options.feeders = studgrid::feeders_for(goal);
   const search::SearchConfig& config = *search::find_config("fast");
   std::uint64_t expanded = 0;
   for (auto _ : state) {
-    duplo::PlanRun run = duplo::plan_duplo(goal, plate_only, config, search::SearchLimits{}, options);
+    studgrid::PlanRun run = studgrid::plan_stud_grid(goal, plate_only, config, search::SearchLimits{}, options);
     expanded = run.plan.stats.expanded;
-    if (run.plan.status != duplo::PlanStatus::kSolved) state.SkipWithError("no plan");
+    if (run.plan.status != studgrid::PlanStatus::kSolved) state.SkipWithError("no plan");
     benchmark::DoNotOptimize(run);
   }
   state.counters["expanded"] = static_cast<double>(expanded);

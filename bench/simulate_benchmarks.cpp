@@ -10,10 +10,10 @@
 
 #include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
-#include "duplo/catalogue.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "sim/simulation.hpp"
@@ -26,15 +26,15 @@ using namespace fabplan;
 void simulate_house(benchmark::State& state) {
   const auto planned_for = static_cast<int>(state.range(0));
   const auto robots = static_cast<int>(state.range(1));
-  const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
+  const studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
   const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
-  const duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
-  const duplo::Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
-  duplo::DuploOptions options;
+  const studgrid::Layout scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + "house-scene.ldr"), catalogue);
+  const studgrid::Layout goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + "house.ldr"), catalogue, scene.plate);
+  studgrid::StudGridOptions options;
   options.cell = cell::default_cell(planned_for);
-  const duplo::PlanRun run =
-      duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
-  if (run.plan.status != duplo::PlanStatus::kSolved) {
+  const studgrid::PlanRun run =
+      studgrid::plan_stud_grid(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+  if (run.plan.status != studgrid::PlanStatus::kSolved) {
     state.SkipWithError("no plan");
     return;
   }

@@ -2,7 +2,7 @@
 # (FABPLAN_FUZZ, built with clang) and the regression test of the normal build (tests/fuzz/).
 add_library(fabplan_fuzz_entries STATIC fuzz_entries.cpp)
 target_include_directories(fabplan_fuzz_entries PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(fabplan_fuzz_entries PUBLIC fabplan_sim fabplan_view fabplan_plan fabplan_duplo fabplan_cell fabplan_formats fabplan_io
+target_link_libraries(fabplan_fuzz_entries PUBLIC fabplan_sim fabplan_view fabplan_plan fabplan_studgrid fabplan_cell fabplan_formats fabplan_io
                                            nlohmann_json::nlohmann_json PRIVATE fabplan_warnings)
 
 if(FABPLAN_FUZZ)

@@ -11,11 +11,11 @@
 #include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
 #include "core/input_error.hpp"
-#include "duplo/builtin_models.hpp"
-#include "duplo/catalogue.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/builtin_models.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "formats/apex_mr.hpp"
 #include "formats/brickgpt.hpp"
 #include "formats/detect.hpp"
@@ -48,40 +48,40 @@ Outcome guarded(Body&& body) {
 // A broken invariant: a finding, not bad input.
 [[noreturn]] void finding(const std::string& what) { throw std::logic_error("fuzz finding: " + what); }
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue instance = duplo::PartCatalogue::builtin();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue instance = studgrid::PartCatalogue::builtin();
   return instance;
 }
 
-duplo::LdrawModel builtin_model(std::string_view name) {
-  const duplo::BuiltinModel* model = duplo::find_builtin_model(name);
+studgrid::LdrawModel builtin_model(std::string_view name) {
+  const studgrid::BuiltinModel* model = studgrid::find_builtin_model(name);
   if (!model) finding("no built-in model " + std::string(name));
-  return duplo::parse_ldraw(model->text, std::string(name));
+  return studgrid::parse_ldraw(model->text, std::string(name));
 }
 
-const duplo::Layout& house_scene() {
-  static const duplo::Layout instance = duplo::make_scene_layout(builtin_model("@house-scene.ldr"), catalogue());
+const studgrid::Layout& house_scene() {
+  static const studgrid::Layout instance = studgrid::make_scene_layout(builtin_model("@house-scene.ldr"), catalogue());
   return instance;
 }
 
 // The plate a goal with a base plate of its own starts on, as `plan --feeders auto` without a
 // scene makes it (apps/fabplan/inputs.cpp): that plate part, with nothing on it.
-duplo::LdrawPart empty_plate_part(const duplo::LdrawModel& goal) {
-  duplo::LdrawPart plate;
+studgrid::LdrawPart empty_plate_part(const studgrid::LdrawModel& goal) {
+  studgrid::LdrawPart plate;
   plate.part = "4268.dat";
-  for (const duplo::LdrawPart& p : goal.parts) {
-    const duplo::PartShape* shape = catalogue().find(p.part);
-    if (shape && shape->kind == duplo::PartKind::kBaseplate) plate.part = shape->file;
+  for (const studgrid::LdrawPart& p : goal.parts) {
+    const studgrid::PartShape* shape = catalogue().find(p.part);
+    if (shape && shape->kind == studgrid::PartKind::kBaseplate) plate.part = shape->file;
   }
   plate.colour = 71;
   plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   return plate;
 }
 
-bool has_base_plate(const duplo::LdrawModel& model) {
-  for (const duplo::LdrawPart& p : model.parts) {
-    const duplo::PartShape* shape = catalogue().find(p.part);
-    if (shape && shape->kind == duplo::PartKind::kBaseplate) return true;
+bool has_base_plate(const studgrid::LdrawModel& model) {
+  for (const studgrid::LdrawPart& p : model.parts) {
+    const studgrid::PartShape* shape = catalogue().find(p.part);
+    if (shape && shape->kind == studgrid::PartKind::kBaseplate) return true;
   }
   return false;
 }
@@ -89,12 +89,12 @@ bool has_base_plate(const duplo::LdrawModel& model) {
 // write_ldraw carries generated scenes of catalogue parts in plan files: what it writes of such
 // parts must read back. (Parts outside the catalogue, even with names that normalise to nothing,
 // never reach it: the layouts refuse them first.)
-void check_ldraw_round_trip(const duplo::LdrawModel& model) {
-  for (const duplo::LdrawPart& p : model.parts) {
+void check_ldraw_round_trip(const studgrid::LdrawModel& model) {
+  for (const studgrid::LdrawPart& p : model.parts) {
     if (!catalogue().find(p.part)) return;
   }
   try {
-    const duplo::LdrawModel again = duplo::parse_ldraw(duplo::write_ldraw(model.parts, "fuzz"), "written.ldr");
+    const studgrid::LdrawModel again = studgrid::parse_ldraw(studgrid::write_ldraw(model.parts, "fuzz"), "written.ldr");
     if (again.parts.size() != model.parts.size()) finding("write_ldraw then parse_ldraw changed the part count");
   } catch (const InputError& e) {
     finding(std::string("parse_ldraw refused what write_ldraw wrote: ") + e.what());
@@ -105,15 +105,15 @@ void check_ldraw_round_trip(const duplo::LdrawModel& model) {
 
 Outcome run_ldraw_reader(std::string_view input) {
   return guarded([&] {
-    const duplo::LdrawModel model = duplo::parse_ldraw(input, kLdrawName);
+    const studgrid::LdrawModel model = studgrid::parse_ldraw(input, kLdrawName);
     check_ldraw_round_trip(model);
     // A model may be a good goal and a bad scene, or the reverse: try each on its own.
     guarded([&] {
-      const duplo::Layout scene = duplo::make_scene_layout(model, catalogue());
-      static_cast<void>(duplo::make_goal_layout(model, catalogue(), scene.plate));
+      const studgrid::Layout scene = studgrid::make_scene_layout(model, catalogue());
+      static_cast<void>(studgrid::make_goal_layout(model, catalogue(), scene.plate));
     });
-    guarded([&] { static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate)); });
-    guarded([&] { static_cast<void>(duplo::make_goal_layout(model, catalogue(), house_scene().plate, kGoalCorner)); });
+    guarded([&] { static_cast<void>(studgrid::make_goal_layout(model, catalogue(), house_scene().plate)); });
+    guarded([&] { static_cast<void>(studgrid::make_goal_layout(model, catalogue(), house_scene().plate, kGoalCorner)); });
   });
 }
 
@@ -121,8 +121,8 @@ namespace {
 
 // A goal, the scene it is planned on and its plan, as `fabplan plan` makes them.
 struct PlanJob {
-  duplo::Layout goal;
-  duplo::Layout scene;
+  studgrid::Layout goal;
+  studgrid::Layout scene;
   std::optional<plan::PlanDocument> document;  // when solved
 };
 
@@ -131,28 +131,28 @@ constexpr double kPipelineTimeLimitS = 1.0;
 
 // A goal with its own base plate is planned on that plate, empty, with feeders; one without
 // on the house scene's plate, with feeders for what the scene lacks (`plan --feeders auto`).
-PlanJob plan_job(const duplo::LdrawModel& goal_model) {
+PlanJob plan_job(const studgrid::LdrawModel& goal_model) {
   PlanJob job;
   sim::PlanFileInfo info;
   info.goal_file = goal_model.path;
   if (has_base_plate(goal_model)) {
-    const duplo::LdrawPart plate = empty_plate_part(goal_model);
-    job.scene = duplo::make_scene_layout(duplo::LdrawModel{"empty plate", {plate}}, catalogue());
-    info.scene_ldraw = duplo::write_ldraw({plate}, "empty plate for " + goal_model.path);
+    const studgrid::LdrawPart plate = empty_plate_part(goal_model);
+    job.scene = studgrid::make_scene_layout(studgrid::LdrawModel{"empty plate", {plate}}, catalogue());
+    info.scene_ldraw = studgrid::write_ldraw({plate}, "empty plate for " + goal_model.path);
   } else {
     job.scene = house_scene();
     info.scene_file = "@house-scene.ldr";
   }
-  job.goal = duplo::make_goal_layout(goal_model, catalogue(), job.scene.plate);
-  duplo::DuploOptions options;
+  job.goal = studgrid::make_goal_layout(goal_model, catalogue(), job.scene.plate);
+  studgrid::StudGridOptions options;
   options.cell = cell::default_cell(1);
-  options.feeders = duplo::feeders_for(job.goal);
+  options.feeders = studgrid::feeders_for(job.goal);
   search::SearchLimits limits;
   limits.max_states = kPipelineMaxStates;
   limits.time_limit_s = kPipelineTimeLimitS;
   limits.max_memory_bytes = std::size_t{256} << 20;
-  const duplo::PlanRun run = duplo::plan_duplo(job.goal, job.scene, *search::find_config("fast"), limits, options);
-  if (run.plan.status != duplo::PlanStatus::kSolved) return job;
+  const studgrid::PlanRun run = studgrid::plan_stud_grid(job.goal, job.scene, *search::find_config("fast"), limits, options);
+  if (run.plan.status != studgrid::PlanStatus::kSolved) return job;
   plan::PlanOptions recorded;
   recorded.grasp = "single";
   recorded.feeders = "auto";
@@ -184,7 +184,7 @@ void check_written_plan(const PlanJob& job) {
 Outcome run_plan_pipeline(std::string_view input) {
   if (input.size() > kMaxPipelineBytes) return Outcome::kRejected;
   return guarded([&] {
-    const duplo::LdrawModel model = duplo::parse_ldraw(input, kLdrawName);
+    const studgrid::LdrawModel model = studgrid::parse_ldraw(input, kLdrawName);
     if (model.parts.size() > kMaxPipelineParts) return;
     const PlanJob job = plan_job(model);
     if (job.document) check_written_plan(job);
@@ -196,22 +196,22 @@ namespace {
 // The goal and scene a plan file names, as `validate` and `view` load them: a built-in goal
 // (else the house), the plan's own scene_ldraw, else the goal's built-in scene (else the house's).
 struct PlanScene {
-  duplo::Layout goal;
-  duplo::Layout scene;
+  studgrid::Layout goal;
+  studgrid::Layout scene;
 };
 
 PlanScene plan_scene(const plan::PlanDocument& document) {
-  const duplo::BuiltinModel* builtin = duplo::find_builtin_model(document.goal_file);
+  const studgrid::BuiltinModel* builtin = studgrid::find_builtin_model(document.goal_file);
   const std::string goal_name = builtin && !builtin->scene.empty() ? document.goal_file : "@house.ldr";
-  const duplo::BuiltinModel* goal = duplo::find_builtin_model(goal_name);
+  const studgrid::BuiltinModel* goal = studgrid::find_builtin_model(goal_name);
   PlanScene out;
   if (document.scene_ldraw) {
-    out.scene = duplo::make_scene_layout(duplo::parse_ldraw(*document.scene_ldraw, "scene_ldraw"), catalogue());
+    out.scene = studgrid::make_scene_layout(studgrid::parse_ldraw(*document.scene_ldraw, "scene_ldraw"), catalogue());
   } else {
-    out.scene = duplo::make_scene_layout(builtin_model(goal->scene), catalogue());
+    out.scene = studgrid::make_scene_layout(builtin_model(goal->scene), catalogue());
   }
   const std::optional<std::array<int, 2>> at = document.options ? document.options->at : std::nullopt;
-  out.goal = duplo::make_goal_layout(builtin_model(goal_name), catalogue(), out.scene.plate, at);
+  out.goal = studgrid::make_goal_layout(builtin_model(goal_name), catalogue(), out.scene.plate, at);
   return out;
 }
 
@@ -294,7 +294,7 @@ constexpr const char* kApexLibrary =
 // What a converter wrote must read back as LDraw: its own output is never bad input.
 void read_back(const std::string& ldraw) {
   try {
-    static_cast<void>(duplo::parse_ldraw(ldraw, "converted.ldr"));
+    static_cast<void>(studgrid::parse_ldraw(ldraw, "converted.ldr"));
   } catch (const InputError& e) {
     finding(std::string("parse_ldraw refused what a converter wrote: ") + e.what());
   }

@@ -1,9 +1,9 @@
 # One library per folder; dependencies point one way (each link below is one that includes use):
-# core <- search <- duplo; core <- cell <- duplo <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
-# core <- io (safe file reading and writing) <- cell, duplo, plan, apps; core, io <- formats <- sim, apps; core, io <- ldraw <- duplo;
-# cell, robot <- exec (the execution engine) <- sim, apps; duplo <- plan <- view <- apps (docs/architecture.md).
+# core <- search <- studgrid; core <- cell <- studgrid <- plan <- sim <- apps; robot (kinematics, Eigen only) <- cell;
+# core <- io (safe file reading and writing) <- cell, studgrid, plan, apps; core, io <- formats <- sim, apps; core, io <- ldraw <- studgrid;
+# cell, robot <- exec (the execution engine) <- sim, apps; studgrid <- plan <- view <- apps (docs/architecture.md).
 # plan holds the plan file's document, reader, writer and the checker, which replays plan-format.md's
-# DUPLO rules on stud-grid layouts: so plan sits above duplo.
+# DUPLO rules on stud-grid layouts: so plan sits above studgrid.
 function(fabplan_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp")
   add_library(${name} STATIC ${sources})
@@ -38,22 +38,22 @@ target_link_libraries(fabplan_exec PUBLIC fabplan_cell fabplan_robot PRIVATE Thr
 fabplan_library(fabplan_ldraw ldraw)
 target_link_libraries(fabplan_ldraw PUBLIC fabplan_core PRIVATE fabplan_io)
 
-fabplan_library(fabplan_duplo duplo)
-target_link_libraries(fabplan_duplo PUBLIC fabplan_cell fabplan_search fabplan_ldraw fabplan_core PRIVATE fabplan_io Eigen3::Eigen)
-embed_text(fabplan_duplo duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
-embed_text(fabplan_duplo system_parts_tsv "${PROJECT_SOURCE_DIR}/data/system/system_parts.tsv")
-embed_text(fabplan_duplo ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
+fabplan_library(fabplan_studgrid studgrid)
+target_link_libraries(fabplan_studgrid PUBLIC fabplan_cell fabplan_search fabplan_ldraw fabplan_core PRIVATE fabplan_io Eigen3::Eigen)
+embed_text(fabplan_studgrid duplo_parts_tsv "${PROJECT_SOURCE_DIR}/data/duplo/duplo_parts.tsv")
+embed_text(fabplan_studgrid system_parts_tsv "${PROJECT_SOURCE_DIR}/data/system/system_parts.tsv")
+embed_text(fabplan_studgrid ldraw_colours_tsv "${PROJECT_SOURCE_DIR}/data/duplo/ldraw_colours.tsv")
 # The case-study models travel with the program: `fabplan plan` with no model plans @house.ldr.
-embed_text(fabplan_duplo example_house_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house.ldr")
-embed_text(fabplan_duplo example_house_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house-scene.ldr")
-embed_text(fabplan_duplo example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond.ldr")
-embed_text(fabplan_duplo example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
+embed_text(fabplan_studgrid example_house_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house.ldr")
+embed_text(fabplan_studgrid example_house_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/house-scene.ldr")
+embed_text(fabplan_studgrid example_diamond_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond.ldr")
+embed_text(fabplan_studgrid example_diamond_scene_ldr "${PROJECT_SOURCE_DIR}/examples/duplo/diamond-scene.ldr")
 
 fabplan_library(fabplan_plan plan)
-target_link_libraries(fabplan_plan PUBLIC fabplan_duplo fabplan_core nlohmann_json::nlohmann_json PRIVATE fabplan_io)
+target_link_libraries(fabplan_plan PUBLIC fabplan_studgrid fabplan_core nlohmann_json::nlohmann_json PRIVATE fabplan_io)
 
 fabplan_library(fabplan_sim sim)
-target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_duplo nlohmann_json::nlohmann_json
+target_link_libraries(fabplan_sim PUBLIC fabplan_plan fabplan_exec fabplan_studgrid nlohmann_json::nlohmann_json
                       PRIVATE fabplan_formats)
 # The APEX-MR tasks travel with the program for `fabplan bench --experiment apex-mr` (one copy of the
 # data, tests/data/apex-mr, its MIT licence beside it and compiled in with it).
@@ -71,4 +71,4 @@ embed_text(fabplan_sim system_one_robot_cell "${PROJECT_SOURCE_DIR}/examples/cel
 embed_text(fabplan_sim system_two_robots_cell "${PROJECT_SOURCE_DIR}/examples/cells/system-two-robots.json")
 
 fabplan_library(fabplan_view view)
-target_link_libraries(fabplan_view PUBLIC fabplan_plan fabplan_duplo nlohmann_json::nlohmann_json)
+target_link_libraries(fabplan_view PUBLIC fabplan_plan fabplan_studgrid nlohmann_json::nlohmann_json)

@@ -22,7 +22,7 @@ fabplan_test_suite(exec_tests exec fabplan_exec)
 find_package(orocos_kdl REQUIRED)
 fabplan_test_suite(robot_tests robot fabplan_robot ${orocos_kdl_LIBRARIES})
 target_include_directories(robot_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-fabplan_test_suite(duplo_tests duplo fabplan_duplo fabplan_sim fabplan_formats fabplan_io)  # sim: its checker validates every plan
+fabplan_test_suite(studgrid_tests studgrid fabplan_studgrid fabplan_sim fabplan_formats fabplan_io)  # sim: its checker validates every plan
 fabplan_test_suite(plan_tests plan fabplan_plan fabplan_sim)  # sim: plans made by the planner to read back
 fabplan_test_suite(sim_tests sim fabplan_sim)
 fabplan_test_suite(view_tests view fabplan_view fabplan_sim)  # sim: the tests read plan files

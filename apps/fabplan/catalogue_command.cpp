@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "duplo/catalogue_measure.hpp"
+#include "studgrid/catalogue_measure.hpp"
 #include "exit_codes.hpp"
 #include "io/file_write.hpp"
 #include "ldraw/library.hpp"
@@ -23,10 +23,10 @@ struct CatalogueArgs {
   std::string output;
 };
 
-std::vector<std::string> header_comment(const CatalogueArgs& a, const duplo::StudGridFamily& family,
-                                        const duplo::MeasuredCatalogue& c) {
+std::vector<std::string> header_comment(const CatalogueArgs& a, const studgrid::StudGridFamily& family,
+                                        const studgrid::MeasuredCatalogue& c) {
   // The default family is not named, so the DUPLO table's header reads as it did before families.
-  const std::string family_option = a.family == duplo::duplo_family().name ? "" : "--family " + a.family + " ";
+  const std::string family_option = a.family == studgrid::duplo_family().name ? "" : "--family " + a.family + " ";
   return {
       family.display_name + " parts measured from the LDraw parts library " + c.newest_update +
           " (newest part update read)",
@@ -36,8 +36,8 @@ std::vector<std::string> header_comment(const CatalogueArgs& a, const duplo::Stu
   };
 }
 
-void print_counts(const duplo::MeasuredCatalogue& c, double seconds) {
-  using duplo::RowKind;
+void print_counts(const studgrid::MeasuredCatalogue& c, double seconds) {
+  using studgrid::RowKind;
   std::cout << "parts read: " << c.parts_read << "\n"
             << "buildable rows: " << c.count(RowKind::kBrick) + c.count(RowKind::kPlate) + c.count(RowKind::kBaseplate)
             << " (" << c.count(RowKind::kBrick) << " bricks, " << c.count(RowKind::kPlate) << " plates, "
@@ -54,17 +54,17 @@ Command add_catalogue_command(CLI::App& app) {
   CLI::App* sub =
       app.add_subcommand("catalogue", "measure a stud-grid family's part table from an LDraw parts library");
   std::vector<std::string> names;
-  for (const duplo::StudGridFamily* f : duplo::stud_grid_families()) names.push_back(f->name);
+  for (const studgrid::StudGridFamily* f : studgrid::stud_grid_families()) names.push_back(f->name);
   sub->add_option("--family", args->family, "the part family to measure (default duplo)")->check(CLI::IsMember(names));
   sub->add_option("library", args->library, "LDraw library root (with parts/ and p/)")->required();
   sub->add_option("-o,--output", args->output, "the table to write (TSV as data/duplo/duplo_parts.tsv)")->required();
   return [args] {
     const auto start = std::chrono::steady_clock::now();
-    const duplo::StudGridFamily& family = *duplo::find_stud_grid_family(args->family);
+    const studgrid::StudGridFamily& family = *studgrid::find_stud_grid_family(args->family);
     io::check_target(args->output);
     const ldraw::PartLibrary library(args->library);
-    const duplo::MeasuredCatalogue catalogue = duplo::measure_catalogue(library, family);
-    io::write_file(args->output, duplo::catalogue_tsv(catalogue, header_comment(*args, family, catalogue)));
+    const studgrid::MeasuredCatalogue catalogue = studgrid::measure_catalogue(library, family);
+    io::write_file(args->output, studgrid::catalogue_tsv(catalogue, header_comment(*args, family, catalogue)));
     print_counts(catalogue, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return kExitSolved;
   };

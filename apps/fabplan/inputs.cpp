@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "core/input_error.hpp"
-#include "duplo/builtin_models.hpp"
-#include "duplo/scatter.hpp"
+#include "studgrid/builtin_models.hpp"
+#include "studgrid/scatter.hpp"
 #include "formats/apex_mr.hpp"
 #include "formats/detect.hpp"
 #include "io/file_read.hpp"
@@ -32,26 +32,26 @@ std::optional<std::string> sibling_scene(const std::string& goal) {
 
 // Every model read here goes to a layout, which names the reader's bad lines with its own: one
 // run shows every problem.
-duplo::LdrawReadOptions model_read_options() {
-  duplo::LdrawReadOptions options = ldraw_read_options();
+studgrid::LdrawReadOptions model_read_options() {
+  studgrid::LdrawReadOptions options = ldraw_read_options();
   options.keep_going = true;
   return options;
 }
 
 }  // namespace
 
-duplo::LdrawModel read_model(const std::string& path) {
-  if (const duplo::BuiltinModel* b = duplo::find_builtin_model(path))
-    return duplo::parse_ldraw(b->text, path, model_read_options());
+studgrid::LdrawModel read_model(const std::string& path) {
+  if (const studgrid::BuiltinModel* b = studgrid::find_builtin_model(path))
+    return studgrid::parse_ldraw(b->text, path, model_read_options());
   if (!path.empty() && path[0] == '@') {
-    throw InputError(path, 0, "no such built-in example (there are " + duplo::builtin_model_names() + ")");
+    throw InputError(path, 0, "no such built-in example (there are " + studgrid::builtin_model_names() + ")");
   }
   // APEX-MR and BrickGPT files are recognised by content and read as the LDraw they convert to.
   const std::string text = io::read_input_file(path);
   if (const auto converted = formats::convert_to_ldraw(text, path)) {
-    return duplo::parse_ldraw(converted->ldraw, path + " (as LDraw)", model_read_options());
+    return studgrid::parse_ldraw(converted->ldraw, path + " (as LDraw)", model_read_options());
   }
-  return duplo::parse_ldraw(text, path, model_read_options());
+  return studgrid::parse_ldraw(text, path, model_read_options());
 }
 
 void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan) {
@@ -67,8 +67,8 @@ std::vector<std::string> skip_parts_or_recorded(const std::vector<std::string>& 
   return given.empty() ? recorded.skip_parts : given;
 }
 
-duplo::LayoutOptions layout_options(const std::vector<std::string>& skip_parts) {
-  duplo::LayoutOptions out;
+studgrid::LayoutOptions layout_options(const std::vector<std::string>& skip_parts) {
+  studgrid::LayoutOptions out;
   for (const std::string& name : skip_parts) {
     if (name == "unknown") {
       out.skip.unknown = true;
@@ -79,9 +79,9 @@ duplo::LayoutOptions layout_options(const std::vector<std::string>& skip_parts) 
   return out;
 }
 
-std::string describe_skipped(const duplo::Layout& layout) {
+std::string describe_skipped(const studgrid::Layout& layout) {
   std::string out;
-  for (const duplo::SkippedPart& p : layout.skipped) {
+  for (const studgrid::SkippedPart& p : layout.skipped) {
     out += p.file + ":" + std::to_string(p.line) + ": left out " + p.part + " (" + p.title + ")\n";
   }
   return out;
@@ -92,55 +92,55 @@ namespace {
 // The DUPLO table, and every family's when a part is not a DUPLO brick (so a DUPLO model pays
 // nothing for reading the much longer System table).
 template <typename Parts, typename NameOf>
-duplo::PartCatalogue catalogue_for(const Parts& parts, NameOf name_of) {
-  duplo::PartCatalogue duplo_only = duplo::PartCatalogue::builtin();
+studgrid::PartCatalogue catalogue_for(const Parts& parts, NameOf name_of) {
+  studgrid::PartCatalogue duplo_only = studgrid::PartCatalogue::builtin();
   const bool all_duplo =
       std::all_of(parts.begin(), parts.end(), [&](const auto& p) { return duplo_only.find(name_of(p)) != nullptr; });
-  return all_duplo ? duplo_only : duplo::PartCatalogue::builtin_families();
+  return all_duplo ? duplo_only : studgrid::PartCatalogue::builtin_families();
 }
 
-duplo::PartCatalogue catalogue_for(const duplo::LdrawModel& goal) {
-  return catalogue_for(goal.parts, [](const duplo::LdrawPart& p) -> const std::string& { return p.part; });
+studgrid::PartCatalogue catalogue_for(const studgrid::LdrawModel& goal) {
+  return catalogue_for(goal.parts, [](const studgrid::LdrawPart& p) -> const std::string& { return p.part; });
 }
 
 }  // namespace
 
 Inputs load_inputs(const InputOptions& options) {
-  const duplo::LayoutOptions layout = layout_options(options.skip_parts);
+  const studgrid::LayoutOptions layout = layout_options(options.skip_parts);
   const auto start = std::chrono::steady_clock::now();
   Inputs in;
   in.goal_file = options.goal;
-  const duplo::LdrawModel goal_model = read_model(options.goal);
+  const studgrid::LdrawModel goal_model = read_model(options.goal);
   in.catalogue = catalogue_for(goal_model);
   if (options.parts_file) {
-    in.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*options.parts_file), *options.parts_file));
+    in.catalogue.merge(studgrid::PartCatalogue::from_tsv(io::read_input_file(*options.parts_file), *options.parts_file));
   }
 
   if (options.scatter_seed || options.empty_scene) {
     // The generated scene's plates: the goal's own, else the 24x24 plate.
-    const std::vector<duplo::LdrawPart> plates = duplo::plates_for_goal(goal_model, in.catalogue);
-    const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", plates}, in.catalogue);
-    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at, layout);
+    const std::vector<studgrid::LdrawPart> plates = studgrid::plates_for_goal(goal_model, in.catalogue);
+    const studgrid::Layout plate_only = studgrid::make_scene_layout(studgrid::LdrawModel{"scatter", plates}, in.catalogue);
+    in.goal = studgrid::make_goal_layout(goal_model, in.catalogue, plate_only.plate, options.at, layout);
     if (!options.scatter_seed) {
       in.scene = plate_only;
-      in.scene_ldraw = duplo::write_ldraw(plates, "empty plate for " + options.goal);
+      in.scene_ldraw = studgrid::write_ldraw(plates, "empty plate for " + options.goal);
       in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       return in;
     }
-    const auto parts = duplo::scatter_scene(in.goal, *options.scatter_seed, options.scatter_anywhere);
+    const auto parts = studgrid::scatter_scene(in.goal, *options.scatter_seed, options.scatter_anywhere);
     const std::string name = "scatter-" + std::to_string(*options.scatter_seed) + ".ldr";
-    in.scene_ldraw = duplo::write_ldraw(
+    in.scene_ldraw = studgrid::write_ldraw(
         parts, "fabplan scatter scene, seed " + std::to_string(*options.scatter_seed) + ", for " + options.goal);
-    in.scene = duplo::make_scene_layout(duplo::parse_ldraw(*in.scene_ldraw, name), in.catalogue);
+    in.scene = studgrid::make_scene_layout(studgrid::parse_ldraw(*in.scene_ldraw, name), in.catalogue);
   } else {
-    duplo::LdrawModel scene_model;
+    studgrid::LdrawModel scene_model;
     if (options.scene_text) {
-      scene_model = duplo::parse_ldraw(*options.scene_text, options.scene_text_name, model_read_options());
+      scene_model = studgrid::parse_ldraw(*options.scene_text, options.scene_text_name, model_read_options());
     } else {
       std::string scene = options.scene.value_or("");
       if (scene.empty()) {
         // A built-in model's scene, or NAME-scene.ldr beside NAME.ldr.
-        const duplo::BuiltinModel* b = duplo::find_builtin_model(options.goal);
+        const studgrid::BuiltinModel* b = studgrid::find_builtin_model(options.goal);
         if (b && !b->scene.empty()) {
           scene = std::string(b->scene);
         } else if (const auto sibling = sibling_scene(options.goal)) {
@@ -152,8 +152,8 @@ Inputs load_inputs(const InputOptions& options) {
       in.scene_file = scene;
       scene_model = read_model(scene);
     }
-    in.scene = duplo::make_scene_layout(scene_model, in.catalogue, layout);
-    in.goal = duplo::make_goal_layout(goal_model, in.catalogue, in.scene.plate, options.at, layout);
+    in.scene = studgrid::make_scene_layout(scene_model, in.catalogue, layout);
+    in.goal = studgrid::make_goal_layout(goal_model, in.catalogue, in.scene.plate, options.at, layout);
   }
   in.parse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return in;
@@ -172,17 +172,17 @@ std::string scene_ldraw_name(const std::string& plan_path) { return plan_path + 
 
 PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
                           const std::optional<std::string>& parts_file, const std::vector<std::string>& skip_parts) {
-  const duplo::LayoutOptions layout = layout_options(skip_parts);
+  const studgrid::LayoutOptions layout = layout_options(skip_parts);
   if (plan.status != plan::PlanStatus::kSolved) {
     throw InputError(plan_path, 0,
                      std::string("status: the plan is not solved (\"") + plan::to_string(plan.status) + "\")");
   }
   PlanScene out;
   out.catalogue = catalogue_for(plan.parts, [](const plan::PlanPart& p) -> const std::string& { return p.part; });
-  if (parts_file) out.catalogue.merge(duplo::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
+  if (parts_file) out.catalogue.merge(studgrid::PartCatalogue::from_tsv(io::read_input_file(*parts_file), *parts_file));
   if (plan.scene_ldraw) {
-    out.scene = duplo::make_scene_layout(
-        duplo::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), model_read_options()), out.catalogue,
+    out.scene = studgrid::make_scene_layout(
+        studgrid::parse_ldraw(*plan.scene_ldraw, scene_ldraw_name(plan_path), model_read_options()), out.catalogue,
         layout);
     return out;
   }
@@ -190,7 +190,7 @@ PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& pla
     throw InputError(plan_path, 0, "scene_file: the plan names no scene and carries no scene_ldraw");
   }
   const std::string scene = file_named_in_plan(*plan.scene_file, plan_path);
-  out.scene = duplo::make_scene_layout(read_model(scene), out.catalogue, layout);
+  out.scene = studgrid::make_scene_layout(read_model(scene), out.catalogue, layout);
   return out;
 }
 

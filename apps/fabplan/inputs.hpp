@@ -13,9 +13,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cell/cell_file.hpp"
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "plan/plan_document.hpp"
 
 namespace fabplan::app {
@@ -34,16 +34,16 @@ struct InputOptions {
 };
 
 struct Inputs {
-  duplo::PartCatalogue catalogue;
-  duplo::Layout goal;
-  duplo::Layout scene;
+  studgrid::PartCatalogue catalogue;
+  studgrid::Layout goal;
+  studgrid::Layout scene;
   std::string goal_file;
   std::optional<std::string> scene_file;   // null for generated scenes
   std::optional<std::string> scene_ldraw;  // generated scene text
   double parse_ms = 0;
 };
 
-[[nodiscard]] duplo::LdrawModel read_model(const std::string& path);
+[[nodiscard]] studgrid::LdrawModel read_model(const std::string& path);
 
 // --skip-parts on a command; `from_plan`: a command that reads a plan, whose recorded list is the default.
 void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan);
@@ -51,9 +51,9 @@ void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, 
 [[nodiscard]] std::vector<std::string> skip_parts_or_recorded(const std::vector<std::string>& given,
                                                               const plan::PlanOptions& recorded);
 // "unknown" and part names, as --skip-parts takes them, for the layout.
-[[nodiscard]] duplo::LayoutOptions layout_options(const std::vector<std::string>& skip_parts);
+[[nodiscard]] studgrid::LayoutOptions layout_options(const std::vector<std::string>& skip_parts);
 // One line per part a layout left out, for the user: "farm.ldr:10: left out 31021p01.dat (Duplo Fence ...)".
-[[nodiscard]] std::string describe_skipped(const duplo::Layout& layout);
+[[nodiscard]] std::string describe_skipped(const studgrid::Layout& layout);
 [[nodiscard]] Inputs load_inputs(const InputOptions& options);
 // A file named in a plan: as given when it exists (or is a built-in @name), else beside the plan file.
 [[nodiscard]] std::string file_named_in_plan(const std::string& name, const std::string& plan_path);
@@ -63,8 +63,8 @@ void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, 
 // The scene a plan file starts from (the plan's own scene_ldraw when it carries
 // one; a relative scene_file from the working folder, else from the plan's).
 struct PlanScene {
-  duplo::PartCatalogue catalogue;
-  duplo::Layout scene;
+  studgrid::PartCatalogue catalogue;
+  studgrid::Layout scene;
 };
 [[nodiscard]] PlanScene load_plan_scene(const plan::PlanDocument& plan, const std::string& plan_path,
                                         const std::optional<std::string>& parts_file,

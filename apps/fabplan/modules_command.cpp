@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "core/registry.hpp"
-#include "duplo/register_duplo.hpp"
-#include "duplo/stud_grid_family.hpp"
+#include "studgrid/register_domain.hpp"
+#include "studgrid/stud_grid_family.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "search/search_config.hpp"
@@ -16,7 +16,7 @@ Command add_modules_command(CLI::App& app) {
   app.add_subcommand("modules", "list the registered domains, their modules and the search configurations");
   return [] {
     Registry registry;
-    duplo::register_duplo(registry);
+    studgrid::register_stud_grid(registry);
     for (const DomainInfo& d : registry.domains()) {
       std::cout << "domain " << d.name << ": " << d.description << "\n";
       for (const ModuleInfo& m : d.modules) {
@@ -27,7 +27,7 @@ Command add_modules_command(CLI::App& app) {
       }
     }
     std::cout << "part families:\n";
-    for (const duplo::StudGridFamily* f : duplo::stud_grid_families()) {
+    for (const studgrid::StudGridFamily* f : studgrid::stud_grid_families()) {
       std::cout << "  " << f->name << ": " << f->display_name << ", stud pitch " << f->pitch_ldu << " LDU, levels of "
                 << f->level_ldu << " LDU (a brick is " << f->brick_levels() << ")\n";
     }

@@ -11,9 +11,9 @@
 #include "cell/robot_gripper_module.hpp"
 #include "commands.hpp"
 #include "core/input_error.hpp"
-#include "duplo/cell_options.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/tool_poses.hpp"
+#include "studgrid/cell_options.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/tool_poses.hpp"
 #include "exit_codes.hpp"
 #include "inputs.hpp"
 #include "io/file_write.hpp"
@@ -84,20 +84,20 @@ int run_plan(PlanArgs& a) {
   std::cerr << describe_skipped(in.goal) << describe_skipped(in.scene);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
 
-  duplo::DuploOptions options;
+  studgrid::StudGridOptions options;
   options.multi_grasp = a.grasp == "multi";
   // Without a cell file, the built-in cell with fingers for the model's family.
-  const duplo::StudGridFamily& family = *in.scene.plate.shape->family;
+  const studgrid::StudGridFamily& family = *in.scene.plate.shape->family;
   const cell::CellDescription robot_cell =
       cell_description ? *cell_description : cell::default_cell_description(a.robots, family.name);
-  duplo::apply_cell(robot_cell, cell_description ? a.cell_file : "the built-in cell", in.catalogue, family, options);
-  if (a.feeders == "auto") duplo::add_auto_feeders(in.goal, options.feeders);
+  studgrid::apply_cell(robot_cell, cell_description ? a.cell_file : "the built-in cell", in.catalogue, family, options);
+  if (a.feeders == "auto") studgrid::add_auto_feeders(in.goal, options.feeders);
   // Reachability: on with a cell file (its kinematics), with --reach for the built-in cell.
   const bool reach = a.cell_file.empty() ? a.reach : !a.no_reach;
   if (reach) options.robot_cell = &robot_cell;
   set_phase("searching");
-  duplo::PlanRun run = duplo::plan_duplo(in.goal, in.scene, config, search_limits_within(a.limits, limits), options);
-  const duplo::DuploPlan& plan = run.plan;
+  studgrid::PlanRun run = studgrid::plan_stud_grid(in.goal, in.scene, config, search_limits_within(a.limits, limits), options);
+  const studgrid::StudGridPlan& plan = run.plan;
 
   sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms, std::nullopt};
   // The options that change the problem travel with the plan (docs/plan-format.md).
@@ -120,10 +120,10 @@ int run_plan(PlanArgs& a) {
   text << "fabplan: " << in.goal_file << " on " << scene << ", " << in.goal.bricks.size() << " goal brick(s), config "
        << config.name << "\n";
   if (!a.quiet) text << sim::plan_to_text(*run.problem, plan);
-  if (plan.status == duplo::PlanStatus::kNoPlan) text << "No plan: " << plan.reason << "\n";
-  if (plan.status == duplo::PlanStatus::kLimitReached) text << "Stopped: " << plan.reason << "\n";
+  if (plan.status == studgrid::PlanStatus::kNoPlan) text << "No plan: " << plan.reason << "\n";
+  if (plan.status == studgrid::PlanStatus::kLimitReached) text << "Stopped: " << plan.reason << "\n";
   if (const cell::Reachability* r = run.problem->reachability()) {
-    const std::vector<std::string> unreachable = duplo::unreachable_parts(run.problem->parts(), *r, robot_cell);
+    const std::vector<std::string> unreachable = studgrid::unreachable_parts(run.problem->parts(), *r, robot_cell);
     for (const std::string& u : unreachable) text << "Reach: " << u << "\n";
     text << "Reachability: " << unreachable.size() << " unreachable part pose(s) for some robot; " << r->cache_size()
          << " pose(s) solved and cached.\n";
@@ -132,7 +132,7 @@ int run_plan(PlanArgs& a) {
   if (!a.json_path.empty() || !a.view_path.empty()) {
     set_phase("checking and writing the plan");
     const plan::PlanDocument document = sim::make_plan_document(*run.problem, plan, info);
-    if (plan.status == duplo::PlanStatus::kSolved) {
+    if (plan.status == studgrid::PlanStatus::kSolved) {
       plan::CheckOptions check;
       check.single_grasp = !options.multi_grasp;
       plan::require_valid_plan_to_write(in.goal, in.scene, document, in.catalogue,
@@ -155,11 +155,11 @@ int run_plan(PlanArgs& a) {
   text << "Command time: " << process_ms << " ms.\n";
   if (!a.view_path.empty()) text << "Viewer page: " << a.view_path << "\n";
   switch (plan.status) {
-    case duplo::PlanStatus::kSolved:
+    case studgrid::PlanStatus::kSolved:
       return kExitSolved;
-    case duplo::PlanStatus::kNoPlan:
+    case studgrid::PlanStatus::kNoPlan:
       return kExitNoPlan;
-    case duplo::PlanStatus::kLimitReached:
+    case studgrid::PlanStatus::kLimitReached:
       return kExitLimit;
   }
   return kExitInternal;

@@ -31,7 +31,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::atomic<const char*> g_phase{"reading the inputs"};
-duplo::LdrawReadOptions g_ldraw;
+studgrid::LdrawReadOptions g_ldraw;
 Clock::time_point g_deadline = Clock::time_point::max();
 // The messages are made before they are needed: a signal handler and an allocator that has just
 // failed may not allocate.
@@ -125,6 +125,6 @@ search::SearchLimits search_limits_within(const RunLimits& limits, search::Searc
   return search;
 }
 
-duplo::LdrawReadOptions ldraw_read_options() { return g_ldraw; }
+studgrid::LdrawReadOptions ldraw_read_options() { return g_ldraw; }
 
 }  // namespace fabplan::app

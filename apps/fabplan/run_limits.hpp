@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <cstddef>
 
-#include "duplo/ldraw.hpp"
+#include "studgrid/ldraw.hpp"
 #include "search/limits.hpp"
 
 namespace fabplan::app {
@@ -17,7 +17,7 @@ struct RunLimits {
   double time_limit_s = 0;  // 0: none
   double max_memory_mib = 4096;
   double max_file_mib = 64;
-  std::size_t max_parts = duplo::kDefaultMaxParts;
+  std::size_t max_parts = studgrid::kDefaultMaxParts;
 };
 
 void add_run_limit_options(CLI::App& sub, RunLimits& limits);
@@ -33,6 +33,6 @@ void set_phase(const char* phase);
 [[nodiscard]] search::SearchLimits search_limits_within(const RunLimits& limits, search::SearchLimits search);
 
 // The caps on reading LDraw that the command line set (enforce_run_limits).
-[[nodiscard]] duplo::LdrawReadOptions ldraw_read_options();
+[[nodiscard]] studgrid::LdrawReadOptions ldraw_read_options();
 
 }  // namespace fabplan::app

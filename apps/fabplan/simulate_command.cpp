@@ -88,7 +88,7 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.plan_out.empty()) {
     sim::add_schedule(plan, simulation, cell);
     // The rules of plan-format.md on the scene (the goal is not simulate's to know).
-    plan::require_valid_plan_to_write(duplo::Layout{}, scene.scene, plan, scene.catalogue, a.plan_out);
+    plan::require_valid_plan_to_write(studgrid::Layout{}, scene.scene, plan, scene.catalogue, a.plan_out);
     write_json(a.plan_out, plan::write_plan(plan));
   }
   return e.issues.empty() ? kExitSolved : kExitPlanInvalid;

@@ -1,7 +1,7 @@
 #pragma once
 // What is registered: domains and the modules they contribute, described as
 // data so the CLI (`fabplan modules`), help texts and benchmarks read one
-// source. A domain registers itself with an explicit call (register_duplo),
+// source. A domain registers itself with an explicit call (register_stud_grid),
 // since static self-registration is dropped by the linker from static libraries.
 
 #include <string>

@@ -48,7 +48,7 @@ using Cell = std::tuple<int, int, int>;
 [[nodiscard]] Box quarter_turn(const Box& b) { return Box{-(b.z0 + b.ez - 1), b.x0, b.l0, b.ez, b.ex, b.h}; }
 
 // The checker's own footprint geometry (independent of layout.cpp on purpose).
-[[nodiscard]] Box box_of(const duplo::PartShape& shape, const duplo::GridPose& pose) {
+[[nodiscard]] Box box_of(const studgrid::PartShape& shape, const studgrid::GridPose& pose) {
   const bool odd = (pose.rot % 2) != 0;
   return Box{pose.i,
              pose.j,
@@ -115,7 +115,7 @@ struct Failure {
 
 class Replay {
  public:
-  Replay(const duplo::Layout& scene, const duplo::PartCatalogue& catalogue, const CheckOptions& options)
+  Replay(const studgrid::Layout& scene, const studgrid::PartCatalogue& catalogue, const CheckOptions& options)
       : scene_(scene), catalogue_(catalogue), options_(options) {
     const auto& pm = scene.plate.matrix;
     const bool zero = std::all_of(pm.begin(), pm.end(), [](double v) { return v == 0.0; });
@@ -125,7 +125,7 @@ class Replay {
     inv_ = {m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]};
   }
 
-  std::optional<Failure> run(const duplo::Layout& goal, const PlanDocument& plan, CheckResult& result);
+  std::optional<Failure> run(const studgrid::Layout& goal, const PlanDocument& plan, CheckResult& result);
 
  private:
   // -- geometry --
@@ -218,8 +218,8 @@ class Replay {
     return it == index_.end() ? -1 : it->second;
   }
 
-  const duplo::Layout& scene_;
-  const duplo::PartCatalogue& catalogue_;
+  const studgrid::Layout& scene_;
+  const studgrid::PartCatalogue& catalogue_;
   const CheckOptions& options_;
   std::array<double, 9> inv_{};
   std::vector<PartState> parts_;  // in validate_plan.py's `where` order
@@ -266,7 +266,7 @@ std::optional<Box> Replay::pose_box(const PartState& part, const LdrawPartPose& 
     return std::nullopt;
   }
   // The plate's family gives the grid (its pitch and level in LDU).
-  const duplo::StudGridFamily& grid = *scene_.plate.shape->family;
+  const studgrid::StudGridFamily& grid = *scene_.plate.shape->family;
   const double half = grid.half_pitch_ldu();
   const double x0 = lp[0] - half * ex + half * scene_.plate.nx;
   const double z0 = lp[2] - half * ez + half * scene_.plate.nz;
@@ -461,7 +461,7 @@ std::set<std::string> Replay::unconnected_placed(const std::vector<int>& placed)
   return loose;
 }
 
-std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument& plan, CheckResult& result) {
+std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocument& plan, CheckResult& result) {
   const auto fail0 = [](std::string m) { return Failure{0, std::move(m)}; };
   // The schema and every field's type are the reader's (plan_reader.hpp); a document built in
   // memory has the schema it was given.
@@ -470,7 +470,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
     return fail0(std::string("status ") + to_string(plan.status) + ": " + plan.reason.value_or("None"));
 
   // The scene as the replay's start.
-  for (const duplo::Brick& b : scene_.bricks) {
+  for (const studgrid::Brick& b : scene_.bricks) {
     if (b.shape == nullptr) return fail0("scene part " + b.id + " unknown to this checker");
     if (index_.count(b.id)) return fail0("scene part " + b.id + " appears twice");
     PartState s;
@@ -510,7 +510,7 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
     Box box;
   };
   std::vector<GoalBrick> goal_bricks;
-  for (const duplo::Brick& b : goal.bricks) {
+  for (const studgrid::Brick& b : goal.bricks) {
     if (b.shape == nullptr) return fail0("goal part " + b.id + " unknown to this checker");
     goal_bricks.push_back(
         {b.shape->canonical.empty() ? b.shape->file : b.shape->canonical, b.colour, box_of(*b.shape, b.pose)});
@@ -561,10 +561,10 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
       if (held.count(gripper)) return fail("gripper " + gripper + " already holds parts");
       if (parts != std::set<std::string>{pid} || gpart != pid)
         return fail("a feeder pick takes part " + pid + ", the plan says " + py_list(parts));
-      const duplo::PartShape* shape = catalogue_.find(feeder->part);
+      const studgrid::PartShape* shape = catalogue_.find(feeder->part);
       if (shape == nullptr) return fail("feeder part " + feeder->part + " unknown to this checker");
       if (!shape->canonical.empty() && shape->canonical != shape->file)
-        if (const duplo::PartShape* canon = catalogue_.find(shape->canonical)) shape = canon;
+        if (const studgrid::PartShape* canon = catalogue_.find(shape->canonical)) shape = canon;
       int p = part_index(pid);
       if (p < 0) {
         p = static_cast<int>(parts_.size());
@@ -758,8 +758,8 @@ std::optional<Failure> Replay::run(const duplo::Layout& goal, const PlanDocument
 
 }  // namespace
 
-CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
-                       const duplo::PartCatalogue& catalogue, const CheckOptions& options) {
+CheckResult check_plan(const studgrid::Layout& goal, const studgrid::Layout& scene, const PlanDocument& plan,
+                       const studgrid::PartCatalogue& catalogue, const CheckOptions& options) {
   CheckResult result;
   Replay replay(scene, catalogue, options);
   if (auto failure = replay.run(goal, plan, result)) {
@@ -777,8 +777,8 @@ CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, co
   return result;
 }
 
-void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
-                                 const duplo::PartCatalogue& catalogue, const std::string& file,
+void require_valid_plan_to_write(const studgrid::Layout& goal, const studgrid::Layout& scene, const PlanDocument& plan,
+                                 const studgrid::PartCatalogue& catalogue, const std::string& file,
                                  const CheckOptions& options) {
   const CheckResult check = check_plan(goal, scene, plan, catalogue, options);
   if (!check.valid) {

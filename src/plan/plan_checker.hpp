@@ -10,8 +10,8 @@
 
 #include <string>
 
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
 #include "plan/plan_document.hpp"
 
 namespace fabplan::plan {
@@ -32,14 +32,14 @@ struct CheckResult {
 
 // `goal` must be mapped onto the scene's plate (make_goal_layout). Parts taken
 // from feeders are looked up in `catalogue` by the feeder's part name.
-[[nodiscard]] CheckResult check_plan(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
-                                     const duplo::PartCatalogue& catalogue, const CheckOptions& options = {});
+[[nodiscard]] CheckResult check_plan(const studgrid::Layout& goal, const studgrid::Layout& scene, const PlanDocument& plan,
+                                     const studgrid::PartCatalogue& catalogue, const CheckOptions& options = {});
 
 // A plan the program is about to write to `file` must pass the checker: one that does not is a
 // bug of the program, not bad input, so this throws std::logic_error naming the file and the
 // broken rule (the command line's exit 30) and nothing is written.
-void require_valid_plan_to_write(const duplo::Layout& goal, const duplo::Layout& scene, const PlanDocument& plan,
-                                 const duplo::PartCatalogue& catalogue, const std::string& file,
+void require_valid_plan_to_write(const studgrid::Layout& goal, const studgrid::Layout& scene, const PlanDocument& plan,
+                                 const studgrid::PartCatalogue& catalogue, const std::string& file,
                                  const CheckOptions& options = {});
 
 }  // namespace fabplan::plan

@@ -8,11 +8,11 @@
 #include "cell/cell_file.hpp"
 #include "cell/robot_gripper_module.hpp"
 #include "core/input_error.hpp"
-#include "duplo/catalogue.hpp"
-#include "duplo/cell_options.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/cell_options.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "formats/apex_mr.hpp"
 #include "formats/stud_structure.hpp"
 #include "plan/plan_checker.hpp"
@@ -81,16 +81,16 @@ std::string_view apex_mr_licence() { return embedded::apex_mr_licence(); }
 
 namespace {
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin_families();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin_families();
   return c;
 }
 
 // The goal and the start layout, as `fabplan plan assembly_tasks/NAME.json` reads them.
 struct ApexProblem {
   std::string goal_file;  // "assembly_tasks/bridge.json", as the plan file names it
-  duplo::Layout goal;
-  duplo::Layout scene;
+  studgrid::Layout goal;
+  studgrid::Layout scene;
   std::string scene_ldraw;  // carried in the plan file, so it validates without the files
 };
 
@@ -104,17 +104,17 @@ ApexProblem load_task(const ApexTask& task) {
   if (task.env_setup_json) setup = formats::parse_apex_env_setup(*task.env_setup_json, setup_file, library);
   const std::string goal_ldraw = formats::structure_ldraw(formats::apex_goal_structure(goal, setup ? &*setup : nullptr),
                                                           {task.name + " (APEX-MR assembly task, as LDraw)"});
-  const duplo::LdrawModel goal_model = duplo::parse_ldraw(goal_ldraw, p.goal_file + " (as LDraw)");
+  const studgrid::LdrawModel goal_model = studgrid::parse_ldraw(goal_ldraw, p.goal_file + " (as LDraw)");
   if (setup) {
     p.scene_ldraw = formats::structure_ldraw(formats::apex_setup_structure(*setup),
                                              {"env_setup_" + task.name + " (APEX-MR start layout, as LDraw)"});
   } else {
     p.scene_ldraw =
-        duplo::write_ldraw(duplo::plates_for_goal(goal_model, catalogue()), "empty plate for " + p.goal_file);
+        studgrid::write_ldraw(studgrid::plates_for_goal(goal_model, catalogue()), "empty plate for " + p.goal_file);
   }
   p.scene =
-      duplo::make_scene_layout(duplo::parse_ldraw(p.scene_ldraw, setup ? setup_file : "empty plate"), catalogue());
-  p.goal = duplo::make_goal_layout(goal_model, catalogue(), p.scene.plate);
+      studgrid::make_scene_layout(studgrid::parse_ldraw(p.scene_ldraw, setup ? setup_file : "empty plate"), catalogue());
+  p.goal = studgrid::make_goal_layout(goal_model, catalogue(), p.scene.plate);
   return p;
 }
 
@@ -122,7 +122,7 @@ ApexProblem load_task(const ApexTask& task) {
 // its manipulators, tool and feeders; reachability on).
 struct RowCell {
   cell::CellDescription description;
-  duplo::DuploOptions options;
+  studgrid::StudGridOptions options;
   // Several robots: each pick (and its place) goes to the robot that can start it first, as
   // `simulate` runs a plan of the built-in cell (--reassign).
   bool reassign = false;
@@ -132,14 +132,14 @@ RowCell row_cell(const ApexCellChoice& choice) {
   RowCell c;
   c.reassign = choice.robots > 1;
   if (choice.cell_file.empty()) {
-    c.description = cell::default_cell_description(choice.robots, duplo::system_family().name);
+    c.description = cell::default_cell_description(choice.robots, studgrid::system_family().name);
   } else if (!choice.cell_text.empty()) {
     c.description = cell::parse_cell(std::string(choice.cell_text), choice.cell_file);
   } else {
     c.description = cell::read_cell_file(choice.cell_file);
   }
-  duplo::apply_cell(c.description, choice.cell_file.empty() ? "the built-in cell" : choice.cell_file, catalogue(),
-                    duplo::system_family(), c.options);
+  studgrid::apply_cell(c.description, choice.cell_file.empty() ? "the built-in cell" : choice.cell_file, catalogue(),
+                    studgrid::system_family(), c.options);
   return c;
 }
 
@@ -156,13 +156,13 @@ plan::PlanOptions recorded_options(const ApexTask& task, const ApexCellChoice& c
 }
 
 // The median of the runs' times; the plan of the last run (the search is deterministic).
-duplo::PlanRun plan_runs(const ApexProblem& p, const search::SearchConfig& config, const ApexOptions& options,
-                         const duplo::DuploOptions& duplo_options, int runs, double& median_ms) {
+studgrid::PlanRun plan_runs(const ApexProblem& p, const search::SearchConfig& config, const ApexOptions& options,
+                         const studgrid::StudGridOptions& duplo_options, int runs, double& median_ms) {
   std::vector<double> times;
-  duplo::PlanRun run;
+  studgrid::PlanRun run;
   for (int k = 0; k < runs; ++k) {
-    run = duplo::PlanRun{};  // the previous run's memory goes back before the next plan
-    run = duplo::plan_duplo(p.goal, p.scene, config, options.limits, duplo_options);
+    run = studgrid::PlanRun{};  // the previous run's memory goes back before the next plan
+    run = studgrid::plan_stud_grid(p.goal, p.scene, config, options.limits, duplo_options);
     times.push_back(run.plan.total_ms);
   }
   std::sort(times.begin(), times.end());
@@ -190,19 +190,19 @@ void execute(ApexRow& row, const ApexProblem& p, const RowCell& c) {
 ApexRow run_row(const ApexTask& task, const ApexProblem& p, const ApexCellChoice& choice,
                 const search::SearchConfig& config, const ApexOptions& options, int runs) {
   RowCell c = row_cell(choice);
-  if (task.feeders) duplo::add_auto_feeders(p.goal, c.options.feeders);
+  if (task.feeders) studgrid::add_auto_feeders(p.goal, c.options.feeders);
   if (!choice.cell_file.empty()) c.options.robot_cell = &c.description;
   ApexRow row;
   row.task = task.name;
   row.cell = choice;
   row.goal_bricks = p.goal.bricks.size();
-  const duplo::PlanRun run = plan_runs(p, config, options, c.options, runs, row.time_ms);
-  row.status = duplo::to_string(run.plan.status);
+  const studgrid::PlanRun run = plan_runs(p, config, options, c.options, runs, row.time_ms);
+  row.status = studgrid::to_string(run.plan.status);
   row.reason = run.plan.reason;
   row.steps = run.plan.steps.size();
   row.expanded = run.plan.stats.expanded;
   row.generated = run.plan.stats.generated;
-  if (run.plan.status != duplo::PlanStatus::kSolved) return row;
+  if (run.plan.status != studgrid::PlanStatus::kSolved) return row;
   row.plan =
       make_plan_document(*run.problem, run.plan,
                          PlanFileInfo{p.goal_file, std::nullopt, p.scene_ldraw, 0, recorded_options(task, choice)});

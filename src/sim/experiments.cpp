@@ -7,10 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "duplo/builtin_models.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/scatter.hpp"
-#include "duplo/structure_generators.hpp"
+#include "studgrid/builtin_models.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/scatter.hpp"
+#include "studgrid/structure_generators.hpp"
 #include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
@@ -101,20 +101,20 @@ const Experiment* find_experiment(const std::string& name) {
 
 namespace {
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin();
   return c;
 }
 
-duplo::Layout goal_for_scatter(const std::string& model) {
-  const duplo::BuiltinModel* b = duplo::find_builtin_model(model);
-  const duplo::LdrawModel goal = b ? duplo::parse_ldraw(b->text, model) : duplo::read_ldraw_file(model);
-  duplo::LdrawPart plate;
+studgrid::Layout goal_for_scatter(const std::string& model) {
+  const studgrid::BuiltinModel* b = studgrid::find_builtin_model(model);
+  const studgrid::LdrawModel goal = b ? studgrid::parse_ldraw(b->text, model) : studgrid::read_ldraw_file(model);
+  studgrid::LdrawPart plate;
   plate.part = "4268.dat";
   plate.colour = 71;
   plate.matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  const duplo::Layout plate_only = duplo::make_scene_layout(duplo::LdrawModel{"scatter", {plate}}, catalogue());
-  return duplo::make_goal_layout(goal, catalogue(), plate_only.plate);
+  const studgrid::Layout plate_only = studgrid::make_scene_layout(studgrid::LdrawModel{"scatter", {plate}}, catalogue());
+  return studgrid::make_goal_layout(goal, catalogue(), plate_only.plate);
 }
 
 }  // namespace
@@ -128,11 +128,11 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
   search::SearchConfig config = *base;
   config.bottom_up = e.bottom_up;
   config.deadlock_prediction = e.deadlock_prediction;
-  duplo::DuploOptions duplo_options;
+  studgrid::StudGridOptions duplo_options;
   duplo_options.cell = cell::default_cell(e.robots);
   duplo_options.multi_grasp = e.multi_grasp;
 
-  const duplo::Layout goal = goal_for_scatter(e.model);
+  const studgrid::Layout goal = goal_for_scatter(e.model);
   const int runs = options.runs > 0 ? options.runs : e.default_runs;
   std::vector<double> times;
   std::set<std::size_t> lengths;
@@ -141,15 +141,15 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
   double time_total = 0;
   for (int k = 1; k <= runs; ++k) {
     const auto seed = static_cast<std::uint64_t>(k);
-    const std::string text = duplo::write_ldraw(duplo::scatter_scene(goal, seed, false), "scatter");
-    const duplo::Layout scene = duplo::make_scene_layout(duplo::parse_ldraw(text, "scatter.ldr"), catalogue());
-    const duplo::PlanRun run = duplo::plan_duplo(goal, scene, config, options.limits, duplo_options);
+    const std::string text = studgrid::write_ldraw(studgrid::scatter_scene(goal, seed, false), "scatter");
+    const studgrid::Layout scene = studgrid::make_scene_layout(studgrid::parse_ldraw(text, "scatter.ldr"), catalogue());
+    const studgrid::PlanRun run = studgrid::plan_stud_grid(goal, scene, config, options.limits, duplo_options);
 
     RunRecord r;
     r.experiment = e.name;
     r.config = config_name;
     r.seed = seed;
-    r.status = duplo::to_string(run.plan.status);
+    r.status = studgrid::to_string(run.plan.status);
     r.reason = run.plan.reason;
     r.steps = run.plan.steps.size();
     r.expanded = run.plan.stats.expanded;
@@ -158,7 +158,7 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
     r.peak_memory_bytes = run.plan.stats.peak_memory_bytes;
     ++sum.runs;
     sum.peak_memory_bytes = std::max(sum.peak_memory_bytes, r.peak_memory_bytes);
-    if (run.plan.status == duplo::PlanStatus::kSolved) {
+    if (run.plan.status == studgrid::PlanStatus::kSolved) {
       const plan::PlanDocument plan =
           make_plan_document(*run.problem, run.plan, PlanFileInfo{e.model, std::nullopt, text, 0, {}});
       CheckOptions check;
@@ -177,7 +177,7 @@ ExperimentSummary run_experiment(const Experiment& e, const std::string& config_
         sum.states_min = std::min(sum.states_min, r.expanded);
         sum.states_max = std::max(sum.states_max, r.expanded);
       }
-    } else if (run.plan.status == duplo::PlanStatus::kLimitReached) {
+    } else if (run.plan.status == studgrid::PlanStatus::kLimitReached) {
       ++sum.limited;
     }
     if (options.on_run) options.on_run(r, k, runs);
@@ -202,40 +202,40 @@ ScaleSeries run_scale_series(const std::vector<int>& sizes, const std::string& c
   if (!config) throw std::invalid_argument("unknown configuration " + config_name);
   constexpr std::size_t kScaleRepeats = 3;
   ScaleSeries series;
-  const duplo::Layout plate_only = duplo::make_scene_layout(
-      duplo::LdrawModel{"empty", {duplo::generate_structure(duplo::StructureKind::kWalls, 0).front()}}, catalogue());
-  auto goal_of = [&](duplo::StructureKind kind, int bricks) {
-    const std::string text = duplo::write_ldraw(duplo::generate_structure(kind, bricks), "scale");
-    return duplo::make_goal_layout(duplo::parse_ldraw(text, "scale.ldr"), catalogue(), plate_only.plate);
+  const studgrid::Layout plate_only = studgrid::make_scene_layout(
+      studgrid::LdrawModel{"empty", {studgrid::generate_structure(studgrid::StructureKind::kWalls, 0).front()}}, catalogue());
+  auto goal_of = [&](studgrid::StructureKind kind, int bricks) {
+    const std::string text = studgrid::write_ldraw(studgrid::generate_structure(kind, bricks), "scale");
+    return studgrid::make_goal_layout(studgrid::parse_ldraw(text, "scale.ldr"), catalogue(), plate_only.plate);
   };
-  auto plan = [&](const duplo::Layout& goal) {
-    duplo::DuploOptions options;
-    options.feeders = duplo::feeders_for(goal);
-    return duplo::plan_duplo(goal, plate_only, *config, limits, options);
+  auto plan = [&](const studgrid::Layout& goal) {
+    studgrid::StudGridOptions options;
+    options.feeders = studgrid::feeders_for(goal);
+    return studgrid::plan_stud_grid(goal, plate_only, *config, limits, options);
   };
   // One untimed run first: the first plan of a process pays for cold caches
   // and page faults, which would flatter the fitted growth exponent.
-  if (!sizes.empty()) (void)plan(goal_of(duplo::StructureKind::kWalls, sizes[0]));
-  for (duplo::StructureKind kind : duplo::all_structure_kinds()) {
+  if (!sizes.empty()) (void)plan(goal_of(studgrid::StructureKind::kWalls, sizes[0]));
+  for (studgrid::StructureKind kind : studgrid::all_structure_kinds()) {
     for (int bricks : sizes) {
-      const duplo::Layout goal = goal_of(kind, bricks);
+      const studgrid::Layout goal = goal_of(kind, bricks);
       // The median of three plans: a single one may pay for the heap's growth or a neighbour's load.
       // Each run's memory goes back before the next plan, which can then reuse it.
       std::array<double, kScaleRepeats> times{};
-      duplo::PlanRun run;
+      studgrid::PlanRun run;
       for (double& t : times) {
-        run = duplo::PlanRun{};
+        run = studgrid::PlanRun{};
         run = plan(goal);
         t = run.plan.total_ms;
       }
       std::sort(times.begin(), times.end());
-      ScalePoint point{duplo::to_string(kind),
+      ScalePoint point{studgrid::to_string(kind),
                        bricks,
-                       duplo::to_string(run.plan.status),
+                       studgrid::to_string(run.plan.status),
                        run.plan.steps.size(),
                        run.plan.stats.expanded,
                        times[kScaleRepeats / 2]};
-      if (run.plan.status == duplo::PlanStatus::kSolved) {
+      if (run.plan.status == studgrid::PlanStatus::kSolved) {
         const plan::PlanDocument plan_file =
             make_plan_document(*run.problem, run.plan, PlanFileInfo{"scale.ldr", {}, {}, 0, {}});
         CheckOptions check;

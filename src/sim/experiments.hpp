@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
 #include "search/limits.hpp"
 
 namespace fabplan::sim {

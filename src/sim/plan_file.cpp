@@ -7,18 +7,18 @@
 #include <stdexcept>
 #include <utility>
 
-#include "duplo/colours.hpp"
+#include "studgrid/colours.hpp"
 #include "plan/plan_writer.hpp"
 
 namespace fabplan::sim {
 namespace {
 
-using duplo::DuploParts;
-using duplo::DuploStep;
+using studgrid::StudGridParts;
+using studgrid::StudGridStep;
 using nlohmann::json;
 
-plan::LdrawPartPose ldraw_pose(const DuploParts& parts, PartIndex p, const duplo::GridPose& pose) {
-  const duplo::LdrawPose lp = duplo::to_ldraw_pose(parts.plate, *parts.parts[p].shape, pose);
+plan::LdrawPartPose ldraw_pose(const StudGridParts& parts, PartIndex p, const studgrid::GridPose& pose) {
+  const studgrid::LdrawPose lp = studgrid::to_ldraw_pose(parts.plate, *parts.parts[p].shape, pose);
   return plan::LdrawPartPose{lp.position, lp.matrix};
 }
 
@@ -26,11 +26,11 @@ const char* axis_name(int axis) { return axis == 0 ? "x" : "z"; }
 
 // Scene parts keep their scene ids; a part from a feeder is NAME/K, the K-th
 // taken from that feeder in the plan's order (plan-format.md).
-std::vector<std::string> part_ids(const DuploParts& parts, const duplo::DuploPlan& plan) {
+std::vector<std::string> part_ids(const StudGridParts& parts, const studgrid::StudGridPlan& plan) {
   std::vector<std::string> ids(parts.parts.size());
   for (std::size_t p = 0; p < parts.parts.size(); ++p) ids[p] = parts.parts[p].id;
   std::vector<int> taken(parts.feeders.size(), 0);
-  for (const DuploStep& s : plan.steps) {
+  for (const StudGridStep& s : plan.steps) {
     if (!s.from_feeder) continue;
     const auto f = static_cast<std::size_t>(parts.parts[static_cast<std::size_t>(s.grip_part)].feeder);
     ids[static_cast<std::size_t>(s.grip_part)] = parts.feeders[f].name + "/" + std::to_string(++taken[f]);
@@ -38,28 +38,28 @@ std::vector<std::string> part_ids(const DuploParts& parts, const duplo::DuploPla
   return ids;
 }
 
-std::string where(const duplo::GridPose& pose) {
+std::string where(const studgrid::GridPose& pose) {
   return "cell " + std::to_string(pose.i) + "," + std::to_string(pose.j) + " level " + std::to_string(pose.level);
 }
 
 }  // namespace
 
-plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan,
+plan::PlanDocument make_plan_document(const studgrid::StudGridProblem& problem, const studgrid::StudGridPlan& plan,
                                       const PlanFileInfo& info) {
-  const DuploParts& parts = problem.parts();
+  const StudGridParts& parts = problem.parts();
   const auto& cell = *problem.context().manipulators;
   plan::PlanDocument out;
   out.goal_file = info.goal_file;
   out.scene_file = info.scene_file;
   out.scene_ldraw = info.scene_ldraw;
   switch (plan.status) {
-    case duplo::PlanStatus::kSolved:
+    case studgrid::PlanStatus::kSolved:
       out.status = plan::PlanStatus::kSolved;
       break;
-    case duplo::PlanStatus::kNoPlan:
+    case studgrid::PlanStatus::kNoPlan:
       out.status = plan::PlanStatus::kNoPlan;
       break;
-    case duplo::PlanStatus::kLimitReached:
+    case studgrid::PlanStatus::kLimitReached:
       out.status = plan::PlanStatus::kLimitReached;
       break;
   }
@@ -77,7 +77,7 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
     }
     out.manipulators.push_back(std::move(pm));
   }
-  for (const duplo::Feeder& f : parts.feeders) {
+  for (const studgrid::Feeder& f : parts.feeders) {
     // The plan names a feeder, and its parts NAME/K, by name alone: two of one name cannot be told apart.
     for (const plan::PlanFeeder& known : out.feeders) {
       if (known.name == f.name) throw std::logic_error("two feeders are named " + f.name);
@@ -87,28 +87,28 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
   const std::vector<std::string> id = part_ids(parts, plan);
 
   std::vector<char> moved(parts.parts.size(), 0);
-  for (const DuploStep& s : plan.steps) {
+  for (const StudGridStep& s : plan.steps) {
     for (PartIndex p : s.parts) moved[static_cast<std::size_t>(p)] = 1;
   }
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts.parts.size()); ++p) {
     if (!moved[p]) continue;
-    const duplo::DuploPart& part = parts.parts[p];
+    const studgrid::StudGridPart& part = parts.parts[p];
     plan::PlanPart pp;
     pp.id = id[static_cast<std::size_t>(p)];
     pp.part = part.part;
     pp.colour = part.colour;
     if (part.goal_slot >= 0) {
-      const duplo::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
+      const studgrid::Brick& g = parts.goal_bricks[static_cast<std::size_t>(part.goal_slot)];
       pp.goal_line = g.line;
       pp.goal_id = g.id;  // tells apart two uses of one MPD submodel, which share goal_line
     }
     out.parts.push_back(std::move(pp));
   }
 
-  for (const DuploStep& s : plan.steps) {
+  for (const StudGridStep& s : plan.steps) {
     plan::PlanStep step;
     step.index = s.index;
-    step.action = s.kind == duplo::kActionPick ? plan::PlanAction::kPick : plan::PlanAction::kPlace;
+    step.action = s.kind == studgrid::kActionPick ? plan::PlanAction::kPick : plan::PlanAction::kPlace;
     for (ManipulatorId m : s.manipulators) step.manipulators.push_back(cell[static_cast<std::size_t>(m)].name);
     step.grip.part = id[static_cast<std::size_t>(s.grip_part)];
     step.grip.axis = s.axis == 0 ? plan::JawAxis::kX : plan::JawAxis::kZ;
@@ -117,7 +117,7 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
       step.feeder = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
     }
     for (PartIndex p : s.parts) step.parts.push_back(id[static_cast<std::size_t>(p)]);
-    if (s.kind == duplo::kActionPlace) {
+    if (s.kind == studgrid::kActionPlace) {
       step.target = s.to_goal ? plan::PlaceTarget::kGoal : plan::PlaceTarget::kIntermediate;
       for (std::size_t k = 0; k < s.parts.size(); ++k) {
         step.poses[id[static_cast<std::size_t>(s.parts[k])]] = ldraw_pose(parts, s.parts[k], s.poses[k]);
@@ -142,24 +142,24 @@ plan::PlanDocument make_plan_document(const duplo::DuploProblem& problem, const 
   return out;
 }
 
-json plan_to_json(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan, const PlanFileInfo& info) {
+json plan_to_json(const studgrid::StudGridProblem& problem, const studgrid::StudGridPlan& plan, const PlanFileInfo& info) {
   return plan::write_plan(make_plan_document(problem, plan, info));
 }
 
-std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploPlan& plan) {
-  const DuploParts& parts = problem.parts();
+std::string plan_to_text(const studgrid::StudGridProblem& problem, const studgrid::StudGridPlan& plan) {
+  const StudGridParts& parts = problem.parts();
   const auto& cell = *problem.context().manipulators;
-  std::vector<duplo::GridPose> at(parts.parts.size());
+  std::vector<studgrid::GridPose> at(parts.parts.size());
   for (std::size_t p = 1; p < parts.parts.size(); ++p) at[p] = parts.parts[p].scene_pose;
   const std::vector<std::string> id = part_ids(parts, plan);
   std::ostringstream out;
-  for (const DuploStep& s : plan.steps) {
-    const duplo::DuploPart& part = parts.parts[s.grip_part];
-    std::string what = duplo::colour_name(part.colour) + " " + duplo::describe_shape(*part.shape) + " [" +
+  for (const StudGridStep& s : plan.steps) {
+    const studgrid::StudGridPart& part = parts.parts[s.grip_part];
+    std::string what = studgrid::colour_name(part.colour) + " " + studgrid::describe_shape(*part.shape) + " [" +
                        id[static_cast<std::size_t>(s.grip_part)] + "]";
     if (s.parts.size() > 1) what += " +" + std::to_string(s.parts.size() - 1);
     std::string move;
-    if (s.kind == duplo::kActionPick) {
+    if (s.kind == studgrid::kActionPick) {
       move = s.from_feeder ? "from feeder " + parts.feeders[static_cast<std::size_t>(part.feeder)].name
                            : "from " + where(at[s.grip_part]);
     } else {
@@ -174,20 +174,20 @@ std::string plan_to_text(const duplo::DuploProblem& problem, const duplo::DuploP
                                  : std::string("jaws along ") + axis_name(s.axis);
     char line[256];
     std::snprintf(line, sizeof line, "%4d  %-5s  %-28s %-30s %s   %s\n", s.index,
-                  s.kind == duplo::kActionPick ? "pick" : "place", what.c_str(), move.c_str(), grip.c_str(),
+                  s.kind == studgrid::kActionPick ? "pick" : "place", what.c_str(), move.c_str(), grip.c_str(),
                   team.c_str());
     out << line;
   }
   return out.str();
 }
 
-std::string stats_to_text(const duplo::DuploPlan& plan, double parse_ms) {
+std::string stats_to_text(const studgrid::StudGridPlan& plan, double parse_ms) {
   int picks = 0;
-  for (const DuploStep& s : plan.steps) picks += s.kind == duplo::kActionPick;
+  for (const StudGridStep& s : plan.steps) picks += s.kind == studgrid::kActionPick;
   std::ostringstream out;
   char line[320];
   std::snprintf(line, sizeof line, "Plan: %s, %zu step(s) (%d pick(s), %zu place(s)), config %s.\n",
-                duplo::to_string(plan.status), plan.steps.size(), picks,
+                studgrid::to_string(plan.status), plan.steps.size(), picks,
                 plan.steps.size() - static_cast<std::size_t>(picks), plan.config.c_str());
   out << line;
   std::snprintf(

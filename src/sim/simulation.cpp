@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.hpp"
-#include "duplo/tool_poses.hpp"
+#include "studgrid/tool_poses.hpp"
 #include "plan/plan_checker.hpp"
 
 namespace fabplan::sim {
@@ -21,13 +21,13 @@ constexpr double kPlay = 0.0001;        // m a brick is smaller than its cells o
 constexpr double kContactGap = 0.0005;  // m standing boxes shrink by, so that touching is no collision
 
 struct PartState {
-  const duplo::PartShape* shape = nullptr;
+  const studgrid::PartShape* shape = nullptr;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // P <- part origin (top centre of the body)
   bool standing = true;
 };
 
 exec::Box body_box(const PartState& p, double shrink) {
-  const duplo::StudGridFamily& grid = *p.shape->family;
+  const studgrid::StudGridFamily& grid = *p.shape->family;
   const double h = p.shape->height_levels * grid.level_m();
   const double half_cell = grid.half_pitch_m();
   exec::Box b;
@@ -38,7 +38,7 @@ exec::Box body_box(const PartState& p, double shrink) {
 }
 
 Eigen::Isometry3d plate_pose(const plan::LdrawPartPose& pose) {
-  return duplo::plate_frame_pose(pose.position, pose.matrix);
+  return studgrid::plate_frame_pose(pose.position, pose.matrix);
 }
 
 json matrix_json(const Eigen::Isometry3d& t) {
@@ -70,7 +70,7 @@ void add_contacts(exec::Job& job, const std::map<std::string, PartState>& parts,
   job.grip_width = 2 * (along_x ? extent.x() : extent.y());
   const int press_end = grip.press == plan::PressEnd::kHigh ? 1 : 0;
   const cell::ContactPoses contacts =
-      duplo::tool_contact_poses(*g.shape, g.pose, along_x, press_end, duplo::tool_contact(gripper));
+      studgrid::tool_contact_poses(*g.shape, g.pose, along_x, press_end, studgrid::tool_contact(gripper));
   for (int c = 0; c < contacts.count; ++c) {
     const Eigen::Isometry3d& tcp = contacts.pose[static_cast<std::size_t>(c)];
     job.tcp_candidates.push_back(tcp);
@@ -113,26 +113,26 @@ void renumber_feeder_parts(plan::PlanDocument& plan) {
 
 }  // namespace
 
-Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name, const duplo::Layout& scene,
-                         const duplo::PartCatalogue& catalogue, const cell::CellDescription& cell, bool reassign) {
+Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& name, const studgrid::Layout& scene,
+                         const studgrid::PartCatalogue& catalogue, const cell::CellDescription& cell, bool reassign) {
   // A plan that breaks a rule of plan-format.md on its scene (a part lifted twice, a brick
   // set down in the air) is bad input: its motions would mean nothing. The goal plays no part
   // in these rules, so an empty one is checked against.
-  const CheckResult check = check_plan(duplo::Layout{}, scene, plan, catalogue);
+  const CheckResult check = check_plan(studgrid::Layout{}, scene, plan, catalogue);
   if (!check.valid) throw InputError(name, 0, "the plan breaks a rule of the plan format: " + check.message);
   Simulation sim;
-  const Eigen::Isometry3d plate = duplo::plate_frame_pose(scene.plate.position, scene.plate.matrix);
+  const Eigen::Isometry3d plate = studgrid::plate_frame_pose(scene.plate.position, scene.plate.matrix);
   sim.cell_from_plate = cell.plate * plate.inverse();
   const Eigen::Isometry3d plate_from_cell = sim.cell_from_plate.inverse();
 
   std::map<std::string, PartState> parts;
-  for (const duplo::Brick& b : scene.bricks) {
-    const duplo::LdrawPose pose = duplo::to_ldraw_pose(scene.plate, *b.shape, b.pose);
-    parts[b.id] = PartState{b.shape, duplo::plate_frame_pose(pose.position, pose.matrix), true};
+  for (const studgrid::Brick& b : scene.bricks) {
+    const studgrid::LdrawPose pose = studgrid::to_ldraw_pose(scene.plate, *b.shape, b.pose);
+    parts[b.id] = PartState{b.shape, studgrid::plate_frame_pose(pose.position, pose.matrix), true};
   }
-  std::map<std::string, const duplo::PartShape*> shapes;
+  std::map<std::string, const studgrid::PartShape*> shapes;
   for (const plan::PlanPart& p : plan.parts) {
-    if (const duplo::PartShape* s = catalogue.find(p.part)) shapes[p.id] = s;
+    if (const studgrid::PartShape* s = catalogue.find(p.part)) shapes[p.id] = s;
   }
   std::map<std::string, std::size_t> robot_of;
   for (std::size_t r = 0; r < cell.robots.size(); ++r) {

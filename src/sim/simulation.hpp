@@ -9,8 +9,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "cell/cell_file.hpp"
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
 #include "exec/execution.hpp"
 #include "plan/plan_document.hpp"
 
@@ -26,7 +26,7 @@ struct Simulation {
 // (as plan::check_plan finds it, the goal aside), and for steps the cell cannot run
 // ("steps[3].manipulators: none of [\"robot2\"] is a robot or gripper of the cell").
 [[nodiscard]] Simulation simulate_plan(const plan::PlanDocument& plan, const std::string& plan_name,
-                                       const duplo::Layout& scene, const duplo::PartCatalogue& catalogue,
+                                       const studgrid::Layout& scene, const studgrid::PartCatalogue& catalogue,
                                        const cell::CellDescription& cell, bool reassign = false);
 
 [[nodiscard]] nlohmann::json timeline_to_json(const Simulation& simulation, const cell::CellDescription& cell,

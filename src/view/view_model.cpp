@@ -5,8 +5,8 @@
 #include <set>
 
 #include "core/input_error.hpp"
-#include "duplo/colours.hpp"
-#include "duplo/stud_grid_family.hpp"
+#include "studgrid/colours.hpp"
+#include "studgrid/stud_grid_family.hpp"
 #include "plan/plan_writer.hpp"
 
 namespace fabplan::view {
@@ -22,22 +22,22 @@ bool is_number_array(const nlohmann::json& v, std::size_t n) {
 
 std::string step_name(std::size_t k) { return "steps[" + std::to_string(k) + "]"; }
 
-nlohmann::json pose_json(const duplo::LdrawPose& pose) {
+nlohmann::json pose_json(const studgrid::LdrawPose& pose) {
   return {{"position", pose.position}, {"matrix", pose.matrix}};
 }
 
 // A stud's radius as drawn: the family describes how high a stud stands but not how wide it is,
 // so the pictures take the real parts' (a DUPLO stud is 9.4 mm across, a System stud 4.8 mm, the
 // LDraw primitives' 6 LDU); another family gets the System proportion of its pitch.
-double stud_radius_ldu(const duplo::StudGridFamily& family) {
-  if (&family == &duplo::duplo_family()) return 11.7;
-  if (&family == &duplo::system_family()) return 6.0;
+double stud_radius_ldu(const studgrid::StudGridFamily& family) {
+  if (&family == &studgrid::duplo_family()) return 11.7;
+  if (&family == &studgrid::system_family()) return 6.0;
   return 0.3 * family.pitch_ldu;
 }
 
 }  // namespace
 
-nlohmann::json grid_json(const duplo::StudGridFamily& family) {
+nlohmann::json grid_json(const studgrid::StudGridFamily& family) {
   return {{"family", family.name},
           {"pitch_ldu", family.pitch_ldu},
           {"level_ldu", family.level_ldu},
@@ -46,11 +46,11 @@ nlohmann::json grid_json(const duplo::StudGridFamily& family) {
           {"stud_height_ldu", family.stud_height_ldu}};
 }
 
-void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& scene,
-                         const duplo::PartCatalogue& catalogue, const std::string& source) {
+void check_plan_for_view(const plan::PlanDocument& plan, const studgrid::Layout& scene,
+                         const studgrid::PartCatalogue& catalogue, const std::string& source) {
   auto fail = [&](const std::string& reason) { throw InputError(source, 0, reason); };
   std::set<std::string> known;
-  for (const duplo::Brick& b : scene.bricks) known.insert(b.id);
+  for (const studgrid::Brick& b : scene.bricks) known.insert(b.id);
   for (std::size_t k = 0; k < plan.parts.size(); ++k) {
     const plan::PlanPart& p = plan.parts[k];
     if (!catalogue.find(p.part)) fail("parts[" + std::to_string(k) + "].part: needs a known part file");
@@ -229,7 +229,7 @@ void check_timeline(const nlohmann::json& timeline, const plan::PlanDocument& pl
 }
 
 nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& in) {
-  const duplo::Plate& plate = in.scene->plate;
+  const studgrid::Plate& plate = in.scene->plate;
   nlohmann::json model;
   model["schema"] = "fabplan.view/1";
   model["grid"] = grid_json(*plate.shape->family);
@@ -244,7 +244,7 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
   // drawn in its own pose, with its own size (and i0, j0: its first stud cell in the region).
   if (plate.pieces.size() > 1) {
     nlohmann::json pieces = nlohmann::json::array();
-    for (const duplo::PlatePiece& piece : plate.pieces) {
+    for (const studgrid::PlatePiece& piece : plate.pieces) {
       pieces.push_back({{"part", piece.shape->file},
                         {"nx", piece.shape->studs_x},
                         {"nz", piece.shape->studs_z},
@@ -259,17 +259,17 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
   nlohmann::json shapes = nlohmann::json::object();
   std::set<int> colours{in.plate_colour};
   auto add_shape = [&](const std::string& name) {
-    const duplo::PartShape* s = in.catalogue->find(name);
+    const studgrid::PartShape* s = in.catalogue->find(name);
     if (!s || shapes.contains(name)) return;
     shapes[name] = {{"studs_x", s->studs_x},
                     {"studs_z", s->studs_z},
                     {"height_levels", s->height_levels},
-                    {"label", duplo::describe_shape(*s)},
-                    {"print", !duplo::variant_base(duplo::part_lookup_key(name)).empty()}};
+                    {"label", studgrid::describe_shape(*s)},
+                    {"print", !studgrid::variant_base(studgrid::part_lookup_key(name)).empty()}};
   };
   nlohmann::json scene = nlohmann::json::array();
-  for (const duplo::Brick& b : in.scene->bricks) {
-    nlohmann::json e = pose_json(duplo::to_ldraw_pose(plate, *b.shape, b.pose));
+  for (const studgrid::Brick& b : in.scene->bricks) {
+    nlohmann::json e = pose_json(studgrid::to_ldraw_pose(plate, *b.shape, b.pose));
     e["id"] = b.id;
     e["part"] = b.part;
     e["color"] = b.colour;
@@ -278,8 +278,8 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
     scene.push_back(std::move(e));
   }
   nlohmann::json goal = nlohmann::json::array();
-  for (const duplo::Brick& b : in.goal->bricks) {
-    nlohmann::json e = pose_json(duplo::to_ldraw_pose(plate, *b.shape, b.pose));
+  for (const studgrid::Brick& b : in.goal->bricks) {
+    nlohmann::json e = pose_json(studgrid::to_ldraw_pose(plate, *b.shape, b.pose));
     e["part"] = b.part;
     e["color"] = b.colour;
     add_shape(b.part);
@@ -293,8 +293,8 @@ nlohmann::json make_view_model(const plan::PlanDocument& plan, const ViewInput& 
   for (const plan::PlanFeeder& f : plan.feeders) add_shape(f.part);
   nlohmann::json colour_table = nlohmann::json::object();
   for (int code : colours) {
-    const duplo::LdrawColour& c = duplo::ldraw_colour(code);
-    colour_table[std::to_string(code)] = {{"name", duplo::colour_name(code)}, {"rgb", c.rgb}};
+    const studgrid::LdrawColour& c = studgrid::ldraw_colour(code);
+    colour_table[std::to_string(code)] = {{"name", studgrid::colour_name(code)}, {"rgb", c.rgb}};
   }
   model["shapes"] = std::move(shapes);
   model["colours"] = std::move(colour_table);

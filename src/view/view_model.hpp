@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/stud_grid_family.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/stud_grid_family.hpp"
 #include "plan/plan_document.hpp"
 
 namespace fabplan::view {
@@ -23,8 +23,8 @@ namespace fabplan::view {
 // has what the viewer needs: every part it moves is in the scene or the plan's
 // parts, every part file is known, every placed part has a pose. Throws
 // InputError(source, 0, reason) naming the first problem.
-void check_plan_for_view(const plan::PlanDocument& plan, const duplo::Layout& scene,
-                         const duplo::PartCatalogue& catalogue, const std::string& source);
+void check_plan_for_view(const plan::PlanDocument& plan, const studgrid::Layout& scene,
+                         const studgrid::PartCatalogue& catalogue, const std::string& source);
 
 // Checks a fabplan.timeline/1 document against docs/timeline-format.md and the
 // plan (every plan step has its timed step). Throws InputError(source, 0, reason).
@@ -33,12 +33,12 @@ void check_timeline(const nlohmann::json& timeline, const plan::PlanDocument& pl
 // The model's "grid": what the page and the pictures draw a family's parts with, in LDU
 // (family, pitch_ldu, level_ldu, brick_ldu, stud_radius_ldu, stud_height_ldu). A model is of one
 // family, its plate's.
-[[nodiscard]] nlohmann::json grid_json(const duplo::StudGridFamily& family);
+[[nodiscard]] nlohmann::json grid_json(const studgrid::StudGridFamily& family);
 
 struct ViewInput {
-  const duplo::Layout* goal = nullptr;
-  const duplo::Layout* scene = nullptr;
-  const duplo::PartCatalogue* catalogue = nullptr;
+  const studgrid::Layout* goal = nullptr;
+  const studgrid::Layout* scene = nullptr;
+  const studgrid::PartCatalogue* catalogue = nullptr;
   const nlohmann::json* timeline = nullptr;  // optional
   int plate_colour = 71;                     // LDraw colour of the base plate
 };

@@ -520,7 +520,7 @@ TEST_F(Cli, JsonToStandardOutput) {
 TEST_F(Cli, ModulesListsPickupAndConfigs) {
   const Result r = fabplan({"modules"});
   EXPECT_EQ(r.status, kExitSolved) << show(r);
-  EXPECT_NE(r.out.find("duplo.pickup"), std::string::npos) << show(r);
+  EXPECT_NE(r.out.find("stud-grid.pickup"), std::string::npos) << show(r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bfast\\b"))) << show(r);
   EXPECT_TRUE(std::regex_search(r.out, std::regex("\\bpaper\\b"))) << show(r);
   EXPECT_NE(r.out.find("duplo: DUPLO, stud pitch 40 LDU, levels of 24 LDU (a brick is 2)\n"), std::string::npos)

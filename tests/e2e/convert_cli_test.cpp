@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli_helpers.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/ldraw.hpp"
 
 namespace {
 
@@ -21,10 +21,10 @@ class ConvertCli : public CliTest {};
 // Every part of the written file on the System grid: x and z on half studs (10 LDU), y on brick
 // heights (24 LDU); the base plate first, at the origin.
 void expect_on_grid(const std::string& file, std::size_t bricks) {
-  const fabplan::duplo::LdrawModel m = fabplan::duplo::parse_ldraw(read_file(file), file);
+  const fabplan::studgrid::LdrawModel m = fabplan::studgrid::parse_ldraw(read_file(file), file);
   ASSERT_EQ(m.parts.size(), bricks + 1) << file;
   EXPECT_EQ(m.parts[0].part, "4186.dat");
-  for (const fabplan::duplo::LdrawPart& p : m.parts) {
+  for (const fabplan::studgrid::LdrawPart& p : m.parts) {
     EXPECT_EQ(std::fmod(p.position[0], 10.0), 0.0) << file << " " << p.part;
     EXPECT_EQ(std::fmod(p.position[1], 24.0), 0.0) << file << " " << p.part;
     EXPECT_EQ(std::fmod(p.position[2], 10.0), 0.0) << file << " " << p.part;

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "core/input_error.hpp"
-#include "duplo/catalogue.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/catalogue.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "fuzz_entries.hpp"
 #include "test_paths.hpp"
 
@@ -103,9 +103,9 @@ TEST(FuzzEntries, ThePipelineRefusesLargeInputsEarly) {
 TEST(FuzzFindings, ABrickFarBeyondTheIntRangeIsRefused) {
   const fs::path file =
       fs::path(test_paths::kSourceDir) / "fuzz/regressions/ldraw_reader/brick-far-beyond-int-range.ldr";
-  const duplo::LdrawModel model = duplo::parse_ldraw(read_bytes(file), "far.ldr");
+  const studgrid::LdrawModel model = studgrid::parse_ldraw(read_bytes(file), "far.ldr");
   try {
-    static_cast<void>(duplo::make_scene_layout(model, duplo::PartCatalogue::builtin()));
+    static_cast<void>(studgrid::make_scene_layout(model, studgrid::PartCatalogue::builtin()));
     FAIL() << "the far brick was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 2);

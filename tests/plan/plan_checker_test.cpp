@@ -12,19 +12,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "plan/plan_reader.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::plan {
 namespace {
 
-using duplo::Brick;
-using duplo::GridPose;
-using duplo::Layout;
-using duplo::PartKind;
-using duplo::PartShape;
+using studgrid::Brick;
+using studgrid::GridPose;
+using studgrid::Layout;
+using studgrid::PartKind;
+using studgrid::PartShape;
 using nlohmann::json;
 
 const PartShape kBrick2x2{"3437.dat", "Duplo Brick  2 x  2", "3437.dat", PartKind::kBrick, 2, 2, 2, false};
@@ -128,8 +128,8 @@ void add_place(json& plan, const std::string& part, const std::string& axis, con
 }
 
 // A small catalogue in the format of duplo_parts.tsv, for the feeders.
-const duplo::PartCatalogue& test_catalogue() {
-  static const duplo::PartCatalogue kCatalogue = duplo::PartCatalogue::from_tsv(
+const studgrid::PartCatalogue& test_catalogue() {
+  static const studgrid::PartCatalogue kCatalogue = studgrid::PartCatalogue::from_tsv(
       "file\ttitle\tcategory\tbbox_x\tbbox_y\tbbox_z\tn_top_studs\ttop_stud_y\ttop_stud_x\ttop_stud_z\tn_tubes\n"
       "3437.dat\tDuplo Brick  2 x  2\tBrick\t[-40,40]\t[-11,48]\t[-40,40]\t4\t[0.0]\t[-20.0, 20.0]\t[-20.0, 20.0]\t1\n"
       "3011.dat\tDuplo Brick  2 x  4\tBrick\t[-80,80]\t[-11,48]\t[-40,40]\t8\t[0.0]\t[-60.0, -20.0, 20.0, 60.0]\t"
@@ -577,9 +577,9 @@ TEST_F(Feeders, APlanToWriteThatBreaksARuleIsAnInternalError) {
 // red (10, 11) and blue (12, 11) on level 2, green (11, 11) on level 4.
 TEST(Diamond, HandWrittenPlanIsValid) {
   const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
-  const auto catalogue = duplo::PartCatalogue::builtin();
-  const Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue);
-  const Layout goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "diamond.ldr"), catalogue, scene.plate);
+  const auto catalogue = studgrid::PartCatalogue::builtin();
+  const Layout scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue);
+  const Layout goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + "diamond.ldr"), catalogue, scene.plate);
   const auto at = [](double x, double y, double z) {
     return json{{"position", {x, y, z}}, {"matrix", {1, 0, 0, 0, 1, 0, 0, 0, 1}}};
   };

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/input_error.hpp"
-#include "duplo/duplo_plan.hpp"
+#include "studgrid/solve.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/plan_writer.hpp"
 #include "search/search_config.hpp"
@@ -33,17 +33,17 @@ std::string pointer_token(const std::string& id) {
 
 // The house planned from its scene, and from feeders onto an empty plate, as plan files.
 json house_plan(bool feeders) {
-  static const duplo::PartCatalogue catalogue = duplo::PartCatalogue::builtin();
-  duplo::Layout scene = duplo::make_scene_layout(duplo::read_ldraw_file(kExamples + "house-scene.ldr"), catalogue);
-  const duplo::Layout goal =
-      duplo::make_goal_layout(duplo::read_ldraw_file(kExamples + "house.ldr"), catalogue, scene.plate);
-  duplo::DuploOptions options;
+  static const studgrid::PartCatalogue catalogue = studgrid::PartCatalogue::builtin();
+  studgrid::Layout scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(kExamples + "house-scene.ldr"), catalogue);
+  const studgrid::Layout goal =
+      studgrid::make_goal_layout(studgrid::read_ldraw_file(kExamples + "house.ldr"), catalogue, scene.plate);
+  studgrid::StudGridOptions options;
   if (feeders) {
     scene.bricks.clear();
-    options.feeders = duplo::feeders_for(goal);
+    options.feeders = studgrid::feeders_for(goal);
   }
-  const auto run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
-  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
+  const auto run = studgrid::plan_stud_grid(goal, scene, *search::find_config("fast"), search::SearchLimits{}, options);
+  EXPECT_EQ(run.plan.status, studgrid::PlanStatus::kSolved) << run.plan.reason;
   return sim::plan_to_json(*run.problem, run.plan, sim::PlanFileInfo{"house.ldr", "house-scene.ldr", {}, 0.5, {}});
 }
 

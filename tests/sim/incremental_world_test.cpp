@@ -7,14 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "cell/robot_gripper_module.hpp"
-#include "duplo/duplo_plan.hpp"
-#include "duplo/scatter.hpp"
-#include "duplo/structure_generators.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/scatter.hpp"
+#include "studgrid/structure_generators.hpp"
 #include "search/cost_model.hpp"
 #include "search/search_config.hpp"
 #include "test_paths.hpp"
 
-namespace fabplan::duplo {
+namespace fabplan::studgrid {
 namespace {
 
 const PartCatalogue& catalogue() {
@@ -23,8 +23,8 @@ const PartCatalogue& catalogue() {
 }
 
 struct CheckedLoads : ::testing::Test {
-  void SetUp() override { DuploWorld::check_incremental = search::PaperCost::check_incremental = true; }
-  void TearDown() override { DuploWorld::check_incremental = search::PaperCost::check_incremental = false; }
+  void SetUp() override { StudGridWorld::check_incremental = search::PaperCost::check_incremental = true; }
+  void TearDown() override { StudGridWorld::check_incremental = search::PaperCost::check_incremental = false; }
 };
 
 Layout house_goal(const Layout& scene) {
@@ -36,13 +36,13 @@ Layout scattered(const Layout& goal, std::uint64_t seed, bool anywhere) {
   return make_scene_layout(parse_ldraw(write_ldraw(scatter_scene(goal, seed, anywhere), "s"), "s.ldr"), catalogue());
 }
 
-void plan(const Layout& goal, const Layout& scene, const std::string& config_name, DuploOptions options,
+void plan(const Layout& goal, const Layout& scene, const std::string& config_name, StudGridOptions options,
           std::uint64_t max_states, bool bottom_up = true) {
   search::SearchConfig config = *search::find_config(config_name);
   config.bottom_up = bottom_up;
   search::SearchLimits limits;
   if (max_states > 0) limits.max_states = max_states;
-  const PlanRun run = plan_duplo(goal, scene, config, limits, std::move(options));  // throws on a difference
+  const PlanRun run = plan_stud_grid(goal, scene, config, limits, std::move(options));  // throws on a difference
   EXPECT_EQ(run.plan.status, max_states > 0 ? PlanStatus::kLimitReached : PlanStatus::kSolved) << run.plan.reason;
   EXPECT_GT(run.plan.stats.expanded, 40u);
 }
@@ -63,7 +63,7 @@ TEST_F(CheckedLoads, MultiGraspWithoutBottomUpJumpsBetweenSubAssemblies) {
   const Layout scene = make_scene_layout(
       read_ldraw_file(std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/house-scene.ldr"), catalogue());
   const Layout goal = house_goal(scene);
-  DuploOptions multi;
+  StudGridOptions multi;
   multi.multi_grasp = true;
   plan(goal, scattered(goal, 1, false), "paper", multi, 3000, false);
   plan(goal, scattered(goal, 2, false), "paper", multi, 0, true);
@@ -73,7 +73,7 @@ TEST_F(CheckedLoads, TwoGrippersAndFeeders) {
   const Layout scene = make_scene_layout(
       read_ldraw_file(std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/house-scene.ldr"), catalogue());
   const Layout goal = house_goal(scene);
-  DuploOptions two;
+  StudGridOptions two;
   two.cell = cell::default_cell(2);
   plan(goal, scene, "paper", two, 0);
   const Layout plate_only =
@@ -81,11 +81,11 @@ TEST_F(CheckedLoads, TwoGrippersAndFeeders) {
   for (StructureKind kind : all_structure_kinds()) {
     const std::string text = write_ldraw(generate_structure(kind, 60), "scale");
     const Layout wall = make_goal_layout(parse_ldraw(text, "scale.ldr"), catalogue(), plate_only.plate);
-    DuploOptions fed;
+    StudGridOptions fed;
     fed.feeders = feeders_for(wall);
     plan(wall, plate_only, "fast", fed, 0);
   }
 }
 
 }  // namespace
-}  // namespace fabplan::duplo
+}  // namespace fabplan::studgrid

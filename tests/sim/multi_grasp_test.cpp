@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "duplo/duplo_plan.hpp"
-#include "duplo/grip_rules.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/grip_rules.hpp"
 #include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
@@ -19,8 +19,8 @@ using plan::CheckResult;
 
 namespace {
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin();
   return c;
 }
 
@@ -34,27 +34,27 @@ std::string brick2x2(int colour, int x, int level, int z) {
 }
 
 struct Case {
-  duplo::Layout goal;
-  duplo::Layout scene;
+  studgrid::Layout goal;
+  studgrid::Layout scene;
 };
 
 Case make_case(const std::string& goal_text, const std::string& scene_text) {
   Case c;
-  c.scene = duplo::make_scene_layout(duplo::parse_ldraw(scene_text, "scene.ldr"), catalogue());
-  c.goal = duplo::make_goal_layout(duplo::parse_ldraw(goal_text, "goal.ldr"), catalogue(), c.scene.plate);
+  c.scene = studgrid::make_scene_layout(studgrid::parse_ldraw(scene_text, "scene.ldr"), catalogue());
+  c.goal = studgrid::make_goal_layout(studgrid::parse_ldraw(goal_text, "goal.ldr"), catalogue(), c.scene.plate);
   return c;
 }
 
 struct Outcome {
-  duplo::DuploPlan plan;
+  studgrid::StudGridPlan plan;
   CheckResult single;  // the checker with the single-grasp rule
   CheckResult multi;   // and without it
 };
 
 Outcome plan_case(const Case& c, const std::string& config, bool multi) {
-  duplo::DuploOptions options;
+  studgrid::StudGridOptions options;
   options.multi_grasp = multi;
-  const auto run = duplo::plan_duplo(c.goal, c.scene, *search::find_config(config), search::SearchLimits{}, options);
+  const auto run = studgrid::plan_stud_grid(c.goal, c.scene, *search::find_config(config), search::SearchLimits{}, options);
   Outcome o;
   o.plan = run.plan;
   const plan::PlanDocument plan =
@@ -75,7 +75,7 @@ Case tower_case() {
 
 TEST(MultiGrasp, MovesAStandingTowerWhole) {
   const Outcome o = plan_case(tower_case(), "paper", true);
-  ASSERT_EQ(o.plan.status, duplo::PlanStatus::kSolved) << o.plan.reason;
+  ASSERT_EQ(o.plan.status, studgrid::PlanStatus::kSolved) << o.plan.reason;
   EXPECT_TRUE(o.multi.valid) << o.multi.message;
   ASSERT_EQ(o.plan.steps.size(), 2u);  // pick the red brick with the blue one on it, place both
   EXPECT_EQ(o.plan.steps[0].parts.size(), 2u);
@@ -86,7 +86,7 @@ TEST(MultiGrasp, MovesAStandingTowerWhole) {
 
 TEST(MultiGrasp, SingleGraspTakesTheTowerApart) {
   const Outcome o = plan_case(tower_case(), "paper", false);
-  ASSERT_EQ(o.plan.status, duplo::PlanStatus::kSolved) << o.plan.reason;
+  ASSERT_EQ(o.plan.status, studgrid::PlanStatus::kSolved) << o.plan.reason;
   EXPECT_TRUE(o.single.valid) << o.single.message;
   EXPECT_GE(o.plan.steps.size(), 6u);  // blue aside, red to its goal, blue on top
 }
@@ -101,28 +101,28 @@ Case bridge_case() {
 
 TEST(MultiGrasp, APickThatWouldTearTheStructureIsNotOffered) {
   const Case c = bridge_case();
-  duplo::DuploOptions options;
+  studgrid::StudGridOptions options;
   options.multi_grasp = true;
-  duplo::DuploProblem problem(c.goal, c.scene, options);
-  duplo::DuploWorld& world = *problem.context().world;
+  studgrid::StudGridProblem problem(c.goal, c.scene, options);
+  studgrid::StudGridWorld& world = *problem.context().world;
   world.load(problem.problem().initial);
   std::vector<PartIndex> lifted;
   EXPECT_FALSE(world.lifted_with(1, lifted));  // a pillar: the bridge brings the other pillar
   lifted.clear();
   ASSERT_TRUE(world.lifted_with(3, lifted));  // the bridge lets go of both pillars
   EXPECT_EQ(lifted, std::vector<PartIndex>{3});
-  EXPECT_FALSE(duplo::lift_axis(world, problem.context().fingers, 1, 0, lifted).has_value());
+  EXPECT_FALSE(studgrid::lift_axis(world, problem.context().fingers, 1, 0, lifted).has_value());
 }
 
 TEST(MultiGrasp, HouseAndDiamondPlansAreValidInBothConfigurations) {
   const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   for (const char* name : {"house", "diamond"}) {
     Case c;
-    c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), catalogue());
-    c.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + name + ".ldr"), catalogue(), c.scene.plate);
+    c.scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + name + "-scene.ldr"), catalogue());
+    c.goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + name + ".ldr"), catalogue(), c.scene.plate);
     for (const char* config : {"fast", "paper"}) {
       const Outcome o = plan_case(c, config, true);
-      ASSERT_EQ(o.plan.status, duplo::PlanStatus::kSolved) << name << " " << config << ": " << o.plan.reason;
+      ASSERT_EQ(o.plan.status, studgrid::PlanStatus::kSolved) << name << " " << config << ": " << o.plan.reason;
       EXPECT_TRUE(o.multi.valid) << name << " " << config << ": " << o.multi.message;
     }
   }
@@ -134,20 +134,20 @@ TEST(MultiGrasp, WithoutBottomUpTheDiamondIsBuiltAsideAndMovedWhole) {
   // and the finished sub-assembly goes to the goal in one move.
   const std::string dir = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
   Case c;
-  c.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue());
-  c.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + "diamond.ldr"), catalogue(), c.scene.plate);
-  duplo::DuploOptions options;
+  c.scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + "diamond-scene.ldr"), catalogue());
+  c.goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + "diamond.ldr"), catalogue(), c.scene.plate);
+  studgrid::StudGridOptions options;
   options.multi_grasp = true;
   search::SearchConfig config = *search::find_config("paper");
   config.bottom_up = false;
-  const auto run = duplo::plan_duplo(c.goal, c.scene, config, search::SearchLimits{}, options);
-  ASSERT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
+  const auto run = studgrid::plan_stud_grid(c.goal, c.scene, config, search::SearchLimits{}, options);
+  ASSERT_EQ(run.plan.status, studgrid::PlanStatus::kSolved) << run.plan.reason;
   const plan::PlanDocument plan =
       make_plan_document(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   const CheckResult r = check_plan(c.goal, c.scene, plan, catalogue(), CheckOptions{});
   EXPECT_TRUE(r.valid) << r.message;
   std::size_t most = 0;
-  for (const duplo::DuploStep& s : run.plan.steps) most = std::max(most, s.parts.size());
+  for (const studgrid::StudGridStep& s : run.plan.steps) most = std::max(most, s.parts.size());
   EXPECT_EQ(most, 4u);
   EXPECT_EQ(run.plan.steps.size(), 8u);
 }

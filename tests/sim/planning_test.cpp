@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "duplo/duplo_plan.hpp"
-#include "duplo/scatter.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/scatter.hpp"
 #include "plan/plan_checker.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
@@ -21,26 +21,26 @@ namespace {
 
 const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin();
   return c;
 }
 
 struct Model {
-  duplo::Layout scene;
-  duplo::Layout goal;
+  studgrid::Layout scene;
+  studgrid::Layout goal;
 };
 
 Model load(const std::string& name) {
   Model m;
-  m.scene = duplo::make_scene_layout(duplo::read_ldraw_file(kExamples + name + "-scene.ldr"), catalogue());
-  m.goal = duplo::make_goal_layout(duplo::read_ldraw_file(kExamples + name + ".ldr"), catalogue(), m.scene.plate);
+  m.scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(kExamples + name + "-scene.ldr"), catalogue());
+  m.goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(kExamples + name + ".ldr"), catalogue(), m.scene.plate);
   return m;
 }
 
-CheckResult plan_and_check(const Model& m, const std::string& config, duplo::DuploPlan* out = nullptr) {
-  const auto run = duplo::plan_duplo(m.goal, m.scene, *search::find_config(config), search::SearchLimits{});
-  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved) << run.plan.reason;
+CheckResult plan_and_check(const Model& m, const std::string& config, studgrid::StudGridPlan* out = nullptr) {
+  const auto run = studgrid::plan_stud_grid(m.goal, m.scene, *search::find_config(config), search::SearchLimits{});
+  EXPECT_EQ(run.plan.status, studgrid::PlanStatus::kSolved) << run.plan.reason;
   const plan::PlanDocument plan =
       make_plan_document(*run.problem, run.plan, PlanFileInfo{"goal.ldr", "scene.ldr", {}, 0, {}});
   CheckOptions options;
@@ -53,7 +53,7 @@ class CaseStudy : public ::testing::TestWithParam<std::tuple<std::string, std::s
 
 TEST_P(CaseStudy, PlansAreValidAndAsLongAsThePapers) {
   const auto& [name, config, steps] = GetParam();
-  duplo::DuploPlan plan;
+  studgrid::StudGridPlan plan;
   const CheckResult r = plan_and_check(load(name), config, &plan);
   EXPECT_TRUE(r.valid) << r.message;
   EXPECT_EQ(r.steps, steps);
@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(Models, CaseStudy,
                                            std::make_tuple("diamond", "paper", 8)));
 
 TEST(CaseStudy, FastHouseExpandsAboutThePlanLength) {
-  duplo::DuploPlan plan;
+  studgrid::StudGridPlan plan;
   ASSERT_TRUE(plan_and_check(load("house"), "fast", &plan).valid);
   EXPECT_LE(plan.stats.expanded, 60u);  // the bound (the paper needed 368)
 }
@@ -78,8 +78,8 @@ TEST(CaseStudy, ScatteredHousesGiveValidPlans) {
   for (std::uint64_t seed = 1; seed <= 25; ++seed) {
     Model m;
     m.goal = base.goal;
-    const std::string text = duplo::write_ldraw(duplo::scatter_scene(base.goal, seed, false), "scatter");
-    m.scene = duplo::make_scene_layout(duplo::parse_ldraw(text, "scatter.ldr"), catalogue());
+    const std::string text = studgrid::write_ldraw(studgrid::scatter_scene(base.goal, seed, false), "scatter");
+    m.scene = studgrid::make_scene_layout(studgrid::parse_ldraw(text, "scatter.ldr"), catalogue());
     for (const char* config : {"fast", "paper"}) {
       const CheckResult r = plan_and_check(m, config);
       EXPECT_TRUE(r.valid) << "seed " << seed << " " << config << ": " << r.message;
@@ -92,8 +92,8 @@ TEST(CaseStudy, LimitsStopTheSearchWithAResult) {
   const Model m = load("house");
   search::SearchLimits limits;
   limits.max_states = 5;
-  const auto run = duplo::plan_duplo(m.goal, m.scene, *search::find_config("paper"), limits);
-  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kLimitReached);
+  const auto run = studgrid::plan_stud_grid(m.goal, m.scene, *search::find_config("paper"), limits);
+  EXPECT_EQ(run.plan.status, studgrid::PlanStatus::kLimitReached);
   EXPECT_NE(run.plan.reason.find("max-states"), std::string::npos) << run.plan.reason;
   EXPECT_EQ(run.plan.stats.expanded, 5u);
 }

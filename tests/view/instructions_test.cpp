@@ -16,7 +16,7 @@
 #include <regex>
 #include <sstream>
 
-#include "duplo/duplo_plan.hpp"
+#include "studgrid/solve.hpp"
 #include "plan/plan_writer.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
@@ -31,36 +31,36 @@ namespace {
 const std::string kExamples = std::string(fabplan::test_paths::kSourceDir) + "/examples/duplo/";
 const std::string kViewData = std::string(fabplan::test_paths::kSourceDir) + "/tests/data/view/";
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin();
   return c;
 }
 
 // DUPLO's and LEGO System's tables, as a model of either family is read.
-const duplo::PartCatalogue& both_families() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin_families();
+const studgrid::PartCatalogue& both_families() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin_families();
   return c;
 }
 
-PictureGrid grid_of(const duplo::StudGridFamily& family) { return picture_grid({{"grid", grid_json(family)}}); }
-const PictureGrid kDuplo = grid_of(duplo::duplo_family());
-const PictureGrid kSystem = grid_of(duplo::system_family());
+PictureGrid grid_of(const studgrid::StudGridFamily& family) { return picture_grid({{"grid", grid_json(family)}}); }
+const PictureGrid kDuplo = grid_of(studgrid::duplo_family());
+const PictureGrid kSystem = grid_of(studgrid::system_family());
 
 struct Planned {
-  duplo::Layout scene;
-  duplo::Layout goal;
+  studgrid::Layout scene;
+  studgrid::Layout goal;
   plan::PlanDocument plan;
   nlohmann::json model;
 };
 
 // Plans NAME.ldr on NAME-scene.ldr, both in `dir`, and makes the view model.
 Planned plan_model(const std::string& name, const std::string& dir = kExamples,
-                   const duplo::PartCatalogue& parts = catalogue()) {
+                   const studgrid::PartCatalogue& parts = catalogue()) {
   Planned p;
-  p.scene = duplo::make_scene_layout(duplo::read_ldraw_file(dir + name + "-scene.ldr"), parts);
-  p.goal = duplo::make_goal_layout(duplo::read_ldraw_file(dir + name + ".ldr"), parts, p.scene.plate);
-  const auto run = duplo::plan_duplo(p.goal, p.scene, *search::find_config("fast"), search::SearchLimits{});
-  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved);
+  p.scene = studgrid::make_scene_layout(studgrid::read_ldraw_file(dir + name + "-scene.ldr"), parts);
+  p.goal = studgrid::make_goal_layout(studgrid::read_ldraw_file(dir + name + ".ldr"), parts, p.scene.plate);
+  const auto run = studgrid::plan_stud_grid(p.goal, p.scene, *search::find_config("fast"), search::SearchLimits{});
+  EXPECT_EQ(run.plan.status, studgrid::PlanStatus::kSolved);
   p.plan =
       sim::make_plan_document(*run.problem, run.plan, sim::PlanFileInfo{name + ".ldr", name + "-scene.ldr", {}, 0, {}});
   ViewInput in;
@@ -148,16 +148,16 @@ TEST(GridBox, InvertsTheLayoutsPoseOnAnyPlateOfEitherFamily) {
     const char* plate_part;
     int plate_studs;
     const char* brick_part;
-    const duplo::StudGridFamily* family;
+    const studgrid::StudGridFamily* family;
   };
-  for (const Case& c : {Case{"4268.dat", 24, "3011.dat", &duplo::duplo_family()},
-                        Case{"3811.dat", 32, "3001.dat", &duplo::system_family()}}) {
-    const duplo::PartShape* plate_shape = both_families().find(c.plate_part);
-    const duplo::PartShape* brick = both_families().find(c.brick_part);
+  for (const Case& c : {Case{"4268.dat", 24, "3011.dat", &studgrid::duplo_family()},
+                        Case{"3811.dat", 32, "3001.dat", &studgrid::system_family()}}) {
+    const studgrid::PartShape* plate_shape = both_families().find(c.plate_part);
+    const studgrid::PartShape* brick = both_families().find(c.brick_part);
     ASSERT_TRUE(plate_shape && brick);
     ASSERT_EQ(brick->family, c.family);
     for (const bool turned_plate : {false, true}) {
-      duplo::Plate plate;
+      studgrid::Plate plate;
       plate.shape = plate_shape;
       plate.nx = plate.nz = c.plate_studs;
       plate.position = {40, 0, -80};
@@ -168,8 +168,8 @@ TEST(GridBox, InvertsTheLayoutsPoseOnAnyPlateOfEitherFamily) {
           {"plate",
            {{"nx", c.plate_studs}, {"nz", c.plate_studs}, {"position", plate.position}, {"matrix", plate.matrix}}},
           {"shapes", {{c.brick_part, {{"studs_x", 4}, {"studs_z", 2}, {"height_levels", brick->height_levels}}}}}};
-      for (const duplo::GridPose g : {duplo::GridPose{3, 5, 0, 0}, duplo::GridPose{10, 2, 4, 1}}) {
-        const duplo::LdrawPose pose = duplo::to_ldraw_pose(plate, *brick, g);
+      for (const studgrid::GridPose g : {studgrid::GridPose{3, 5, 0, 0}, studgrid::GridPose{10, 2, 4, 1}}) {
+        const studgrid::LdrawPose pose = studgrid::to_ldraw_pose(plate, *brick, g);
         const GridBox box = grid_box(model, c.brick_part, {{"position", pose.position}, {"matrix", pose.matrix}});
         EXPECT_EQ(box.i, g.i) << c.brick_part;
         EXPECT_EQ(box.j, g.j) << c.brick_part;

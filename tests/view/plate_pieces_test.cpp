@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "duplo/duplo_plan.hpp"
-#include "duplo/layout.hpp"
-#include "duplo/ldraw.hpp"
+#include "studgrid/solve.hpp"
+#include "studgrid/layout.hpp"
+#include "studgrid/ldraw.hpp"
 #include "search/search_config.hpp"
 #include "sim/plan_file.hpp"
 #include "view/view_model.hpp"
@@ -16,21 +16,21 @@
 namespace fabplan::view {
 namespace {
 
-const duplo::PartCatalogue& catalogue() {
-  static const duplo::PartCatalogue c = duplo::PartCatalogue::builtin();
+const studgrid::PartCatalogue& catalogue() {
+  static const studgrid::PartCatalogue c = studgrid::PartCatalogue::builtin();
   return c;
 }
 
 const std::string kPlates = "1 71 0 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n1 71 960 0 0 1 0 0 0 1 0 0 0 1 4268.dat\n";
 
 nlohmann::json view_of(const std::string& plates) {
-  const duplo::Layout scene = duplo::make_scene_layout(
-      duplo::parse_ldraw("0 s\n" + plates + "1 4 -200 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n", "s.ldr"), catalogue());
-  const duplo::Layout goal = duplo::make_goal_layout(
-      duplo::parse_ldraw("0 g\n" + plates + "1 4 200 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n", "g.ldr"), catalogue(),
+  const studgrid::Layout scene = studgrid::make_scene_layout(
+      studgrid::parse_ldraw("0 s\n" + plates + "1 4 -200 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n", "s.ldr"), catalogue());
+  const studgrid::Layout goal = studgrid::make_goal_layout(
+      studgrid::parse_ldraw("0 g\n" + plates + "1 4 200 -48 0 1 0 0 0 1 0 0 0 1 3437.dat\n", "g.ldr"), catalogue(),
       scene.plate);
-  const auto run = duplo::plan_duplo(goal, scene, *search::find_config("fast"), search::SearchLimits{});
-  EXPECT_EQ(run.plan.status, duplo::PlanStatus::kSolved);
+  const auto run = studgrid::plan_stud_grid(goal, scene, *search::find_config("fast"), search::SearchLimits{});
+  EXPECT_EQ(run.plan.status, studgrid::PlanStatus::kSolved);
   const plan::PlanDocument plan =
       sim::make_plan_document(*run.problem, run.plan, sim::PlanFileInfo{"g.ldr", "s.ldr", {}, 0, {}});
   ViewInput in;

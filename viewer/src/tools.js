@@ -55,7 +55,7 @@ export function stepTool(grippers, step) {
 
 // How far the top tool's tip sits from the part's top centre along the grip axis, in LDU: the
 // centre of the band of `bandStuds` rows at the grip's end of the `studs` the part has along it
-// (as src/duplo/tool_poses.cpp places the TCP): negative at the low end, positive at the high.
+// (as src/studgrid/tool_poses.cpp places the TCP): negative at the low end, positive at the high.
 export function bandOffset(grid, studs, bandStuds, press) {
   const off = (studs - Math.min(bandStuds, studs)) * grid.half;
   return press === 'high' ? off : -off;
