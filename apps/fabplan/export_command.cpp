@@ -117,6 +117,19 @@ void write_program_files(const std::vector<ProgramFile>& files, const ExportArgs
   }
 }
 
+// The programs drive a WSG 50 by its two signals. The insert_twist tool has none: it takes and
+// leaves a part by a tilt of the wrist, which the motions do not make yet. A program that sets
+// WSG signals on it would not free a part, so none is written.
+void refuse_top_tool(const cell::CellDescription& cell, const std::string& cell_name) {
+  for (const cell::GripperSpec& g : cell.grippers) {
+    if (!g.top_tool()) continue;
+    throw InputError(cell_name, 0,
+                     "gripper " + g.name +
+                         " is an insert_twist top tool: KRL and URScript are written for the WSG 50 only (the "
+                         "tool's twist is not a motion of the programs yet); simulate and view take the plan");
+  }
+}
+
 int run_export(const ExportArgs& a) {
   if (a.krl_dir.empty() && a.urscript.empty()) throw InputError("export", 0, "give --krl DIR and/or --urscript FILE");
   const plan::PlanDocument plan = plan::read_plan_file(a.plan);
@@ -129,6 +142,7 @@ int run_export(const ExportArgs& a) {
   const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
   const RunCell run_cell = plan_cell(plan, a.plan, scene, cell_file);
   const cell::CellDescription& cell = run_cell.cell;
+  refuse_top_tool(cell, cell_file.empty() ? "the built-in cell" : cell_file);
   set_phase("simulating");
   const sim::Simulation simulation =
       sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, run_cell.reassign);

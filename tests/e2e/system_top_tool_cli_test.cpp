@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -88,6 +89,17 @@ TEST_F(SystemTopTool, APlanOfTheTopToolDoesNotRunOnSideJaws) {
   EXPECT_NE(r.err.find("the plan was made for an insert_twist top tool, but gripper gripper1 of the built-in cell"),
             std::string::npos)
       << r.err;
+}
+
+TEST_F(SystemTopTool, ExportWritesNoProgramForTheTopTool) {
+  ASSERT_EQ(plan("block.ldr", "system-one-robot.json", "block").status, kExitSolved);
+  const Result r =
+      fabplan({"export", path("block.json"), "--cell", kCells + "/system-one-robot.json", "--krl", path("krl")});
+  EXPECT_EQ(r.status, kExitBadInput) << show(r);
+  EXPECT_NE(r.err.find("gripper tool1 is an insert_twist top tool: KRL and URScript are written for the WSG 50 only"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("krl")));  // nothing written
 }
 
 TEST_F(SystemTopTool, SideJawsWithDuploFingersAreRefusedForASystemModel) {
