@@ -312,7 +312,8 @@ std::optional<std::string> StudGridProblem::unpressable_parts() const {
   return "the top tool presses the " + std::to_string(tool.band_cells) +
          " rows of studs at one end of a part, and for " + std::to_string(count) +
          " goal part(s) neither end stands wholly over support (pressing would push them off; a second "
-         "robot holding the structure from below there, as APEX-MR's support does, is not planned): " + list;
+         "robot holding the structure from below there, as APEX-MR's support does, is not planned): " +
+         list;
 }
 
 void StudGridProblem::check_feasibility() {

@@ -78,8 +78,9 @@ TEST(CellFile, FingerSetsAndTheTopTool) {
   EXPECT_DOUBLE_EQ(top.reach_below_tcp(), 0.0);
   // The tool centre point is the tip, `length` out from the mount.
   EXPECT_NEAR(top.tcp().translation().z(), 0.05, 1e-12);
-  EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","fingers":{"set":"x"}}}]})"),
-            "cell.json: robots[0].gripper.fingers.set: unknown finger set \"x\" (known: duplo, system)");
+  EXPECT_EQ(
+      error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","fingers":{"set":"x"}}}]})"),
+      "cell.json: robots[0].gripper.fingers.set: unknown finger set \"x\" (known: duplo, system)");
   EXPECT_EQ(error_of(R"({"schema":"fabplan.cell/1","robots":[{"name":"a","gripper":{"name":"g","type":"insert_twist",
                          "max_opening_mm": 50}}]})"),
             "cell.json: robots[0].gripper.max_opening_mm: an insert_twist tool has no jaws");
