@@ -36,7 +36,7 @@ target_link_libraries(fabplan_exec PUBLIC fabplan_cell fabplan_robot PRIVATE Thr
 
 # ldraw: the LDraw parts library as files (finding parts, resolving subfiles, measuring boxes and studs).
 fabplan_library(fabplan_ldraw ldraw)
-target_link_libraries(fabplan_ldraw PUBLIC fabplan_core PRIVATE fabplan_io)
+target_link_libraries(fabplan_ldraw PUBLIC fabplan_core Eigen3::Eigen PRIVATE fabplan_io)
 
 fabplan_library(fabplan_studgrid studgrid)
 target_link_libraries(fabplan_studgrid PUBLIC fabplan_cell fabplan_search fabplan_ldraw fabplan_core PRIVATE fabplan_io Eigen3::Eigen)

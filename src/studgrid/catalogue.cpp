@@ -251,16 +251,6 @@ std::string variant_base(std::string_view key) {
   return {};
 }
 
-std::string normalise_part_name(std::string_view name) {
-  name = trim(name);
-  const std::size_t slash = name.find_last_of("/\\");
-  if (slash != std::string_view::npos) name.remove_prefix(slash + 1);
-  std::string out(name);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
 PartCatalogue PartCatalogue::builtin() {
   static const PartCatalogue catalogue = from_tsv(embedded::duplo_parts_tsv(), "duplo_parts.tsv");
   return catalogue;

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ldraw/model_file.hpp"
 #include "studgrid/stud_grid_family.hpp"
 
 namespace fabplan::studgrid {
@@ -36,8 +37,7 @@ struct PartShape {
   [[nodiscard]] int symmetry_period() const { return studs_x == studs_z ? 1 : 2; }
 };
 
-// Lower-case, strips directories (either slash), keeps the extension; "parts\\3437.DAT" -> "3437.dat".
-[[nodiscard]] std::string normalise_part_name(std::string_view name);
+using ldraw::normalise_part_name;
 
 class PartCatalogue {
  public:

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "core/input_error.hpp"
-#include "studgrid/ldraw_pose_math.hpp"
+#include "ldraw/pose_math.hpp"
 #include "studgrid/occupancy.hpp"
 
 namespace fabplan::studgrid {
@@ -19,15 +19,15 @@ constexpr double kGridTolerance = 0.05;  // in cells / levels
 constexpr double kMaxGridOffset = 1e6;
 constexpr double kMatrixTolerance = 1e-3;
 
-using pose_math::determinant;
-using pose_math::Mat3;
-using pose_math::multiply;
-using pose_math::transpose;
-using pose_math::Vec3;
+using ldraw::pose_math::determinant;
+using ldraw::pose_math::Mat3;
+using ldraw::pose_math::multiply;
+using ldraw::pose_math::transpose;
+using ldraw::pose_math::Vec3;
 
 constexpr Mat3 kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
 
-Vec3 rotate(const Mat3& m, const Vec3& p) { return pose_math::transform(m, p); }
+Vec3 rotate(const Mat3& m, const Vec3& p) { return ldraw::pose_math::transform(m, p); }
 
 // R_k = [cos 0 sin; 0 1 0; -sin 0 cos] for k quarter turns.
 Mat3 quarter_turn_matrix(int k) {

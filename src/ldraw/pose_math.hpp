@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <array>
 
-namespace fabplan::studgrid::pose_math {
+namespace fabplan::ldraw::pose_math {
 
 using Vec3 = std::array<double, 3>;
 using Mat3 = std::array<double, 9>;
@@ -36,4 +36,4 @@ inline Vec3 transform(const Mat3& m, const Vec3& p, const Vec3& offset = {0, 0, 
 
 inline double determinant(const Mat3& m) { return view(m).determinant(); }
 
-}  // namespace fabplan::studgrid::pose_math
+}  // namespace fabplan::ldraw::pose_math
