@@ -185,10 +185,10 @@ class Replay {
   // -- rules --
   // A standing part (not excluded) with a cell above the lowest of `boxes` in a column.
   [[nodiscard]] int part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const;
-  // nullopt when free, else the reason; `rank` orders candidate blockers.
   // The top tool: the studs it presses at the grip's end must all stand over support.
   [[nodiscard]] std::optional<std::string> press_unsupported(const Box& grip, JawAxis axis, PressEnd end,
                                                              int band_studs) const;
+  // nullopt when free, else the reason; `rank` orders candidate blockers.
   [[nodiscard]] std::optional<std::string> fingers_blocked(const Box& grip, JawAxis axis,
                                                            const std::vector<int>& rank) const;
   // Standing parts (among those `member` says) not connected to the plate, sorted by id.
@@ -518,10 +518,10 @@ std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocum
 
   std::set<std::string> grippers;
   std::map<std::string, int> top_tools;  // an insert_twist gripper's band of studs
-  for (const PlanManipulator& m : plan.manipulators)
+  for (const PlanManipulator& m : plan.manipulators) {
     if (m.kind == ManipulatorKind::kGripper) grippers.insert(m.name);
-  for (const PlanManipulator& m : plan.manipulators)
     if (m.tool == GripperTool::kInsertTwist) top_tools[m.name] = m.band_studs;
+  }
   if (grippers.empty()) return fail0("cell lists no gripper");
 
   result.steps = static_cast<int>(plan.steps.size());

@@ -53,18 +53,10 @@ Box press_band(const FingerGeometry& tool, const Box& box, int end) {
 }
 
 std::optional<int> supported_press_end(const StudGridWorld& world, const FingerGeometry& tool, const Box& box) {
-  for (int end = 0; end < 2; ++end) {
-    const Box band = press_band(tool, box, end);
-    bool supported = true;
-    for (int j = band.j; j < band.j + band.ez && supported; ++j) {
-      for (int i = band.i; i < band.i + band.ex && supported; ++i) {
-        const Box stud{i, j, 1, 1, box.level, box.height};
-        supported = box.level == 0 ? world.on_plate_studs(stud) : world.any_part_below(stud);
-      }
-    }
-    if (supported) return end;
-  }
-  return std::nullopt;
+  return first_press_end(tool, box, [&](int i, int j) {
+    const Box stud{i, j, 1, 1, box.level, box.height};
+    return box.level == 0 ? world.on_plate_studs(stud) : world.any_part_below(stud);
+  });
 }
 
 bool fingers_fit(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis) {

@@ -18,6 +18,19 @@ namespace fabplan::studgrid {
 // and the band of cells it presses at end `end` (0: the low end along that axis, 1: the high end).
 [[nodiscard]] inline int long_axis(const Box& box) { return box.ex >= box.ez ? 0 : 1; }
 [[nodiscard]] Box press_band(const FingerGeometry& tool, const Box& box, int end);
+// The first end of `box` whose band cells all pass `supported(i, j)`, or nothing.
+template <typename CellSupported>
+[[nodiscard]] std::optional<int> first_press_end(const FingerGeometry& tool, const Box& box, CellSupported supported) {
+  for (int end = 0; end < 2; ++end) {
+    const Box band = press_band(tool, box, end);
+    bool all = true;
+    for (int j = band.j; j < band.j + band.ez && all; ++j) {
+      for (int i = band.i; i < band.i + band.ex && all; ++i) all = supported(i, j);
+    }
+    if (all) return end;
+  }
+  return std::nullopt;
+}
 // The first end whose pressed studs all stand over support (the plate's studs or a part's top)
 // for `box` put down where it is, or nothing: pressing there would push the part off.
 [[nodiscard]] std::optional<int> supported_press_end(const StudGridWorld& world, const FingerGeometry& tool,

@@ -1,13 +1,12 @@
 #include "studgrid/problem.hpp"
-#include "studgrid/grip_rules.hpp"
-
-#include "studgrid/tool_poses.hpp"
 
 #include <algorithm>
 #include <map>
 #include <sstream>
 
 #include "studgrid/colours.hpp"
+#include "studgrid/grip_rules.hpp"
+#include "studgrid/tool_poses.hpp"
 
 namespace fabplan::studgrid {
 namespace {
@@ -298,14 +297,9 @@ std::optional<std::string> StudGridProblem::unpressable_parts() const {
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
     const StudGridPart& part = parts_.parts[p];
     if (part.goal_slot < 0 || (part.feeder < 0 && part.goal_pose && part.scene_pose == *part.goal_pose)) continue;
-    bool pressable = false;
-    for (int end = 0; end < 2 && !pressable; ++end) {
-      const Box band = press_band(tool, parts_.goal_box(p), end);
-      pressable = true;
-      for (int j = band.j; j < band.j + band.ez && pressable; ++j) {
-        for (int i = band.i; i < band.i + band.ex && pressable; ++i) pressable = goal_cell_supported(p, i, j);
-      }
-    }
+    const bool pressable = first_press_end(tool, parts_.goal_box(p), [&](int i, int j) {
+                             return goal_cell_supported(p, i, j);
+                           }).has_value();
     if (!pressable) list += (count++ == 0 ? "" : "; ") + goal_part_words(p);
   }
   if (count == 0) return std::nullopt;
