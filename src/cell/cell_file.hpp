@@ -44,11 +44,12 @@ struct FingerSpec {
 [[nodiscard]] std::optional<FingerSpec> finger_set(const std::string& name);
 
 // The insert-and-twist top tool (Liu et al. 2023, as on APEX-MR's arms): a narrow body whose tip
-// engages a band of a part's top studs; the tool centre point is the tip, on the studs' base.
+// engages a strip of studs along an edge of a part's top; the tool centre point is the tip, on the studs' base.
 struct TopToolSpec {
-  int band_studs = 2;                         // rows of studs it engages at one end of a part's long side
-  double length = 0.065;                      // m, mounting face to tip
-  Eigen::Vector3d body{0.016, 0.016, 0.065};  // m, envelope centred on the tool axis (across, along, up)
+  int band_studs = 2;     // studs in the strip it engages (and presses)
+  double length = 0.065;  // m, mounting face to tip
+  Eigen::Vector3d body{0.016, 0.008,
+                       0.065};  // m, envelope centred on the tool axis: along its strip (TCP x), across, up
 };
 
 struct GripperSpec {

@@ -319,8 +319,11 @@ std::optional<std::string> Runner::first_collision(const Job& job, const std::ve
         std::ostringstream why;
         why.precision(2);
         why << std::fixed << "at " << s.t << " s into the step, "
-            << (k < gripper_count ? (k < 2 ? "a finger" : "the gripper body") : "a held part") << " of "
-            << cell_.robots[r].name << " hits a standing part at " << where(standing.pose.translation());
+            << (k >= gripper_count             ? "a held part"
+                : cell_.grippers[r].top_tool() ? "the top tool"
+                : k < 2                        ? "a finger"
+                                               : "the gripper body")
+            << " of " << cell_.robots[r].name << " hits a standing part at " << where(standing.pose.translation());
         return why.str();
       }
     }

@@ -104,8 +104,10 @@ struct PartState {
 
 struct Held {
   int grip_part = -1;
-  std::vector<int> parts;  // sorted by id
-  std::vector<Box> old;    // boxes when picked, same order as parts
+  std::vector<int> parts;      // sorted by id
+  std::vector<Box> old;        // boxes when picked, same order as parts
+  std::optional<Press> press;  // the top tool: the strip it took the part by
+  JawAxis axis = JawAxis::kX;  // ... and the axis it runs along there
 };
 
 struct Failure {
@@ -185,9 +187,14 @@ class Replay {
   // -- rules --
   // A standing part (not excluded) with a cell above the lowest of `boxes` in a column.
   [[nodiscard]] int part_above(const std::vector<Box>& boxes, const std::vector<char>& excluded) const;
-  // The top tool: the studs it presses at the grip's end must all stand over support.
-  [[nodiscard]] std::optional<std::string> press_unsupported(const Box& grip, JawAxis axis, PressEnd end,
+  // The top tool: the strip it presses must lie on the part, along an edge, with a stud over support.
+  [[nodiscard]] std::optional<std::string> press_unsupported(const Box& grip, JawAxis axis, Press press,
                                                              int band_studs) const;
+  // The top tool holds a part by the strip it took it by: the place presses that strip, as a turn
+  // that maps the part's footprint at the pick onto its footprint at the place carries it.
+  [[nodiscard]] static std::optional<std::string> strip_moved(const Box& picked_box, JawAxis picked_axis, Press picked,
+                                                              const Box& placed_box, JawAxis axis, Press pressed,
+                                                              int band_studs);
   // nullopt when free, else the reason; `rank` orders candidate blockers.
   [[nodiscard]] std::optional<std::string> fingers_blocked(const Box& grip, JawAxis axis,
                                                            const std::vector<int>& rank) const;
@@ -333,26 +340,52 @@ std::optional<std::string> Replay::fingers_blocked(const Box& g, JawAxis axis, c
   return "finger strip blocked by part " + parts_[static_cast<std::size_t>(best)].id;
 }
 
-std::optional<std::string> Replay::press_unsupported(const Box& g, JawAxis axis, PressEnd end, int band_studs) const {
+std::optional<std::string> Replay::strip_moved(const Box& picked_box, JawAxis picked_axis, Press picked,
+                                               const Box& placed_box, JawAxis axis, Press pressed, int band_studs) {
+  const bool square = picked_box.ex == picked_box.ez;
+  const bool kept = picked_box.ex == placed_box.ex;  // not turned a quarter (a square: either)
+  const auto flip = [](PressEdge e) { return e == PressEdge::kLow ? PressEdge::kHigh : PressEdge::kLow; };
+  const int length = picked_axis == JawAxis::kX ? picked_box.ex : picked_box.ez;
+  const int across = picked_axis == JawAxis::kX ? picked_box.ez : picked_box.ex;
+  const int reversed = length - std::min(band_studs, length) - picked.offset;
+  const auto same = [&](JawAxis a, PressEdge e, int offset) {
+    return a == axis && offset == pressed.offset && (across == 1 || e == pressed.edge);
+  };
+  const JawAxis other = picked_axis == JawAxis::kX ? JawAxis::kZ : JawAxis::kX;
+  bool carried = false;
+  if (kept || square) {  // no turn, or half a turn
+    carried = same(picked_axis, picked.edge, picked.offset) || same(picked_axis, flip(picked.edge), reversed);
+  }
+  if (!kept || square) {  // a quarter turn either way
+    carried = carried || same(other, flip(picked.edge), picked.offset) || same(other, picked.edge, reversed);
+  }
+  if (carried) return std::nullopt;
+  return std::string("the top tool took it by studs along ") + to_string(picked_axis) + " at its " +
+         to_string(picked.edge) + " edge from " + std::to_string(picked.offset) +
+         " and cannot press another strip (it holds the part by the studs it engaged)";
+}
+
+std::optional<std::string> Replay::press_unsupported(const Box& g, JawAxis axis, Press press, int band_studs) const {
   const bool along_x = axis == JawAxis::kX;
   const int length = along_x ? g.ex : g.ez;
-  if (length < (along_x ? g.ez : g.ex)) return "the top tool's band runs across the part's long side";
-  const int rows = std::min(band_studs, length);
-  const int first = (along_x ? g.x0 : g.z0) + (end == PressEnd::kHigh ? length - rows : 0);
-  for (int r = first; r < first + rows; ++r) {
-    for (int c = along_x ? g.z0 : g.x0; c < (along_x ? g.z0 + g.ez : g.x0 + g.ex); ++c) {
-      const int x = along_x ? r : c;
-      const int z = along_x ? c : r;
-      bool supported = g.l0 == 0 && on_plate_studs(Box{x, z, g.l0, 1, 1, g.h});
-      if (const auto* col = column(x, z); col && !supported) {
-        for (int p : *col) supported = supported || parts_[static_cast<std::size_t>(p)].box.top() == g.l0;
-      }
-      if (!supported) {
-        return "the top tool presses stud " + std::to_string(x) + "," + std::to_string(z) + " with nothing under it";
-      }
-    }
+  const int studs = std::min(band_studs, length);
+  if (press.offset + studs > length) {
+    return "the top tool's strip of " + std::to_string(studs) + " studs from " + std::to_string(press.offset) +
+           " runs past the part's " + std::to_string(length);
   }
-  return std::nullopt;
+  const int row = (along_x ? g.z0 : g.x0) + (press.edge == PressEdge::kHigh ? (along_x ? g.ez : g.ex) - 1 : 0);
+  const int first = (along_x ? g.x0 : g.z0) + press.offset;
+  for (int r = first; r < first + studs; ++r) {
+    const int x = along_x ? r : row;
+    const int z = along_x ? row : r;
+    bool supported = g.l0 == 0 && on_plate_studs(Box{x, z, g.l0, 1, 1, g.h});
+    if (const auto* col = column(x, z); col && !supported) {
+      for (int p : *col) supported = supported || parts_[static_cast<std::size_t>(p)].box.top() == g.l0;
+    }
+    if (supported) return std::nullopt;
+  }
+  return "the top tool presses studs along " + std::string(to_string(axis)) + " at the part's " +
+         to_string(press.edge) + " edge with nothing under any of them";
 }
 
 std::set<std::string> Replay::unsupported(const std::vector<char>& member) const {
@@ -517,7 +550,7 @@ std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocum
   }
 
   std::set<std::string> grippers;
-  std::map<std::string, int> top_tools;  // an insert_twist gripper's band of studs
+  std::map<std::string, int> top_tools;  // an insert_twist gripper's strip of studs
   for (const PlanManipulator& m : plan.manipulators) {
     if (m.kind == ManipulatorKind::kGripper) grippers.insert(m.name);
     if (m.tool == GripperTool::kInsertTwist) top_tools[m.name] = m.band_studs;
@@ -545,7 +578,7 @@ std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocum
     const auto top_tool = top_tools.find(gripper);
     const bool top = top_tool != top_tools.end();
     if (top != st.grip.press.has_value()) {
-      return fail(top ? "the top tool's grip names no \"press\" end" : "\"press\" is for a top tool, not side jaws");
+      return fail(top ? "the top tool's grip names no \"press\" strip" : "\"press\" is for a top tool, not side jaws");
     }
 
     if (st.action == PlanAction::kPick && st.feeder) {
@@ -583,7 +616,7 @@ std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocum
       s.h = shape->height_levels;
       s.standing = false;
       // A fresh part in the jaws, in its own frame: only its shape matters.
-      held[gripper] = Held{p, {p}, {Box{0, 0, 0, s.sx, s.sz, s.h}}};
+      held[gripper] = Held{p, {p}, {Box{0, 0, 0, s.sx, s.sz, s.h}}, st.grip.press, axis};
       moved.insert(pid);
     } else if (st.action == PlanAction::kPick) {
       ++result.picks;
@@ -632,6 +665,8 @@ std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocum
       all_connected_ = true;
       Held h;
       h.grip_part = gp;
+      h.press = st.grip.press;
+      h.axis = axis;
       for (const std::string& id : comp_ids) {
         const int a = part_index(id);
         h.parts.push_back(a);
@@ -698,7 +733,11 @@ std::optional<Failure> Replay::run(const studgrid::Layout& goal, const PlanDocum
         return fail("part " + parts_[static_cast<std::size_t>(blk)].id + " lies above the placed parts (no way down)");
       if (top) {
         const auto at = std::find(h.parts.begin(), h.parts.end(), h.grip_part) - h.parts.begin();
-        if (auto why = press_unsupported(fresh[static_cast<std::size_t>(at)], axis, *st.grip.press, top_tool->second))
+        const Box& placed = fresh[static_cast<std::size_t>(at)];
+        const Box& picked = h.old[static_cast<std::size_t>(at)];
+        if (auto why = strip_moved(picked, h.axis, *h.press, placed, axis, *st.grip.press, top_tool->second))
+          return fail("place " + hpart + ": " + *why);
+        if (auto why = press_unsupported(placed, axis, *st.grip.press, top_tool->second))
           return fail("place " + hpart + ": " + *why);
       }
       // `after`: the standing parts in order, then the placed ones.

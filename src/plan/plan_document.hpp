@@ -22,16 +22,16 @@ enum class PlanAction { kPick, kPlace };
 enum class JawAxis { kX, kZ };                    // the scene axis along which the jaws close
 enum class PlaceTarget { kGoal, kIntermediate };  // every placed part in its goal pose, or not
 // A gripper's tool: parallel jaws that close on two side faces (the paper's WSG 50), or an
-// insert-and-twist tool that engages a band of the part's top studs at one end.
+// insert-and-twist tool that engages a strip of studs along an edge of the part's top.
 enum class GripperTool { kSideJaws, kInsertTwist };
-enum class PressEnd { kLow, kHigh };  // the end of the part, along grip.axis, the top tool engages
+enum class PressEdge { kLow, kHigh };  // which of a part's two edges along grip.axis the top tool's strip lies on
 
 [[nodiscard]] const char* to_string(PlanStatus status);
 [[nodiscard]] const char* to_string(PlanAction action);
 [[nodiscard]] const char* to_string(JawAxis axis);
 [[nodiscard]] const char* to_string(PlaceTarget target);
 [[nodiscard]] const char* to_string(GripperTool tool);
-[[nodiscard]] const char* to_string(PressEnd end);
+[[nodiscard]] const char* to_string(PressEdge edge);
 
 // A number of the file within 1e-9 of a whole number is that number: rotation maths leaves such
 // noise on poses, and the writer prints it as the whole number. The reader takes it the same
@@ -76,10 +76,18 @@ struct PlanPart {
   friend bool operator==(const PlanPart&, const PlanPart&) = default;
 };
 
+// The top tool's hold: a strip of band_studs studs along grip.axis on one edge of the part's top,
+// from `offset` studs past the part's low end (in the scene, as the part stands at that step).
+struct Press {
+  PressEdge edge = PressEdge::kLow;
+  int offset = 0;
+  friend bool operator==(const Press&, const Press&) = default;
+};
+
 struct Grip {
-  std::string part;               // the part held between the jaws, or by the top tool
-  JawAxis axis = JawAxis::kX;     // the jaws' axis; for the top tool, the part's long side
-  std::optional<PressEnd> press;  // top tool: the end whose band of studs it engages
+  std::string part;            // the part held between the jaws, or by the top tool
+  JawAxis axis = JawAxis::kX;  // the jaws' axis; for the top tool, the axis its strip runs along
+  std::optional<Press> press;  // the top tool: the strip it engages; a pick engages the one its place presses
   friend bool operator==(const Grip&, const Grip&) = default;
 };
 

@@ -20,7 +20,7 @@ const char* to_string(PlanAction action) { return action == PlanAction::kPick ? 
 const char* to_string(JawAxis axis) { return axis == JawAxis::kX ? "x" : "z"; }
 const char* to_string(PlaceTarget target) { return target == PlaceTarget::kGoal ? "goal" : "intermediate"; }
 const char* to_string(GripperTool tool) { return tool == GripperTool::kSideJaws ? "side_jaws" : "insert_twist"; }
-const char* to_string(PressEnd end) { return end == PressEnd::kLow ? "low" : "high"; }
+const char* to_string(PressEdge edge) { return edge == PressEdge::kLow ? "low" : "high"; }
 
 namespace {
 
@@ -76,6 +76,19 @@ class Reader {
     if (!fits) fail(where, std::string("must be ") + what + ", not " + v.dump());
     return v.get<int>();
   }
+  Press read_press(const json& v, const std::string& where) const {
+    object(v, where);
+    Press out;
+    const std::string edge = text(required(v, "edge", where), at(where, "edge"));
+    if (edge != "low" && edge != "high")
+      fail(at(where, "edge"), "must be \"low\" or \"high\", not " + v["edge"].dump());
+    out.edge = edge == "low" ? PressEdge::kLow : PressEdge::kHigh;
+    const std::string ow = at(where, "offset");
+    const std::uint64_t offset = count(required(v, "offset", where), ow);
+    if (offset > 1000) fail(ow, "must be a stud count along the part, not " + v["offset"].dump());
+    out.offset = static_cast<int>(offset);
+    return out;
+  }
   std::uint64_t count(const json& v, const std::string& where) const {
     if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
       fail(where, "must be a whole number, not " + v.dump());
@@ -128,11 +141,7 @@ PlanStep Reader::step(const json& s, const std::string& where) const {
   } else {
     fail(at(gw, "axis"), "must be \"x\" or \"z\", not " + grip["axis"].dump());
   }
-  if (const json* press = find(grip, "press")) {
-    const std::string end = text(*press, at(gw, "press"));
-    if (end != "low" && end != "high") fail(at(gw, "press"), "must be \"low\" or \"high\", not " + press->dump());
-    out.grip.press = end == "low" ? PressEnd::kLow : PressEnd::kHigh;
-  }
+  if (const json* press = find(grip, "press")) out.grip.press = read_press(*press, at(gw, "press"));
   if (const json* f = find(s, "feeder")) {
     if (out.action != PlanAction::kPick) fail(at(where, "feeder"), "only a pick takes from a feeder");
     out.feeder = text(*f, at(where, "feeder"));

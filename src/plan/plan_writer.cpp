@@ -34,7 +34,7 @@ json step_json(const PlanStep& s) {
   json grip = json::object();
   grip["part"] = s.grip.part;
   grip["axis"] = to_string(s.grip.axis);
-  if (s.grip.press) grip["press"] = to_string(*s.grip.press);
+  if (s.grip.press) grip["press"] = {{"edge", to_string(s.grip.press->edge)}, {"offset", s.grip.press->offset}};
   j["grip"] = std::move(grip);
   if (s.feeder) j["feeder"] = *s.feeder;
   j["parts"] = s.parts;

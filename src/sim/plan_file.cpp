@@ -1,5 +1,6 @@
 #include "sim/plan_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -40,6 +41,17 @@ std::vector<std::string> part_ids(const StudGridParts& parts, const studgrid::St
 
 std::string where(const studgrid::GridPose& pose) {
   return "cell " + std::to_string(pose.i) + "," + std::to_string(pose.j) + " level " + std::to_string(pose.level);
+}
+
+// The top tool's strip in words: "studs 1-2 along x at low z" (a part one stud across has one edge).
+std::string strip_words(studgrid::PressStrip strip, int band_cells, const studgrid::Box& box, int axis) {
+  const int length = axis == 0 ? box.ex : box.ez;
+  const int studs = std::min(band_cells, length);
+  std::string words = "studs " + std::to_string(strip.offset + 1) + "-" + std::to_string(strip.offset + studs) +
+                      " along " + axis_name(axis);
+  if ((axis == 0 ? box.ez : box.ex) > 1)
+    words += std::string(" at ") + (strip.edge == 0 ? "low " : "high ") + axis_name(1 - axis);
+  return words;
 }
 
 }  // namespace
@@ -112,7 +124,10 @@ plan::PlanDocument make_plan_document(const studgrid::StudGridProblem& problem, 
     for (ManipulatorId m : s.manipulators) step.manipulators.push_back(cell[static_cast<std::size_t>(m)].name);
     step.grip.part = id[static_cast<std::size_t>(s.grip_part)];
     step.grip.axis = s.axis == 0 ? plan::JawAxis::kX : plan::JawAxis::kZ;
-    if (s.press_end) step.grip.press = *s.press_end == 0 ? plan::PressEnd::kLow : plan::PressEnd::kHigh;
+    if (s.press) {
+      step.grip.press =
+          plan::Press{s.press->edge == 0 ? plan::PressEdge::kLow : plan::PressEdge::kHigh, s.press->offset};
+    }
     if (s.from_feeder) {
       step.feeder = parts.feeders[static_cast<std::size_t>(parts.parts[s.grip_part].feeder)].name;
     }
@@ -169,10 +184,10 @@ std::string plan_to_text(const studgrid::StudGridProblem& problem, const studgri
     }
     std::string team;
     for (ManipulatorId m : s.manipulators) team += (team.empty() ? "" : " ") + cell[static_cast<std::size_t>(m)].name;
-    // The top tool: which end's studs it holds ("studs at high x").
-    const std::string grip = s.press_end
-                                 ? std::string("studs at ") + (*s.press_end == 0 ? "low " : "high ") + axis_name(s.axis)
-                                 : std::string("jaws along ") + axis_name(s.axis);
+    const studgrid::Box box =
+        studgrid::box_of(*part.shape, s.kind == studgrid::kActionPick ? at[s.grip_part] : s.target);
+    const std::string grip = s.press ? strip_words(*s.press, problem.context().fingers.band_cells, box, s.axis)
+                                     : std::string("jaws along ") + axis_name(s.axis);
     char line[256];
     std::snprintf(line, sizeof line, "%4d  %-5s  %-28s %-30s %s   %s\n", s.index,
                   s.kind == studgrid::kActionPick ? "pick" : "place", what.c_str(), move.c_str(), grip.c_str(),

@@ -68,9 +68,10 @@ void add_contacts(exec::Job& job, const std::map<std::string, PartState>& parts,
   const Eigen::Vector3d extent = g.pose.linear().cwiseAbs() * body_box(g, 0).half;
   const bool along_x = grip.axis == plan::JawAxis::kX;
   job.grip_width = 2 * (along_x ? extent.x() : extent.y());
-  const int press_end = grip.press == plan::PressEnd::kHigh ? 1 : 0;
+  studgrid::PressStrip strip;
+  if (grip.press) strip = {grip.press->edge == plan::PressEdge::kLow ? 0 : 1, grip.press->offset};
   const cell::ContactPoses contacts =
-      studgrid::tool_contact_poses(*g.shape, g.pose, along_x, press_end, studgrid::tool_contact(gripper));
+      studgrid::tool_contact_poses(*g.shape, g.pose, along_x, strip, studgrid::tool_contact(gripper));
   for (int c = 0; c < contacts.count; ++c) {
     const Eigen::Isometry3d& tcp = contacts.pose[static_cast<std::size_t>(c)];
     job.tcp_candidates.push_back(tcp);

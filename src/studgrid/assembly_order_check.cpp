@@ -164,8 +164,21 @@ bool AssemblyOrderCheck::covers_a_missing_part(const std::vector<char>& built, P
 }
 
 bool AssemblyOrderCheck::in_housing(const Box& blocker, const Box& box, int axis) const {
+  if (fingers_.top_press()) return false;  // no housing beside the part
   const Box h = housing_region(fingers_, box, axis);
   return blocker.top() > h.level && blocker.overlaps_footprint(h);
+}
+
+bool AssemblyOrderCheck::near_tool_body(const Box& blocker, const Box& box, int axis) const {
+  if (!fingers_.top_press() || blocker.top() <= box.top()) return false;
+  // Every strip's body lies within the bounds of the first and the last strip's.
+  const Box a = tool_body_region(fingers_, box, axis, PressStrip{});
+  const Box b = tool_body_region(fingers_, box, axis,
+                                 PressStrip{1, (axis == 0 ? box.ex : box.ez) - strip_length(fingers_, box, axis)});
+  Box reach = a;
+  reach.ex = std::max(a.i + a.ex, b.i + b.ex) - a.i;
+  reach.ez = std::max(a.j + a.ez, b.j + b.ez) - a.j;
+  return blocker.overlaps_footprint(reach);
 }
 
 bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, PartIndex p, InsertionOrder* after) const {
@@ -186,6 +199,8 @@ bool AssemblyOrderCheck::after_inserting_first(const InsertionOrder& order, Part
     if (covers(pb, rb)) return false;
     std::uint8_t axes = order.free_axes[k];
     for (int axis = 0; axis < 2; ++axis) {
+      // Which of the top tool's strips p leaves room for needs the grid: nothing known.
+      if ((axes >> axis & 1) && near_tool_body(pb, rb, axis)) return false;
       if ((axes >> axis & 1) && (in_strip(pb, rb, axis, fingers_.strip_cells) || in_housing(pb, rb, axis)))
         axes &= static_cast<std::uint8_t>(~(1 << axis));
     }

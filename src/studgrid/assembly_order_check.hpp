@@ -40,7 +40,8 @@ class AssemblyOrderCheck {
   // A quick sufficient test after building one more part: `order` completes
   // the goal from some situation; does it still, with `p` inserted first? True
   // when no part before p in the order is covered or loses the room for both
-  // jaw axes (finger strips, housing) because of p. False means "ask can_complete", not "stuck".
+  // jaw axes (finger strips, housing) because of p, and p stands clear of the top tool's body
+  // around them. False means "ask can_complete", not "stuck".
   // When it holds and `after` is given, `after` receives the order for the
   // situation with p built: p taken out, and the parts before it keeping only
   // the jaw axes p leaves free.
@@ -54,6 +55,8 @@ class AssemblyOrderCheck {
                                             const std::vector<char>& present) const;
   // Whether `blocker` stands in the way of the gripper's housing over `box` gripped along `axis`.
   [[nodiscard]] bool in_housing(const Box& blocker, const Box& box, int axis) const;
+  // Whether `blocker` may take the room of the top tool's body over one of the strips along `axis`.
+  [[nodiscard]] bool near_tool_body(const Box& blocker, const Box& box, int axis) const;
   [[nodiscard]] bool connected_without(PartIndex r, const std::vector<char>& present) const;
 
   [[nodiscard]] const Box& goal_box(PartIndex p) const { return goal_boxes_[static_cast<std::size_t>(p)]; }

@@ -37,8 +37,10 @@ void apply_cell(const cell::CellDescription& cell, const std::string& path, cons
   options.fingers.band_cells = first.top.band_studs;
   options.fingers.max_opening_mm = first.max_opening_mm;
   options.fingers.strip_cells = first.top_tool() ? 0 : first.finger_strip_cells;
-  options.fingers.body_along_mm = first.body.x() * 1000;
-  options.fingers.body_across_mm = first.body.y() * 1000;
+  // The top tool's body over its strip (along it, across, up), else the jaws' housing.
+  const Eigen::Vector3d& body = first.top_tool() ? first.top.body : first.body;
+  options.fingers.body_along_mm = body.x() * 1000;
+  options.fingers.body_across_mm = body.y() * 1000;
   options.fingers.body_above_grip_mm = (first.fingers.length - first.fingers.grip_depth) * 1000;
   for (std::size_t k = 0; k < cell.feeders.size(); ++k) {
     const cell::FeederSpec& f = cell.feeders[k];

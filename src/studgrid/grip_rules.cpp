@@ -41,28 +41,71 @@ bool housing_clear(const OccupancyGrid& grid, const FingerGeometry& fingers, con
   return !grid.rect_any_at_or_above(h.i, h.j, h.ex, h.ez, h.level);
 }
 
-Box press_band(const FingerGeometry& tool, const Box& box, int end) {
-  Box band = box;
-  const int axis = long_axis(box);
-  int& start = axis == 0 ? band.i : band.j;
-  int& length = axis == 0 ? band.ex : band.ez;
-  const int rows = std::min(tool.band_cells, length);
-  if (end == 1) start += length - rows;
-  length = rows;
-  return band;
+int strip_length(const FingerGeometry& tool, const Box& box, int axis) {
+  return std::min(tool.band_cells, axis == 0 ? box.ex : box.ez);
 }
 
-std::optional<int> supported_press_end(const StudGridWorld& world, const FingerGeometry& tool, const Box& box) {
-  return first_press_end(tool, box, [&](int i, int j) {
-    const Box stud{i, j, 1, 1, box.level, box.height};
-    return box.level == 0 ? world.on_plate_studs(stud) : world.any_part_below(stud);
-  });
+Box strip_cells(const FingerGeometry& tool, const Box& box, int axis, PressStrip strip) {
+  Box cells = box;
+  const int length = strip_length(tool, box, axis);
+  if (axis == 0) {
+    cells.i += strip.offset;
+    cells.ex = length;
+    cells.j += strip.edge == 0 ? 0 : box.ez - 1;
+    cells.ez = 1;
+  } else {
+    cells.j += strip.offset;
+    cells.ez = length;
+    cells.i += strip.edge == 0 ? 0 : box.ex - 1;
+    cells.ex = 1;
+  }
+  return cells;
+}
+
+Box tool_body_region(const FingerGeometry& tool, const Box& box, int axis, PressStrip strip) {
+  const Box cells = strip_cells(tool, box, axis, strip);
+  const double cell_mm = tool.family->pitch_mm();
+  const double half_i = (axis == 0 ? tool.body_along_mm : tool.body_across_mm) / 2 / cell_mm;
+  const double half_j = (axis == 0 ? tool.body_across_mm : tool.body_along_mm) / 2 / cell_mm;
+  const double ci = cells.i + cells.ex / 2.0;
+  const double cj = cells.j + cells.ez / 2.0;
+  Box region;
+  region.i = floor_int(ci - half_i);
+  region.j = floor_int(cj - half_j);
+  region.ex = ceil_int(ci + half_i) - region.i;
+  region.ez = ceil_int(cj + half_j) - region.j;
+  region.level = box.top();
+  region.height = kMaxLevels - region.level;
+  return region;
+}
+
+bool tool_body_clear(const OccupancyGrid& grid, const FingerGeometry& tool, const Box& box, int axis,
+                     PressStrip strip) {
+  const Box r = tool_body_region(tool, box, axis, strip);
+  return !grid.rect_any_at_or_above(r.i, r.j, r.ex, r.ez, r.level);
+}
+
+std::optional<PressStrip> press_strip(const StudGridWorld& world, const FingerGeometry& tool, const Box& box,
+                                      int axis) {
+  return best_press_strip(
+      tool, box, axis,
+      [&](int i, int j) {
+        const Box stud{i, j, 1, 1, box.level, box.height};
+        return box.level == 0 ? world.on_plate_studs(stud) : world.any_part_below(stud);
+      },
+      [&](PressStrip strip) { return tool_body_clear(world.grid(), tool, box, axis, strip); });
 }
 
 bool fingers_fit(const OccupancyGrid& grid, const FingerGeometry& fingers, const Box& box, int axis) {
-  // The top tool's body stands over the band, inside the footprint: the pick and place rules'
-  // "nothing above the part" is its room.
-  if (fingers.top_press()) return axis == long_axis(box);
+  // The top tool needs a strip along `axis` with room for its body.
+  if (fingers.top_press()) {
+    bool room = false;
+    for_each_strip(fingers, box, axis, [&](PressStrip strip) {
+      room = tool_body_clear(grid, fingers, box, axis, strip);
+      return room;
+    });
+    return room;
+  }
   const int span = axis == 0 ? box.ex : box.ez;
   return fingers.can_span(span) && grid.finger_strips_free(box, axis, fingers.strip_cells) &&
          housing_clear(grid, fingers, box, axis);
@@ -82,6 +125,17 @@ std::optional<int> free_axis(const OccupancyGrid& grid, const FingerGeometry& fi
   }
   const int axis = scene_axis(local_axis, rot);
   if (fingers_fit(grid, fingers, box, axis)) return axis;
+  return std::nullopt;
+}
+
+// The top tool: the axis (as free_axis chooses it) along which a strip can be pressed.
+std::optional<int> press_axis(const StudGridWorld& world, const FingerGeometry& tool, const PartShape& shape,
+                              const Box& box, int local_axis, int rot) {
+  for (int k = 0; k < 2; ++k) {
+    const int axis = is_square(shape) ? k : scene_axis(local_axis, rot);
+    if (press_strip(world, tool, box, axis)) return axis;
+    if (!is_square(shape)) break;
+  }
   return std::nullopt;
 }
 
@@ -114,7 +168,7 @@ std::optional<int> place_axis(const StudGridWorld& world, const FingerGeometry& 
   const PartShape& shape = *world.parts().parts[p].shape;
   const Box box = box_of(shape, pose);
   if (!place_cells_fit(world, box)) return std::nullopt;
-  if (fingers.top_press() && !supported_press_end(world, fingers, box)) return std::nullopt;
+  if (fingers.top_press()) return press_axis(world, fingers, shape, box, local_axis, pose.rot);
   return free_axis(world.grid(), fingers, shape, box, local_axis, pose.rot);
 }
 

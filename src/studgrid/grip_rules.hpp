@@ -2,6 +2,7 @@
 // The pick and place rules of plan-format.md on the world model, shared by the
 // skills, the skill hints and deadlock prediction.
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -14,27 +15,53 @@ namespace fabplan::studgrid {
 // turned by `rot` quarter turns.
 [[nodiscard]] inline int scene_axis(int local_axis, int rot) { return (local_axis + rot) % 2; }
 
-// The top tool: the scene axis of a footprint's long side (the band runs across it; a square's: X),
-// and the band of cells it presses at end `end` (0: the low end along that axis, 1: the high end).
-[[nodiscard]] inline int long_axis(const Box& box) { return box.ex >= box.ez ? 0 : 1; }
-[[nodiscard]] Box press_band(const FingerGeometry& tool, const Box& box, int end);
-// The first end of `box` whose band cells all pass `supported(i, j)`, or nothing.
-template <typename CellSupported>
-[[nodiscard]] std::optional<int> first_press_end(const FingerGeometry& tool, const Box& box, CellSupported supported) {
-  for (int end = 0; end < 2; ++end) {
-    const Box band = press_band(tool, box, end);
-    bool all = true;
-    for (int j = band.j; j < band.j + band.ez && all; ++j) {
-      for (int i = band.i; i < band.i + band.ex && all; ++i) all = supported(i, j);
-    }
-    if (all) return end;
+[[nodiscard]] int strip_length(const FingerGeometry& tool, const Box& box, int axis);  // studs it covers
+[[nodiscard]] Box strip_cells(const FingerGeometry& tool, const Box& box, int axis, PressStrip strip);
+// The cells under the tool's body over that strip (it reaches past the part's edge).
+[[nodiscard]] Box tool_body_region(const FingerGeometry& tool, const Box& box, int axis, PressStrip strip);
+// The strips along `axis` in the order the planner tries them: the low edge, then the high one
+// (a part one stud across has one); along each, the two ends first, then the studs between.
+// None along a side shorter than the strip where the other side is not (a 1x4's short side).
+template <typename Visit>
+void for_each_strip(const FingerGeometry& tool, const Box& box, int axis, Visit visit) {
+  const int length = strip_length(tool, box, axis);
+  if (length < std::min(tool.band_cells, std::max(box.ex, box.ez))) return;
+  const int last = (axis == 0 ? box.ex : box.ez) - length;
+  const int edges = (axis == 0 ? box.ez : box.ex) > 1 ? 2 : 1;
+  for (int edge = 0; edge < edges; ++edge) {
+    if (visit(PressStrip{edge, 0}) || (last > 0 && visit(PressStrip{edge, last}))) return;
+    for (int offset = 1; offset < last; ++offset)
+      if (visit(PressStrip{edge, offset})) return;
   }
-  return std::nullopt;
 }
-// The first end whose pressed studs all stand over support (the plate's studs or a part's top)
-// for `box` put down where it is, or nothing: pressing there would push the part off.
-[[nodiscard]] std::optional<int> supported_press_end(const StudGridWorld& world, const FingerGeometry& tool,
-                                                     const Box& box);
+// The strip along `axis` to press `box` by, where `clear(strip)`: the first wholly over support
+// (`supported(i, j)` for each stud cell), else the one with most of its studs over support, else
+// nothing (pressing a strip over nothing would bend the part off its connection).
+template <typename CellSupported, typename BodyClear>
+[[nodiscard]] std::optional<PressStrip> best_press_strip(const FingerGeometry& tool, const Box& box, int axis,
+                                                         CellSupported supported, BodyClear clear) {
+  std::optional<PressStrip> best;
+  int best_count = 0;
+  for_each_strip(tool, box, axis, [&](PressStrip strip) {
+    const Box cells = strip_cells(tool, box, axis, strip);
+    int count = 0;
+    for (int j = cells.j; j < cells.j + cells.ez; ++j) {
+      for (int i = cells.i; i < cells.i + cells.ex; ++i) count += supported(i, j) ? 1 : 0;
+    }
+    if (count > best_count && clear(strip)) {
+      best = strip;
+      best_count = count;
+    }
+    return best_count == cells.ex * cells.ez;
+  });
+  return best;
+}
+// Whether the tool's body over `strip` passes above everything standing around the part.
+[[nodiscard]] bool tool_body_clear(const OccupancyGrid& grid, const FingerGeometry& tool, const Box& box, int axis,
+                                   PressStrip strip);
+// The strip to press `box`, put down where it is, along `axis`, with room for the body, or nothing.
+[[nodiscard]] std::optional<PressStrip> press_strip(const StudGridWorld& world, const FingerGeometry& tool,
+                                                    const Box& box, int axis);
 
 // The jaws fit and both finger strips are free for this box and scene axis.
 // Where the gripper's housing is over the fingers gripping `box` along `axis`: cells, and the

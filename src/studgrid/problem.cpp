@@ -287,8 +287,8 @@ std::optional<std::string> StudGridProblem::hanging_parts() const {
          "planned): " + list;
 }
 
-// The top tool presses the band of studs at one end of a part's long side; where neither end's
-// band stands wholly over support in the goal, pressing would push the part off.
+// The top tool presses a strip of studs along an edge of a part's top; where no such strip has a
+// stud over support in the goal, pressing would bend the part off its connection.
 std::optional<std::string> StudGridProblem::unpressable_parts() const {
   const FingerGeometry& tool = options_.fingers;
   if (!tool.top_press()) return std::nullopt;
@@ -297,16 +297,21 @@ std::optional<std::string> StudGridProblem::unpressable_parts() const {
   for (PartIndex p = 1; p < static_cast<PartIndex>(parts_.parts.size()); ++p) {
     const StudGridPart& part = parts_.parts[p];
     if (part.goal_slot < 0 || (part.feeder < 0 && part.goal_pose && part.scene_pose == *part.goal_pose)) continue;
-    const bool pressable = first_press_end(tool, parts_.goal_box(p), [&](int i, int j) {
-                             return goal_cell_supported(p, i, j);
-                           }).has_value();
+    const Box box = parts_.goal_box(p);
+    bool pressable = false;
+    for (int axis = 0; axis < 2 && !pressable; ++axis) {
+      pressable = best_press_strip(
+                      tool, box, axis, [&](int i, int j) { return goal_cell_supported(p, i, j); },
+                      [](PressStrip) { return true; })
+                      .has_value();
+    }
     if (!pressable) list += (count++ == 0 ? "" : "; ") + goal_part_words(p);
   }
   if (count == 0) return std::nullopt;
-  return "the top tool presses the " + std::to_string(tool.band_cells) +
-         " rows of studs at one end of a part, and for " + std::to_string(count) +
-         " goal part(s) neither end stands wholly over support (pressing would push them off; a second "
-         "robot holding the structure from below there, as APEX-MR's support does, is not planned): " +
+  return "the top tool presses a strip of " + std::to_string(tool.band_cells) +
+         " studs along an edge of a part's top, and for " + std::to_string(count) +
+         " goal part(s) no edge has a stud over support (pressing would bend them off; a second robot holding "
+         "the structure from below there, as APEX-MR's support does, is not planned): " +
          list;
 }
 

@@ -20,7 +20,7 @@ StudGridStep describe_step(StudGridProblem& problem, const search::PlanStep& s, 
     step.axis = scene_axis(pick.axis);
     step.from_feeder = pick.from_feeder;
     if (step.from_feeder || !world.lifted_with(step.grip_part, step.parts)) step.parts = {step.grip_part};
-    if (problem.context().fingers.top_press()) step.press_end = 0;  // it twists off holding the low end
+    if (problem.context().fingers.top_press()) step.press = PressStrip{};  // until its place is known
     return step;
   }
   const PlaceParameters place = place_parameters(s.action);
@@ -36,10 +36,35 @@ StudGridStep describe_step(StudGridProblem& problem, const search::PlanStep& s, 
   }
   const FingerGeometry& tool = problem.context().fingers;
   if (tool.top_press()) {
-    step.press_end = supported_press_end(world, tool, box_of(*parts.parts[step.grip_part].shape, step.target));
+    step.press = press_strip(world, tool, box_of(*parts.parts[step.grip_part].shape, step.target), step.axis);
   }
   return step;
 }
+
+namespace {
+
+// The top tool keeps hold of a part by the studs it took it by, so each pick engages the strip its
+// part's next place presses, as the part lies at the pick: the same strip if the part keeps its
+// turn (or turns half round, which maps its studs onto themselves), else the strip a quarter turn
+// maps onto it, which lies on the other edge.
+void hold_by_pressed_strip(const StudGridParts& parts, std::vector<StudGridStep>& steps) {
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    StudGridStep& pick = steps[k];
+    if (pick.kind != kActionPick || !pick.press) continue;
+    for (std::size_t n = k + 1; n < steps.size(); ++n) {
+      const StudGridStep& place = steps[n];
+      if (place.kind != kActionPlace || place.grip_part != pick.grip_part) continue;
+      if (!place.press) break;
+      pick.press = *place.press;
+      const Box box = box_of(*parts.parts[place.grip_part].shape, place.target);
+      const bool one_across = (place.axis == 0 ? box.ez : box.ex) == 1;
+      if (pick.axis != place.axis && !one_across) pick.press->edge = 1 - pick.press->edge;
+      break;
+    }
+  }
+}
+
+}  // namespace
 
 StudGridPlan solve(StudGridProblem& problem, const search::SearchConfig& config, const search::SearchLimits& limits) {
   StudGridPlan plan;
@@ -71,6 +96,7 @@ StudGridPlan solve(StudGridProblem& problem, const search::SearchConfig& config,
   search::for_each_step(problem.problem(), result.steps, [&](const search::PlanStep& s, const Situation& before) {
     plan.steps.push_back(describe_step(problem, s, before, ++index));
   });
+  hold_by_pressed_strip(problem.parts(), plan.steps);
   return plan;
 }
 

@@ -26,8 +26,9 @@ struct StudGridStep {
   GridPose target;               // place: pose of grip_part
   bool to_goal = false;          // place: every placed part lands in its goal pose
   bool from_feeder = false;      // pick: taken from the part's feeder
-  // The top tool: the end of the part, along `axis`, whose band of studs it engages (0: low, 1: high).
-  std::optional<int> press_end;
+  // The top tool: the strip of studs along `axis` it engages. A pick engages the strip its place
+  // will press (the tool holds the part by those studs).
+  std::optional<PressStrip> press;
 };
 
 struct StudGridPlan {

@@ -56,15 +56,24 @@ ToolContact tool_contact(const cell::GripperSpec& gripper) {
 }
 
 cell::ContactPoses tool_contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose, bool along_x,
-                                      int press_end, const ToolContact& tool) {
+                                      PressStrip press, const ToolContact& tool) {
   if (!tool.top) return contact_poses(shape, part_pose, along_x, tool.grip_depth);
-  const int long_side = std::max(shape.studs_x, shape.studs_z);
-  const double off_centre = (long_side - std::min(tool.band_studs, long_side)) * shape.family->half_pitch_m();
-  const Eigen::Vector3d axis = along_x ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  // The part's studs along the plate frame's x and y as it is turned.
+  const Eigen::Matrix3d turn = part_pose.linear().cwiseAbs();
+  const int studs_x = static_cast<int>(std::lround(turn(0, 0) * shape.studs_x + turn(0, 1) * shape.studs_z));
+  const int studs_y = static_cast<int>(std::lround(turn(1, 0) * shape.studs_x + turn(1, 1) * shape.studs_z));
+  const int length = along_x ? studs_x : studs_y;
+  const int across = along_x ? studs_y : studs_x;
+  // The strip's centre from the part's, in half pitches: along it, and across it to its edge.
+  const int studs = std::min(tool.band_studs, length);
+  const double half = shape.family->half_pitch_m();
+  const double along_off = (2 * std::min(press.offset, length - studs) + studs - length) * half;
+  const double across_off = (press.edge == 0 ? -1 : 1) * (across - 1) * half;
+  const Eigen::Vector3d x = along_x ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d y = along_x ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
   cell::ContactPoses out = contact_poses(shape, part_pose, along_x, tool.grip_depth);
-  for (int c = 0; c < out.count; ++c) {  // the tip on the studs' base, over the band
-    out.pose[static_cast<std::size_t>(c)].translation() =
-        part_pose.translation() + (press_end == 0 ? -off_centre : off_centre) * axis;
+  for (int c = 0; c < out.count; ++c) {  // the tip on the studs' base, over the strip
+    out.pose[static_cast<std::size_t>(c)].translation() = part_pose.translation() + along_off * x + across_off * y;
   }
   return out;
 }
@@ -77,15 +86,16 @@ bool StudGridActionGeometry::contact_poses(const ProcessAction& action, const Si
     if (pick.from_feeder) return false;  // the feeder presents it where the cell says
     const PartShape& shape = *parts.parts[static_cast<std::size_t>(pick.part)].shape;
     out = tool_contact_poses(shape, plate_frame_pose(parts.plate, shape, context_->world->pose(pick.part)),
-                             pick.axis == JawAxis::kX, 0, tool_);
+                             pick.axis == JawAxis::kX, PressStrip{}, tool_);
     return true;
   }
   const PlaceParameters place = place_parameters(action);
   const PartShape& shape = *parts.parts[static_cast<std::size_t>(place.part)].shape;
-  const auto end = tool_.top ? supported_press_end(*context_->world, context_->fingers, box_of(shape, place.target))
-                             : std::optional<int>(0);
-  out = tool_contact_poses(shape, plate_frame_pose(parts.plate, shape, place.target), place.axis == JawAxis::kX,
-                           end.value_or(0), tool_);
+  const int axis = place.axis == JawAxis::kX ? 0 : 1;
+  const auto strip = tool_.top ? press_strip(*context_->world, context_->fingers, box_of(shape, place.target), axis)
+                               : std::optional<PressStrip>(PressStrip{});
+  out = tool_contact_poses(shape, plate_frame_pose(parts.plate, shape, place.target), axis == 0,
+                           strip.value_or(PressStrip{}), tool_);
   return true;
 }
 
@@ -106,10 +116,14 @@ std::vector<std::string> unreachable_parts(const StudGridParts& parts, const cel
       const Eigen::Isometry3d pose = plate_frame_pose(parts.plate, *part.shape, *w.pose);
       for (std::size_t r = 0; r < reach.robots(); ++r) {
         const ToolContact tool = tool_contact(cell.grippers[r]);
-        // Either jaw axis will do, and either end of the top tool; the planner picks what the rules allow.
+        // Either jaw axis will do, and either far corner of the top tool's strips; the planner picks
+        // what the rules allow.
+        const int long_side = std::max(part.shape->studs_x, part.shape->studs_z);
+        const PressStrip far{1, std::max(0, long_side - tool.band_studs)};
         bool reached = false;
         for (int way = 0; way < 4 && !reached; ++way) {
-          reached = reach.reaches(r, tool_contact_poses(*part.shape, pose, way % 2 == 0, way / 2, tool));
+          reached =
+              reach.reaches(r, tool_contact_poses(*part.shape, pose, way % 2 == 0, way < 2 ? PressStrip{} : far, tool));
         }
         if (reached) continue;
         out.push_back(cell.robots[r].name + " cannot reach " + describe_part(parts, p) + " at cell " +

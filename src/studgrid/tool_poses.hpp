@@ -29,7 +29,7 @@ namespace fabplan::studgrid {
                                                double grip_depth);
 
 // How a cell's gripper meets a part: between its jaws `grip_depth` above the finger tips, or
-// (the top tool) with its tip on a band of `band_studs` rows of the part's top studs.
+// (the top tool) with its tip on a strip of `band_studs` studs along an edge of the part's top.
 struct ToolContact {
   bool top = false;
   double grip_depth = 0.008;
@@ -38,10 +38,10 @@ struct ToolContact {
 [[nodiscard]] ToolContact tool_contact(const cell::GripperSpec& gripper);
 
 // The TCP on a part at `part_pose` for either tool, either way round: contact_poses for the jaws;
-// for the top tool, on the part's top face over the band at end `press_end` (0: low, 1: high)
-// of its long side, which lies along the plate frame's x (`along_x`) or y axis.
+// for the top tool, on the part's top face at the centre of the strip `press` of studs along the
+// plate frame's x (`along_x`) or y axis.
 [[nodiscard]] cell::ContactPoses tool_contact_poses(const PartShape& shape, const Eigen::Isometry3d& part_pose,
-                                                    bool along_x, int press_end, const ToolContact& tool);
+                                                    bool along_x, PressStrip press, const ToolContact& tool);
 
 // Contact poses of the pick and place actions in the situation the world has loaded.
 class StudGridActionGeometry final : public cell::ActionGeometry {

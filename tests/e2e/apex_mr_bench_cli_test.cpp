@@ -22,9 +22,9 @@ const std::set<std::string> kTasks = {"R",         "S",      "big_chair", "bridg
                                       "fish_high", "guitar", "rss",       "stairs_rotated", "tower", "vessel"};
 // What the System cells' top tool builds. The others are refused before any search, with the
 // reason: bricks that hang from the bricks above them (APEX-MR pushes them up from below in a
-// handover), or bricks whose pressed studs stand over nothing at both ends (APEX-MR has the other
-// arm support them; the support step is not planned yet).
-const std::set<std::string> kSolvedWithTopTool = {"big_chair", "bridge", "stairs_rotated", "tower"};
+// handover, which is not planned yet).
+const std::set<std::string> kSolvedWithTopTool = {"R",     "big_chair", "bridge", "guitar", "stairs_rotated",
+                                                  "tower", "vessel"};
 const std::set<std::string> kHanging = {"S", "cliff", "faucet", "fish_high", "rss"};
 
 std::vector<json> read_records(const std::string& text) {
@@ -59,9 +59,8 @@ TEST_F(ApexMrBenchCli, RunsEveryTaskWithOneAndTwoRobotsAndItsPlansValidate) {
       EXPECT_EQ(status, "solved") << rec.dump();
     } else {
       const std::string reason = rec.at("reason").get<std::string>();
-      EXPECT_NE(reason.find(kHanging.count(task) ? "hang from the parts above them" : "neither end stands wholly over"),
-                std::string::npos)
-          << rec.dump();
+      ASSERT_TRUE(kHanging.count(task)) << task;
+      EXPECT_NE(reason.find("hang from the parts above them"), std::string::npos) << rec.dump();
     }
     if (status != "solved") {
       // A refusal proven by the analysis, with its reason: never a limit or a rejected plan.

@@ -26,6 +26,11 @@ class SystemTopTool : public CliTest {
     if (!cell.empty()) args.insert(args.end(), {"--cell", kCells + "/" + cell});
     return fabplan(args);
   }
+  // Validates plan DOC of mixed.ldr, written as NAME.
+  Result validate_mixed(const json& doc, const std::string& name) {
+    write_file(path(name), doc.dump());
+    return fabplan({"validate", kSystem + "/mixed.ldr", "-", path(name)});
+  }
 };
 
 TEST_F(SystemTopTool, RingAndBlockPlanWithTheTopToolValidateAndRun) {
@@ -34,7 +39,7 @@ TEST_F(SystemTopTool, RingAndBlockPlanWithTheTopToolValidateAndRun) {
       SCOPED_TRACE(model + " " + cell);
       Result r = plan(model + ".ldr", cell, model);
       ASSERT_EQ(r.status, kExitSolved) << show(r);
-      EXPECT_NE(r.out.find("studs at low"), std::string::npos) << r.out;  // the tool holds a band of studs
+      EXPECT_NE(r.out.find("studs 1-2 along"), std::string::npos) << r.out;  // the tool holds a strip of studs
       const json doc = json::parse(read_file(path(model + ".json")));
       for (const json& m : doc["cell"]["manipulators"]) {
         if (m["kind"] == "gripper") {
@@ -52,22 +57,57 @@ TEST_F(SystemTopTool, RingAndBlockPlanWithTheTopToolValidateAndRun) {
   }
 }
 
-TEST_F(SystemTopTool, ValidateRefusesAPressOverNothing) {
+// The steps that pick and place the 2x4 plate on top of mixed.ldr (it stands half over a 2x2
+// brick), with the strip the plan presses it by.
+struct PlateSteps {
+  json* pick = nullptr;
+  json* place = nullptr;
+};
+PlateSteps top_plate_steps(json& doc) {
+  PlateSteps out;
+  json* last_pick = nullptr;
+  for (json& s : doc["steps"]) {
+    if (s["action"] == "pick") last_pick = &s;
+    if (s["action"] == "place" && s["poses"].begin()->at("position")[1] == -64) {
+      out.pick = last_pick;
+      out.place = &s;
+    }
+  }
+  return out;
+}
+
+TEST_F(SystemTopTool, ValidateRefusesAPressOverNothingAndAStripTheToolDidNotTake) {
   ASSERT_EQ(plan("mixed.ldr", "system-one-robot.json", "mixed").status, kExitSolved);
   json doc = json::parse(read_file(path("mixed.json")));
-  // The 2x4 plate on top stands half over the 2x2 brick: only its low end may be pressed.
-  bool flipped = false;
-  for (json& s : doc["steps"]) {
-    if (s["action"] != "place" || s["poses"].begin()->at("position")[1] != -64) continue;
-    ASSERT_EQ(s["grip"]["press"], "low") << s;
-    s["grip"]["press"] = "high";
-    flipped = true;
-  }
-  ASSERT_TRUE(flipped) << doc.dump(1);
-  write_file(path("pressed-over-nothing.json"), doc.dump());
-  const Result r = fabplan({"validate", kSystem + "/mixed.ldr", "-", path("pressed-over-nothing.json")});
+  const PlateSteps steps = top_plate_steps(doc);
+  ASSERT_TRUE(steps.pick && steps.place) << doc.dump(1);
+  // The plan takes the plate from its feeder and presses it by one strip: two studs at the end of
+  // its long side (z) that stands over the brick, which lay along x at the feeder.
+  const json press = (*steps.place)["grip"]["press"];
+  const json picked = (*steps.pick)["grip"]["press"];
+  ASSERT_EQ((*steps.place)["grip"]["axis"], "z");
+  ASSERT_EQ((*steps.pick)["grip"]["axis"], "x");
+  ASSERT_EQ((*steps.pick)["grip"]["press"]["offset"], press["offset"]);
+  // The other end's studs stand over nothing: taken and pressed there, the plan is invalid.
+  const int other = 2 - press["offset"].get<int>();
+  for (json* s : {steps.pick, steps.place}) (*s)["grip"]["press"]["offset"] = other;
+  Result r = validate_mixed(doc, "pressed-over-nothing.json");
   EXPECT_EQ(r.status, kExitPlanInvalid) << show(r);
-  EXPECT_NE(r.out.find("with nothing under it"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("with nothing under any of them"), std::string::npos) << r.out;
+  // Taken by one strip and pressed by another: the tool holds the part by the studs it engaged.
+  (*steps.pick)["grip"]["press"] = picked;
+  (*steps.place)["grip"]["press"] = press;
+  (*steps.place)["grip"]["press"]["offset"] = 1;
+  r = validate_mixed(doc, "strip-moved.json");
+  EXPECT_EQ(r.status, kExitPlanInvalid) << show(r);
+  EXPECT_NE(r.out.find("cannot press another strip (it holds the part by the studs it engaged)"), std::string::npos)
+      << r.out;
+  // The same strip seen from the part's other end (the part turned half round on the way) is the
+  // strip it holds; refused only because that end stands over nothing.
+  (*steps.place)["grip"]["press"] = {{"edge", press["edge"] == "low" ? "high" : "low"}, {"offset", other}};
+  r = validate_mixed(doc, "turned-half-round.json");
+  EXPECT_EQ(r.status, kExitPlanInvalid) << show(r);  // that end stands over nothing
+  EXPECT_NE(r.out.find("with nothing under any of them"), std::string::npos) << r.out;
 }
 
 TEST_F(SystemTopTool, RingAndBlockAreRefusedWithTheSideJawsWithTheReason) {
@@ -113,18 +153,26 @@ TEST_F(SystemTopTool, SideJawsWithDuploFingersAreRefusedForASystemModel) {
       << r.err;
 }
 
-TEST_F(SystemTopTool, ApexTasksTheToolsCannotBuildSayWhyBeforeSearching) {
+TEST_F(SystemTopTool, PartsTheToolCannotPressSayWhyBeforeSearching) {
   const std::string cell = kCells + "/system-two-robots.json";
   Result r = fabplan({"plan", kData + "/apex-mr/assembly_tasks/S.json", "--cell", cell});
   EXPECT_EQ(r.status, kExitNoPlan) << show(r);
   EXPECT_NE(r.out.find("1 goal part(s) hang from the parts above them"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Expanded 0 situation(s)"), std::string::npos) << r.out;
-  r = fabplan({"plan", kData + "/apex-mr/assembly_tasks/guitar.json", "--cell", cell});
+  // A 4x4 plate centred on a 2x2 brick: no stud on its edges stands over anything.
+  write_file(path("plate-on-a-post.ldr"),
+             "0 a 4x4 plate centred on a 2x2 brick\n"
+             "1 71 0 0 0 1 0 0 0 1 0 0 0 1 3867.dat\n"
+             "1 4 0 -24 0 1 0 0 0 1 0 0 0 1 3003.dat\n"
+             "1 15 0 -32 0 1 0 0 0 1 0 0 0 1 3031.dat\n");
+  r = fabplan({"plan", path("plate-on-a-post.ldr"), "--feeders", "auto", "--cell", cell});
   EXPECT_EQ(r.status, kExitNoPlan) << show(r);
-  EXPECT_NE(r.out.find("the top tool presses the 2 rows of studs at one end of a part, and for 2 goal part(s) "
-                       "neither end stands wholly over support"),
+  EXPECT_NE(r.out.find("the top tool presses a strip of 2 studs along an edge of a part's top, and for 1 goal "
+                       "part(s) no edge has a stud over support"),
             std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("goal line 4 (white 4x4 plate"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Expanded 0 situation(s)"), std::string::npos) << r.out;
 }
 
 TEST_F(SystemTopTool, BigChairPlansWithOneAndTwoRobots) {

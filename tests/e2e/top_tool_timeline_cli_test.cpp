@@ -69,7 +69,7 @@ TEST_F(TopToolTimelineCli, EachRobotOfATwoRobotCellHasItsTool) {
   for (const json& r : robots) {
     EXPECT_EQ(r["gripper"]["type"], "insert_twist");
     EXPECT_EQ(r["gripper"]["tool"]["band_studs"], 2) << r["gripper"].dump();
-    EXPECT_EQ(r["gripper"]["tool"]["body_m"], json({0.016, 0.016, 0.065})) << r["gripper"].dump();
+    EXPECT_EQ(r["gripper"]["tool"]["body_m"], json({0.016, 0.008, 0.065})) << r["gripper"].dump();
   }
 }
 
@@ -86,7 +86,7 @@ TEST_F(TopToolTimelineCli, TheViewerTakesTheToolAndRefusesOneWithoutItsSize) {
   plan_and_simulate(kCells + "/system-one-robot.json");
   Result r = view_with_gripper([](json&) {});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
-  EXPECT_NE(read_file(dir_ / "page.html").find(R"("tool":{"band_studs":2,"body_m":[0.016,0.016,0.065])"),
+  EXPECT_NE(read_file(dir_ / "page.html").find(R"("tool":{"band_studs":2,"body_m":[0.016,0.008,0.065])"),
             std::string::npos);
 
   r = view_with_gripper([](json& g) { g.erase("tool"); });

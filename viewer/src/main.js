@@ -139,7 +139,7 @@ function boot() {
   });
 
   // Without a timeline, the step's gripper appears at the gripped part: two jaws and a wrist, or
-  // the top tool on the band of studs it engages.
+  // the top tool on the strip of studs it engages.
   const gripper = gripperMesh();
   gripper.visible = false;
   scene.add(gripper);
@@ -391,6 +391,7 @@ function boot() {
           x: rect.left + ((ndc.x + 1) / 2) * rect.width,
           y: rect.top + ((1 - ndc.y) / 2) * rect.height,
           visible: true,
+          face: c === candidates[0] ? 'top' : 'side',
           rgb: (view.colours[part.color] || { rgb: '#808080' }).rgb,
           color: part.color,
         };

@@ -163,15 +163,15 @@ export function topToolMesh() {
 // The tip's share of the tool's height drawn dark: the end that meets the studs.
 const TIP_SHARE = 0.15;
 
-// Sizes the top tool: body [across, along, up] from the tip (z = 0) up to z = -up.
-export function setTopTool(group, [across, along, up]) {
+// Sizes the top tool: body [along the grip axis (x), across, up] from the tip (z = 0) up to z = -up.
+export function setTopTool(group, [along, across, up]) {
   const [body, tip, edges] = group.children;
   const tipHeight = TIP_SHARE * up;
-  body.scale.set(across, along, up - tipHeight);
+  body.scale.set(along, across, up - tipHeight);
   body.position.set(0, 0, -tipHeight - (up - tipHeight) / 2);
-  tip.scale.set(across, along, tipHeight);
+  tip.scale.set(along, across, tipHeight);
   tip.position.set(0, 0, -tipHeight / 2);
-  edges.scale.set(across, along, up);
+  edges.scale.set(along, across, up);
   edges.position.set(0, 0, -up / 2);
 }
 

@@ -7,7 +7,7 @@ import { gridOf } from './grid.js';
 import { feederPose, partTable, planStates } from './plan_state.js';
 import { forward, makeChain } from './kinematics.js';
 import { duration, sampleTrack, trackAt } from './timeline.js';
-import { TOP_TOOL, bandOffset, planGrippers, planTopToolBody, stepTool } from './tools.js';
+import { TOP_TOOL, planGrippers, planTopToolBody, stepTool, stripOffset } from './tools.js';
 
 const smooth = (u) => u * u * (3 - 2 * u);
 
@@ -131,20 +131,23 @@ export class Playback {
     const half = this.grid.half * studs;
     const tool = stepTool(this.planGrippers, step);
     const grip = { id, axis: alongX ? 'x' : 'z', half, height: this.grid.level * shape.height_levels, matrix, tool };
-    if (tool.type === TOP_TOOL) grip.topTool = this.#topToolAt(grip, studs, step.grip.press);
+    const across = alongX !== turned ? shape.studs_z : shape.studs_x;
+    if (tool.type === TOP_TOOL) grip.topTool = this.#topToolAt(grip, studs, across, step.grip.press);
     return grip;
   }
 
   // The top tool on a gripped part (no timeline): its tip frame in the cell frame, in LDU scaled to
   // metres as the parts' matrices are (x along the grip axis, z down into the part, origin on the
-  // part's top face over the band it engages), and its body in LDU (across, along, up).
-  #topToolAt(grip, studs, press) {
+  // part's top face over the strip it engages), and its body in LDU (along, across, up).
+  #topToolAt(grip, studs, across, press) {
     const toScene = this.toCell.clone().invert();
     const top = new Vector3().setFromMatrixPosition(grip.matrix).applyMatrix4(toScene);
     const x = grip.axis === 'x' ? new Vector3(1, 0, 0) : new Vector3(0, 0, 1);
     const z = new Vector3(0, 1, 0); // LDraw y points down
     const y = new Vector3().crossVectors(z, x);
-    const tip = top.addScaledVector(x, bandOffset(this.grid, studs, grip.tool.bandStuds, press));
+    const acrossAxis = grip.axis === 'x' ? new Vector3(0, 0, 1) : new Vector3(1, 0, 0);
+    const off = stripOffset(this.grid, studs, across, grip.tool.bandStuds, press);
+    const tip = top.addScaledVector(x, off.along).addScaledVector(acrossAxis, off.across);
     const frame = new Matrix4().makeBasis(x, y, z).setPosition(tip);
     return { tip: this.toCell.clone().multiply(frame), body: planTopToolBody(this.grid, grip.tool.bandStuds) };
   }

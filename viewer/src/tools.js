@@ -1,9 +1,9 @@
 // What each gripper is, for drawing it: parallel jaws ("wsg50") or a top tool
-// ("insert_twist", a narrow body whose tip engages a band of the part's top
-// studs at one end of its long side). A timeline names each robot's gripper and
-// a top tool's size (docs/timeline-format.md, robots[].gripper.tool); a plan
-// names each gripper's tool and band (its cell.manipulators) and each grip's
-// end ("press": "low" | "high").
+// ("insert_twist", a narrow body whose tip engages a strip of studs along an
+// edge of the part's top). A timeline names each robot's gripper and a top
+// tool's size (docs/timeline-format.md, robots[].gripper.tool); a plan names
+// each gripper's tool and band (its cell.manipulators) and each grip's strip
+// ("press": {"edge": "low" | "high", "offset": studs from the part's low end}).
 import { METRES_PER_LDU } from './frames.js';
 
 export const JAWS = 'wsg50';
@@ -21,7 +21,8 @@ function fail(reason) {
 const positive = (v) => typeof v === 'number' && v > 0;
 
 // A timeline robot's gripper as the viewer draws it: { type, top: null | { bandStuds, length, body } }
-// (metres; body is [across, along, up] in the TCP frame). A gripper without a type is jaws.
+// (metres; body is [along the strip, across, up] in the TCP frame, x along the grip axis). A gripper
+// without a type is jaws.
 export function timelineGripper(gripper, where) {
   const type = gripper && typeof gripper.type === 'string' ? gripper.type : JAWS;
   if (type !== TOP_TOOL) return { type, top: null };
@@ -30,7 +31,7 @@ export function timelineGripper(gripper, where) {
   if (!Number.isInteger(tool.band_studs) || tool.band_studs < 1) fail(`${where}.tool.band_studs: needs a whole number of stud rows, at least 1`);
   if (!positive(tool.length_m)) fail(`${where}.tool.length_m: needs a length in metres above 0`);
   if (!Array.isArray(tool.body_m) || tool.body_m.length !== 3 || !tool.body_m.every(positive)) {
-    fail(`${where}.tool.body_m: needs 3 sizes in metres above 0 (across, along, up)`);
+    fail(`${where}.tool.body_m: needs 3 sizes in metres above 0 (along, across, up)`);
   }
   return { type, top: { bandStuds: tool.band_studs, length: tool.length_m, body: [...tool.body_m] } };
 }
@@ -53,16 +54,19 @@ export function stepTool(grippers, step) {
   return first.done ? { type: JAWS, bandStuds: 0 } : first.value;
 }
 
-// How far the top tool's tip sits from the part's top centre along the grip axis, in LDU: the
-// centre of the band of `bandStuds` rows at the grip's end of the `studs` the part has along it
-// (as src/studgrid/tool_poses.cpp places the TCP): negative at the low end, positive at the high.
-export function bandOffset(grid, studs, bandStuds, press) {
-  const off = (studs - Math.min(bandStuds, studs)) * grid.half;
-  return press === 'high' ? off : -off;
+// Where the top tool's tip sits from the part's top centre, in LDU, along the grip axis and
+// across it: the centre of the strip of `bandStuds` studs `press` names on a part `studs` long
+// along the axis and `across` wide (as src/studgrid/tool_poses.cpp places the TCP); negative
+// towards the low end and the low edge.
+export function stripOffset(grid, studs, across, bandStuds, press) {
+  const n = Math.min(bandStuds, studs);
+  const offset = Math.min((press && press.offset) || 0, studs - n);
+  const edge = press && press.edge === 'high' ? 1 : -1;
+  return { along: (2 * offset + n - studs) * grid.half, across: edge * (across - 1) * grid.half };
 }
 
-// The top tool's body drawn without a timeline, in LDU: band_studs pitches square, the default length.
+// The top tool's body drawn without a timeline, in LDU (along the grip axis, across, up): over its
+// strip, band_studs pitches along and one across (the cell file's default), the default length.
 export function planTopToolBody(grid, bandStuds) {
-  const side = bandStuds * grid.pitch;
-  return [side, side, DEFAULT_TOP_TOOL_LENGTH_M / METRES_PER_LDU];
+  return [bandStuds * grid.pitch, grid.pitch, DEFAULT_TOP_TOOL_LENGTH_M / METRES_PER_LDU];
 }

@@ -68,7 +68,7 @@ fabplan('plan', join(source, 'tests/data/view/system_steps.ldr'), '-q', '--view'
 const bridgeHtml = join(out, 'apex-mr-bridge.html');
 fabplan('plan', join(source, 'tests/data/apex-mr/assembly_tasks/bridge.json'), '-q', '--view', bridgeHtml);
 // The top tool (insert_twist) of a System cell: the ring as fabplan simulate runs it, and without a
-// timeline a 1x4 placed over a 2x2 at its high end (picked by its low band, placed pressing its high one).
+// timeline a 1x4 placed over a 2x2 at its high end (taken and pressed by a strip over the 2x2).
 const topToolCell = join(source, 'examples/cells/system-one-robot.json');
 const ringPlan = join(out, 'ring-plan.json');
 fabplan('plan', join(source, 'examples/system/ring.ldr'), '-q', '--feeders', 'auto', '--cell', topToolCell, '--json', ringPlan);
@@ -80,9 +80,10 @@ const overhangHtml = join(out, 'overhang-top-tool.html');
 fabplan('plan', join(source, 'tests/data/view/top_tool_overhang.ldr'), '-q', '--feeders', 'auto', '--cell', topToolCell, '--view', overhangHtml);
 
 // Colours in sRGB 0..255; shading scales a colour, so compare the direction (chromaticity), and
-// between colours of the same direction (white and grey) the brightness.
+// between colours of the same direction (white and grey) the brightness; on a side face, whose
+// shade depends on the light, `alike` gives all the colours of that direction.
 const hex = (h) => [1, 3, 5].map((k) => parseInt(h.slice(k, k + 2), 16));
-function nearestColour(pixel, palette) {
+function alikeColours(pixel, palette) {
   const norm = (c) => {
     const n = Math.hypot(...c) || 1;
     return c.map((v) => v / n);
@@ -94,9 +95,11 @@ function nearestColour(pixel, palette) {
     return { code: Number(code), d: Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), brightness: Math.hypot(...rgb) };
   });
   const closest = Math.min(...candidates.map((c) => c.d));
+  return candidates.filter((c) => c.d <= closest + 0.02);
+}
+function nearestColour(pixel, palette) {
   const seen = Math.hypot(...pixel);
-  const alike = candidates.filter((c) => c.d <= closest + 0.02);
-  return alike.reduce((a, b) => (Math.abs(b.brightness - seen) < Math.abs(a.brightness - seen) ? b : a));
+  return alikeColours(pixel, palette).reduce((a, b) => (Math.abs(b.brightness - seen) < Math.abs(a.brightness - seen) ? b : a));
 }
 
 const browser = await chromium.launch({
@@ -130,7 +133,7 @@ async function checkSizes(page, data, name) {
 }
 
 // Where the plan puts the top tool's tip at a step (cell frame, metres): on the placed part's top
-// face, over the band of band_studs rows at the grip's press end of the grip axis.
+// face, at the centre of the strip of band_studs studs the grip's press names.
 function plannedTip(data, step, frame) {
   const gripper = data.plan.cell.manipulators.find((m) => m.kind === 'gripper' && step.manipulators.includes(m.name));
   const pose = step.poses[step.grip.part];
@@ -139,22 +142,25 @@ function plannedTip(data, step, frame) {
   const alongX = step.grip.axis !== 'z';
   const turned = Math.abs(pose.matrix[0]) < 0.5;
   const studs = alongX !== turned ? shape.studs_x : shape.studs_z;
-  const off = ((studs - Math.min(gripper.band_studs, studs)) * data.grid.pitch_ldu) / 2;
-  const signed = step.grip.press === 'high' ? off : -off;
-  const [x, y, z] = [pose.position[0] + (alongX ? signed : 0), pose.position[1], pose.position[2] + (alongX ? 0 : signed)];
+  const across = alongX !== turned ? shape.studs_z : shape.studs_x;
+  const n = Math.min(gripper.band_studs, studs);
+  const along = ((2 * step.grip.press.offset + n - studs) * data.grid.pitch_ldu) / 2;
+  const side = ((step.grip.press.edge === 'high' ? 1 : -1) * (across - 1) * data.grid.pitch_ldu) / 2;
+  const [dx, dz] = alongX ? [along, side] : [side, along];
+  const [x, y, z] = [pose.position[0] + dx, pose.position[1], pose.position[2] + dz];
   const p = [0.0004 * x, 0.0004 * z, -0.0004 * y, 1];
   return [0, 1, 2].map((r) => [0, 1, 2, 3].reduce((sum, c) => sum + frame[4 * r + c] * p[c], 0));
 }
 
 // The top tool is drawn as what it is at every place: a narrow body of its size (the timeline's
-// body_m, or band_studs pitches square and 65 mm without one) with its tip where the plan presses,
+// body_m, or band_studs pitches along, a pitch across and 65 mm without one) with its tip where the plan presses,
 // no fingers, and the camera sees it; a close screenshot over the brick for the eye.
 async function checkTopTool(page, data, name) {
   const timeline = data.timeline;
   const gripper = data.plan.cell.manipulators.find((m) => m.kind === 'gripper');
   const body = timeline
     ? timeline.robots[0].gripper.tool.body_m
-    : [gripper.band_studs * data.grid.pitch_ldu * 0.0004, gripper.band_studs * data.grid.pitch_ldu * 0.0004, 0.065];
+    : [gripper.band_studs * data.grid.pitch_ldu * 0.0004, data.grid.pitch_ldu * 0.0004, 0.065];
   const frame = timeline ? timeline.plate.frame : [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
   let places = 0;
   let highs = 0;
@@ -168,11 +174,11 @@ async function checkTopTool(page, data, name) {
     if (!tool.tip) continue;
     const expected = plannedTip(data, step, frame);
     const miss = Math.hypot(...tool.tip.map((v, i) => v - expected[i]));
-    check(miss < 5e-4, `${where}: the tool's tip is ${(1000 * miss).toFixed(2)} mm from the band the plan presses (press ${step.grip.press})`);
+    check(miss < 5e-4, `${where}: the tool's tip is ${(1000 * miss).toFixed(2)} mm from the band the plan presses (press ${JSON.stringify(step.grip.press)})`);
     const size = Math.max(...tool.body_m.map((v, i) => Math.abs(v - body[i])));
     check(size < 1e-6, `${where}: the tool is drawn ${tool.body_m.map((v) => (1000 * v).toFixed(1)).join(' x ')} mm, expected ${body.map((v) => 1000 * v).join(' x ')}`);
     ++places;
-    if (step.grip.press === 'high') ++highs;
+    if (step.grip.press.offset > 0 || step.grip.press.edge === 'high') ++highs;
   }
   check(places > 0, `${name}: the top tool is checked at some place`);
   // At a place halfway through the plan, close up over the brick: the camera sees the tool.
@@ -185,7 +191,7 @@ async function checkTopTool(page, data, name) {
   check(seen.visible, `${name} step ${place.index}: the camera sees the top tool close up`);
   const shot = join(out, `${name}-top-tool.png`);
   await page.screenshot({ path: shot });
-  console.log(`${name}: the top tool checked at ${places} places (${highs} pressing the high end); close-up in ${shot}`);
+  console.log(`${name}: the top tool checked at ${places} places (${highs} by a strip off the low corner); close-up in ${shot}`);
 }
 
 async function testPage(file, name, expect) {
@@ -257,7 +263,8 @@ async function testPage(file, name, expect) {
     check(seen.length >= least, `${name} ${label} step: ${seen.length} bricks in view, expected at least ${least}`);
     seen.forEach((p, i) => {
       const nearest = nearestColour(pixels[i], palette);
-      check(nearest.code === p.color, `${name} ${label} step: brick ${p.id} at (${p.x.toFixed(0)}, ${p.y.toFixed(0)}) is rgb(${pixels[i]}), nearest colour ${nearest.code}, expected ${p.color} ${p.rgb}`);
+      const alike = p.face === 'side' && alikeColours(pixels[i], palette).some((c) => c.code === p.color);
+      check(nearest.code === p.color || alike, `${name} ${label} step: brick ${p.id} at (${p.x.toFixed(0)}, ${p.y.toFixed(0)}) is rgb(${pixels[i]}), nearest colour ${nearest.code}, expected ${p.color} ${p.rgb}`);
     });
     console.log(`${name}: ${label} step ${k}: ${seen.length} bricks checked by colour in ${shot}`);
   }
