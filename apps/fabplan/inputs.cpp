@@ -229,8 +229,10 @@ RunCell plan_cell(const plan::PlanDocument& plan, const std::string& plan_path, 
     }
     // The built-in cell, with fingers for the plan's family.
     out.cell = cell::default_cell_description(robots, scene.scene.plate.shape->family->name);
-    out.reassign = robots > 1;
   }
+  // The search gives a step to a robot that can do it, not to the one free first: with several
+  // robots, each pick (and its place) goes to the one that can start it first.
+  out.reassign = out.cell.robots.size() > 1;
   check_plan_tools(plan, plan_path, out.cell, cell_file.empty() ? "the built-in cell" : cell_file);
   return out;
 }

@@ -34,6 +34,7 @@ struct SimulateArgs {
   std::vector<std::string> skip_parts;
   int robots = 0;
   bool reassign = false;
+  bool keep_robots = false;
 };
 
 // "-" is standard output; a file is written whole or not at all, never through a link, and
@@ -60,7 +61,7 @@ int run_simulate(const SimulateArgs& a) {
   const cell::CellDescription& cell = run_cell.cell;
   set_phase("simulating");
   const sim::Simulation simulation =
-      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, a.reassign || run_cell.reassign);
+      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, (a.reassign || run_cell.reassign) && !a.keep_robots);
   set_phase("writing the results");
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const exec::Execution& e = simulation.execution;
@@ -115,8 +116,10 @@ Command add_simulate_command(CLI::App& app) {
                                  "it first")
                      ->check(CLI::Range(1, 8));
   robots->excludes(cell_option);
-  sub->add_flag("--reassign", args->reassign,
-                "give each pick (and its place) to the free robot of the cell that can start it first");
+  auto* reassign = sub->add_flag("--reassign", args->reassign,
+                                 "give each pick (and its place) to the robot of the cell that can start it first (the "
+                                 "default with several robots)");
+  sub->add_flag("--keep-robots", args->keep_robots, "run each step on the robot the plan names")->excludes(reassign);
   add_run_limit_options(*sub, args->limits);
   return [args] {
     enforce_run_limits(args->limits);

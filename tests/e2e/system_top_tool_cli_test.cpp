@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "cli_helpers.hpp"
@@ -188,3 +189,28 @@ TEST_F(SystemTopTool, BigChairPlansWithOneAndTwoRobots) {
 }
 
 }  // namespace
+
+// With a cell file of two robots, simulate shares the steps between them (the search gives them
+// to a robot that can do them, not to the one free first); --keep-robots runs the plan's own.
+TEST_F(SystemTopTool, TwoRobotsOfACellFileShareTheSteps) {
+  const std::string cell = kCells + "/system-two-robots.json";
+  Result r = fabplan({"plan", kData + "/apex-mr/assembly_tasks/bridge.json", "--cell", cell, "--json",
+                      path("bridge.json")});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const auto robots_used = [&](const std::string& timeline) {
+    const json doc = json::parse(read_file(path(timeline)));
+    std::set<std::string> used;
+    for (const json& s : doc["steps"]) used.insert(s["robot"].get<std::string>());
+    return used;
+  };
+  r = fabplan({"simulate", path("bridge.json"), "--json", path("shared.json")});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_NE(r.out.find("Issues: 0."), std::string::npos) << r.out;
+  EXPECT_EQ(robots_used("shared.json"), (std::set<std::string>{"robot1", "robot2"}));
+  r = fabplan({"simulate", path("bridge.json"), "--keep-robots", "--json", path("kept.json")});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const json doc = json::parse(read_file(path("bridge.json")));
+  std::set<std::string> planned;
+  for (const json& s : doc["steps"]) planned.insert(s["manipulators"][0].get<std::string>());
+  EXPECT_EQ(robots_used("kept.json"), planned);
+}
