@@ -60,8 +60,8 @@ int run_simulate(const SimulateArgs& a) {
   const RunCell run_cell = plan_cell(plan, a.plan, scene, cell_file, a.robots);
   const cell::CellDescription& cell = run_cell.cell;
   set_phase("simulating");
-  const sim::Simulation simulation =
-      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, (a.reassign || run_cell.reassign) && !a.keep_robots);
+  const sim::Simulation simulation = sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell,
+                                                        (a.reassign || run_cell.reassign) && !a.keep_robots);
   set_phase("writing the results");
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const exec::Execution& e = simulation.execution;

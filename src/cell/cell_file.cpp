@@ -229,7 +229,7 @@ void check_tool_keys(const Reader& r, const json& g, const std::string& gw, cons
 
 GripperSpec read_gripper(const Reader& r, const json& g, const std::string& gw, NameSet& names) {
   if (!g.is_object()) r.fail(gw, "must be an object");
-  r.known_keys(g, gw, {"name", "type", "max_opening_mm", "finger_strip_cells", "mount", "fingers", "tool"});
+  r.known_keys(g, gw, {"name", "type", "max_opening_mm", "finger_strip_cells", "mount", "fingers", "tool", "mass_kg"});
   GripperSpec spec;
   spec.name = r.text(r.member(g, gw, "name"), gw + ".name");
   names.add(spec.name, gw + ".name");
@@ -248,7 +248,55 @@ GripperSpec read_gripper(const Reader& r, const json& g, const std::string& gw, 
   if (g.contains("mount")) spec.mount = r.pose(g["mount"], gw + ".mount");
   if (g.contains("fingers")) read_fingers(r, g["fingers"], gw + ".fingers", spec);
   if (g.contains("tool")) read_top_tool(r, g["tool"], gw + ".tool", spec.top);
+  if (g.contains("mass_kg")) spec.mass = r.between(g["mass_kg"], gw + ".mass_kg", 0.01, 20);
   return spec;
+}
+
+// robots[k].controller: the controller's numbers the programs use. A KUKA controller counts its
+// inputs and outputs from 1 and keeps 16 TOOL_DATA, 32 BASE_DATA and 32 $TIMER entries; a UR
+// arm's standard digital inputs and outputs are 0 to 7.
+ControllerSpec read_controller(const Reader& r, const json* c, const std::string& where, bool kuka) {
+  ControllerSpec out;
+  if (!kuka) {  // the UR's standard digital outputs and inputs 0 and 1
+    out.close_output = 0;
+    out.open_output = 1;
+    out.closed_input = 0;
+    out.opened_input = 1;
+  }
+  if (!c) return out;
+  if (!c->is_object()) r.fail(where, "must be an object");
+  r.known_keys(*c, where,
+               {"close_output", "open_output", "closed_input", "opened_input", "confirm_timeout_s", "tool_data",
+                "base_data", "timer"});
+  const int lowest = kuka ? 1 : 0;
+  const int highest = kuka ? 4096 : 7;
+  const auto io = [&](const char* key, int& value) {
+    if (!c->contains(key)) return;
+    const std::string w = where + "." + key;
+    value = r.whole((*c)[key], w, lowest);
+    if (value > highest) r.fail(w, "must be at most " + std::to_string(highest) + ", not " + (*c)[key].dump());
+  };
+  io("close_output", out.close_output);
+  io("open_output", out.open_output);
+  io("closed_input", out.closed_input);
+  io("opened_input", out.opened_input);
+  if (out.close_output == out.open_output) r.fail(where + ".open_output", "must differ from close_output");
+  if (out.closed_input == out.opened_input) r.fail(where + ".opened_input", "must differ from closed_input");
+  if (c->contains("confirm_timeout_s")) {
+    out.confirm_timeout = r.between((*c)["confirm_timeout_s"], where + ".confirm_timeout_s", 0.05, 60);
+  }
+  const auto entry = [&](const char* key, int highest_entry, int& value) {
+    if (!c->contains(key)) return;
+    const std::string w = where + "." + key;
+    if (!kuka) r.fail(w, "is a KUKA controller's entry; this robot is a UR arm");
+    value = r.whole((*c)[key], w, 1);
+    if (value > highest_entry)
+      r.fail(w, "must be at most " + std::to_string(highest_entry) + ", not " + (*c)[key].dump());
+  };
+  entry("tool_data", 16, out.tool_data);
+  entry("base_data", 32, out.base_data);
+  entry("timer", 32, out.timer);
+  return out;
 }
 
 // A robot's home: six angles, or the name of one of the file's "homes".
@@ -265,7 +313,7 @@ RobotSpec read_robot(const Reader& r, const json& robot, std::size_t k, std::siz
                      const Eigen::Isometry3d& plate, NameSet& names) {
   const std::string where = "robots[" + std::to_string(k) + "]";
   if (!robot.is_object()) r.fail(where, "must be an object");
-  r.known_keys(robot, where, {"name", "type", "gripper", "base", "home", "speed", "acceleration"});
+  r.known_keys(robot, where, {"name", "type", "gripper", "base", "home", "speed", "acceleration", "controller"});
   RobotSpec rs;
   rs.name = r.text(r.member(robot, where, "name"), where + ".name");
   names.add(rs.name, where + ".name");
@@ -279,6 +327,9 @@ RobotSpec read_robot(const Reader& r, const json& robot, std::size_t k, std::siz
   if (robot.contains("speed")) rs.speed = r.between(robot["speed"], where + ".speed", 0.01, 1);
   if (robot.contains("acceleration"))
     rs.acceleration = r.between(robot["acceleration"], where + ".acceleration", 0.01, 1);
+  const auto controller = robot.find("controller");
+  rs.controller = read_controller(r, controller == robot.end() ? nullptr : &*controller, where + ".controller",
+                                  rs.model.opw.has_value());
   return rs;
 }
 

@@ -67,11 +67,26 @@ struct GripperSpec {
   double settle = 0.15;        // s for the grip force to build up
   // Body envelope (WSG 50-110 housing), centred on the gripper z axis: along jaws, across, height.
   Eigen::Vector3d body{0.146, 0.05, 0.0735};
+  double mass = 1.2;  // kg with its fingers (WSG 50-110: 1.2 kg), for the robot programs' payload
   [[nodiscard]] bool top_tool() const { return type == "insert_twist"; }
   // How far what the tool moves reaches below the tool centre point: finger tips, or nothing.
   [[nodiscard]] double reach_below_tcp() const { return top_tool() ? 0.0 : fingers.grip_depth; }
   // flange <- tool centre point.
   [[nodiscard]] Eigen::Isometry3d tcp() const;
+};
+
+// The robot controller's numbers the programs use (fabplan export): where the gripper's commands
+// and its confirmations are wired, how long a confirmation may take, and (KRL) which of the
+// controller's calibrated tool, base and timer entries to use.
+struct ControllerSpec {
+  int close_output = 1;          // KRL $OUT[n] / UR digital out n: close the jaws on the part
+  int open_output = 2;           // ... open them
+  int closed_input = 1;          // KRL $IN[n] / UR digital in n: the jaws hold a part
+  int opened_input = 2;          // ... the jaws are open
+  double confirm_timeout = 2.0;  // s a confirmation may take before the program halts
+  int tool_data = 1;             // KRL TOOL_DATA[n]
+  int base_data = 1;             // KRL BASE_DATA[n]
+  int timer = 1;                 // KRL $TIMER[n] for the confirmation's timeout
 };
 
 struct RobotSpec {
@@ -81,6 +96,7 @@ struct RobotSpec {
   robot::Joints home{};
   double speed = 1.0;         // override, fraction of the joint speed limits
   double acceleration = 1.0;  // override, fraction of the assumed joint accelerations
+  ControllerSpec controller;  // defaults: KUKA as above; UR: outputs 0 and 1, inputs 0 and 1
 };
 
 struct MotionSettings {

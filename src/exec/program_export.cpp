@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "exec/program_payload.hpp"
 #include "exec/schedule_handshake.hpp"
 
 namespace fabplan::exec {
@@ -38,7 +39,7 @@ const std::set<std::string, std::less<>>& krl_reserved() {
       "PUBLIC", "REAL", "REPEAT", "RESUME", "RETURN", "SCIRC", "SEC", "SIGNAL", "SLIN", "SPLINE", "SPTP", "STRUC",
       "SWITCH", "THEN", "TO", "TRIGGER", "TRUE", "UNTIL", "WAIT", "WHEN", "WHILE",
       // the programs' own names (besides XA1.., FP_*, WSG_*: reserved by pattern)
-      "XHOME", "GRAY_IN", "G", "N"};
+      "XHOME", "GRAY_IN", "G", "N", "TOOL_DATA", "BASE_DATA"};
   return names;
 }
 
@@ -49,7 +50,8 @@ const std::set<std::string, std::less<>>& urscript_reserved() {
       "LOCAL", "NONE", "NOT", "OR", "RETURN", "RUN", "SEC", "THREAD", "TRUE", "WHILE", "XOR",
       // what the programs call and declare
       "MOVEJ", "MOVEL", "SET_TCP", "SET_DIGITAL_OUT", "SET_CONFIGURABLE_DIGITAL_OUT", "GET_CONFIGURABLE_DIGITAL_IN",
-      "SLEEP", "SYNC", "FP_PARTNER_COUNT", "N", "BIT", "I"};
+      "SLEEP", "SYNC", "FP_PARTNER_COUNT", "N", "BIT", "I", "SET_PAYLOAD", "GET_DIGITAL_IN", "POPUP", "FP_CONFIRM",
+      "WAITED"};
   return names;
 }
 
@@ -217,6 +219,25 @@ Eigen::Vector3d kuka_abc_deg(const Eigen::Matrix3d& r) {
 
 namespace {
 
+// With several robots the KRL programs count their steps on $OUT[17..32] and read their partners'
+// counts from $IN[17] on: the gripper's wires must lie elsewhere.
+void require_gripper_io_apart(const cell::RobotSpec& spec, std::size_t partners) {
+  const cell::ControllerSpec& io = spec.controller;
+  const auto in_range = [](int n, int first, int count) { return n >= first && n < first + count; };
+  const int inputs = static_cast<int>(partners) * kKrlCountBits;
+  const char* clash = nullptr;
+  if (in_range(io.close_output, kKrlCountFirstOutput, kKrlCountBits)) clash = "close_output";
+  if (in_range(io.open_output, kKrlCountFirstOutput, kKrlCountBits)) clash = "open_output";
+  if (in_range(io.closed_input, kKrlPartnerFirstInput, inputs)) clash = "closed_input";
+  if (in_range(io.opened_input, kKrlPartnerFirstInput, inputs)) clash = "opened_input";
+  if (!clash) return;
+  throw std::invalid_argument(
+      "robot " + shown_name(spec.name) + ": controller." + clash +
+      " lies among the wires that keep the robots in step ($OUT[" + std::to_string(kKrlCountFirstOutput) + ".." +
+      std::to_string(kKrlCountFirstOutput + kKrlCountBits - 1) + "], $IN[" + std::to_string(kKrlPartnerFirstInput) +
+      ".." + std::to_string(kKrlPartnerFirstInput + inputs - 1) + "]): give it another number");
+}
+
 // One robot's KRL program as it is written: the source (.src) and its taught poses (.dat).
 class KrlWriter {
  public:
@@ -226,15 +247,19 @@ class KrlWriter {
         spec_(cell.robots[robot]),
         execution_(execution),
         handshake_(cell.robots.size() > 1),
-        partners_(partners_of(cell, robot)) {}
+        partners_(partners_of(cell, robot)),
+        io_(cell.robots[robot].controller) {}
 
   void header(const std::string& name, const Eigen::Isometry3d& base_from_plate, const std::string& plan_file) {
     data_header(name, plan_file);
     src_ << "&ACCESS RVP\n&REL 1\nDEF " << name << "()\n"
          << "  ; " << comment_text(program_about(cell_, robot_, plan_file)) << "\n"
          << "  BAS(#INITMOV, 0)\n"
-         << "  $TOOL = " << frame(cell_.grippers[robot_].tcp()) << "  ; TCP between the jaws, in the flange frame\n"
-         << "  $BASE = " << frame(base_from_plate) << "  ; plate frame in $ROBROOT\n";
+         << "  $TOOL = TOOL_DATA[" << io_.tool_data << "]  ; calibrated to fabplan's TCP between the jaws, in the "
+         << "flange frame: " << frame(cell_.grippers[robot_].tcp()) << "\n"
+         << "  $BASE = BASE_DATA[" << io_.base_data
+         << "]  ; calibrated to the plate frame in $ROBROOT: " << frame(base_from_plate) << "\n"
+         << "  $LOAD = " << load(payload_of(cell_.grippers[robot_], {})) << "  ; the gripper\n";
     for (int k = 1; k <= 6; ++k) {
       src_ << "  $VEL_AXIS[" << k << "] = " << std::lround(spec_.speed * 100) << "\n  $ACC_AXIS[" << k
            << "] = " << std::lround(spec_.acceleration * 100) << "\n";
@@ -280,8 +305,10 @@ class KrlWriter {
          << comment_text("taught poses of " + plan_file +
                          " (fabplan simulate), joint values in degrees, poses in BASE (mm, deg)")
          << "\n"
-         << "  SIGNAL WSG_GRASP $OUT[1]  ; WSG 50: close on the part\n"
-         << "  SIGNAL WSG_RELEASE $OUT[2]  ; WSG 50: open\n";
+         << "  SIGNAL WSG_GRASP $OUT[" << io_.close_output << "]  ; WSG 50: close on the part\n"
+         << "  SIGNAL WSG_RELEASE $OUT[" << io_.open_output << "]  ; WSG 50: open\n"
+         << "  SIGNAL WSG_HOLDS $IN[" << io_.closed_input << "]  ; WSG 50: it holds a part\n"
+         << "  SIGNAL WSG_OPENED $IN[" << io_.opened_input << "]  ; WSG 50: it is open\n";
     if (handshake_) {
       dat_ << "  ; in step with the other robots: wire this FP_DONE to their inputs, their FP_DONE to these\n"
            << "  SIGNAL FP_DONE $OUT[" << kKrlCountFirstOutput << "] TO $OUT["
@@ -308,8 +335,11 @@ class KrlWriter {
          << "  LIN XC" << n << "\n"
          << "  WAIT SEC 0  ; advance run stop: the jaws move only at the contact pose\n"
          << "  " << (pick ? "WSG_RELEASE = FALSE\n  WSG_GRASP = TRUE" : "WSG_GRASP = FALSE\n  WSG_RELEASE = TRUE")
-         << "\n"
-         << std::setprecision(2) << "  WAIT SEC " << w.jaw_seconds << "\n"
+         << "\n";
+    confirm(pick ? "WSG_HOLDS" : "WSG_OPENED", w.jaw_seconds,
+            pick ? "the WSG 50 did not confirm it holds the part" : "the WSG 50 did not confirm it let go");
+    src_ << "  $LOAD = " << load(payload_of(cell_.grippers[robot_], pick ? w.held : std::vector<Box>{})) << "  ; "
+         << (pick ? "the gripper and the part(s) it holds" : "the gripper") << "\n"
          << "  LIN XU" << n << "\n";
     if (w.parks && w.parked_at == Waypoints::ParkedAt::kHome) {
       src_ << "  PTP XHOME  ; " << home_note(pick) << "\n";
@@ -317,6 +347,27 @@ class KrlWriter {
       dat_ << "  DECL E6AXIS XP" << n << "=" << e6axis(w.park_q) << "  ; " << park_note(w, pick) << "\n";
       src_ << "  PTP XP" << n << "  ; wait " << park_note(w, pick) << "\n";
     }
+  }
+
+  // Waits for the gripper's confirmation on `input`, at most the controller's timeout (and no
+  // less than the simulated jaw time); halts the program without it.
+  void confirm(const char* input, double jaw_seconds, const char* why) {
+    const long timeout_ms = std::lround(1000 * std::max(io_.confirm_timeout, jaw_seconds));
+    src_ << "  $TIMER[" << io_.timer << "] = -" << timeout_ms << "  ; the confirmation's timeout, ms\n"
+         << "  $TIMER_STOP[" << io_.timer << "] = FALSE\n"
+         << "  WAIT FOR " << input << " OR $TIMER_FLAG[" << io_.timer << "]\n"
+         << "  $TIMER_STOP[" << io_.timer << "] = TRUE\n"
+         << "  IF NOT " << input << " THEN\n"
+         << "    HALT  ; " << why << "\n"
+         << "  ENDIF\n";
+  }
+
+  static std::string load(const Payload& p) {
+    std::ostringstream s;
+    const Eigen::Vector3d c = p.centre * 1000.0;
+    s << std::fixed << std::setprecision(3) << "{M " << p.mass << ", CM {X " << c.x() << ", Y " << c.y() << ", Z "
+      << c.z() << ", A 0.0, B 0.0, C 0.0}, J {X 0.0, Y 0.0, Z 0.0}}";
+    return s.str();
   }
 
   void gray_count_function() {
@@ -338,6 +389,7 @@ class KrlWriter {
   const Execution& execution_;
   bool handshake_;
   std::vector<std::size_t> partners_;
+  cell::ControllerSpec io_;
   std::ostringstream src_, dat_;
   int taught_ = 0;  // steps with taught poses so far (XA1, XC1, XU1, ...)
 };
@@ -350,7 +402,8 @@ class UrWriter {
         robot_(robot),
         spec_(cell.robots[robot]),
         execution_(execution),
-        handshake_(cell.robots.size() > 1) {
+        handshake_(cell.robots.size() > 1),
+        io_(cell.robots[robot].controller) {
     for (std::size_t k = 0; k < robot::kJoints; ++k) {
       vmax_ = std::max(vmax_, spec_.model.joints[k].max_velocity * spec_.speed);
       amax_ = std::max(amax_, spec_.model.max_acceleration[k] * spec_.acceleration);
@@ -360,8 +413,12 @@ class UrWriter {
   void header(const std::string& name, const std::string& plan_file, std::size_t steps) {
     s_ << std::fixed << std::setprecision(4) << "def " << name << "():\n"
        << "  # " << comment_text(program_about(cell_, robot_, plan_file)) << "\n"
-       << "  # digital out 0: WSG 50 close on the part; digital out 1: open\n"
-       << "  set_tcp(" << ur_pose(cell_.grippers[robot_].tcp()) << ")\n";
+       << "  # digital out " << io_.close_output << ": WSG 50 close on the part; digital out " << io_.open_output
+       << ": open; digital in " << io_.closed_input << ": it holds a part; digital in " << io_.opened_input
+       << ": it is open\n"
+       << "  set_tcp(" << ur_pose(cell_.grippers[robot_].tcp()) << ")\n"
+       << "  " << payload(payload_of(cell_.grippers[robot_], {})) << "  # the gripper\n";
+    confirm_function();
     if (handshake_) handshake_header(steps);
     s_ << "  movej(" << ur_joints(spec_.home) << ", a=" << amax_ << ", v=" << vmax_ << ")\n";
   }
@@ -396,6 +453,28 @@ class UrWriter {
   }
 
  private:
+  // Waits up to `timeout` seconds for the gripper's confirmation on a digital input; halts without it.
+  void confirm_function() {
+    s_ << "  def fp_confirm(input, timeout):\n"
+       << "    waited = 0\n"
+       << "    while not get_digital_in(input) and waited < timeout:\n"
+       << "      sleep(0.01)\n"
+       << "      waited = waited + 0.01\n"
+       << "    end\n"
+       << "    if not get_digital_in(input):\n"
+       << "      popup(\"the gripper did not confirm its move\", title=\"fabplan\", error=True, blocking=True)\n"
+       << "      halt\n"
+       << "    end\n"
+       << "  end\n";
+  }
+
+  static std::string payload(const Payload& p) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(4) << "set_payload(" << p.mass << ", [" << p.centre.x() << ", " << p.centre.y()
+      << ", " << p.centre.z() << "])";
+    return s.str();
+  }
+
   void handshake_header(std::size_t steps) {
     if (cell_.robots.size() > 2) {
       throw std::invalid_argument(
@@ -432,9 +511,13 @@ class UrWriter {
     s_ << "  movej(" << ur_joints(w.above_q) << ", a=" << amax_ << ", v=" << vmax_ << ")\n"
        << "  movel(" << ur_pose(base_from_plate * w.contact) << ", a=" << cell_.motion.lin_acceleration
        << ", v=" << cell_.motion.lin_speed << ")\n"
-       << "  set_digital_out(" << (pick ? 1 : 0) << ", False)\n"
-       << "  set_digital_out(" << (pick ? 0 : 1) << ", True)\n"
-       << "  sleep(" << w.jaw_seconds << ")\n"
+       << "  set_digital_out(" << (pick ? io_.open_output : io_.close_output) << ", False)\n"
+       << "  set_digital_out(" << (pick ? io_.close_output : io_.open_output) << ", True)\n"
+       << "  fp_confirm(" << (pick ? io_.closed_input : io_.opened_input) << ", "
+       << std::max(io_.confirm_timeout, w.jaw_seconds) << ")  # "
+       << (pick ? "the WSG 50 holds the part" : "the WSG 50 let go") << "\n"
+       << "  " << payload(payload_of(cell_.grippers[robot_], pick ? w.held : std::vector<Box>{})) << "  # "
+       << (pick ? "the gripper and the part(s) it holds" : "the gripper") << "\n"
        << "  movel(" << ur_pose(base_from_plate * w.above) << ", a=" << cell_.motion.lin_acceleration
        << ", v=" << cell_.motion.lin_speed << ")\n";
     if (w.parks) {
@@ -448,6 +531,7 @@ class UrWriter {
   const cell::RobotSpec& spec_;
   const Execution& execution_;
   bool handshake_;
+  cell::ControllerSpec io_;
   double vmax_ = 0, amax_ = 0;
   std::ostringstream s_;
 };
@@ -459,6 +543,7 @@ RobotProgram krl_program(const cell::CellDescription& cell, std::size_t robot, c
   const cell::RobotSpec& spec = cell.robots[robot];
   if (!spec.model.opw)
     throw std::invalid_argument("robot " + shown_name(spec.name) + " is a " + spec.model.type + ", not a KUKA arm");
+  if (cell.robots.size() > 1) require_gripper_io_apart(spec, cell.robots.size() - 1);
   const std::string name = program_name(spec.name, ProgramLanguage::kKrl);
   KrlWriter krl(cell, robot, execution);
   krl.header(name, spec.base.inverse() * cell_from_plate, plan_file);

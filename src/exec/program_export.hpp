@@ -2,18 +2,26 @@
 // Robot programs from a simulated plan: one program per robot with its steps
 // in schedule order, the taught poses of the simulation (joint values for the
 // point-to-point moves, tool poses for the straight ones), the tool and base
-// frames, and the gripper as named digital outputs.
+// frames, the payload, and the gripper as named digital outputs whose moves
+// are confirmed on inputs.
 //
 //  - KUKA KRL (KSS 8.x): NAME.src (DEF NAME() ... END) and NAME.dat
-//    (DEFDAT NAME ... ENDDAT with E6AXIS / POS declarations); $TOOL is the
-//    TCP in the flange frame, $BASE the plate frame P in $ROBROOT; PTP to joint
-//    poses, LIN to poses in BASE; mm and degrees, A/B/C = Z/Y/X Euler angles.
-//  - URScript: def NAME(): ... end with set_tcp, movej to joint vectors (rad),
-//    movel to poses in the base frame (m, rotation vector), set_digital_out.
+//    (DEFDAT NAME ... ENDDAT with E6AXIS / POS declarations); $TOOL and $BASE
+//    are the controller's TOOL_DATA[n] and BASE_DATA[n] (the cell file's
+//    numbers), with the values fabplan assumes in a comment: the TCP in the
+//    flange frame, the plate frame P in $ROBROOT; $LOAD is the gripper, and
+//    the parts it holds from a grasp until it lets go; PTP to joint poses, LIN
+//    to poses in BASE; mm and degrees, A/B/C = Z/Y/X Euler angles.
+//  - URScript: def NAME(): ... end with set_tcp, set_payload, movej to joint
+//    vectors (rad), movel to poses in the base frame (m, rotation vector),
+//    set_digital_out.
 //
-// Gripper outputs: 1 (KRL $OUT[1], UR digital out 0) closes the WSG 50 on the
-// part, 2 ($OUT[2], UR out 1) opens it; KRL stops the advance run first
-// (WAIT SEC 0), so the jaws move at the contact pose, not while moving there.
+// Gripper outputs (cell file robots[].controller; KRL $OUT[1] / UR digital out
+// 0 closes the WSG 50 on the part, $OUT[2] / out 1 opens it) are confirmed on
+// inputs ($IN[1] / in 0: it holds a part, $IN[2] / in 1: it is open) within a
+// timeout (2 s, and no less than the simulated jaw time), else the program
+// halts. KRL stops the advance run first (WAIT SEC 0), so the jaws move at the
+// contact pose, not while moving there.
 //
 // With several robots the programs keep in step with the schedule over wired
 // I/O (schedule_handshake.hpp): KRL counts its finished steps on FP_DONE

@@ -73,6 +73,7 @@ struct Waypoints {
   bool parks = false;      // the step ends with a move out of the others' way (several robots) ...
   robot::Joints park_q{};  // ... to here:
   enum class ParkedAt { kHome, kAside, kAboveNextPick } parked_at = ParkedAt::kHome;  // (see Waiting)
+  std::vector<Box> held;  // the parts the gripper holds after a pick (before a place), relative to the TCP
 };
 
 struct Execution {

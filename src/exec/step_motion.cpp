@@ -197,8 +197,16 @@ bool Runner::build(const Job& job, std::size_t c, const Joints& q0, double openi
   }
   m.duration = t;
   m.end_opening = after;
-  m.waypoints =
-      Waypoints{true, *q_above, lin.back().q, above, contact, jaws, park.has_value(), park.value_or(Joints{})};
+  m.waypoints = Waypoints{};
+  m.waypoints.reached = true;
+  m.waypoints.above_q = *q_above;
+  m.waypoints.contact_q = lin.back().q;
+  m.waypoints.above = above;
+  m.waypoints.contact = contact;
+  m.waypoints.jaw_seconds = jaws;
+  m.waypoints.parks = park.has_value();
+  m.waypoints.park_q = park.value_or(Joints{});
+  m.waypoints.held = held;
   return true;
 }
 

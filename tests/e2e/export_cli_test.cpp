@@ -23,7 +23,10 @@ std::string two_kukas(const std::string& left, const std::string& right) {
 
 // The first words of every line of code the KRL writer makes; what follows ';' is a comment.
 const std::regex kKrlCode(
-    R"((&ACCESS RVP|&REL 1|DEF \w+\(\)|END|DEFDAT \w+|ENDDAT|BAS\(#INITMOV, 0\)|\$(TOOL|BASE) = \{.*|)"
+    R"((&ACCESS RVP|&REL 1|DEF \w+\(\)|END|DEFDAT \w+|ENDDAT|BAS\(#INITMOV, 0\)|\$(TOOL|BASE) = (TOOL|BASE)_DATA\[\d+\]|)"
+    R"(\$LOAD = \{M [\d.]+, CM \{[-\d., AXYZBC]*\}, J \{X 0\.0, Y 0\.0, Z 0\.0\}\}|\$TIMER\[\d+\] = -\d+|)"
+    R"(\$TIMER_STOP\[\d+\] = (TRUE|FALSE)|WAIT FOR WSG_(HOLDS|OPENED) OR \$TIMER_FLAG\[\d+\]|)"
+    R"(IF NOT WSG_(HOLDS|OPENED) THEN|HALT|ENDIF|SIGNAL WSG_(HOLDS|OPENED) \$IN\[\d+\]|)"
     R"(\$(VEL|ACC)_AXIS\[\d\] = \d+|\$(VEL|ACC)\.CP = [\d.]+|PTP X\w+|LIN X\w+|FP_DONE = \d+|)"
     R"(WHILE FP_COUNT\(FP_PARTNER\d+\) < \d+|WAIT SEC [\d.]+|ENDWHILE|WSG_(GRASP|RELEASE) = (TRUE|FALSE)|)"
     R"(DEFFCT INT FP_COUNT\(GRAY_IN:IN\)|INT GRAY_IN, G, N|G = GRAY_IN|N = G|WHILE G > 0|G = G / 2|)"
@@ -34,7 +37,11 @@ const std::regex kKrlCode(
 // The same for URScript; what follows '#' is a comment.
 const std::regex kUrCode(
     R"((def \w+\(\):|\w+\(\)|end|set_tcp\(p\[[-\d., ]*\]\)|movej\(\[[-\d., ]*\], a=[\d.]+, v=[\d.]+\)|)"
-    R"(movel\(p\[[-\d., ]*\], a=[\d.]+, v=[\d.]+\)|set_digital_out\([01], (True|False)\)|sleep\([\d.]+\)|)"
+    R"(movel\(p\[[-\d., ]*\], a=[\d.]+, v=[\d.]+\)|set_digital_out\([0-7], (True|False)\)|sleep\([\d.]+\)|)"
+    R"(set_payload\([\d.]+, \[[-\d., ]*\]\)|fp_confirm\([0-7], [\d.]+\)|def fp_confirm\(input, timeout\):|waited = 0|)"
+    R"(while not get_digital_in\(input\) and waited < timeout:|waited = waited \+ 0\.01|)"
+    R"(if not get_digital_in\(input\):|)"
+    R"(popup\("the gripper did not confirm its move", title="fabplan", error=True, blocking=True\)|halt|)"
     R"(while fp_partner_count\(\) < \d+:|sync\(\)|set_configurable_digital_out\([0-7], (True|False)\)|)"
     R"(def fp_partner_count\(\):|n = 0|bit = False|i = 7|while i >= 0:|)"
     R"(bit = bit xor get_configurable_digital_in\(i\)|n = n \* 2|if bit:|n = n \+ 1|i = i - 1|return n|))");
@@ -99,6 +106,18 @@ TEST_F(ExportCli, ANewlineInARobotNameAddsNoLineToTheUrScript) {
   const std::string script = read_file(dir_ / "ur.script");
   EXPECT_EQ(script.rfind("def ur___socket_open__10_0_0():\n", 0), 0u) << script.substr(0, 200);
   expect_generated_lines(script, kUrCode, '#', "ur.script");
+}
+
+// The README's URScript command: the UR5 cell of examples/cells, planned and exported as written.
+TEST_F(ExportCli, TheUr5CellOfTheExamplesGivesAUrScriptProgram) {
+  Result r = fabplan({"plan", "--cell", kCells + "/ur5.json", "--json", "ur.json", "-q"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  r = fabplan({"export", "ur.json", "--urscript", "plan.script"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const std::string script = read_file(dir_ / "plan.script");
+  expect_generated_lines(script, kUrCode, '#', "plan.script");
+  EXPECT_NE(script.find("  set_payload(1.2000, "), std::string::npos);
+  EXPECT_NE(script.find("  set_digital_out(0, True)\n  fp_confirm(0, 2.0000)"), std::string::npos);
 }
 
 TEST_F(ExportCli, TwoRobotsWhoseProgramNamesClashAreRefusedByName) {

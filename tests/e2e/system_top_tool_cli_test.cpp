@@ -194,8 +194,8 @@ TEST_F(SystemTopTool, BigChairPlansWithOneAndTwoRobots) {
 // to a robot that can do them, not to the one free first); --keep-robots runs the plan's own.
 TEST_F(SystemTopTool, TwoRobotsOfACellFileShareTheSteps) {
   const std::string cell = kCells + "/system-two-robots.json";
-  Result r = fabplan({"plan", kData + "/apex-mr/assembly_tasks/bridge.json", "--cell", cell, "--json",
-                      path("bridge.json")});
+  Result r =
+      fabplan({"plan", kData + "/apex-mr/assembly_tasks/bridge.json", "--cell", cell, "--json", path("bridge.json")});
   ASSERT_EQ(r.status, kExitSolved) << show(r);
   const auto robots_used = [&](const std::string& timeline) {
     const json doc = json::parse(read_file(path(timeline)));

@@ -165,8 +165,12 @@ TEST(ProgramExport, KrlStructureAndTaughtJointsReproduceTheSimulation) {
   EXPECT_EQ(count(p.source, "WSG_GRASP = TRUE"), 1);
   EXPECT_EQ(count(p.source, "WSG_RELEASE = TRUE"), 1);
   EXPECT_NE(p.data.find("SIGNAL WSG_GRASP $OUT[1]"), std::string::npos);
-  EXPECT_NE(p.source.find("$TOOL = {X 0.000, Y 0.000, Z 164.500, A 0.000, B 0.000, C 0.000}"), std::string::npos);
-  EXPECT_NE(p.source.find("$BASE = {X 550.000, Y 0.000, Z 0.000"), std::string::npos);
+  EXPECT_NE(p.source.find("$TOOL = TOOL_DATA[1]  ; calibrated to fabplan's TCP between the jaws, in the flange "
+                          "frame: {X 0.000, Y 0.000, Z 164.500, A 0.000, B 0.000, C 0.000}"),
+            std::string::npos);
+  EXPECT_NE(p.source.find("$BASE = BASE_DATA[1]  ; calibrated to the plate frame in $ROBROOT: {X 550.000, Y 0.000, Z "
+                          "0.000"),
+            std::string::npos);
   const Eigen::Isometry3d plate_in_base = cell.robots[0].base.inverse() * cell.plate;
   for (int n = 1; n <= 2; ++n) {
     const std::string a = "XA" + std::to_string(n);

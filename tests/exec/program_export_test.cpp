@@ -11,6 +11,7 @@
 
 #include "exec/execution.hpp"
 #include "exec/program_export.hpp"
+#include "exec/program_payload.hpp"
 #include "job_fixtures.hpp"
 
 namespace fabplan::exec {
@@ -59,13 +60,17 @@ std::string six_re() { return kNum + ", " + kNum + ", " + kNum + ", " + kNum + "
 const std::regex& krl_code_grammar() {
   static const std::regex re(
       "(&ACCESS RVP|&REL 1|DEF " + kName + "\\(\\)|END|DEFDAT " + kName + "|ENDDAT|" +
-      "  BAS\\(#INITMOV, 0\\)|  \\$(TOOL|BASE) = " + frame_re() + "|  \\$(VEL|ACC)_AXIS\\[[1-6]\\] = \\d+|" +
-      "  \\$(VEL|ACC)\\.CP = " + kNum + "|  PTP X(HOME|A\\d+|P\\d+)|  LIN X[CU]\\d+|  FP_DONE = \\d+|" +
+      "  BAS\\(#INITMOV, 0\\)|  \\$TOOL = TOOL_DATA\\[\\d+\\]|  \\$BASE = BASE_DATA\\[\\d+\\]|" + "  \\$LOAD = \\{M " +
+      kNum + ", CM " + frame_re() + ", J \\{X 0\\.0, Y 0\\.0, Z 0\\.0\\}\\}|" +
+      "  \\$TIMER\\[\\d+\\] = -\\d+|  \\$TIMER_STOP\\[\\d+\\] = (TRUE|FALSE)|" +
+      "  WAIT FOR WSG_(HOLDS|OPENED) OR \\$TIMER_FLAG\\[\\d+\\]|  IF NOT WSG_(HOLDS|OPENED) THEN|    HALT|  ENDIF|" +
+      "  \\$(VEL|ACC)_AXIS\\[[1-6]\\] = \\d+|" + "  \\$(VEL|ACC)\\.CP = " + kNum +
+      "|  PTP X(HOME|A\\d+|P\\d+)|  LIN X[CU]\\d+|  FP_DONE = \\d+|" +
       "  WHILE FP_COUNT\\(FP_PARTNER\\d+\\) < \\d+|    WAIT SEC 0\\.012|  ENDWHILE|  WAIT SEC " + kNum + "|" +
       "  WSG_(GRASP|RELEASE) = (TRUE|FALSE)|" +
       "DEFFCT INT FP_COUNT\\(GRAY_IN:IN\\)|  INT GRAY_IN, G, N|  G = GRAY_IN|  N = G|  WHILE G > 0|" +
       "    G = G / 2|    N = B_EXOR\\(N, G\\)|  RETURN N|ENDFCT|" +
-      "  SIGNAL WSG_GRASP \\$OUT\\[1\\]|  SIGNAL WSG_RELEASE \\$OUT\\[2\\]|" +
+      "  SIGNAL WSG_(GRASP|RELEASE) \\$OUT\\[\\d+\\]|  SIGNAL WSG_(HOLDS|OPENED) \\$IN\\[\\d+\\]|" +
       "  SIGNAL FP_DONE \\$OUT\\[17\\] TO \\$OUT\\[32\\]|  SIGNAL FP_PARTNER\\d+ \\$IN\\[\\d+\\] TO \\$IN\\[\\d+\\]|" +
       "  DECL E6AXIS X(HOME|A\\d+|P\\d+)=" + e6axis_re() + "|  DECL POS X[CU]\\d+=" + frame_re() + "|  |)");
   return re;
@@ -76,8 +81,13 @@ const std::regex& urscript_code_grammar() {
   static const std::regex re(
       "(def " + kName + "\\(\\):|" + kName + "\\(\\)|end|  end|  set_tcp\\(p\\[" + six_re() + "\\]\\)|" +
       "  movej\\(\\[" + six_re() + "\\], a=" + kNum + ", v=" + kNum + "\\)|" + "  movel\\(p\\[" + six_re() +
-      "\\], a=" + kNum + ", v=" + kNum + "\\)|" + "  set_digital_out\\([01], (True|False)\\)|  sleep\\(" + kNum +
-      "\\)|" + "  while fp_partner_count\\(\\) < \\d+:|    sync\\(\\)|" +
+      "\\], a=" + kNum + ", v=" + kNum + "\\)|" + "  set_digital_out\\([0-7], (True|False)\\)|" + "  set_payload\\(" +
+      kNum + ", \\[" + kNum + ", " + kNum + ", " + kNum + "\\]\\)|" + "  fp_confirm\\([0-7], " + kNum +
+      "\\)|  def fp_confirm\\(input, timeout\\):|    waited = 0|" +
+      "    while not get_digital_in\\(input\\) and waited < timeout:|      sleep\\(0\\.01\\)|" +
+      "      waited = waited \\+ 0\\.01|    if not get_digital_in\\(input\\):|" +
+      "      popup\\(\"the gripper did not confirm its move\", title=\"fabplan\", error=True, blocking=True\\)|" +
+      "      halt|" + "  while fp_partner_count\\(\\) < \\d+:|    sync\\(\\)|" +
       "  set_configurable_digital_out\\([0-7], (True|False)\\)|  def fp_partner_count\\(\\):|    n = 0|" +
       "    bit = False|    i = 7|    while i >= 0:|      bit = bit xor get_configurable_digital_in\\(i\\)|" +
       "      n = n \\* 2|      if bit:|        n = n \\+ 1|      end|      i = i - 1|    end|    return n|  |)");
@@ -263,6 +273,136 @@ TEST(ProgramExportSafety, AUrArmWithTwoPartnersIsRefusedWithTheReason) {
   }
   // The KUKA arms' programs are made: they read the UR arm's count like any partner's.
   EXPECT_NO_THROW((void)krl_program(cell, 1, cell.plate, jobs, e, "plan.json"));
+}
+
+// The numbers in the lines of `text` that start with `prefix` (after the indent), in order.
+std::vector<double> numbers_after(const std::string& text, const std::string& prefix) {
+  std::vector<double> out;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t at = line.find(prefix);
+    if (at != std::string::npos && line.find_first_not_of(' ') == at) {
+      out.push_back(std::stod(line.substr(at + prefix.size())));
+    }
+  }
+  return out;
+}
+
+std::vector<Job> one_pair() {
+  std::vector<Job> jobs;
+  append_pair(jobs, {-0.1, 0.1, 0.0096}, {-0.05, -0.05, 0.0096});
+  return jobs;
+}
+
+// The payload a program declares: the gripper, plus the part from its grasp until it lets go
+// (the fixture's part: 31.8 x 31.8 x 19.2 mm at kPartEnvelopeDensity, 8.9 g).
+constexpr double kFixturePartKg = kPartEnvelopeDensity * 0.0318 * 0.0318 * 0.0192;
+
+TEST(ProgramGripper, KrlDeclaresThePayloadAndWaitsForTheGrippersConfirmation) {
+  const CellDescription cell = default_cell_description(1);
+  const auto jobs = one_pair();
+  const Execution e = execute(cell, cell.plate, jobs);
+  const RobotProgram p = krl_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  EXPECT_NE(p.source.find("  $TOOL = TOOL_DATA[1]  ; calibrated to fabplan's TCP"), std::string::npos) << p.source;
+  EXPECT_NE(p.source.find("  $BASE = BASE_DATA[1]  ; calibrated to the plate frame"), std::string::npos);
+  const std::vector<double> loads = numbers_after(p.source, "$LOAD = {M ");
+  ASSERT_EQ(loads.size(), 3u) << p.source;  // the gripper, then with the part, then without
+  EXPECT_NEAR(loads[0], 1.2, 1e-9);
+  EXPECT_NEAR(loads[1], 1.2 + kFixturePartKg, 1e-3);
+  EXPECT_NEAR(loads[2], 1.2, 1e-9);
+  // Each jaw move is confirmed on its input within the timeout, or the program halts.
+  const std::size_t grasp = p.source.find("  WSG_GRASP = TRUE\n");
+  ASSERT_NE(grasp, std::string::npos);
+  EXPECT_EQ(p.source.find("  $TIMER[1] = -2000  ; the confirmation's timeout, ms\n  $TIMER_STOP[1] = FALSE\n"
+                          "  WAIT FOR WSG_HOLDS OR $TIMER_FLAG[1]\n  $TIMER_STOP[1] = TRUE\n"
+                          "  IF NOT WSG_HOLDS THEN\n    HALT",
+                          grasp),
+            grasp + std::string("  WSG_GRASP = TRUE\n").size());
+  EXPECT_NE(p.source.find("  WAIT FOR WSG_OPENED OR $TIMER_FLAG[1]\n"), std::string::npos);
+  EXPECT_EQ(p.source.find("WAIT SEC 0.1"), std::string::npos) << "no fixed wait for the jaws";
+  EXPECT_NE(p.data.find("  SIGNAL WSG_HOLDS $IN[1]"), std::string::npos);
+  EXPECT_NE(p.data.find("  SIGNAL WSG_OPENED $IN[2]"), std::string::npos);
+  expect_only_generated_lines(p.source, krl_code_grammar(), ';', "robot1.src");
+}
+
+TEST(ProgramGripper, TheCellFileNamesTheControllersNumbers) {
+  const CellDescription cell = parse_cell(R"({"schema": "fabplan.cell/1",
+      "robots": [{"name": "r", "gripper": {"name": "g", "mass_kg": 0.9},
+                  "controller": {"close_output": 5, "open_output": 6, "closed_input": 7, "opened_input": 8,
+                                 "confirm_timeout_s": 3.5, "tool_data": 4, "base_data": 2, "timer": 3}}]})",
+                                          "cell.json");
+  const auto jobs = one_pair();
+  const Execution e = execute(cell, cell.plate, jobs);
+  const RobotProgram p = krl_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  for (const std::string line : {"  SIGNAL WSG_GRASP $OUT[5]", "  SIGNAL WSG_RELEASE $OUT[6]",
+                                 "  SIGNAL WSG_HOLDS $IN[7]", "  SIGNAL WSG_OPENED $IN[8]"}) {
+    EXPECT_NE(p.data.find(line), std::string::npos) << line;
+  }
+  for (const std::string line : {"  $TOOL = TOOL_DATA[4]", "  $BASE = BASE_DATA[2]", "  $TIMER[3] = -3500",
+                                 "  WAIT FOR WSG_HOLDS OR $TIMER_FLAG[3]", "  $LOAD = {M 0.900,"}) {
+    EXPECT_NE(p.source.find(line), std::string::npos) << line;
+  }
+}
+
+TEST(ProgramGripper, GripperWiresAmongTheHandshakesAreRefused) {
+  CellDescription cell = default_cell_description(2);
+  cell.robots[0].controller.closed_input = 17;  // the first partner's count starts at $IN[17]
+  const auto jobs = shared_jobs("p");
+  const Execution e = execute(cell, cell.plate, jobs);
+  try {
+    (void)krl_program(cell, 0, cell.plate, jobs, e, "plan.json");
+    FAIL() << "a gripper input among the partner's count";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(
+        std::string(error.what()).find("controller.closed_input lies among the wires that keep the robots in step"),
+        std::string::npos)
+        << error.what();
+  }
+  EXPECT_NO_THROW((void)krl_program(cell, 1, cell.plate, jobs, e, "plan.json"));
+}
+
+TEST(ProgramGripper, UrScriptSetsThePayloadAndConfirmsTheJaws) {
+  const CellDescription cell = parse_cell(R"({"schema": "fabplan.cell/1", "plate": {"xyz": [0.45, 0, 0]},
+      "robots": [{"name": "ur", "type": "ur5", "gripper": {"name": "g"},
+                  "controller": {"closed_input": 4, "opened_input": 5, "confirm_timeout_s": 1.5}}]})",
+                                          "cell.json");
+  std::vector<Job> jobs;
+  append_pair(jobs, {-0.1, 0.1, 0.0096}, {-0.05, -0.05, 0.0096});
+  const Execution e = execute(cell, cell.plate, jobs);
+  const RobotProgram p = urscript_program(cell, 0, cell.plate, jobs, e, "plan.json");
+  const std::vector<double> loads = numbers_after(p.source, "set_payload(");
+  ASSERT_EQ(loads.size(), 3u) << p.source;
+  EXPECT_NEAR(loads[0], 1.2, 1e-9);
+  EXPECT_NEAR(loads[1], 1.2 + kFixturePartKg, 1e-3);
+  EXPECT_NEAR(loads[2], 1.2, 1e-9);
+  EXPECT_NE(p.source.find("  set_digital_out(0, True)\n  fp_confirm(4, 1.5000)"), std::string::npos) << p.source;
+  EXPECT_NE(p.source.find("  set_digital_out(1, True)\n  fp_confirm(5, 1.5000)"), std::string::npos);
+  EXPECT_EQ(p.source.find("sleep(0.1"), std::string::npos) << "no fixed wait for the jaws";
+  expect_only_generated_lines(p.source, urscript_code_grammar(), '#', "ur.script");
+}
+
+TEST(ProgramGripper, BadControllerNumbersAreRefusedWithTheKey) {
+  const auto refused = [](const std::string& robot, const std::string& reason) {
+    try {
+      (void)parse_cell(R"({"schema": "fabplan.cell/1", "robots": [)" + robot + "]}", "cell.json");
+      ADD_FAILURE() << robot;
+    } catch (const std::exception& error) {
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos) << error.what();
+    }
+  };
+  refused(R"({"name": "u", "type": "ur5", "gripper": {"name": "g"}, "controller": {"tool_data": 2}})",
+          "robots[0].controller.tool_data: is a KUKA controller's entry; this robot is a UR arm");
+  refused(R"({"name": "u", "type": "ur5", "gripper": {"name": "g"}, "controller": {"close_output": 8}})",
+          "robots[0].controller.close_output: must be at most 7");
+  refused(R"({"name": "k", "gripper": {"name": "g"}, "controller": {"close_output": 2}})",
+          "robots[0].controller.open_output: must differ from close_output");
+  refused(R"({"name": "k", "gripper": {"name": "g"}, "controller": {"closed_input": 0}})",
+          "robots[0].controller.closed_input: must be a whole number of at least 1");
+  refused(R"({"name": "k", "gripper": {"name": "g"}, "controller": {"tool_data": 17}})",
+          "robots[0].controller.tool_data: must be at most 16");
+  refused(R"({"name": "k", "gripper": {"name": "g"}, "controller": {"wires": 1}})",
+          "robots[0].controller: unknown key \"wires\"");
+  refused(R"({"name": "k", "gripper": {"name": "g", "mass_kg": 0}})", "robots[0].gripper.mass_kg: must be a number");
 }
 
 }  // namespace
