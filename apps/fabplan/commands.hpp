@@ -18,5 +18,6 @@ Command add_simulate_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
 Command add_catalogue_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
+Command add_batch_command(CLI::App& app);
 
 }  // namespace fabplan::app

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   add(add_export_command);
   add(add_catalogue_command);
   add(add_convert_command);
+  add(add_batch_command);
 
   try {
     app.parse(argc, argv);
