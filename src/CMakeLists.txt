@@ -12,6 +12,10 @@ function(fabplan_library name dir)
 endfunction()
 
 fabplan_library(fabplan_core core)
+# core/version.hpp: the project's version, configured into the build folder.
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/core/version.hpp.in" "${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp"
+               @ONLY)
+target_include_directories(fabplan_core PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/generated")
 
 # io: reading and writing files safely (regular files only, size and depth caps, checked and whole writes).
 fabplan_library(fabplan_io io)

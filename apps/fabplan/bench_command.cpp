@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "core/input_error.hpp"
+#include "core/version.hpp"
 #include "exit_codes.hpp"
 #include "io/file_write.hpp"
 #include "option_checks.hpp"
@@ -99,7 +100,7 @@ nlohmann::json apex_record(const sim::ApexRow& r, const std::string& config, con
           {"ratio", or_null(r.ratio())},
           {"issues", r.issues},
           {"plan_file", r.plan ? nlohmann::json(sim::apex_plan_file_name(r)) : nlohmann::json()},
-          {"fabplan_version", "0.1.0"},
+          {"fabplan_version", kVersion},
           {"host", host},
           {"cpu", cpu}};
 }
@@ -201,7 +202,7 @@ int run_bench(const BenchArgs& a) {
                              {"generated", r.generated},
                              {"time_ms", r.time_ms},
                              {"peak_memory_bytes", r.peak_memory_bytes},
-                             {"fabplan_version", "0.1.0"},
+                             {"fabplan_version", kVersion},
                              {"host", host},
                              {"cpu", cpu}};
       jsonl->append(j.dump() + "\n");

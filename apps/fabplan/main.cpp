@@ -9,6 +9,7 @@
 #include "core/heap_tuning.hpp"
 #include "core/input_error.hpp"
 #include "core/printable.hpp"
+#include "core/version.hpp"
 #include "exit_codes.hpp"
 #include "io/file_write.hpp"
 
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
   fabplan::keep_freed_memory_for_reuse();
   CLI::App app{"fabplan: turns a construction plan (LDraw model) into a checked robot assembly plan"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "fabplan 0.1.0");
+  app.set_version_flag("--version", fabplan::kProgramAndVersion);
   std::vector<std::pair<CLI::App*, Command>> commands;
   auto add = [&](Command (*make)(CLI::App&)) {
     const std::size_t before = app.get_subcommands({}).size();

@@ -137,6 +137,7 @@ struct PlanOptions {
 
 struct PlanDocument {
   std::string schema = "fabplan.plan/1";
+  std::optional<std::string> generator;  // the program and version that wrote it ("fabplan 0.1.0")
   std::string goal_file;
   std::optional<std::string> scene_file;   // null when the scene was generated
   std::optional<std::string> scene_ldraw;  // the generated scene's LDraw text

@@ -183,6 +183,7 @@ PlanDocument Reader::read(const json& doc) const {
   PlanDocument out;
   const json* schema = find(doc, "schema");
   if (!schema || *schema != "fabplan.plan/1") fail("schema", "must be \"fabplan.plan/1\"");
+  if (const json* generator = find(doc, "generator")) out.generator = text(*generator, "generator");
   out.goal_file = text(required(doc, "goal_file", ""), "goal_file");
   out.scene_file = text_or_null(find(doc, "scene_file"), "scene_file");
   out.scene_ldraw = text_or_null(find(doc, "scene_ldraw"), "scene_ldraw");

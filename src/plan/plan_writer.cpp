@@ -59,6 +59,7 @@ json step_json(const PlanStep& s) {
 json write_plan(const PlanDocument& plan) {
   json out = json::object();
   out["schema"] = plan.schema;
+  if (plan.generator) out["generator"] = *plan.generator;
   out["goal_file"] = plan.goal_file;
   out["scene_file"] = optional_json(plan.scene_file);
   if (plan.scene_ldraw) out["scene_ldraw"] = *plan.scene_ldraw;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/version.hpp"
 #include "plan/plan_writer.hpp"
 #include "studgrid/colours.hpp"
 
@@ -61,6 +62,7 @@ plan::PlanDocument make_plan_document(const studgrid::StudGridProblem& problem, 
   const StudGridParts& parts = problem.parts();
   const auto& cell = *problem.context().manipulators;
   plan::PlanDocument out;
+  out.generator = kProgramAndVersion;
   out.goal_file = info.goal_file;
   out.scene_file = info.scene_file;
   out.scene_ldraw = info.scene_ldraw;

@@ -1052,4 +1052,15 @@ TEST_F(Cli, ThePlanRecordsItsOptionsAndValidateUsesThem) {
   EXPECT_FALSE(read_file(dir_ / "recorded" / "index.html").empty());
 }
 
+// The version is the project's (CMakeLists.txt), the same in --version and in the plans written.
+TEST_F(Cli, TheVersionIsTheProjectsInTheProgramAndItsPlans) {
+  Result r = fabplan({"--version"});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  const std::string version = r.out.substr(0, r.out.find('\n'));
+  EXPECT_TRUE(std::regex_match(version, std::regex(R"(fabplan \d+\.\d+\.\d+)"))) << version;
+  r = fabplan({"plan", "-q", "--json", path("plan.json")});
+  ASSERT_EQ(r.status, kExitSolved) << show(r);
+  EXPECT_EQ(nlohmann::json::parse(read_file(path("plan.json")))["generator"], version);
+}
+
 }  // namespace
