@@ -14,22 +14,30 @@ int ceil_int(double x) {
   const int i = static_cast<int>(x);
   return i + (x > i ? 1 : 0);
 }
+
+// The cells under a body `body_along_mm` long along `axis` and `body_across_mm` across it,
+// centred over the footprint of `over` (the housing over a grip, the top tool over its strip).
+Box body_footprint(const FingerGeometry& fingers, const Box& over, int axis) {
+  const double cell_mm = fingers.family->pitch_mm();
+  const double half_i = (axis == 0 ? fingers.body_along_mm : fingers.body_across_mm) / 2 / cell_mm;
+  const double half_j = (axis == 0 ? fingers.body_across_mm : fingers.body_along_mm) / 2 / cell_mm;
+  const double ci = over.i + over.ex / 2.0;
+  const double cj = over.j + over.ez / 2.0;
+  Box b;
+  b.i = floor_int(ci - half_i);
+  b.j = floor_int(cj - half_j);
+  b.ex = ceil_int(ci + half_i) - b.i;
+  b.ez = ceil_int(cj + half_j) - b.j;
+  return b;
+}
+
 }  // namespace
 
 Box housing_region(const FingerGeometry& fingers, const Box& box, int axis) {
-  const double cell_mm = fingers.family->pitch_mm();
   const double level_mm = fingers.family->level_mm();
   // The tool grips half the part's height below its top, at the footprint's centre (tool_poses.cpp).
   const double grip_mm = (box.top() - box.height / 2.0) * level_mm;
-  const double half_i = (axis == 0 ? fingers.body_along_mm : fingers.body_across_mm) / 2 / cell_mm;
-  const double half_j = (axis == 0 ? fingers.body_across_mm : fingers.body_along_mm) / 2 / cell_mm;
-  const double ci = box.i + box.ex / 2.0;
-  const double cj = box.j + box.ez / 2.0;
-  Box h;
-  h.i = floor_int(ci - half_i);
-  h.j = floor_int(cj - half_j);
-  h.ex = ceil_int(ci + half_i) - h.i;
-  h.ez = ceil_int(cj + half_j) - h.j;
+  Box h = body_footprint(fingers, box, axis);
   h.level = floor_int((grip_mm + fingers.body_above_grip_mm) / level_mm);
   h.height = kMaxLevels - h.level;
   return h;
@@ -63,17 +71,7 @@ Box strip_cells(const FingerGeometry& tool, const Box& box, int axis, PressStrip
 }
 
 Box tool_body_region(const FingerGeometry& tool, const Box& box, int axis, PressStrip strip) {
-  const Box cells = strip_cells(tool, box, axis, strip);
-  const double cell_mm = tool.family->pitch_mm();
-  const double half_i = (axis == 0 ? tool.body_along_mm : tool.body_across_mm) / 2 / cell_mm;
-  const double half_j = (axis == 0 ? tool.body_across_mm : tool.body_along_mm) / 2 / cell_mm;
-  const double ci = cells.i + cells.ex / 2.0;
-  const double cj = cells.j + cells.ez / 2.0;
-  Box region;
-  region.i = floor_int(ci - half_i);
-  region.j = floor_int(cj - half_j);
-  region.ex = ceil_int(ci + half_i) - region.i;
-  region.ez = ceil_int(cj + half_j) - region.j;
+  Box region = body_footprint(tool, strip_cells(tool, box, axis, strip), axis);
   region.level = box.top();
   region.height = kMaxLevels - region.level;
   return region;
