@@ -5,12 +5,19 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are static and also linked into the Python module, a shared object. Nothing
+# relies on a symbol being replaced at load time, so the compiler may still inline across
+# functions as it does for the program (without this GCC does not, under -fPIC).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+include(GNUInstallDirs)
 
 option(FABPLAN_WERROR "Treat warnings as errors" OFF)
 option(FABPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FABPLAN_TESTS "Build the tests" ON)
 option(FABPLAN_BENCH "Build the benchmarks" ON)
 option(FABPLAN_VIEWER_TESTS "Run the viewer's JavaScript and browser tests with the others" ON)
+option(FABPLAN_PYTHON "Build the Python module (pybind11) and its tests" ON)
 option(FABPLAN_FUZZ "Build the libFuzzer targets of fuzz/ (clang; everything built with ASan + UBSan)" OFF)
 
 # A compiler cache where one is installed (scripts/setup.sh installs ccache): a clean clone, CI's
@@ -57,6 +64,13 @@ include(cmake/embed_text.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps/fabplan)
+if(FABPLAN_TESTS)
+  enable_testing()  # before the folders that add tests (python/)
+endif()
+if(FABPLAN_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/install.cmake)
 if(FABPLAN_FUZZ OR FABPLAN_TESTS)
   add_subdirectory(fuzz)  # the fuzz entries; the fuzz targets with FABPLAN_FUZZ
 endif()
@@ -76,7 +90,6 @@ if(FABPLAN_TESTS OR FABPLAN_BENCH)
   target_include_directories(fabplan_test_paths PUBLIC "${PROJECT_SOURCE_DIR}/tests")
 endif()
 if(FABPLAN_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "search/cost_model.hpp"
-#include "search/search_config.hpp"
-#include "search/successor_generator.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/search/cost_model.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/search/successor_generator.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "test_paths.hpp"
 
 namespace {

@@ -7,12 +7,12 @@
 #include <random>
 #include <vector>
 
-#include "cell/cell_file.hpp"
-#include "cell/robot_gripper_module.hpp"
-#include "robot/kinematics.hpp"
-#include "search/search_config.hpp"
-#include "studgrid/ldraw.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/cell/cell_file.hpp"
+#include "fabplan/cell/robot_gripper_module.hpp"
+#include "fabplan/robot/kinematics.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "test_paths.hpp"
 
 namespace {

@@ -11,15 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "studgrid/catalogue.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
+#include "fabplan/studgrid/solve.hpp"
+#include "fabplan/view/instructions.hpp"
+#include "fabplan/view/view_model.hpp"
 #include "test_paths.hpp"
-#include "view/instructions.hpp"
-#include "view/view_model.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include <benchmark/benchmark.h>
 
-#include "core/heap_tuning.hpp"
+#include "fabplan/core/heap_tuning.hpp"
 
 // As the fabplan executable does: what a search frees stays in the process for the next.
 int main(int argc, char** argv) {

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "search/search_config.hpp"
-#include "studgrid/catalogue.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
-#include "studgrid/solve.hpp"
-#include "studgrid/structure_generators.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
+#include "fabplan/studgrid/solve.hpp"
+#include "fabplan/studgrid/structure_generators.hpp"
 #include "test_paths.hpp"
 
 namespace {

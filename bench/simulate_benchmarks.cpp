@@ -8,15 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cell/cell_file.hpp"
-#include "cell/robot_gripper_module.hpp"
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "sim/simulation.hpp"
-#include "studgrid/catalogue.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/cell/cell_file.hpp"
+#include "fabplan/cell/robot_gripper_module.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/sim/simulation.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "test_paths.hpp"
 
 namespace {

@@ -13,7 +13,7 @@ if [[ $what == all || $what == format ]]; then
 fi
 if [[ $what == all || $what == tidy ]]; then
   [[ -f build/release/compile_commands.json ]] || cmake --preset release >/dev/null
-  mapfile -t sources < <(git ls-files 'src/*.cpp' 'apps/*.cpp')
+  mapfile -t sources < <(git ls-files 'src/*.cpp' 'apps/*.cpp' 'python/*.cpp')
   # A file whose check would repeat one that passed on this machine is skipped (see the script).
   python3 scripts/clang_tidy_cached.py build/release "${sources[@]}"
   echo "lint: clang-tidy clean"

@@ -3,7 +3,7 @@
 instructions, simulate and export (tests/data/walls/).
 
 Six rows along X, two studs deep and two studs apart (j = 1, 5, ..., 21), as the
-walls of src/studgrid/structure_generators.cpp, so side fingers grip every brick
+walls of src/fabplan/studgrid/structure_generators.cpp, so side fingers grip every brick
 across its row. Each row is a running bond of 2x2 bricks offset by one stud:
 even courses hold ten bricks (i = 2, 4, ..., 20), odd courses nine (i = 3, ..., 19).
 That packs 2,000 bricks into 36 courses (72 levels), where the 2x4 bond of the

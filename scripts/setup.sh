@@ -10,6 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config python3 clang-format clan
           libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev
           liborocos-kdl-dev ccache
+          pybind11-dev python3-dev  # the Python module (python/)
           clang libclang-rt-14-dev)  # clang and libFuzzer: scripts/fuzz.sh
 
 missing=()

@@ -21,10 +21,10 @@
 
 #include "child_process.hpp"
 #include "commands.hpp"
-#include "core/input_error.hpp"
-#include "core/printable.hpp"
 #include "exit_codes.hpp"
-#include "io/file_read.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/core/printable.hpp"
+#include "fabplan/io/file_read.hpp"
 
 namespace fabplan::app {
 namespace {

@@ -11,15 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
-#include "core/version.hpp"
 #include "exit_codes.hpp"
-#include "io/file_write.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/core/version.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/plan/plan_writer.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/apex_mr_experiment.hpp"
+#include "fabplan/sim/experiments.hpp"
 #include "option_checks.hpp"
-#include "plan/plan_writer.hpp"
-#include "search/search_config.hpp"
-#include "sim/apex_mr_experiment.hpp"
-#include "sim/experiments.hpp"
 
 namespace fabplan::app {
 namespace {

@@ -10,9 +10,9 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "io/file_write.hpp"
-#include "ldraw/library.hpp"
-#include "studgrid/catalogue_measure.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/ldraw/library.hpp"
+#include "fabplan/studgrid/catalogue_measure.hpp"
 
 namespace fabplan::app {
 namespace {

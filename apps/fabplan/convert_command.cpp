@@ -6,11 +6,11 @@
 #include <string>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
 #include "exit_codes.hpp"
-#include "formats/detect.hpp"
-#include "io/file_read.hpp"
-#include "io/file_write.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/formats/detect.hpp"
+#include "fabplan/io/file_read.hpp"
+#include "fabplan/io/file_write.hpp"
 
 namespace fabplan::app {
 namespace {

@@ -9,14 +9,15 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
-#include "exec/program_export.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "io/file_write.hpp"
-#include "plan/plan_reader.hpp"
+#include "fabplan/api/inputs.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/exec/program_export.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "fabplan/sim/simulation.hpp"
+#include "option_checks.hpp"
 #include "run_limits.hpp"
-#include "sim/simulation.hpp"
 
 namespace fabplan::app {
 namespace {
@@ -136,11 +137,12 @@ int run_export(const ExportArgs& a) {
   // What the plan was made with (--parts, --cell), unless the command line says otherwise.
   const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   std::optional<std::string> parts_file = a.parts_file;
-  if (!parts_file && recorded.parts_file) parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
+  if (!parts_file && recorded.parts_file) parts_file = api::file_named_in_plan(*recorded.parts_file, a.plan);
   std::string cell_file = a.cell_file;
-  if (cell_file.empty() && recorded.cell_file) cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
-  const RunCell run_cell = plan_cell(plan, a.plan, scene, cell_file);
+  if (cell_file.empty() && recorded.cell_file) cell_file = api::file_named_in_plan(*recorded.cell_file, a.plan);
+  const api::PlanScene scene = api::load_plan_scene(
+      plan, a.plan, parts_file, api::skip_parts_or_recorded(a.skip_parts, recorded), ldraw_read_options());
+  const api::RunCell run_cell = api::plan_cell(plan, a.plan, scene, cell_file);
   const cell::CellDescription& cell = run_cell.cell;
   refuse_top_tool(cell, cell_file.empty() ? "the built-in cell" : cell_file);
   set_phase("simulating");

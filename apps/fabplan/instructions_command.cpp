@@ -9,13 +9,13 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "io/file_write.hpp"
-#include "plan/plan_reader.hpp"
+#include "fabplan/api/inputs.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "fabplan/view/instructions.hpp"
 #include "run_limits.hpp"
-#include "view/instructions.hpp"
 #include "view_page.hpp"
 
 namespace fabplan::app {
@@ -36,7 +36,7 @@ void write_file(const std::filesystem::path& path, const std::function<void(std:
 
 int run_instructions(const InstructionsArgs& a) {
   const plan::PlanDocument plan = plan::read_plan_file(a.file.plan);
-  const Inputs in = load_plan_inputs(plan, a.file);
+  const api::Inputs in = load_plan_inputs(plan, a.file);
   const nlohmann::json model = checked_view_model(in, plan, a.file.plan, nullptr, "");
   set_phase("drawing the instructions");
   io::make_folder(a.dir);

@@ -6,12 +6,12 @@
 #include <new>
 
 #include "commands.hpp"
-#include "core/heap_tuning.hpp"
-#include "core/input_error.hpp"
-#include "core/printable.hpp"
-#include "core/version.hpp"
 #include "exit_codes.hpp"
-#include "io/file_write.hpp"
+#include "fabplan/core/heap_tuning.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/core/printable.hpp"
+#include "fabplan/core/version.hpp"
+#include "fabplan/io/file_write.hpp"
 
 int main(int argc, char** argv) {
   using namespace fabplan::app;

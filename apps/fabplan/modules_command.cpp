@@ -3,12 +3,12 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "core/registry.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "search/search_config.hpp"
-#include "studgrid/register_domain.hpp"
-#include "studgrid/stud_grid_family.hpp"
+#include "fabplan/api/inputs.hpp"
+#include "fabplan/core/registry.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/studgrid/register_domain.hpp"
+#include "fabplan/studgrid/stud_grid_family.hpp"
 
 namespace fabplan::app {
 

@@ -47,4 +47,12 @@ CLI::Validator whole_number_up_to(std::uint64_t most) {
       "N");
 }
 
+void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan) {
+  const std::string what =
+      "leave these parts out of the goal and the scene: 'unknown' (every part that is not a brick or plate on the "
+      "stud grid) and/or part names, comma separated";
+  sub.add_option("--skip-parts", skip_parts, from_plan ? what + "; default: as the plan records it" : what)
+      ->delimiter(',');
+}
+
 }  // namespace fabplan::app

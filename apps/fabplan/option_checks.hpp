@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace fabplan::app {
 
@@ -15,5 +17,8 @@ extern const CLI::Validator kSeed;
 
 // A whole number from 1 to `most`.
 [[nodiscard]] CLI::Validator whole_number_up_to(std::uint64_t most);
+
+// --skip-parts on a command; `from_plan`: a command that reads a plan, whose recorded list is the default.
+void add_skip_parts_option(CLI::App& sub, std::vector<std::string>& skip_parts, bool from_plan);
 
 }  // namespace fabplan::app

@@ -7,29 +7,29 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cell/cell_file.hpp"
-#include "cell/robot_gripper_module.hpp"
 #include "commands.hpp"
-#include "core/input_error.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "io/file_write.hpp"
+#include "fabplan/api/planner.hpp"
+#include "fabplan/cell/cell_file.hpp"
+#include "fabplan/cell/robot_gripper_module.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/plan/plan_checker.hpp"
+#include "fabplan/plan/plan_writer.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/cell_options.hpp"
+#include "fabplan/studgrid/solve.hpp"
+#include "fabplan/studgrid/tool_poses.hpp"
 #include "option_checks.hpp"
-#include "plan/plan_checker.hpp"
-#include "plan/plan_writer.hpp"
 #include "run_limits.hpp"
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "studgrid/cell_options.hpp"
-#include "studgrid/solve.hpp"
-#include "studgrid/tool_poses.hpp"
 #include "view_page.hpp"
 
 namespace fabplan::app {
 namespace {
 
 struct PlanArgs {
-  InputOptions input;
+  api::InputOptions input;
   std::string config = "fast";
   std::string json_path;
   std::string view_path;
@@ -59,65 +59,44 @@ void write_text_file(const std::string& path, const std::string& text) {
   io::write_file(path, text);
 }
 
-int run_plan(PlanArgs& a) {
-  const auto start = std::chrono::steady_clock::now();
-  const search::SearchConfig* base = search::find_config(a.config);
-  if (!base) throw InputError("--config", 0, "unknown configuration '" + a.config + "' (known: fast, paper)");
-  search::SearchConfig config = *base;
-  if (a.no_deadlock_prediction) config.deadlock_prediction = false;
-  if (a.no_bottom_up) config.bottom_up = false;
+api::PlanRequest plan_request(const PlanArgs& a) {
+  api::PlanRequest request;
+  request.input = a.input;
+  request.input.read = ldraw_read_options();
+  if (a.at.size() == 2) request.input.at = std::array<int, 2>{a.at[0], a.at[1]};
+  if (a.scatter >= 0) request.input.scatter_seed = static_cast<std::uint64_t>(a.scatter);
+  request.config = a.config;
   search::SearchLimits limits;
   if (a.max_states > 0) limits.max_states = a.max_states;
-  if (a.at.size() == 2) a.input.at = std::array<int, 2>{a.at[0], a.at[1]};
-  if (a.scatter >= 0) a.input.scatter_seed = static_cast<std::uint64_t>(a.scatter);
-  if (!a.feeders.empty() && a.feeders != "auto") {
-    throw InputError("--feeders", 0, "unknown feeder set-up '" + a.feeders + "' (known: auto)");
-  }
-  std::optional<cell::CellDescription> cell_description;
-  if (!a.cell_file.empty()) cell_description = cell::read_cell_file(a.cell_file);
-  // Feeders and no scene: every part comes from a feeder onto an empty plate.
-  const bool any_feeders = !a.feeders.empty() || (cell_description && !cell_description->feeders.empty());
-  if (any_feeders && !a.input.scene && !a.input.scatter_seed) a.input.empty_scene = true;
+  request.limits = search_limits_within(a.limits, limits);
+  request.robots = a.robots;
+  request.cell_file = a.cell_file;
+  request.grasp = a.grasp;
+  request.feeders = a.feeders;
+  request.deadlock_prediction = !a.no_deadlock_prediction;
+  request.bottom_up = !a.no_bottom_up;
+  request.reach = a.reach;
+  request.no_reach = a.no_reach;
+  request.on_phase = set_phase;
+  return request;
+}
 
-  set_phase("reading the inputs");
-  const Inputs in = load_inputs(a.input);
-  std::cerr << describe_skipped(in.goal) << describe_skipped(in.scene);
+int run_plan(const PlanArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const api::PlanRequest request = plan_request(a);
+  const std::unique_ptr<api::PlannedModel> planned = api::plan_model(request);
+  const api::Inputs& in = planned->inputs;
+  std::cerr << api::describe_skipped(in.goal) << api::describe_skipped(in.scene);
   if (!a.write_scene.empty() && in.scene_ldraw) write_text_file(a.write_scene, *in.scene_ldraw);
-
-  studgrid::StudGridOptions options;
-  options.multi_grasp = a.grasp == "multi";
-  // Without a cell file, the built-in cell with fingers for the model's family.
-  const studgrid::StudGridFamily& family = *in.scene.plate.shape->family;
-  const cell::CellDescription robot_cell =
-      cell_description ? *cell_description : cell::default_cell_description(a.robots, family.name);
-  studgrid::apply_cell(robot_cell, cell_description ? a.cell_file : "the built-in cell", in.catalogue, family, options);
-  if (a.feeders == "auto") studgrid::add_auto_feeders(in.goal, options.feeders);
-  // Reachability: on with a cell file (its kinematics), with --reach for the built-in cell.
-  const bool reach = a.cell_file.empty() ? a.reach : !a.no_reach;
-  if (reach) options.robot_cell = &robot_cell;
-  set_phase("searching");
-  studgrid::PlanRun run =
-      studgrid::plan_stud_grid(in.goal, in.scene, config, search_limits_within(a.limits, limits), options);
+  const studgrid::PlanRun& run = planned->run;
   const studgrid::StudGridPlan& plan = run.plan;
-
-  sim::PlanFileInfo info{in.goal_file, in.scene_file, in.scene_ldraw, in.parse_ms, std::nullopt};
-  // The options that change the problem travel with the plan (docs/plan-format.md).
-  plan::PlanOptions recorded;
-  recorded.at = a.input.at;
-  recorded.parts_file = a.input.parts_file;
-  recorded.skip_parts = a.input.skip_parts;
-  recorded.grasp = a.grasp;
-  if (!a.feeders.empty()) recorded.feeders = a.feeders;
-  if (!a.cell_file.empty()) {
-    recorded.cell_file = a.cell_file;
-  } else {
-    recorded.robots = a.robots;
-  }
-  info.options = recorded;
+  const search::SearchConfig& config = planned->config;
+  const cell::CellDescription& robot_cell = planned->cell;
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
-  const std::string scene = in.scene_file          ? *in.scene_file
-                            : a.input.scatter_seed ? "scattered scene " + std::to_string(*a.input.scatter_seed)
-                                                   : std::string("an empty plate");
+  const std::string scene = in.scene_file ? *in.scene_file
+                            : request.input.scatter_seed
+                                ? "scattered scene " + std::to_string(*request.input.scatter_seed)
+                                : std::string("an empty plate");
   text << "fabplan: " << in.goal_file << " on " << scene << ", " << in.goal.bricks.size() << " goal brick(s), config "
        << config.name << "\n";
   if (!a.quiet) text << sim::plan_to_text(*run.problem, plan);
@@ -132,13 +111,8 @@ int run_plan(PlanArgs& a) {
   text << sim::stats_to_text(plan, in.parse_ms);
   if (!a.json_path.empty() || !a.view_path.empty()) {
     set_phase("checking and writing the plan");
-    const plan::PlanDocument document = sim::make_plan_document(*run.problem, plan, info);
-    if (plan.status == studgrid::PlanStatus::kSolved) {
-      plan::CheckOptions check;
-      check.single_grasp = !options.multi_grasp;
-      plan::require_valid_plan_to_write(in.goal, in.scene, document, in.catalogue,
-                                        a.json_path.empty() ? a.view_path : a.json_path, check);
-    }
+    const plan::PlanDocument document =
+        api::plan_document(*planned, request, a.json_path.empty() ? a.view_path : a.json_path);
     const nlohmann::json plan_json = plan::write_plan(document);
     if (!a.json_path.empty()) {
       write_text_file(a.json_path, plan_json.dump(1) + "\n");

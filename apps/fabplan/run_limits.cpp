@@ -13,8 +13,8 @@
 #include <string>
 
 #include "exit_codes.hpp"
-#include "io/file_read.hpp"
-#include "io/file_write.hpp"
+#include "fabplan/io/file_read.hpp"
+#include "fabplan/io/file_write.hpp"
 #include "option_checks.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)

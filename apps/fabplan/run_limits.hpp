@@ -8,8 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <cstddef>
 
-#include "search/limits.hpp"
-#include "studgrid/ldraw.hpp"
+#include "fabplan/search/limits.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 
 namespace fabplan::app {
 

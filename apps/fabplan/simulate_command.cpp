@@ -11,15 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "io/file_write.hpp"
-#include "plan/plan_checker.hpp"
-#include "plan/plan_reader.hpp"
-#include "plan/plan_writer.hpp"
+#include "fabplan/api/plan_files.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/plan/plan_checker.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "fabplan/plan/plan_writer.hpp"
+#include "fabplan/sim/simulation.hpp"
+#include "option_checks.hpp"
 #include "run_limits.hpp"
-#include "sim/simulation.hpp"
 
 namespace fabplan::app {
 namespace {
@@ -49,19 +50,20 @@ void write_json(const std::string& path, const nlohmann::json& doc) {
 
 int run_simulate(const SimulateArgs& a) {
   plan::PlanDocument plan = plan::read_plan_file(a.plan);
-  // What the plan was made with (--parts, --cell), unless the command line says otherwise.
-  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
-  std::optional<std::string> parts_file = a.parts_file;
-  if (!parts_file && recorded.parts_file) parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
-  std::string cell_file = a.cell_file;
-  if (cell_file.empty() && recorded.cell_file && a.robots == 0)
-    cell_file = file_named_in_plan(*recorded.cell_file, a.plan);
-  const PlanScene scene = load_plan_scene(plan, a.plan, parts_file, skip_parts_or_recorded(a.skip_parts, recorded));
-  const RunCell run_cell = plan_cell(plan, a.plan, scene, cell_file, a.robots);
-  const cell::CellDescription& cell = run_cell.cell;
+  api::SimulateRequest request;
+  request.read = ldraw_read_options();
+  request.cell_file = a.cell_file;
+  request.robots = a.robots;
+  request.parts_file = a.parts_file;
+  request.skip_parts = a.skip_parts;
+  request.reassign = a.reassign;
+  request.keep_robots = a.keep_robots;
   set_phase("simulating");
-  const sim::Simulation simulation = sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell,
-                                                        (a.reassign || run_cell.reassign) && !a.keep_robots);
+  const api::SimulatedPlan simulated = api::simulate_plan(plan, a.plan, request);
+  const sim::Simulation& simulation = simulated.simulation;
+  const cell::CellDescription& cell = simulated.cell;
+  const std::string& cell_file = simulated.cell_file;
+  const api::PlanScene& scene = simulated.scene;
   set_phase("writing the results");
   std::ostream& text = a.json_path == "-" ? std::cerr : std::cout;
   const exec::Execution& e = simulation.execution;

@@ -6,11 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "plan/plan_checker.hpp"
-#include "plan/plan_reader.hpp"
+#include "fabplan/api/plan_files.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/plan/plan_checker.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "option_checks.hpp"
 #include "run_limits.hpp"
 
 namespace fabplan::app {
@@ -30,29 +31,15 @@ struct ValidateArgs {
 int run_validate(const ValidateArgs& a) {
   // The file's shape is the reader's (exit 20 naming the field); the rules on the scene are the checker's.
   const plan::PlanDocument plan = plan::read_plan_file(a.plan);
-  // What the plan was made with, unless the command line says otherwise.
-  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
-  InputOptions options;
-  options.goal = a.goal;
-  options.parts_file = a.parts_file;
-  if (!options.parts_file && recorded.parts_file) options.parts_file = file_named_in_plan(*recorded.parts_file, a.plan);
-  options.skip_parts = skip_parts_or_recorded(a.skip_parts, recorded);
-  if (a.at.size() == 2) {
-    options.at = std::array<int, 2>{a.at[0], a.at[1]};
-  } else {
-    options.at = recorded.at;
-  }
-  if (a.scene == "-") {
-    if (!plan.scene_ldraw) throw InputError(a.plan, 0, "no scene file given ('-') and the plan carries no scene_ldraw");
-    options.scene_text = *plan.scene_ldraw;
-    options.scene_text_name = scene_ldraw_name(a.plan);
-  } else {
-    options.scene = a.scene;
-  }
-  const Inputs in = load_inputs(options);
-  plan::CheckOptions check;
-  check.single_grasp = a.single_grasp || recorded.grasp == "single";
-  const plan::CheckResult result = plan::check_plan(in.goal, in.scene, plan, in.catalogue, check);
+  api::ValidateRequest request;
+  request.read = ldraw_read_options();
+  request.goal = a.goal;
+  request.scene = a.scene;  // "-": the plan's own scene_ldraw
+  request.parts_file = a.parts_file;
+  if (a.at.size() == 2) request.at = std::array<int, 2>{a.at[0], a.at[1]};
+  request.skip_parts = a.skip_parts;
+  request.single_grasp = a.single_grasp;
+  const plan::CheckResult result = api::validate_plan(plan, a.plan, request);
   if (result.valid) {
     std::cout << result.message << "\n";
     return kExitSolved;

@@ -8,13 +8,14 @@
 #include <string_view>
 
 #include "commands.hpp"
-#include "core/input_error.hpp"
 #include "exit_codes.hpp"
-#include "inputs.hpp"
-#include "io/file_write.hpp"
-#include "io/json_input.hpp"
-#include "plan/plan_reader.hpp"
-#include "view/view_model.hpp"
+#include "fabplan/api/inputs.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_write.hpp"
+#include "fabplan/io/json_input.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "fabplan/view/view_model.hpp"
+#include "option_checks.hpp"
 #include "view_page.hpp"
 
 #if FABPLAN_HAVE_VIEWER
@@ -54,7 +55,7 @@ int run_view(const ViewArgs& a) {
     return kExitNoViewer;
   }
   const plan::PlanDocument plan = plan::read_plan_file(a.file.plan);
-  const Inputs in = load_plan_inputs(plan, a.file);
+  const api::Inputs in = load_plan_inputs(plan, a.file);
   nlohmann::json timeline;
   if (!a.timeline.empty()) timeline = io::read_json_file(a.timeline);
   write_view_page(in, plan, a.file.plan, a.timeline.empty() ? nullptr : &timeline, a.timeline, a.out);
@@ -64,27 +65,28 @@ int run_view(const ViewArgs& a) {
 
 }  // namespace
 
-Inputs load_plan_inputs(const plan::PlanDocument& plan, const PlanFileArgs& args) {
+api::Inputs load_plan_inputs(const plan::PlanDocument& plan, const PlanFileArgs& args) {
   // What the plan was made with (--at, --parts, --skip-parts), unless the command line says otherwise.
   const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
   const std::string& plan_path = args.plan;
   const std::vector<int>& at = args.at;
-  InputOptions options;
-  options.goal = file_named_in_plan(plan.goal_file, plan_path);
+  api::InputOptions options;
+  options.read = ldraw_read_options();
+  options.goal = api::file_named_in_plan(plan.goal_file, plan_path);
   options.parts_file = args.parts_file;
-  options.skip_parts = skip_parts_or_recorded(args.skip_parts, recorded);
+  options.skip_parts = api::skip_parts_or_recorded(args.skip_parts, recorded);
   if (!options.parts_file && recorded.parts_file)
-    options.parts_file = file_named_in_plan(*recorded.parts_file, plan_path);
+    options.parts_file = api::file_named_in_plan(*recorded.parts_file, plan_path);
   options.at = at.size() == 2 ? std::optional<std::array<int, 2>>(std::array<int, 2>{at[0], at[1]}) : recorded.at;
   if (plan.scene_ldraw) {
     options.scene_text = *plan.scene_ldraw;
-    options.scene_text_name = scene_ldraw_name(plan_path);
+    options.scene_text_name = api::scene_ldraw_name(plan_path);
   } else if (plan.scene_file) {
-    options.scene = file_named_in_plan(*plan.scene_file, plan_path);
+    options.scene = api::file_named_in_plan(*plan.scene_file, plan_path);
   } else {
     throw InputError(plan_path, 0, "not a plan: neither scene_file nor scene_ldraw");
   }
-  return load_inputs(options);
+  return api::load_inputs(options);
 }
 
 void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
@@ -99,7 +101,7 @@ void add_plan_file_options(CLI::App& sub, PlanFileArgs& args) {
   add_run_limit_options(sub, args.limits);
 }
 
-nlohmann::json checked_view_model(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
+nlohmann::json checked_view_model(const api::Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
                                   const nlohmann::json* timeline, const std::string& timeline_source) {
   view::check_plan_for_view(plan, in.scene, in.catalogue, plan_source);
   if (timeline) view::check_timeline(*timeline, plan, timeline_source);
@@ -111,7 +113,7 @@ nlohmann::json checked_view_model(const Inputs& in, const plan::PlanDocument& pl
   return view::make_view_model(plan, vi);
 }
 
-void write_view_page(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
+void write_view_page(const api::Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
                      const nlohmann::json* timeline, const std::string& timeline_source, const std::string& path) {
   const nlohmann::json model = checked_view_model(in, plan, plan_source, timeline, timeline_source);
   const std::string title = "fabplan: " + plan.goal_file;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "inputs.hpp"
-#include "plan/plan_document.hpp"
+#include "fabplan/api/inputs.hpp"
+#include "fabplan/plan/plan_document.hpp"
 #include "run_limits.hpp"
 
 namespace fabplan::app {
@@ -27,17 +27,17 @@ struct PlanFileArgs {
   std::optional<std::string> parts_file;
   std::vector<std::string> skip_parts;
 };
-[[nodiscard]] Inputs load_plan_inputs(const plan::PlanDocument& plan, const PlanFileArgs& args);
+[[nodiscard]] api::Inputs load_plan_inputs(const plan::PlanDocument& plan, const PlanFileArgs& args);
 void add_plan_file_options(CLI::App& sub, PlanFileArgs& args);
 
 // The viewer's model of a plan (and a timeline, may be null), after checking both.
-[[nodiscard]] nlohmann::json checked_view_model(const Inputs& in, const plan::PlanDocument& plan,
+[[nodiscard]] nlohmann::json checked_view_model(const api::Inputs& in, const plan::PlanDocument& plan,
                                                 const std::string& plan_source, const nlohmann::json* timeline,
                                                 const std::string& timeline_source);
 
 // Writes the self-contained page for a plan (and a timeline, may be null) to path.
 // Throws InputError for a plan or timeline the viewer cannot show, or an unwritable path.
-void write_view_page(const Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
+void write_view_page(const api::Inputs& in, const plan::PlanDocument& plan, const std::string& plan_source,
                      const nlohmann::json* timeline, const std::string& timeline_source, const std::string& path);
 
 // The message for a program built without the viewer (exit kExitNoViewer).

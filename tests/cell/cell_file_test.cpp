@@ -1,10 +1,10 @@
-#include "cell/cell_file.hpp"
+#include "fabplan/cell/cell_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 
 namespace fabplan::cell {
 namespace {

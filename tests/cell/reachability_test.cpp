@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "cell/reachability.hpp"
-#include "cell/robot_gripper_module.hpp"
+#include "fabplan/cell/reachability.hpp"
+#include "fabplan/cell/robot_gripper_module.hpp"
 
 namespace fabplan::cell {
 namespace {

@@ -1,7 +1,7 @@
 // AttributeTable: interning, traits, type registration, lookup and Zobrist
 // values.
 
-#include "core/attribute.hpp"
+#include "fabplan/core/attribute.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/heap_tuning.hpp"
+#include "fabplan/core/heap_tuning.hpp"
 
 #include <gtest/gtest.h>
 

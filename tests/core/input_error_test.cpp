@@ -1,4 +1,4 @@
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 
 #include <gtest/gtest.h>
 

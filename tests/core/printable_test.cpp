@@ -1,12 +1,12 @@
 // printable(): text from input files made safe for a terminal, valid UTF-8 kept readable.
 
-#include "core/printable.hpp"
+#include "fabplan/core/printable.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 
 namespace fabplan {
 namespace {

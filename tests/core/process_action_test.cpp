@@ -1,6 +1,6 @@
 // A process action keeps a skill's parameters as a struct of the skill's own.
 
-#include "core/process_action.hpp"
+#include "fabplan/core/process_action.hpp"
 
 #include <gtest/gtest.h>
 

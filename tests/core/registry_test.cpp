@@ -1,6 +1,6 @@
 // Registry: domains described as data.
 
-#include "core/registry.hpp"
+#include "fabplan/core/registry.hpp"
 
 #include <gtest/gtest.h>
 

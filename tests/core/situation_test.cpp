@@ -1,6 +1,6 @@
 // Situation: sorted unique ids, incremental Zobrist hash, and the goal test.
 
-#include "core/situation.hpp"
+#include "fabplan/core/situation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <vector>
 
-#include "core/planning_problem.hpp"
+#include "fabplan/core/planning_problem.hpp"
 
 namespace fabplan {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli_helpers.hpp"
-#include "studgrid/ldraw.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 
 namespace {
 

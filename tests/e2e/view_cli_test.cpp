@@ -229,7 +229,7 @@ TEST_F(ViewCli, InstructionsWriteAPicturePerPlacementAndAnIndex) {
   const Outcome r = fabplan("instructions plan.json -o manual");
   ASSERT_EQ(r.status, 0) << r.text;
   EXPECT_NE(r.text.find("26 pictures"), std::string::npos) << r.text;
-  // One page: the pictures share their drawings (src/view/picture_chain.hpp).
+  // One page: the pictures share their drawings (src/fabplan/view/picture_chain.hpp).
   const std::string index = read("manual/index.html");
   for (int k = 1; k <= 26; ++k) {
     EXPECT_NE(index.find("<figure id=\"step-" + std::to_string(k) + "\"><svg "), std::string::npos) << k;

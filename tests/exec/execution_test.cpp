@@ -8,10 +8,10 @@
 #include <regex>
 #include <sstream>
 
-#include "exec/execution.hpp"
-#include "exec/program_export.hpp"
-#include "exec/schedule_handshake.hpp"
-#include "exec/step_motion.hpp"
+#include "fabplan/exec/execution.hpp"
+#include "fabplan/exec/program_export.hpp"
+#include "fabplan/exec/schedule_handshake.hpp"
+#include "fabplan/exec/step_motion.hpp"
 #include "job_fixtures.hpp"
 
 namespace fabplan::exec {

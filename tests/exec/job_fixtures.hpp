@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "exec/schedule_types.hpp"
+#include "fabplan/exec/schedule_types.hpp"
 
 namespace fabplan::exec::fixtures {
 

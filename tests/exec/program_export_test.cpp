@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "exec/execution.hpp"
-#include "exec/program_export.hpp"
-#include "exec/program_payload.hpp"
+#include "fabplan/exec/execution.hpp"
+#include "fabplan/exec/program_export.hpp"
+#include "fabplan/exec/program_payload.hpp"
 #include "job_fixtures.hpp"
 
 namespace fabplan::exec {

@@ -1,7 +1,7 @@
 // The scheduler's policy values, each alone: deferral, the robot choice, the way of waiting,
 // and how execute picks the policies from its options.
 
-#include "exec/scheduler.hpp"
+#include "fabplan/exec/scheduler.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,17 +2,17 @@
 // (src/lego/Lego.cpp at commit cec9c85), bad entries named by line and field, and all 13 tasks
 // of tests/data/apex-mr (with their set-ups) collision-free and stud-connected.
 
-#include "formats/apex_mr.hpp"
+#include "fabplan/formats/apex_mr.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <map>
 
-#include "core/input_error.hpp"
-#include "formats/detect.hpp"
-#include "io/file_read.hpp"
-#include "io/json_input.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/formats/detect.hpp"
+#include "fabplan/io/file_read.hpp"
+#include "fabplan/io/json_input.hpp"
 #include "structure_check.hpp"
 #include "test_paths.hpp"
 

@@ -2,12 +2,12 @@
 // brick_structure.py at commit 83ca526: H along x, W along y, z the layer from 0), every bad line
 // named at once, and the sample car collision-free and stud-connected on its base plate.
 
-#include "formats/brickgpt.hpp"
+#include "fabplan/formats/brickgpt.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/input_error.hpp"
-#include "io/file_read.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_read.hpp"
 #include "structure_check.hpp"
 #include "test_paths.hpp"
 

@@ -1,11 +1,11 @@
 // Models recognised by content: APEX-MR task and set-up JSON, BrickGPT text, else LDraw.
 
-#include "formats/detect.hpp"
+#include "fabplan/formats/detect.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/input_error.hpp"
-#include "io/file_read.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_read.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::formats {

@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "formats/stud_structure.hpp"
+#include "fabplan/formats/stud_structure.hpp"
 
 namespace fabplan::formats::test {
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 #include "fuzz_entries.hpp"
-#include "studgrid/catalogue.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::fuzz {

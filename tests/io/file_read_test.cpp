@@ -1,4 +1,4 @@
-#include "io/file_read.hpp"
+#include "fabplan/io/file_read.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 
 namespace fabplan::io {
 namespace {

@@ -1,7 +1,7 @@
 // Writing output files: whole or not at all, never through a link, an existing file replaced
 // only when allowed, every failure of the system reported with the path and its reason.
 
-#include "io/file_write.hpp"
+#include "fabplan/io/file_write.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 
 namespace fabplan::io {
 namespace {

@@ -1,10 +1,10 @@
-#include "io/json_input.hpp"
+#include "fabplan/io/json_input.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 
 namespace fabplan::io {
 namespace {

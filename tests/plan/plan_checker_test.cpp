@@ -1,4 +1,4 @@
-#include "plan/plan_checker.hpp"
+#include "fabplan/plan/plan_checker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plan/plan_reader.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::plan {

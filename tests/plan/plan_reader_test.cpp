@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "core/input_error.hpp"
-#include "plan/plan_reader.hpp"
-#include "plan/plan_writer.hpp"
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/plan/plan_reader.hpp"
+#include "fabplan/plan/plan_writer.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::plan {

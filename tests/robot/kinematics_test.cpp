@@ -10,7 +10,7 @@
 #include <numbers>
 #include <random>
 
-#include "robot/kinematics.hpp"
+#include "fabplan/robot/kinematics.hpp"
 
 namespace fabplan::robot {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "robot/motion.hpp"
+#include "fabplan/robot/motion.hpp"
 
 namespace fabplan::robot {
 namespace {

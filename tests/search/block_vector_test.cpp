@@ -1,4 +1,4 @@
-#include "search/block_vector.hpp"
+#include "fabplan/search/block_vector.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // PaperCost on tiny hand-built problems: |G \ S| + counted extras, and the
 // bottom-up variant that counts only what is connected to a fixpoint.
 
-#include "search/cost_model.hpp"
+#include "fabplan/search/cost_model.hpp"
 
 #include <gtest/gtest.h>
 

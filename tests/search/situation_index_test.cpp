@@ -1,4 +1,4 @@
-#include "search/situation_index.hpp"
+#include "fabplan/search/situation_index.hpp"
 
 #include <gtest/gtest.h>
 

@@ -18,12 +18,12 @@
 #include <string_view>
 #include <vector>
 
-#include "cell/robot_gripper_module.hpp"
-#include "core/attribute.hpp"
-#include "core/modules.hpp"
-#include "core/planning_problem.hpp"
-#include "core/process_action.hpp"
-#include "core/situation.hpp"
+#include "fabplan/cell/robot_gripper_module.hpp"
+#include "fabplan/core/attribute.hpp"
+#include "fabplan/core/modules.hpp"
+#include "fabplan/core/planning_problem.hpp"
+#include "fabplan/core/process_action.hpp"
+#include "fabplan/core/situation.hpp"
 
 namespace fabplan::toy {
 

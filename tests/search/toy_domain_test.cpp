@@ -15,8 +15,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "search/best_first_search.hpp"
-#include "search/successor_generator.hpp"
+#include "fabplan/search/best_first_search.hpp"
+#include "fabplan/search/successor_generator.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::toy {

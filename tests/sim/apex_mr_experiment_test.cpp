@@ -1,6 +1,6 @@
 // The APEX-MR bench: its compiled-in tasks, the cell hook (a cell file instead of the built-in
 // cell), and the table's ratios.
-#include "sim/apex_mr_experiment.hpp"
+#include "fabplan/sim/apex_mr_experiment.hpp"
 
 #include <gtest/gtest.h>
 

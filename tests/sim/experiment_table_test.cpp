@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/experiments.hpp"
+#include "fabplan/sim/experiments.hpp"
 
 namespace fabplan::sim {
 namespace {

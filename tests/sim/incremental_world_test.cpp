@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "cell/robot_gripper_module.hpp"
-#include "search/cost_model.hpp"
-#include "search/search_config.hpp"
-#include "studgrid/scatter.hpp"
-#include "studgrid/solve.hpp"
-#include "studgrid/structure_generators.hpp"
+#include "fabplan/cell/robot_gripper_module.hpp"
+#include "fabplan/search/cost_model.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/studgrid/scatter.hpp"
+#include "fabplan/studgrid/solve.hpp"
+#include "fabplan/studgrid/structure_generators.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::studgrid {

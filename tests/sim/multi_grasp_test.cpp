@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "plan/plan_checker.hpp"
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "studgrid/grip_rules.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/plan/plan_checker.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/grip_rules.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::sim {

@@ -2,7 +2,7 @@
 // agree with the part files (an excerpt of the library in tests/data/ldraw-library), and the
 // catalogue reads both the measured format and the 11-column one users pass with --parts.
 
-#include "studgrid/catalogue_measure.hpp"
+#include "fabplan/studgrid/catalogue_measure.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
-#include "core/input_error.hpp"
-#include "io/file_read.hpp"
-#include "ldraw/library.hpp"
-#include "ldraw/measure.hpp"
-#include "ldraw/part_file.hpp"
-#include "studgrid/catalogue.hpp"
-#include "studgrid/embedded_data.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/io/file_read.hpp"
+#include "fabplan/ldraw/library.hpp"
+#include "fabplan/ldraw/measure.hpp"
+#include "fabplan/ldraw/part_file.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/embedded_data.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::studgrid {

@@ -1,9 +1,9 @@
-#include "studgrid/catalogue.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/input_error.hpp"
-#include "studgrid/colours.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/studgrid/colours.hpp"
 
 namespace fabplan::studgrid {
 namespace {

@@ -5,13 +5,13 @@
 
 #include <cstdio>
 
-#include "plan/plan_checker.hpp"
-#include "search/best_first_search.hpp"
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
+#include "fabplan/plan/plan_checker.hpp"
+#include "fabplan/search/best_first_search.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/scatter.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "structure_builder.hpp"
-#include "studgrid/scatter.hpp"
-#include "studgrid/solve.hpp"
 
 namespace fabplan::studgrid {
 namespace {

@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include "search/search_config.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/studgrid/grip_rules.hpp"
+#include "fabplan/studgrid/scatter.hpp"
+#include "fabplan/studgrid/solve.hpp"
 #include "structure_builder.hpp"
-#include "studgrid/grip_rules.hpp"
-#include "studgrid/scatter.hpp"
-#include "studgrid/solve.hpp"
 
 namespace fabplan::studgrid {
 namespace {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "core/input_error.hpp"
-#include "studgrid/catalogue.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 
 namespace fabplan::studgrid {
 namespace {

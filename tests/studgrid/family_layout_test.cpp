@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <string>
 
-#include "core/input_error.hpp"
-#include "formats/detect.hpp"
-#include "io/file_read.hpp"
-#include "studgrid/layout.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/formats/detect.hpp"
+#include "fabplan/io/file_read.hpp"
+#include "fabplan/studgrid/layout.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::studgrid {

@@ -1,11 +1,11 @@
-#include "studgrid/layout.hpp"
+#include "fabplan/studgrid/layout.hpp"
 
 #include <gtest/gtest.h>
 
 #include <optional>
 #include <string>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::studgrid {

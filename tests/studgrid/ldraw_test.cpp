@@ -1,10 +1,10 @@
-#include "studgrid/ldraw.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "core/input_error.hpp"
+#include "fabplan/core/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::studgrid {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/input_error.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
-#include "studgrid/scatter.hpp"
+#include "fabplan/core/input_error.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
+#include "fabplan/studgrid/scatter.hpp"
 #include "test_paths.hpp"
 
 namespace fabplan::studgrid {

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "studgrid/catalogue.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
+#include "fabplan/studgrid/catalogue.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
 
 namespace fabplan::studgrid::testing {
 

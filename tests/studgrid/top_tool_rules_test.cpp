@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "studgrid/grip_rules.hpp"
+#include "fabplan/studgrid/grip_rules.hpp"
 
 namespace fabplan::studgrid {
 namespace {

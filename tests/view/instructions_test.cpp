@@ -5,7 +5,7 @@
 // them as the page's script does and compare what ends on top at points all
 // over the bricks with a full painter's drawing.
 
-#include "view/instructions.hpp"
+#include "fabplan/view/instructions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,14 +16,14 @@
 #include <regex>
 #include <sstream>
 
-#include "plan/plan_writer.hpp"
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "studgrid/solve.hpp"
+#include "fabplan/plan/plan_writer.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/solve.hpp"
+#include "fabplan/view/iso_picture.hpp"
+#include "fabplan/view/picture_chain.hpp"
+#include "fabplan/view/view_model.hpp"
 #include "test_paths.hpp"
-#include "view/iso_picture.hpp"
-#include "view/picture_chain.hpp"
-#include "view/view_model.hpp"
 
 namespace fabplan::view {
 namespace {

@@ -6,12 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "search/search_config.hpp"
-#include "sim/plan_file.hpp"
-#include "studgrid/layout.hpp"
-#include "studgrid/ldraw.hpp"
-#include "studgrid/solve.hpp"
-#include "view/view_model.hpp"
+#include "fabplan/search/search_config.hpp"
+#include "fabplan/sim/plan_file.hpp"
+#include "fabplan/studgrid/layout.hpp"
+#include "fabplan/studgrid/ldraw.hpp"
+#include "fabplan/studgrid/solve.hpp"
+#include "fabplan/view/view_model.hpp"
 
 namespace fabplan::view {
 namespace {

@@ -243,7 +243,7 @@ function boot() {
       }
       const half = (r.opening ?? 0.05) / 2 + 0.006;
       parts.fingers.forEach((f, i) => {
-        // The jaws close along the TCP's x axis (docs/timeline-format.md, src/exec/collision_boxes.cpp).
+        // The jaws close along the TCP's x axis (docs/timeline-format.md, src/fabplan/exec/collision_boxes.cpp).
         fingerOffset.makeTranslation(i === 0 ? half : -half, 0, 0);
         f.matrix.copy(r.tcp).multiply(fingerOffset);
         f.matrixWorldNeedsUpdate = true;

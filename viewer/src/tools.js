@@ -9,7 +9,7 @@ import { METRES_PER_LDU } from './frames.js';
 export const JAWS = 'wsg50';
 export const TOP_TOOL = 'insert_twist';
 
-// The cell file's default top tool (src/cell/cell_file.hpp TopToolSpec): 65 mm from flange to tip.
+// The cell file's default top tool (src/fabplan/cell/cell_file.hpp TopToolSpec): 65 mm from flange to tip.
 // A plan does not carry the tool's size, so without a timeline it is drawn this long, and
 // band_studs pitches square (the default's 16 mm on the System grid).
 const DEFAULT_TOP_TOOL_LENGTH_M = 0.065;
@@ -56,7 +56,7 @@ export function stepTool(grippers, step) {
 
 // Where the top tool's tip sits from the part's top centre, in LDU, along the grip axis and
 // across it: the centre of the strip of `bandStuds` studs `press` names on a part `studs` long
-// along the axis and `across` wide (as src/studgrid/tool_poses.cpp places the TCP); negative
+// along the axis and `across` wide (as src/fabplan/studgrid/tool_poses.cpp places the TCP); negative
 // towards the low end and the low edge.
 export function stripOffset(grid, studs, across, bandStuds, press) {
   const n = Math.min(bandStuds, studs);
