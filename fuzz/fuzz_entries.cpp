@@ -65,7 +65,7 @@ const studgrid::Layout& house_scene() {
 }
 
 // The plate a goal with a base plate of its own starts on, as `plan --feeders auto` without a
-// scene makes it (apps/fabplan/inputs.cpp): that plate part, with nothing on it.
+// scene makes it (src/fabplan/api/inputs.cpp): that plate part, with nothing on it.
 studgrid::LdrawPart empty_plate_part(const studgrid::LdrawModel& goal) {
   studgrid::LdrawPart plate;
   plate.part = "4268.dat";
