@@ -66,9 +66,12 @@ api::PlanRequest plan_request(const PlanArgs& a) {
   if (a.at.size() == 2) request.input.at = std::array<int, 2>{a.at[0], a.at[1]};
   if (a.scatter >= 0) request.input.scatter_seed = static_cast<std::uint64_t>(a.scatter);
   request.config = a.config;
-  search::SearchLimits limits;
-  if (a.max_states > 0) limits.max_states = a.max_states;
-  request.limits = search_limits_within(a.limits, limits);
+  if (a.max_states > 0) request.limits.max_states = a.max_states;
+  // The command's time and memory left once the inputs are read.
+  const RunLimits run_limits = a.limits;
+  request.limits_at_search = [run_limits](const search::SearchLimits& limits) {
+    return search_limits_within(run_limits, limits);
+  };
   request.robots = a.robots;
   request.cell_file = a.cell_file;
   request.grasp = a.grasp;

@@ -62,7 +62,9 @@ std::unique_ptr<PlannedModel> plan_model(PlanRequest request) {
   const bool reach = request.cell_file.empty() ? request.reach : !request.no_reach;
   if (reach) options.robot_cell = &out->cell;
   tell(request, "searching");
-  out->run = studgrid::plan_stud_grid(in.goal, in.scene, out->config, request.limits, options);
+  const search::SearchLimits limits =
+      request.limits_at_search ? request.limits_at_search(request.limits) : request.limits;
+  out->run = studgrid::plan_stud_grid(in.goal, in.scene, out->config, limits, options);
   return out;
 }
 

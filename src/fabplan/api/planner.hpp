@@ -32,6 +32,9 @@ struct PlanRequest {
   bool no_reach = false;  // no reachability with a cell file
   // Told what is being done ("reading the inputs", "searching"), for limits that name it.
   std::function<void(const char* phase)> on_phase;
+  // Asked for the search's limits just before it starts, given `limits`: a caller whose own time
+  // limit covers reading the inputs gives the search what is left of it.
+  std::function<search::SearchLimits(const search::SearchLimits& limits)> limits_at_search;
 };
 
 // A request planned. Not copyable: the run's problem points into the inputs and the cell.
