@@ -10,7 +10,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "fabplan/api/inputs.hpp"
+#include "fabplan/api/plan_files.hpp"
 #include "fabplan/core/input_error.hpp"
 #include "fabplan/exec/program_export.hpp"
 #include "fabplan/io/file_write.hpp"
@@ -135,19 +135,17 @@ int run_export(const ExportArgs& a) {
   if (a.krl_dir.empty() && a.urscript.empty()) throw InputError("export", 0, "give --krl DIR and/or --urscript FILE");
   const plan::PlanDocument plan = plan::read_plan_file(a.plan);
   // What the plan was made with (--parts, --cell), unless the command line says otherwise.
-  const plan::PlanOptions recorded = plan.options.value_or(plan::PlanOptions{});
-  std::optional<std::string> parts_file = a.parts_file;
-  if (!parts_file && recorded.parts_file) parts_file = api::file_named_in_plan(*recorded.parts_file, a.plan);
-  std::string cell_file = a.cell_file;
-  if (cell_file.empty() && recorded.cell_file) cell_file = api::file_named_in_plan(*recorded.cell_file, a.plan);
-  const api::PlanScene scene = api::load_plan_scene(
-      plan, a.plan, parts_file, api::skip_parts_or_recorded(a.skip_parts, recorded), ldraw_read_options());
-  const api::RunCell run_cell = api::plan_cell(plan, a.plan, scene, cell_file);
-  const cell::CellDescription& cell = run_cell.cell;
-  refuse_top_tool(cell, cell_file.empty() ? "the built-in cell" : cell_file);
+  api::SimulateRequest request;
+  request.read = ldraw_read_options();
+  request.cell_file = a.cell_file;
+  request.parts_file = a.parts_file;
+  request.skip_parts = a.skip_parts;
   set_phase("simulating");
-  const sim::Simulation simulation =
-      sim::simulate_plan(plan, a.plan, scene.scene, scene.catalogue, cell, run_cell.reassign);
+  const api::SimulatedPlan simulated = api::simulate_plan(plan, a.plan, request);
+  const cell::CellDescription& cell = simulated.cell;
+  const std::string& cell_file = simulated.cell_file;
+  const sim::Simulation& simulation = simulated.simulation;
+  refuse_top_tool(cell, cell_file.empty() ? "the built-in cell" : cell_file);
   set_phase("writing the programs");
   const exec::Execution& e = simulation.execution;
   for (const exec::Issue& i : e.issues) std::cerr << "fabplan: warning: step " << i.step << ": " << i.what << "\n";
